@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(quatray VERSION 0.1.0 DESCRIPTION "Quaternion rotations, ray traced" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Pixels must not depend on how the project was configured: no -march=native,
+# no -ffast-math, and no contraction of a*b+c into FMA (GCC contracts by default).
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+
+option(QUATRAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(QUATRAY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(glm REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+find_package(OpenImageIO REQUIRED)
+# Debian's OpenImageIO config lists /usr/include/opencv4 even when OpenCV is not
+# installed, which makes generation fail: drop entries that do not exist.
+foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+  get_target_property(dirs OpenImageIO::OpenImageIO ${prop})
+  if(dirs)
+    set(kept "")
+    foreach(d IN LISTS dirs)
+      if(EXISTS "${d}")
+        list(APPEND kept "${d}")
+      endif()
+    endforeach()
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${kept}")
+  endif()
+endforeach()
+
+add_subdirectory(src)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(Catch2 2 REQUIRED)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

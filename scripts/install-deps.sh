@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs everything quatray needs on Debian 12 (bookworm): compiler, CMake and libraries.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libembree-dev libopenimageio-dev libglm-dev libtbb-dev libyaml-dev
+  libtinyobjloader-dev libcli11-dev catch2
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all packages present"
+  exit 0
+fi
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,32 @@
+#include "accel/device.hpp"
+
+#include <iostream>
+
+namespace quatray {
+
+namespace {
+void report_error(void* /*user*/, RTCError code, const char* message) {
+  std::cerr << "quatray: embree error " << static_cast<int>(code) << ": "
+            << (message ? message : "(no message)") << '\n';
+}
+}  // namespace
+
+Device::Device(const std::string& config) {
+  device_ = rtcNewDevice(config.empty() ? nullptr : config.c_str());
+  if (!device_) {
+    throw AccelError("cannot create the Embree device (config \"" + config +
+                     "\"): error " + std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))));
+  }
+  rtcSetDeviceErrorFunction(device_, report_error, nullptr);
+}
+
+Device::~Device() { rtcReleaseDevice(device_); }
+
+void Device::check(const char* what) const {
+  const RTCError code = rtcGetDeviceError(device_);
+  if (code != RTC_ERROR_NONE)
+    throw AccelError(std::string("Embree failed to ") + what + " (error " +
+                     std::to_string(static_cast<int>(code)) + ", see the message above)");
+}
+
+}  // namespace quatray

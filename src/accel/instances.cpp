@@ -1,0 +1,89 @@
+#include "accel/instances.hpp"
+
+#include <chrono>
+
+#include "scene/diagnostics.hpp"
+
+namespace quatray {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Prototype build_prototype(const Device& device, const Scene& scene, int shape_index) {
+  const ShapeDesc& shape = scene.shapes[shape_index];
+  try {
+    return Prototype(device, build_shape(shape));
+  } catch (const GeometryError& e) {
+    const SourceLoc at = shape.file_loc.line ? shape.file_loc : shape.loc;
+    throw SceneError{{scene.source_path + ":" + std::to_string(at.line) + ":" +
+                      std::to_string(at.column) + ": error: " + e.what() + " (shape \"" +
+                      shape.name + "\")"}};
+  }
+}
+
+}  // namespace
+
+InstancedScene::InstancedScene(const Device& device, const Scene& scene,
+                               const std::vector<PosedNode>& posed)
+    : device_(device) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<int> prototype_of_shape(scene.shapes.size(), -1);
+  for (const Node& node : scene.nodes) {
+    if (node.shape < 0 || prototype_of_shape[node.shape] >= 0) continue;
+    prototype_of_shape[node.shape] = static_cast<int>(prototypes_.size());
+    prototypes_.push_back(build_prototype(device, scene, node.shape));
+  }
+  prototype_seconds_ = seconds_since(start);
+
+  top_ = rtcNewScene(device.handle());
+  rtcSetSceneBuildQuality(top_, RTC_BUILD_QUALITY_MEDIUM);
+  for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
+    const Node& node = scene.nodes[i];
+    if (node.shape < 0) continue;
+    InstanceInfo info;
+    info.node = static_cast<int>(i);
+    info.prototype = prototype_of_shape[node.shape];
+    info.material = node.material;
+    const unsigned id = static_cast<unsigned>(instances_.size());
+    instances_.push_back(info);
+    RTCGeometry g = rtcNewGeometry(device.handle(), RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(g, prototypes_[info.prototype].scene());
+    rtcSetGeometryTimeStepCount(g, 1);
+    rtcAttachGeometryByID(top_, g, id);  // instID in hits is then our index
+    rtcReleaseGeometry(g);
+  }
+  update(posed);
+}
+
+InstancedScene::~InstancedScene() {
+  if (top_) rtcReleaseScene(top_);
+}
+
+void InstancedScene::set_transform(unsigned id, const Mat4& world_from_local) {
+  InstanceInfo& info = instances_[id];
+  info.world_from_local = glm::mat4(world_from_local);
+  info.local_from_world = glm::mat4(glm::inverse(world_from_local));
+  info.normal_to_world = glm::mat3(glm::transpose(glm::inverse(Mat3(world_from_local))));
+  RTCGeometry g = rtcGetGeometry(top_, id);
+  // Embree reads a 3x4 column-major affine matrix, i.e. glm's first three rows per column.
+  float xfm[12];
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 3; ++r) xfm[3 * c + r] = info.world_from_local[c][r];
+  rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+  // A changed instance must be committed again, or Embree keeps the old transform.
+  rtcCommitGeometry(g);
+}
+
+void InstancedScene::update(const std::vector<PosedNode>& posed) {
+  const auto start = std::chrono::steady_clock::now();
+  for (unsigned id = 0; id < instances_.size(); ++id)
+    set_transform(id, posed[instances_[id].node].world_from_local);
+  rtcCommitScene(top_);
+  device_.check("build the top-level scene");
+  top_level_seconds_ = seconds_since(start);
+}
+
+}  // namespace quatray

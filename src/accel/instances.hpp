@@ -1,0 +1,54 @@
+#pragma once
+// The top-level Embree scene: one instance per node with a shape, carrying that
+// node's world transform. Per frame, only transforms change and the top level is
+// re-committed; prototypes are never rebuilt.
+
+#include <vector>
+
+#include "accel/prototypes.hpp"
+#include "scene/pose.hpp"
+
+namespace quatray {
+
+/// What shading needs to know of one instance (indexed by Embree's instID).
+struct InstanceInfo {
+  int node = -1;
+  int prototype = -1;
+  int material = 0;
+  glm::mat4 world_from_local{1.0f};
+  glm::mat4 local_from_world{1.0f};
+  glm::mat3 normal_to_world{1.0f};  ///< inverse transpose of the linear part
+};
+
+class InstancedScene {
+ public:
+  /// Builds a prototype for every shape some node uses and an instance per such node.
+  /// Throws SceneError (naming the shape) when a shape's geometry cannot be built.
+  InstancedScene(const Device& device, const Scene& scene, const std::vector<PosedNode>& posed);
+  ~InstancedScene();
+  InstancedScene(const InstancedScene&) = delete;
+  InstancedScene& operator=(const InstancedScene&) = delete;
+
+  /// Moves every instance to its node's new pose and re-commits the top level.
+  void update(const std::vector<PosedNode>& posed);
+
+  RTCScene scene() const { return top_; }
+  const InstanceInfo& instance(unsigned inst_id) const { return instances_[inst_id]; }
+  const Prototype& prototype(int index) const { return prototypes_[index]; }
+  std::size_t instance_count() const { return instances_.size(); }
+  double prototype_seconds() const { return prototype_seconds_; }
+  double top_level_seconds() const { return top_level_seconds_; }
+
+ private:
+  void set_transform(unsigned inst_id, const Mat4& world_from_local);
+  void commit_top_level();
+
+  const Device& device_;
+  RTCScene top_ = nullptr;
+  std::vector<Prototype> prototypes_;
+  std::vector<InstanceInfo> instances_;
+  double prototype_seconds_ = 0;
+  double top_level_seconds_ = 0;
+};
+
+}  // namespace quatray

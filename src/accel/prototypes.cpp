@@ -1,0 +1,75 @@
+#include "accel/prototypes.hpp"
+
+#include <cstring>
+
+namespace quatray {
+
+namespace {
+
+RTCGeometry triangle_geometry(RTCDevice device, const TriangleMesh& mesh) {
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  // Embree allocates (and pads) its own buffers; our copy can then be dropped.
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.triangles.size()));
+  if (vertices) std::memcpy(vertices, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
+  if (indices) std::memcpy(indices, mesh.triangles.data(), mesh.triangles.size() * sizeof(glm::uvec3));
+  return g;
+}
+
+RTCGeometry sphere_geometry(RTCDevice device, float radius) {
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+  auto* point = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                            RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
+  if (point) {
+    point[0] = point[1] = point[2] = 0.0f;
+    point[3] = radius;
+  }
+  return g;
+}
+
+}  // namespace
+
+Prototype::Prototype(const Device& device, const ShapeGeometry& geometry) {
+  scene_ = rtcNewScene(device.handle());
+  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+  for (const ShapePart& part : geometry.parts) {
+    const bool triangles = part.kind == ShapePart::Kind::Triangles;
+    RTCGeometry g = triangles ? triangle_geometry(device.handle(), part.mesh)
+                              : sphere_geometry(device.handle(), part.sphere_radius);
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(scene_, g);  // ids count up from 0, matching parts_
+    rtcReleaseGeometry(g);
+    PrototypePart info;
+    info.kind = part.kind;
+    info.fixed_color = part.fixed_color;
+    if (triangles && !part.mesh.normals.empty()) {
+      info.triangles = part.mesh.triangles;
+      info.normals = part.mesh.normals;
+    }
+    triangle_count_ += part.mesh.triangles.size();
+    parts_.push_back(std::move(info));
+  }
+  rtcCommitScene(scene_);
+  device.check("build a prototype");
+}
+
+Prototype::~Prototype() {
+  if (scene_) rtcReleaseScene(scene_);
+}
+
+Prototype::Prototype(Prototype&& other) noexcept
+    : scene_(other.scene_), parts_(std::move(other.parts_)), triangle_count_(other.triangle_count_) {
+  other.scene_ = nullptr;
+}
+
+glm::vec3 Prototype::shading_normal(unsigned geom_id, unsigned prim_id, float u, float v,
+                                    const glm::vec3& geometric_normal) const {
+  const PrototypePart& p = parts_[geom_id];
+  if (p.normals.empty()) return geometric_normal;
+  const glm::uvec3 t = p.triangles[prim_id];
+  return (1.0f - u - v) * p.normals[t.x] + u * p.normals[t.y] + v * p.normals[t.z];
+}
+
+}  // namespace quatray

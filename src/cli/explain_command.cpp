@@ -1,0 +1,66 @@
+// quatray explain: every node's rotation, locally and in the world, in the three
+// forms a lecturer checks on a slide. The layout is fixed so scripts can read it.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "scene/diagnostics.hpp"
+#include "scene/loader.hpp"
+#include "scene/pose.hpp"
+
+namespace quatray {
+
+namespace {
+
+std::string number(double x) {
+  if (std::abs(x) < 5e-7) x = 0.0;  // never print -0.000000
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6f", x);
+  return buf;
+}
+
+template <typename... T>
+std::string list(T... values) {
+  std::string out = "[";
+  bool first = true;
+  for (double v : {static_cast<double>(values)...}) {
+    out += (first ? "" : ", ") + number(v);
+    first = false;
+  }
+  return out + "]";
+}
+
+void print_rotation(const char* frame, const Quat& q) {
+  const AxisAngle aa = axis_angle(q);
+  const Mat3 m = rotation_matrix(q);
+  std::printf("  %s q = %s\n", frame, list(q.w, q.x, q.y, q.z).c_str());
+  std::printf("  %s axis = %s angle = %s\n", frame, list(aa.axis.x, aa.axis.y, aa.axis.z).c_str(),
+              number(degrees_from_radians(aa.radians)).c_str());
+  std::printf("  %s matrix = [%s, %s, %s]\n", frame, list(m[0][0], m[1][0], m[2][0]).c_str(),
+              list(m[0][1], m[1][1], m[2][1]).c_str(), list(m[0][2], m[1][2], m[2][2]).c_str());
+}
+
+}  // namespace
+
+int run_explain(const Options& o) {
+  try {
+    const Scene scene = load_scene(o.scene);
+    const std::vector<PosedNode> posed = pose(scene, o.time);
+    for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
+      const PosedNode& p = posed[i];
+      std::printf("%s\n", scene.nodes[i].name.c_str());
+      print_rotation("local", p.local.rotation);
+      print_rotation("world", p.world_rotation);
+      const glm::dvec4 origin = p.world_from_local[3];
+      std::printf("  world position = %s\n", list(origin.x, origin.y, origin.z).c_str());
+    }
+    return kExitOk;
+  } catch (const SceneError& e) {
+    for (const auto& line : e.messages) std::cerr << line << '\n';
+    return kExitUsage;
+  }
+}
+
+}  // namespace quatray

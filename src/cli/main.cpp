@@ -1,0 +1,15 @@
+#include "cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  quatray::Options options;
+  if (auto stop = quatray::parse_options(argc, argv, options)) return *stop;
+  switch (options.command) {
+    case quatray::Command::Render:
+      return quatray::run_render(options);
+    case quatray::Command::Explain:
+      return quatray::run_explain(options);
+    case quatray::Command::None:
+      break;
+  }
+  return quatray::kExitUsage;
+}

@@ -1,0 +1,46 @@
+#pragma once
+// The geometry of a shape prototype in its own object space: triangle meshes with
+// optional per-vertex normals, and analytic spheres where Embree has them.
+//
+// Depends on scene/ (ShapeDesc) only; knows nothing about Embree.
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "scene/scene.hpp"
+
+namespace quatray {
+
+struct TriangleMesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;  ///< per vertex, or empty: shade with face normals
+  std::vector<glm::uvec3> triangles;
+};
+
+/// One piece of a prototype; the axes shape, for one, has three arrows of fixed colours.
+struct ShapePart {
+  enum class Kind { Triangles, Sphere };
+  Kind kind = Kind::Triangles;
+  TriangleMesh mesh;                  ///< Triangles
+  float sphere_radius = 1.0f;         ///< Sphere, centred at the origin
+  std::optional<Color> fixed_color;   ///< overrides the material's colour
+};
+
+struct ShapeGeometry {
+  std::vector<ShapePart> parts;
+};
+
+/// A shape file could not be read; the message names the file and the problem.
+struct GeometryError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Builds (tessellates, or loads from its file) the geometry of a prototype.
+ShapeGeometry build_shape(const ShapeDesc& shape);
+
+/// Reads a Wavefront OBJ file into one triangle mesh (polygons are triangulated).
+TriangleMesh load_obj(const std::string& path);
+
+}  // namespace quatray

@@ -1,0 +1,197 @@
+// Tessellation of the built-in shapes, finely enough for smooth silhouettes at 1080p
+// (the chord error of the default torus is under 1e-3 of its major radius).
+#include <cmath>
+
+#include "geometry/shape_geometry.hpp"
+
+namespace quatray {
+
+namespace {
+
+constexpr int kDefaultAround = 128;
+constexpr int kDefaultTorusAcross = 64;
+constexpr int kDefaultArrowAround = 64;
+constexpr float kTwoPi = 6.28318530717958647692f;
+
+/// A point of a profile in the (radius, y) half-plane, with its normal there.
+struct ProfilePoint {
+  float r, y, nr, ny;
+};
+
+uint32_t add_vertex(TriangleMesh& m, glm::vec3 p, glm::vec3 n) {
+  m.positions.push_back(p);
+  m.normals.push_back(glm::normalize(n));
+  return static_cast<uint32_t>(m.positions.size() - 1);
+}
+
+void add_triangle(TriangleMesh& m, uint32_t a, uint32_t b, uint32_t c) {
+  if (m.positions[a] == m.positions[b] || m.positions[b] == m.positions[c] ||
+      m.positions[a] == m.positions[c])
+    return;  // degenerate where a profile touches the axis
+  m.triangles.push_back({a, b, c});
+}
+
+/// Sweeps a profile once around +Y (a surface of revolution).
+void add_lathe(TriangleMesh& m, const std::vector<ProfilePoint>& profile, int around) {
+  const uint32_t base = static_cast<uint32_t>(m.positions.size());
+  for (const ProfilePoint& p : profile) {
+    for (int k = 0; k <= around; ++k) {
+      const float phi = kTwoPi * static_cast<float>(k % around) / static_cast<float>(around);
+      const float c = std::cos(phi), s = std::sin(phi);
+      add_vertex(m, {p.r * c, p.y, -p.r * s}, {p.nr * c, p.ny, -p.nr * s});
+    }
+  }
+  const uint32_t ring = static_cast<uint32_t>(around + 1);
+  for (uint32_t i = 0; i + 1 < profile.size(); ++i) {
+    for (uint32_t k = 0; k < static_cast<uint32_t>(around); ++k) {
+      const uint32_t a = base + i * ring + k, b = a + 1, c = a + ring, d = c + 1;
+      add_triangle(m, a, b, d);
+      add_triangle(m, a, d, c);
+    }
+  }
+}
+
+/// A flat disc of radius r at height y facing +Y (up) or −Y.
+void add_disc(TriangleMesh& m, float r, float y, bool up, int around) {
+  add_lathe(m, {{0, y, 0, up ? 1.f : -1.f}, {r, y, 0, up ? 1.f : -1.f}}, around);
+}
+
+TriangleMesh cylinder(float radius, float height, int around) {
+  TriangleMesh m;
+  const float h = height / 2;
+  add_lathe(m, {{radius, -h, 1, 0}, {radius, h, 1, 0}}, around);
+  add_disc(m, radius, h, true, around);
+  add_disc(m, radius, -h, false, around);
+  return m;
+}
+
+/// A cone from a base disc at y0 to its apex at y1.
+void add_cone(TriangleMesh& m, float radius, float y0, float y1, int around) {
+  const glm::vec2 n = glm::normalize(glm::vec2(y1 - y0, radius));
+  add_lathe(m, {{radius, y0, n.x, n.y}, {0, y1, n.x, n.y}}, around);
+  add_disc(m, radius, y0, false, around);
+}
+
+TriangleMesh torus(float major, float minor, int around, int across) {
+  std::vector<ProfilePoint> circle;
+  for (int j = 0; j <= across; ++j) {
+    const float theta = kTwoPi * static_cast<float>(j % across) / static_cast<float>(across);
+    const float c = std::cos(theta), s = std::sin(theta);
+    circle.push_back({major + minor * c, minor * s, c, s});
+  }
+  TriangleMesh m;
+  add_lathe(m, circle, around);
+  return m;
+}
+
+TriangleMesh box(glm::vec3 size) {
+  TriangleMesh m;
+  const glm::vec3 h = size * 0.5f;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (float sign : {-1.f, 1.f}) {
+      glm::vec3 n(0), u(0), v(0);
+      n[axis] = sign;
+      u[(axis + 1) % 3] = 1;
+      v[(axis + 2) % 3] = 1;
+      if (sign < 0) std::swap(u, v);  // keep u × v = n, counter-clockwise seen from outside
+      const glm::vec3 c = n * h;
+      const glm::vec3 du = u * h, dv = v * h;
+      const uint32_t a = add_vertex(m, c - du - dv, n), b = add_vertex(m, c + du - dv, n),
+                     d = add_vertex(m, c + du + dv, n), e = add_vertex(m, c - du + dv, n);
+      add_triangle(m, a, b, d);
+      add_triangle(m, a, d, e);
+    }
+  }
+  return m;
+}
+
+TriangleMesh plane(float size_x, float size_z) {
+  TriangleMesh m;
+  const float x = size_x / 2, z = size_z / 2;
+  const glm::vec3 up(0, 1, 0);
+  const uint32_t a = add_vertex(m, {-x, 0, z}, up), b = add_vertex(m, {x, 0, z}, up),
+                 c = add_vertex(m, {x, 0, -z}, up), d = add_vertex(m, {-x, 0, -z}, up);
+  add_triangle(m, a, b, c);
+  add_triangle(m, a, c, d);
+  return m;
+}
+
+/// An arrow along +Y from the origin: a shaft and a conical head whose size follows the
+/// shaft's radius, so arrows of different lengths look alike.
+TriangleMesh arrow(float length, float radius, int around) {
+  const float head_length = std::min(0.3f * length, 6.0f * radius);
+  const float head_radius = 2.5f * radius;
+  const float shaft_top = length - head_length;
+  TriangleMesh m;
+  add_lathe(m, {{radius, 0, 1, 0}, {radius, shaft_top, 1, 0}}, around);
+  add_disc(m, radius, 0, false, around);
+  add_cone(m, head_radius, shaft_top, length, around);
+  return m;
+}
+
+TriangleMesh rotated(TriangleMesh m, const Quat& q) {
+  const glm::quat qf(q);
+  for (auto& p : m.positions) p = qf * p;
+  for (auto& n : m.normals) n = qf * n;
+  return m;
+}
+
+ShapeGeometry axes(float length, float radius, int around) {
+  const TriangleMesh y = arrow(length, radius, around);
+  ShapeGeometry g;
+  const Quat to_x = quat_from_axis_angle({0, 0, 1}, -kPi / 2);
+  const Quat to_z = quat_from_axis_angle({1, 0, 0}, kPi / 2);
+  g.parts.push_back({ShapePart::Kind::Triangles, rotated(y, to_x), 0, Color(0.85, 0.1, 0.1)});
+  g.parts.push_back({ShapePart::Kind::Triangles, y, 0, Color(0.1, 0.75, 0.1)});
+  g.parts.push_back({ShapePart::Kind::Triangles, rotated(y, to_z), 0, Color(0.1, 0.25, 0.9)});
+  return g;
+}
+
+float or_default(double value, double fallback) {
+  return static_cast<float>(value > 0 ? value : fallback);
+}
+
+ShapeGeometry single(TriangleMesh mesh) {
+  ShapeGeometry g;
+  g.parts.push_back({ShapePart::Kind::Triangles, std::move(mesh), 0, std::nullopt});
+  return g;
+}
+
+}  // namespace
+
+ShapeGeometry build_shape(const ShapeDesc& s) {
+  const int around = s.segments[0] > 0 ? s.segments[0] : kDefaultAround;
+  switch (s.type) {
+    case ShapeType::Sphere: {
+      ShapeGeometry g;
+      g.parts.push_back({ShapePart::Kind::Sphere, {}, or_default(s.radius, 1.0), std::nullopt});
+      return g;
+    }
+    case ShapeType::Box:
+      return single(box(s.size.x > 0 ? glm::vec3(s.size) : glm::vec3(1.0f)));
+    case ShapeType::Cylinder:
+      return single(cylinder(or_default(s.radius, 0.5), or_default(s.height, 1.0), around));
+    case ShapeType::Cone: {
+      TriangleMesh m;
+      const float h = or_default(s.height, 1.0);
+      add_cone(m, or_default(s.radius, 0.5), -h / 2, h / 2, around);
+      return single(std::move(m));
+    }
+    case ShapeType::Torus:
+      return single(torus(or_default(s.major, 1.0), or_default(s.minor, 0.25), around,
+                          s.segments[1] > 0 ? s.segments[1] : kDefaultTorusAcross));
+    case ShapeType::Plane:
+      return single(plane(or_default(s.size.x, 10.0), or_default(s.size.z, 10.0)));
+    case ShapeType::Arrow:
+      return single(arrow(or_default(s.length, 1.0), or_default(s.radius, 0.04),
+                          s.segments[0] > 0 ? s.segments[0] : kDefaultArrowAround));
+    case ShapeType::Axes:
+      return axes(or_default(s.length, 1.0), or_default(s.radius, 0.04),
+                  s.segments[0] > 0 ? s.segments[0] : kDefaultArrowAround);
+    case ShapeType::Mesh:
+      return single(load_obj(s.file));
+  }
+  throw GeometryError("unknown shape type");
+}
+
+}  // namespace quatray

@@ -1,0 +1,27 @@
+#pragma once
+// The image output stage: rendered images to files through OpenImageIO, format by
+// extension. 8-bit formats get sRGB-encoded values; EXR keeps linear half floats.
+// A file is written under a temporary name beside the target and renamed, so a
+// failed or interrupted write never leaves a broken file at the target.
+
+#include <stdexcept>
+#include <string>
+
+#include "render/image.hpp"
+
+namespace quatray {
+
+/// A file could not be written; the message carries OpenImageIO's or the system's words.
+struct ImageWriteError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Writes `image` to `path`, creating parent folders. With `alpha`, the file gets an
+/// alpha channel where the format has one (colour stored unassociated in PNG and TIFF,
+/// premultiplied in EXR).
+void write_image(const Image& image, const std::string& path, bool alpha);
+
+/// The sRGB transfer function (IEC 61966-2-1) of a linear value in [0, 1].
+float srgb_from_linear(float linear);
+
+}  // namespace quatray

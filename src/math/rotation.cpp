@@ -1,0 +1,99 @@
+#include "math/rotation.hpp"
+
+#include <cmath>
+
+namespace quatray {
+
+Quat quat_from_axis_angle(const Vec3& axis, double radians) {
+  const Vec3 u = glm::normalize(axis);
+  const double half = 0.5 * radians;
+  const double s = std::sin(half);
+  return quat_wxyz(std::cos(half), u.x * s, u.y * s, u.z * s);
+}
+
+Vec3 sandwich(const Quat& q, const Vec3& v) {
+  const Quat pure = quat_wxyz(0.0, v.x, v.y, v.z);
+  const Quat r = q * pure * glm::inverse(q);
+  return {r.x, r.y, r.z};
+}
+
+AxisAngle axis_angle(const Quat& q) {
+  const Vec3 v(q.x, q.y, q.z);
+  const double sin_half = glm::length(v);
+  if (sin_half == 0.0) return {Vec3(0, 0, 1), 0.0};
+  // atan2 stays accurate near 0 and π, where acos(w) loses digits.
+  return {v / sin_half, 2.0 * std::atan2(sin_half, q.w)};
+}
+
+Mat3 rotation_matrix(const Quat& q) { return glm::mat3_cast(q); }
+
+Mat3 mat3_from_rows(const std::array<std::array<double, 3>, 3>& rows) {
+  Mat3 m;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m[c][r] = rows[r][c];
+  return m;
+}
+
+std::optional<std::string_view> rotation_matrix_problem(const Mat3& m, double tolerance) {
+  for (int a = 0; a < 3; ++a) {
+    for (int b = a; b < 3; ++b) {
+      const double expected = a == b ? 1.0 : 0.0;
+      if (!(std::abs(glm::dot(m[a], m[b]) - expected) <= tolerance))
+        return "its columns are not orthonormal";
+    }
+  }
+  if (glm::determinant(m) < 0.0) return "its determinant is -1 (a reflection)";
+  return std::nullopt;
+}
+
+Quat quat_from_rotation_matrix(const Mat3& m) {
+  return canonical(glm::normalize(glm::quat_cast(m)));
+}
+
+namespace {
+struct EulerName {
+  EulerOrder order;
+  std::string_view name;
+};
+constexpr EulerName kEulerNames[] = {
+    {EulerOrder::XYZ, "XYZ"}, {EulerOrder::XZY, "XZY"}, {EulerOrder::YXZ, "YXZ"},
+    {EulerOrder::YZX, "YZX"}, {EulerOrder::ZXY, "ZXY"}, {EulerOrder::ZYX, "ZYX"},
+};
+}  // namespace
+
+std::optional<EulerOrder> euler_order_from_name(std::string_view name) {
+  for (const auto& e : kEulerNames)
+    if (e.name == name) return e.order;
+  return std::nullopt;
+}
+
+std::string_view euler_order_name(EulerOrder order) {
+  for (const auto& e : kEulerNames)
+    if (e.order == order) return e.name;
+  return "?";
+}
+
+Quat quat_from_euler(const Vec3& radians, EulerOrder order) {
+  const std::string_view name = euler_order_name(order);
+  Quat q(1, 0, 0, 0);
+  for (char axis_name : name) {
+    const int axis = axis_name - 'X';
+    Vec3 unit(0.0);
+    unit[axis] = 1.0;
+    q = then(q, quat_from_axis_angle(unit, radians[axis]));
+  }
+  return q;
+}
+
+Mat4 left_multiplication_matrix(const Quat& q) {
+  const double s = q.w, a = q.x, b = q.y, c = q.z;
+  const double rows[4][4] = {{s, -a, -b, -c}, {a, s, -c, b}, {b, c, s, -a}, {c, -b, a, s}};
+  Mat4 m;
+  for (int r = 0; r < 4; ++r)
+    for (int col = 0; col < 4; ++col) m[col][r] = rows[r][col];
+  return m;
+}
+
+Quat canonical(const Quat& q) { return q.w < 0.0 ? -q : q; }
+
+}  // namespace quatray

@@ -1,0 +1,29 @@
+#include "render/camera.hpp"
+
+#include <cmath>
+
+namespace quatray {
+
+CameraModel::CameraModel(const Camera& camera, int width, int height)
+    : projection_(camera.projection),
+      position_(camera.position),
+      aspect_(static_cast<double>(width) / height),
+      width_(width),
+      height_(height) {
+  forward_ = glm::normalize(camera.look_at - camera.position);
+  right_ = glm::normalize(glm::cross(forward_, camera.up));
+  up_ = glm::cross(right_, forward_);
+  half_height_ = projection_ == Projection::Perspective
+                     ? std::tan(radians_from_degrees(camera.fov_degrees) / 2)
+                     : camera.height / 2;
+}
+
+Ray CameraModel::ray(double x, double y) const {
+  const double sx = (2.0 * x / width_ - 1.0) * aspect_ * half_height_;
+  const double sy = (1.0 - 2.0 * y / height_) * half_height_;
+  if (projection_ == Projection::Orthographic)
+    return {glm::vec3(position_ + sx * right_ + sy * up_), glm::vec3(forward_)};
+  return {glm::vec3(position_), glm::vec3(glm::normalize(forward_ + sx * right_ + sy * up_))};
+}
+
+}  // namespace quatray

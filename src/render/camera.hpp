@@ -1,0 +1,35 @@
+#pragma once
+// The rendering stage: camera rays, sample positions, shading and the tiled
+// renderer. Depends on accel/ and scene/; knows nothing about files or image formats.
+//
+// Image coordinates: pixel (0, 0) is the top-left; pixel (i, j) covers
+// [i, i+1) x [j, j+1); +x is right, +y is down.
+
+#include "scene/scene.hpp"
+
+namespace quatray {
+
+struct Ray {
+  glm::vec3 origin;
+  glm::vec3 direction;  ///< unit length
+};
+
+/// A scene camera fitted to an image size.
+class CameraModel {
+ public:
+  CameraModel(const Camera& camera, int width, int height);
+
+  /// The ray through image-plane point (x, y) in pixel units.
+  Ray ray(double x, double y) const;
+  /// The camera's true up (unit, orthogonal to the view direction).
+  const glm::dvec3& up() const { return up_; }
+
+ private:
+  Projection projection_;
+  glm::dvec3 position_, forward_, right_, up_;
+  double half_height_;  ///< perspective: tan(fov/2); orthographic: half the visible height
+  double aspect_;
+  int width_, height_;
+};
+
+}  // namespace quatray

@@ -1,0 +1,84 @@
+#include "scene/diagnostics.hpp"
+
+#include <algorithm>
+#include <ostream>
+
+namespace quatray {
+
+void Diagnostics::error(SourceLoc loc, std::string message) {
+  errors_.push_back({loc, std::move(message), {}, {}});
+}
+
+void Diagnostics::error_with_note(SourceLoc loc, std::string message, SourceLoc note_loc,
+                                  std::string note) {
+  errors_.push_back({loc, std::move(message), note_loc, std::move(note)});
+}
+
+void Diagnostics::relabel(std::size_t from, const std::string& token, const std::string& label) {
+  for (std::size_t i = from; i < errors_.size(); ++i) {
+    for (std::string* text : {&errors_[i].message, &errors_[i].note}) {
+      for (auto at = text->find(token); at != std::string::npos; at = text->find(token, at))
+        text->replace(at, token.size(), label);
+    }
+  }
+}
+
+namespace {
+std::string located(const std::string& file, SourceLoc loc, const char* kind,
+                    const std::string& text) {
+  return file + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.column) + ": " + kind +
+         ": " + text;
+}
+}  // namespace
+
+std::vector<std::string> Diagnostics::formatted() const {
+  std::vector<const Diagnostic*> sorted;
+  for (const auto& d : errors_) sorted.push_back(&d);
+  std::stable_sort(sorted.begin(), sorted.end(), [](const Diagnostic* a, const Diagnostic* b) {
+    if (a->loc.line != b->loc.line) return a->loc.line < b->loc.line;
+    return a->loc.column < b->loc.column;
+  });
+  std::vector<std::string> lines;
+  for (const Diagnostic* d : sorted) {
+    lines.push_back(located(file_, d->loc, "error", d->message));
+    if (!d->note.empty()) lines.push_back(located(file_, d->note_loc, "note", d->note));
+  }
+  return lines;
+}
+
+void Diagnostics::print(std::ostream& out) const {
+  for (const auto& line : formatted()) out << line << '\n';
+}
+
+namespace {
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
+      row[j] = std::min({above + 1, row[j - 1] + 1, substitution});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    if (d < best_distance) {
+      best = c;
+      best_distance = d;
+    }
+  }
+  return best;
+}
+
+}  // namespace quatray

@@ -1,0 +1,236 @@
+// Reading the named libraries a scene draws on: materials and shape prototypes.
+#include <algorithm>
+#include <filesystem>
+
+#include "scene/loader_context.hpp"
+
+namespace quatray::loading {
+
+namespace {
+
+void read_material(Context& cx, Material& m) {
+  const std::string where = "material " + in_quotes(m.name);
+  const std::vector<std::string> keys = {"color", "diffuse", "specular", "shininess", "reflect",
+                                         "pattern", "color2", "scale"};
+  cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
+    const std::string what = in_quotes(key) + " in " + where;
+    if (key == "color") {
+      if (auto v = cx.in.color(what)) m.color = *v;
+    } else if (key == "color2") {
+      if (auto v = cx.in.color(what)) m.color2 = *v;
+    } else if (key == "diffuse") {
+      if (auto v = cx.in.non_negative(what)) m.diffuse = *v;
+    } else if (key == "specular") {
+      if (auto v = cx.in.non_negative(what)) m.specular = *v;
+    } else if (key == "shininess") {
+      if (auto v = cx.in.positive(what)) m.shininess = *v;
+    } else if (key == "reflect") {
+      const SourceLoc at = cx.in.loc();
+      if (auto v = cx.in.number(what)) {
+        if (*v >= 0 && *v <= 1)
+          m.reflect = *v;
+        else
+          cx.diag.error(at, what + " must be between 0 and 1");
+      }
+    } else if (key == "pattern") {
+      if (auto v = cx.in.keyword(what, {"none", "checker", "stripes"}))
+        m.pattern = *v == "checker"   ? Pattern::Checker
+                    : *v == "stripes" ? Pattern::Stripes
+                                      : Pattern::None;
+    } else if (key == "scale") {
+      if (auto v = cx.in.positive(what)) m.pattern_scale = *v;
+    } else {
+      cx.in.unknown_key(key, loc, where, keys);
+    }
+  });
+}
+
+struct ShapeTypeName {
+  ShapeType type;
+  const char* name;
+};
+constexpr ShapeTypeName kShapeTypes[] = {
+    {ShapeType::Sphere, "sphere"}, {ShapeType::Box, "box"},     {ShapeType::Cylinder, "cylinder"},
+    {ShapeType::Cone, "cone"},     {ShapeType::Torus, "torus"}, {ShapeType::Plane, "plane"},
+    {ShapeType::Arrow, "arrow"},   {ShapeType::Axes, "axes"},   {ShapeType::Mesh, "mesh"},
+};
+
+/// The size keys each type takes, besides "type".
+std::vector<std::string> size_keys(ShapeType type) {
+  switch (type) {
+    case ShapeType::Sphere: return {"radius"};
+    case ShapeType::Box: return {"size"};
+    case ShapeType::Cylinder:
+    case ShapeType::Cone: return {"radius", "height", "segments"};
+    case ShapeType::Torus: return {"major", "minor", "segments"};
+    case ShapeType::Plane: return {"size"};
+    case ShapeType::Arrow:
+    case ShapeType::Axes: return {"length", "radius", "segments"};
+    case ShapeType::Mesh: return {"file"};
+  }
+  return {};
+}
+
+std::optional<ShapeType> find_type(Context& cx, const std::string& what) {
+  std::vector<std::string> names;
+  for (const auto& t : kShapeTypes) names.push_back(t.name);
+  auto word = cx.in.keyword(what, names);
+  if (!word) return std::nullopt;
+  for (const auto& t : kShapeTypes)
+    if (*word == t.name) return t.type;
+  return std::nullopt;
+}
+
+void read_segments(Context& cx, ShapeDesc& s, const std::string& what) {
+  if (!cx.in.at_sequence()) {
+    if (auto v = cx.in.integer(what, 3, 4096)) s.segments = {*v, 0};
+    return;
+  }
+  std::size_t count = 0;
+  cx.in.sequence(what, [&](std::size_t i) {
+    auto v = cx.in.integer(what + "[" + std::to_string(i) + "]", 3, 4096);
+    if (v && i < 2) s.segments[i] = *v;
+    count = i + 1;
+  });
+  if (count < 1 || count > 2) cx.diag.error(s.loc, what + " must be [around] or [around, across]");
+}
+
+void read_size(Context& cx, ShapeDesc& s, const std::string& what) {
+  const SourceLoc at = cx.in.loc();
+  if (!cx.in.at_sequence()) {
+    if (auto v = cx.in.positive(what)) s.size = Vec3(*v);
+    return;
+  }
+  const std::size_t count = s.type == ShapeType::Plane ? 2 : 3;
+  auto v = cx.in.numbers(what, count);
+  if (!v) return;
+  for (double x : *v)
+    if (!(x > 0)) cx.diag.error(at, what + " must have sizes greater than 0");
+  s.size = count == 2 ? Vec3((*v)[0], 0.0, (*v)[1]) : Vec3((*v)[0], (*v)[1], (*v)[2]);
+}
+
+void read_shape_key(Context& cx, ShapeDesc& s, const std::string& key, const std::string& where) {
+  const std::string what = in_quotes(key) + " in " + where;
+  if (key == "radius") {
+    if (auto v = cx.in.positive(what)) s.radius = *v;
+  } else if (key == "height") {
+    if (auto v = cx.in.positive(what)) s.height = *v;
+  } else if (key == "major") {
+    if (auto v = cx.in.positive(what)) s.major = *v;
+  } else if (key == "minor") {
+    if (auto v = cx.in.positive(what)) s.minor = *v;
+  } else if (key == "length") {
+    if (auto v = cx.in.positive(what)) s.length = *v;
+  } else if (key == "size") {
+    read_size(cx, s, what);
+  } else if (key == "segments") {
+    read_segments(cx, s, what);
+  } else if (key == "file") {
+    s.file_loc = cx.in.loc();
+    if (auto v = cx.in.string(what)) s.file = *v;
+  }
+}
+
+void check_mesh_file(Context& cx, ShapeDesc& s, const std::string& where) {
+  if (s.file.empty()) {
+    cx.diag.error(s.loc, where + " of type mesh needs a " + in_quotes("file"));
+    return;
+  }
+  namespace fs = std::filesystem;
+  fs::path p(s.file);
+  if (p.is_relative()) p = fs::path(cx.scene_folder) / p;
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) {
+    cx.diag.error(s.file_loc, "mesh file " + in_quotes(s.file) + " of " + where + " not found (looked for " +
+                                  p.string() + ")");
+    return;
+  }
+  s.file = p.lexically_normal().string();
+}
+
+void read_shape(Context& cx, ShapeDesc& s) {
+  const std::string where = "shape " + in_quotes(s.name);
+  // "type" may come after the sizes, so keys are checked against the type afterwards.
+  struct Seen {
+    std::string key;
+    SourceLoc loc;
+  };
+  std::vector<Seen> seen;
+  bool has_type = false;
+  const bool ok = cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
+    if (key == "type") {
+      if (auto t = find_type(cx, in_quotes("type") + " in " + where)) s.type = *t, has_type = true;
+      return;
+    }
+    static const std::vector<std::string> all = {"radius", "size",    "height", "major",
+                                                 "minor",  "length",  "segments", "file"};
+    if (std::find(all.begin(), all.end(), key) == all.end()) {
+      std::vector<std::string> known = all;
+      known.push_back("type");
+      cx.in.unknown_key(key, loc, where, known);
+      return;
+    }
+    seen.push_back({key, loc});
+    read_shape_key(cx, s, key, where);
+  });
+  if (!ok) return;
+  if (!has_type) {
+    cx.diag.error(s.loc, where + " needs a " + in_quotes("type"));
+    return;
+  }
+  const auto allowed = size_keys(s.type);
+  for (const auto& k : seen) {
+    if (std::find(allowed.begin(), allowed.end(), k.key) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      cx.diag.error(k.loc, "key " + in_quotes(k.key) + " does not apply to " + where + " (a " +
+                               std::string(kShapeTypes[static_cast<int>(s.type)].name) +
+                               " takes " + list + ")");
+    }
+  }
+  if (s.type == ShapeType::Mesh) check_mesh_file(cx, s, where);
+}
+
+}  // namespace
+
+void add_builtin_shapes(Scene& scene) {
+  for (const auto& t : kShapeTypes) {
+    if (t.type == ShapeType::Mesh) continue;
+    ShapeDesc s;
+    s.name = t.name;
+    s.type = t.type;
+    scene.shapes.push_back(s);
+  }
+}
+
+void read_materials(Context& cx) {
+  cx.in.mapping("materials", [&](const std::string& name, SourceLoc loc) {
+    auto& list = cx.scene.materials;
+    auto found = std::find_if(list.begin(), list.end(), [&](const Material& m) { return m.name == name; });
+    Material m;
+    m.name = name;
+    m.loc = loc;
+    read_material(cx, m);
+    if (found != list.end())
+      *found = m;  // a scene may redefine "default"
+    else
+      list.push_back(m);
+  });
+}
+
+void read_shapes(Context& cx) {
+  cx.in.mapping("shapes", [&](const std::string& name, SourceLoc loc) {
+    auto& list = cx.scene.shapes;
+    auto found = std::find_if(list.begin(), list.end(), [&](const ShapeDesc& s) { return s.name == name; });
+    ShapeDesc s;
+    s.name = name;
+    s.loc = loc;
+    read_shape(cx, s);
+    if (found != list.end())
+      *found = s;  // the scene's definition replaces the built-in of that name
+    else
+      list.push_back(s);
+  });
+}
+
+}  // namespace quatray::loading

@@ -1,0 +1,174 @@
+// Reading the scene-wide settings: output, camera, background, ambient, lights, animation.
+#include <cmath>
+
+#include "scene/loader_context.hpp"
+
+namespace quatray::loading {
+
+namespace {
+constexpr int kMaxImageSide = 32768;
+}
+
+void read_output(Context& cx) {
+  OutputSettings& o = cx.scene.output;
+  const std::vector<std::string> keys = {"width", "height", "samples", "max_depth",
+                                         "file",  "frames", "alpha"};
+  cx.in.mapping("output", [&](const std::string& key, SourceLoc loc) {
+    const std::string what = in_quotes(key) + " in output";
+    if (key == "width") {
+      if (auto v = cx.in.integer(what, 1, kMaxImageSide)) o.width = *v;
+    } else if (key == "height") {
+      if (auto v = cx.in.integer(what, 1, kMaxImageSide)) o.height = *v;
+    } else if (key == "samples") {
+      if (auto v = cx.in.integer(what, 1, 65536)) o.samples = *v;
+    } else if (key == "max_depth") {
+      if (auto v = cx.in.integer(what, 0, 64)) o.max_depth = *v;
+    } else if (key == "file") {
+      if (auto v = cx.in.string(what)) o.file = *v;
+    } else if (key == "frames") {
+      if (auto v = cx.in.string(what)) o.frames = *v;
+    } else if (key == "alpha") {
+      if (auto v = cx.in.boolean(what)) o.alpha = *v;
+    } else {
+      cx.in.unknown_key(key, loc, "output", keys);
+    }
+  });
+}
+
+namespace {
+void check_camera(Context& cx) {
+  Camera& c = cx.scene.camera;
+  const Vec3 forward = c.look_at - c.position;
+  if (glm::length(forward) == 0.0) {
+    cx.diag.error(c.loc, "camera position and look_at are the same point");
+  } else if (glm::length(glm::cross(forward, c.up)) <= 1e-9 * glm::length(forward) *
+                                                           glm::length(c.up)) {
+    cx.diag.error(c.loc, "camera up must not be zero or parallel to the viewing direction");
+  }
+}
+}  // namespace
+
+void read_camera(Context& cx) {
+  Camera& c = cx.scene.camera;
+  c.loc = cx.in.loc();
+  const std::vector<std::string> keys = {"position", "look_at",    "up",     "fov",
+                                         "projection", "height", "shutter"};
+  const bool ok = cx.in.mapping("camera", [&](const std::string& key, SourceLoc loc) {
+    const std::string what = in_quotes(key) + " in camera";
+    if (key == "position") {
+      if (auto v = cx.in.vec3(what)) c.position = *v;
+    } else if (key == "look_at") {
+      if (auto v = cx.in.vec3(what)) c.look_at = *v;
+    } else if (key == "up") {
+      if (auto v = cx.in.vec3(what)) c.up = *v;
+    } else if (key == "fov") {
+      const SourceLoc at = cx.in.loc();
+      if (auto v = cx.in.number(what)) {
+        if (*v > 0 && *v < 180)
+          c.fov_degrees = *v;
+        else
+          cx.diag.error(at, what + " must be between 0 and 180 degrees (exclusive)");
+      }
+    } else if (key == "projection") {
+      if (auto v = cx.in.keyword(what, {"perspective", "orthographic"}))
+        c.projection = *v == "perspective" ? Projection::Perspective : Projection::Orthographic;
+    } else if (key == "height") {
+      if (auto v = cx.in.positive(what)) c.height = *v;
+    } else if (key == "shutter") {
+      if (auto v = cx.in.non_negative(what)) c.shutter = *v;
+    } else {
+      cx.in.unknown_key(key, loc, "camera", keys);
+    }
+  });
+  if (ok) check_camera(cx);
+}
+
+void read_background(Context& cx) {
+  Background& b = cx.scene.background;
+  if (!cx.in.at_mapping()) {
+    if (auto c = cx.in.color("background")) b.top = b.bottom = *c;
+    return;
+  }
+  cx.in.mapping("background", [&](const std::string& key, SourceLoc loc) {
+    const std::string what = in_quotes(key) + " in background";
+    if (key == "top") {
+      if (auto c = cx.in.color(what)) b.top = *c;
+    } else if (key == "bottom") {
+      if (auto c = cx.in.color(what)) b.bottom = *c;
+    } else {
+      cx.in.unknown_key(key, loc, "background", {"top", "bottom"});
+    }
+  });
+}
+
+void read_ambient(Context& cx) {
+  if (cx.in.at_sequence()) {
+    if (auto c = cx.in.color("ambient")) cx.scene.ambient = *c;
+  } else if (auto v = cx.in.non_negative("ambient")) {
+    cx.scene.ambient = Color(*v);
+  }
+}
+
+namespace {
+void read_light(Context& cx, std::size_t index) {
+  Light light;
+  light.loc = cx.in.loc();
+  const std::string where = "lights[" + std::to_string(index) + "]";
+  bool has_type = false, has_direction = false, has_position = false;
+  SourceLoc direction_loc;
+  const std::vector<std::string> keys = {"type",  "direction", "position",
+                                         "color", "intensity", "shadows"};
+  const bool ok = cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
+    const std::string what = in_quotes(key) + " in " + where;
+    if (key == "type") {
+      if (auto v = cx.in.keyword(what, {"directional", "point"})) {
+        light.type = *v == "point" ? LightType::Point : LightType::Directional;
+        has_type = true;
+      }
+    } else if (key == "direction") {
+      direction_loc = cx.in.loc();
+      if (auto v = cx.in.vec3(what)) light.direction = *v, has_direction = true;
+    } else if (key == "position") {
+      if (auto v = cx.in.vec3(what)) light.position = *v, has_position = true;
+    } else if (key == "color") {
+      if (auto v = cx.in.color(what)) light.color = *v;
+    } else if (key == "intensity") {
+      if (auto v = cx.in.non_negative(what)) light.intensity = *v;
+    } else if (key == "shadows") {
+      if (auto v = cx.in.boolean(what)) light.shadows = *v;
+    } else {
+      cx.in.unknown_key(key, loc, where, keys);
+    }
+  });
+  if (!ok) return;
+  if (!has_type) light.type = has_position && !has_direction ? LightType::Point : LightType::Directional;
+  if (light.type == LightType::Directional && has_position)
+    cx.diag.error(light.loc, where + " is directional and has no position (did you mean type: point?)");
+  if (light.type == LightType::Point && has_direction)
+    cx.diag.error(light.loc, where + " is a point light and has no direction");
+  if (light.type == LightType::Directional && glm::length(light.direction) == 0.0)
+    cx.diag.error(direction_loc, in_quotes("direction") + " in " + where + " must not be zero");
+  cx.scene.lights.push_back(light);
+}
+}  // namespace
+
+void read_lights(Context& cx) {
+  cx.scene.lights.clear();
+  cx.in.sequence("lights", [&](std::size_t i) { read_light(cx, i); });
+}
+
+void read_animation(Context& cx) {
+  AnimationSettings& a = cx.scene.animation;
+  cx.in.mapping("animation", [&](const std::string& key, SourceLoc loc) {
+    const std::string what = in_quotes(key) + " in animation";
+    if (key == "duration") {
+      if (auto v = cx.in.positive(what)) a.duration = *v;
+    } else if (key == "fps") {
+      if (auto v = cx.in.positive(what)) a.fps = *v;
+    } else {
+      cx.in.unknown_key(key, loc, "animation", {"duration", "fps"});
+    }
+  });
+}
+
+}  // namespace quatray::loading

@@ -1,0 +1,162 @@
+// The scene loader's top level: the file's sections, then resolving names.
+#include "scene/loader.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unordered_map>
+
+#include "scene/loader_context.hpp"
+
+namespace quatray {
+
+namespace {
+
+using loading::Context;
+
+void read_top_level(Context& cx) {
+  const SourceLoc top = cx.in.peek().kind == YamlEventKind::End ? SourceLoc{1, 1} : cx.in.loc();
+  if (cx.in.peek().kind == YamlEventKind::End) {
+    if (cx.diag.empty()) cx.diag.error(top, "the scene file is empty");
+    return;
+  }
+  bool has_camera = false, has_nodes = false;
+  const std::vector<std::string> keys = {"format", "output", "background", "ambient", "camera",
+                                         "lights", "materials", "shapes", "nodes", "animation",
+                                         "labels"};
+  const bool ok = cx.in.mapping("the scene", [&](const std::string& key, SourceLoc loc) {
+    if (key == "format") {
+      const SourceLoc at = cx.in.loc();
+      if (auto v = cx.in.integer(in_quotes("format"), -1000000, 1000000)) {
+        cx.scene.format = *v;
+        if (*v != 1)
+          cx.diag.error(at, "unsupported " + in_quotes("format") + " " + std::to_string(*v) +
+                                " (this quatray reads format 1)");
+      }
+    } else if (key == "output") {
+      loading::read_output(cx);
+    } else if (key == "background") {
+      loading::read_background(cx);
+    } else if (key == "ambient") {
+      loading::read_ambient(cx);
+    } else if (key == "camera") {
+      has_camera = true;
+      loading::read_camera(cx);
+    } else if (key == "lights") {
+      loading::read_lights(cx);
+    } else if (key == "materials") {
+      loading::read_materials(cx);
+    } else if (key == "shapes") {
+      loading::read_shapes(cx);
+    } else if (key == "nodes") {
+      has_nodes = true;
+      loading::read_nodes(cx);
+    } else if (key == "animation") {
+      loading::read_animation(cx);
+    } else if (key == "labels") {
+      cx.diag.error(loc, in_quotes("labels") +
+                             " is part of the format but not implemented in this version of quatray yet");
+      cx.in.skip();
+    } else {
+      cx.in.unknown_key(key, loc, "the scene", keys);
+    }
+  });
+  if (!ok) return;
+  if (!has_camera) cx.diag.error(top, "the scene has no " + in_quotes("camera") + " (it is required)");
+  if (!has_nodes) cx.diag.error(top, "the scene has no " + in_quotes("nodes") + " (it is required)");
+}
+
+template <typename T>
+std::vector<std::string> names_of(const std::vector<T>& items) {
+  std::vector<std::string> names;
+  for (const auto& item : items) names.push_back(item.name);
+  return names;
+}
+
+template <typename T>
+int index_of(const std::vector<T>& items, const std::string& name) {
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (items[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+void report_unknown(Context& cx, const char* kind, const loading::NameRef& ref,
+                    const std::vector<std::string>& names, const Node& node) {
+  const std::string guess = closest_match(ref.name, names);
+  cx.diag.error(ref.loc, "unknown " + std::string(kind) + " " + in_quotes(ref.name) + " in node " +
+                             in_quotes(node.name) +
+                             (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
+}
+
+void resolve_names(Context& cx) {
+  Scene& scene = cx.scene;
+  const auto shape_names = names_of(scene.shapes);
+  const auto material_names = names_of(scene.materials);
+  std::unordered_map<std::string, int> first_with_name;
+  for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
+    Node& node = scene.nodes[i];
+    const loading::NodeDraft& draft = cx.node_drafts[i];
+    if (!draft.shape.name.empty()) {
+      node.shape = index_of(scene.shapes, draft.shape.name);
+      if (node.shape < 0) report_unknown(cx, "shape", draft.shape, shape_names, node);
+    }
+    node.material = node.parent >= 0 ? scene.nodes[node.parent].material : 0;
+    if (!draft.material.name.empty()) {
+      const int m = index_of(scene.materials, draft.material.name);
+      if (m < 0)
+        report_unknown(cx, "material", draft.material, material_names, node);
+      else
+        node.material = m;
+    }
+    auto [it, inserted] = first_with_name.emplace(node.name, static_cast<int>(i));
+    if (!inserted) {
+      const Node& first = scene.nodes[it->second];
+      const SourceLoc first_loc = cx.node_drafts[it->second].named ? cx.node_drafts[it->second].name_loc : first.loc;
+      cx.diag.error_with_note(draft.named ? draft.name_loc : node.loc,
+                              "duplicate node name " + in_quotes(node.name),
+                              first_loc, "node " + in_quotes(first.name) + " is first defined here");
+    }
+  }
+}
+
+Scene fresh_scene(const std::string& path) {
+  Scene scene;
+  scene.source_path = path;
+  scene.name = std::filesystem::path(path).stem().string();
+  Material grey;
+  grey.name = "default";
+  scene.materials.push_back(grey);
+  loading::add_builtin_shapes(scene);
+  scene.lights.push_back(Light{});
+  return scene;
+}
+
+}  // namespace
+
+Scene load_scene_text(const std::string& text, const std::string& path) {
+  Diagnostics diag(path);
+  YamlEvents events(text, diag);
+  ValueReader in(events, diag);
+  Scene scene = fresh_scene(path);
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  Context cx{in, diag, scene, folder.empty() ? "." : folder, {}};
+  read_top_level(cx);
+  resolve_names(cx);
+  if (!diag.empty()) throw SceneError{diag.formatted()};
+  return scene;
+}
+
+Scene load_scene(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::error_code ec;
+  if (!file || std::filesystem::is_directory(path, ec))
+    throw SceneError{{path + ": error: cannot read the scene file: " +
+                      (errno ? std::strerror(errno) : "not a regular file")}};
+  std::ostringstream text;
+  text << file.rdbuf();
+  return load_scene_text(text.str(), path);
+}
+
+}  // namespace quatray

@@ -1,0 +1,18 @@
+#pragma once
+// Loading a scene file (YAML or JSON, format 1) into the plain scene description.
+
+#include <string>
+
+#include "scene/scene.hpp"
+
+namespace quatray {
+
+/// Reads and checks a scene file. Throws SceneError (every message, in file order,
+/// as FILE:LINE:COL: error: ...) when the file cannot be read or has any problem.
+Scene load_scene(const std::string& path);
+
+/// The same for text already in memory; `path` names it in messages and anchors
+/// relative mesh paths.
+Scene load_scene_text(const std::string& text, const std::string& path);
+
+}  // namespace quatray

@@ -1,0 +1,49 @@
+#pragma once
+// Internal to the scene loader: state shared by the parts that read each section.
+
+#include <string>
+#include <vector>
+
+#include "scene/value_reader.hpp"
+
+namespace quatray::loading {
+
+/// A name written in the file, to be resolved once everything is read.
+struct NameRef {
+  std::string name;
+  SourceLoc loc;
+};
+
+struct NodeDraft {
+  NameRef shape;     ///< empty name: a pure group
+  NameRef material;  ///< empty name: inherit
+  SourceLoc name_loc;
+  bool named = false;
+};
+
+struct Context {
+  ValueReader& in;
+  Diagnostics& diag;
+  Scene& scene;
+  std::string scene_folder;           ///< mesh paths are relative to it
+  std::vector<NodeDraft> node_drafts; ///< parallel to scene.nodes
+};
+
+/// The token that messages about a node carry until the node's name is known.
+inline const std::string kNodeToken = "\x01node\x01";
+
+void read_output(Context& cx);
+void read_camera(Context& cx);
+void read_background(Context& cx);
+void read_ambient(Context& cx);
+void read_lights(Context& cx);
+void read_animation(Context& cx);
+void read_materials(Context& cx);
+void read_shapes(Context& cx);
+void add_builtin_shapes(Scene& scene);
+void read_nodes(Context& cx);
+/// A rotation value: one form, or a list applied first to last. `where` names the
+/// owner in messages.
+std::optional<Quat> read_rotation(Context& cx, const std::string& where);
+
+}  // namespace quatray::loading

@@ -1,0 +1,128 @@
+#pragma once
+// The plain scene description: what a scene file says, resolved (names turned into
+// indices, defaults filled in, rotations turned into quaternions) but not yet posed
+// or handed to a ray tracer. Every entity keeps where it was written, for messages.
+//
+// Depends on math/ only. Nothing here knows about YAML, Embree or images.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "math/transform.hpp"
+
+namespace quatray {
+
+using Color = glm::dvec3;  ///< linear RGB, components usually in [0, 1]
+
+/// A position in a source file: 1-based line and column (0 = unknown).
+struct SourceLoc {
+  int line = 0;
+  int column = 0;
+};
+
+struct OutputSettings {
+  int width = 960;
+  int height = 540;
+  int samples = 16;   ///< samples per pixel
+  int max_depth = 4;  ///< reflection bounces
+  std::string file;   ///< still path; empty: out/<scene name>.png
+  std::string frames; ///< sequence pattern; empty: out/<scene name>/frame_####.png
+  bool alpha = false; ///< background pixels get alpha 0
+};
+
+struct Background {
+  Color top{0.0};
+  Color bottom{0.0};  ///< equal to top for a plain colour
+};
+
+enum class Projection { Perspective, Orthographic };
+
+struct Camera {
+  Vec3 position{0, 0, 10};
+  Vec3 look_at{0, 0, 0};
+  Vec3 up{0, 1, 0};
+  double fov_degrees = 40.0;  ///< vertical field of view (perspective)
+  Projection projection = Projection::Perspective;
+  double height = 10.0;       ///< world units visible vertically (orthographic)
+  double shutter = 0.0;       ///< in frames (1/fps); 0 = no motion blur
+  SourceLoc loc;
+};
+
+enum class LightType { Directional, Point };
+
+struct Light {
+  LightType type = LightType::Directional;
+  Vec3 direction{-1, -2, -1.5};  ///< directional: the way the light travels
+  Vec3 position{0.0};            ///< point: falls off as 1/d²
+  Color color{1.0};
+  double intensity = 1.0;
+  bool shadows = true;
+  SourceLoc loc;
+};
+
+enum class Pattern { None, Checker, Stripes };
+
+struct Material {
+  std::string name;
+  Color color{0.8};
+  double diffuse = 0.9;
+  double specular = 0.0;
+  double shininess = 32.0;
+  double reflect = 0.0;
+  Pattern pattern = Pattern::None;
+  Color color2{0.2};
+  double pattern_scale = 1.0;  ///< cells per unit length, in the shape's object space
+  SourceLoc loc;
+};
+
+enum class ShapeType { Sphere, Box, Cylinder, Cone, Torus, Plane, Arrow, Axes, Mesh };
+
+/// A prototype: built once, instanced by every node that names it.
+struct ShapeDesc {
+  std::string name;
+  ShapeType type = ShapeType::Sphere;
+  double radius = 0.0;     ///< sphere, cylinder, cone (base), arrow (shaft); 0 = type default
+  Vec3 size{0.0};          ///< box edges; plane x and z extent
+  double height = 0.0;     ///< cylinder, cone
+  double major = 0.0;      ///< torus
+  double minor = 0.0;      ///< torus
+  double length = 0.0;     ///< arrow, axes
+  std::array<int, 2> segments{0, 0};  ///< tessellation [around, across]; 0 = default
+  std::string file;        ///< mesh: path resolved against the scene file's folder
+  SourceLoc loc;
+  SourceLoc file_loc;      ///< where the mesh file was named
+};
+
+/// A node of the hierarchy. Nodes are stored parents before children.
+struct Node {
+  std::string name;      ///< unique; defaults to the node's path, e.g. nodes[2].children[0]
+  int parent = -1;       ///< index into Scene::nodes, -1 for a root
+  int shape = -1;        ///< index into Scene::shapes, -1 for a pure group
+  int material = 0;      ///< index into Scene::materials, inherited from the parent
+  Trs local;             ///< parent_from_local = T · R · S
+  SourceLoc loc;
+};
+
+struct AnimationSettings {
+  double duration = 0.0;  ///< seconds; 0 = no animation block
+  double fps = 24.0;
+};
+
+struct Scene {
+  std::string source_path;  ///< the scene file as named on the command line
+  std::string name;         ///< file name without folder and extension
+  int format = 1;
+  OutputSettings output;
+  Background background;
+  Color ambient{0.05};
+  Camera camera;
+  std::vector<Light> lights;
+  std::vector<Material> materials;  ///< [0] is "default"
+  std::vector<ShapeDesc> shapes;    ///< the built-ins first, then the scene's own
+  std::vector<Node> nodes;
+  AnimationSettings animation;
+};
+
+}  // namespace quatray

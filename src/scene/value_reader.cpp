@@ -1,0 +1,249 @@
+#include "scene/value_reader.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace quatray {
+
+std::string in_quotes(const std::string& s) { return "\"" + s + "\""; }
+
+void ValueReader::skip() {
+  int depth = 0;
+  do {
+    const YamlEvent e = events_.next();
+    switch (e.kind) {
+      case YamlEventKind::MappingStart:
+      case YamlEventKind::SequenceStart:
+        ++depth;
+        break;
+      case YamlEventKind::MappingEnd:
+      case YamlEventKind::SequenceEnd:
+        --depth;
+        break;
+      case YamlEventKind::End:
+        return;
+      default:
+        break;
+    }
+  } while (depth > 0);
+}
+
+std::string ValueReader::describe_next() {
+  const YamlEvent& e = peek();
+  switch (e.kind) {
+    case YamlEventKind::MappingStart:
+      return "a mapping";
+    case YamlEventKind::SequenceStart:
+      return "a list";
+    case YamlEventKind::Scalar:
+      return e.value.empty() && !e.quoted ? "nothing" : in_quotes(e.value);
+    default:
+      return "the end of the file";
+  }
+}
+
+void ValueReader::wrong_type(const std::string& what, const std::string& expected) {
+  diag_.error(loc(), what + " must be " + expected + ", got " + describe_next());
+  skip();
+}
+
+namespace {
+bool parse_double(const std::string& text, double& out) {
+  if (text.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  out = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size();
+}
+}  // namespace
+
+std::optional<double> ValueReader::number(const std::string& what) {
+  const YamlEvent& e = peek();
+  double value = 0;
+  if (e.kind != YamlEventKind::Scalar || e.quoted) {
+    wrong_type(what, "a number");
+    return std::nullopt;
+  }
+  const bool special = e.value == ".inf" || e.value == "-.inf" || e.value == ".nan" ||
+                       e.value == ".Inf" || e.value == "-.Inf" || e.value == ".NaN";
+  if (!special && !parse_double(e.value, value)) {
+    wrong_type(what, "a number");
+    return std::nullopt;
+  }
+  if (special || !std::isfinite(value)) {
+    diag_.error(e.loc, what + " must be a finite number, got " + in_quotes(e.value));
+    skip();
+    return std::nullopt;
+  }
+  events_.next();
+  return value;
+}
+
+std::optional<double> ValueReader::positive(const std::string& what) {
+  const SourceLoc at = loc();
+  auto v = number(what);
+  if (v && !(*v > 0)) {
+    diag_.error(at, what + " must be greater than 0, got " + std::to_string(*v));
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<double> ValueReader::non_negative(const std::string& what) {
+  const SourceLoc at = loc();
+  auto v = number(what);
+  if (v && *v < 0) {
+    diag_.error(at, what + " must not be negative, got " + std::to_string(*v));
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<int> ValueReader::integer(const std::string& what, int min, int max) {
+  const YamlEvent& e = peek();
+  const std::string range = "a whole number from " + std::to_string(min) + " to " +
+                            std::to_string(max);
+  double value = 0;
+  if (e.kind != YamlEventKind::Scalar || e.quoted || !parse_double(e.value, value) ||
+      !std::isfinite(value) || value != std::floor(value) || value < min || value > max) {
+    wrong_type(what, range);
+    return std::nullopt;
+  }
+  events_.next();
+  return static_cast<int>(value);
+}
+
+std::optional<bool> ValueReader::boolean(const std::string& what) {
+  const YamlEvent& e = peek();
+  if (e.kind == YamlEventKind::Scalar && !e.quoted) {
+    for (const char* t : {"true", "True", "TRUE", "yes", "on"})
+      if (e.value == t) return events_.next(), true;
+    for (const char* f : {"false", "False", "FALSE", "no", "off"})
+      if (e.value == f) return events_.next(), false;
+  }
+  wrong_type(what, "true or false");
+  return std::nullopt;
+}
+
+std::optional<std::string> ValueReader::string(const std::string& what) {
+  const YamlEvent& e = peek();
+  if (e.kind != YamlEventKind::Scalar || (e.value.empty() && !e.quoted)) {
+    wrong_type(what, "a string");
+    return std::nullopt;
+  }
+  return events_.next().value;
+}
+
+std::optional<std::vector<double>> ValueReader::numbers(const std::string& what,
+                                                        std::size_t count) {
+  const std::string expected =
+      count ? "a list of " + std::to_string(count) + " numbers" : "a list of numbers";
+  if (!at_sequence()) {
+    wrong_type(what, expected);
+    return std::nullopt;
+  }
+  const SourceLoc start = loc();
+  events_.next();
+  std::vector<double> values;
+  bool ok = true;
+  while (peek().kind != YamlEventKind::SequenceEnd && peek().kind != YamlEventKind::End) {
+    auto v = number(what + "[" + std::to_string(values.size()) + "]");
+    ok = ok && v.has_value();
+    values.push_back(v.value_or(0.0));
+  }
+  events_.next();
+  if (ok && count && values.size() != count) {
+    diag_.error(start, what + " must be " + expected + ", got " + std::to_string(values.size()));
+    return std::nullopt;
+  }
+  if (!ok) return std::nullopt;
+  return values;
+}
+
+std::optional<Vec3> ValueReader::vec3(const std::string& what) {
+  auto v = numbers(what, 3);
+  if (!v) return std::nullopt;
+  return Vec3((*v)[0], (*v)[1], (*v)[2]);
+}
+
+std::optional<Color> ValueReader::color(const std::string& what) {
+  const SourceLoc at = loc();
+  auto c = vec3(what);
+  if (c && (c->r < 0 || c->g < 0 || c->b < 0)) {
+    diag_.error(at, what + " must have components of 0 or more");
+    return std::nullopt;
+  }
+  return c;
+}
+
+std::optional<std::string> ValueReader::keyword(const std::string& what,
+                                                const std::vector<std::string>& words) {
+  const SourceLoc at = loc();
+  auto s = string(what);
+  if (!s) return std::nullopt;
+  for (const auto& w : words)
+    if (*s == w) return s;
+  std::string list;
+  for (const auto& w : words) list += (list.empty() ? "" : ", ") + w;
+  const std::string guess = closest_match(*s, words);
+  diag_.error(at, what + " must be one of " + list + ", got " + in_quotes(*s) +
+                      (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
+  return std::nullopt;
+}
+
+bool ValueReader::mapping(const std::string& what,
+                          const std::function<void(const std::string&, SourceLoc)>& on_key) {
+  if (!at_mapping()) {
+    wrong_type(what, "a mapping");
+    return false;
+  }
+  events_.next();
+  std::vector<std::string> seen;
+  while (true) {
+    const YamlEvent& key = peek();
+    if (key.kind == YamlEventKind::MappingEnd || key.kind == YamlEventKind::End) break;
+    if (key.kind != YamlEventKind::Scalar) {
+      diag_.error(key.loc, "a key in " + what + " must be a plain name");
+      skip();
+      skip();
+      continue;
+    }
+    const YamlEvent k = events_.next();
+    bool duplicate = false;
+    for (const auto& s : seen) duplicate = duplicate || s == k.value;
+    if (duplicate) {
+      diag_.error(k.loc, "duplicate key " + in_quotes(k.value) + " in " + what);
+      skip();
+      continue;
+    }
+    seen.push_back(k.value);
+    on_key(k.value, k.loc);
+  }
+  events_.next();
+  return true;
+}
+
+bool ValueReader::sequence(const std::string& what,
+                           const std::function<void(std::size_t)>& on_item) {
+  if (!at_sequence()) {
+    wrong_type(what, "a list");
+    return false;
+  }
+  events_.next();
+  for (std::size_t i = 0;
+       peek().kind != YamlEventKind::SequenceEnd && peek().kind != YamlEventKind::End; ++i)
+    on_item(i);
+  events_.next();
+  return true;
+}
+
+void ValueReader::unknown_key(const std::string& key, SourceLoc key_loc, const std::string& where,
+                              const std::vector<std::string>& known) {
+  const std::string guess = closest_match(key, known);
+  diag_.error(key_loc, "unknown key " + in_quotes(key) + " in " + where +
+                           (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
+  skip();
+}
+
+}  // namespace quatray
