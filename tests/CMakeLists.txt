@@ -1,1 +1,27 @@
+include(Catch)
 
+add_executable(unit_tests
+  unit/main.cpp
+  unit/test_quaternion_algebra.cpp
+  unit/test_rotation_forms.cpp
+  unit/test_loader.cpp
+  unit/test_loader_errors.cpp
+  unit/test_render.cpp
+  unit/test_image_file.cpp
+  unit/test_cli.cpp)
+target_link_libraries(unit_tests PRIVATE quatray_image Catch2::Catch2)
+target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+target_compile_definitions(unit_tests PRIVATE
+  QUATRAY_BINARY="$<TARGET_FILE:quatray>"
+  QUATRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(unit_tests quatray)
+catch_discover_tests(unit_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# Every scene the project ships must load and render (small and quick).
+file(GLOB shipped_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.yaml)
+foreach(scene IN LISTS shipped_scenes)
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME scene.${name}
+           COMMAND quatray render ${scene} --width 160 --height 90 --samples 1
+                   -o ${CMAKE_CURRENT_BINARY_DIR}/scenes/${name}.png)
+endforeach()

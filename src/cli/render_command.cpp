@@ -49,11 +49,12 @@ void check_writable(const std::string& path) {
   if (!OIIO::ImageOutput::create(path))
     throw ImageWriteError("cannot write " + path + ": " + OIIO::geterror());
   namespace fs = std::filesystem;
-  fs::path folder = fs::path(path).parent_path();
-  if (folder.empty()) folder = ".";
+  // The nearest existing ancestor must be a writable folder (the rest is created).
+  fs::path folder = fs::absolute(path).parent_path();
   std::error_code ec;
-  while (!fs::exists(folder, ec) && folder.has_parent_path() && folder != folder.parent_path())
-    folder = folder.parent_path();
+  while (!fs::exists(folder, ec) && folder != folder.parent_path()) folder = folder.parent_path();
+  if (!fs::is_directory(folder, ec))
+    throw ImageWriteError("cannot write " + path + ": " + folder.string() + " is not a folder");
   if (::access(folder.c_str(), W_OK) != 0)
     throw ImageWriteError("cannot write " + path + ": folder " + folder.string() + " is not writable");
 }

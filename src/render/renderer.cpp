@@ -41,7 +41,7 @@ Image render(const Scene& scene, const InstancedScene& instances, const RenderSe
              RenderStats& stats, const ProgressCallback& progress) {
   const auto start = std::chrono::steady_clock::now();
   const CameraModel camera(scene.camera, s.width, s.height);
-  const Tracer tracer(scene, instances, camera.up(), s.max_depth);
+  const Tracer tracer(scene, instances, glm::normalize(scene.camera.up), s.max_depth);
   Image image{s.width, s.height, std::vector<glm::vec4>(static_cast<std::size_t>(s.width) * s.height)};
 
   std::vector<Tile> tiles;

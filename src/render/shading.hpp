@@ -27,8 +27,8 @@ struct TraceResult {
 
 class Tracer {
  public:
-  Tracer(const Scene& scene, const InstancedScene& instances, const glm::dvec3& camera_up,
-         int max_depth);
+  /// `up` (unit) orients the background gradient for rays that leave the scene.
+  Tracer(const Scene& scene, const InstancedScene& instances, const glm::dvec3& up, int max_depth);
 
   /// Traces a camera ray; `image_v` in [0, 1] (top to bottom) places it in the
   /// background gradient if it misses.

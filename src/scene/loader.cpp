@@ -63,7 +63,8 @@ void read_top_level(Context& cx) {
       cx.in.unknown_key(key, loc, "the scene", keys);
     }
   });
-  if (!ok) return;
+  if (cx.in.peek().kind != YamlEventKind::End) cx.in.skip();  // reports a second document
+  if (!ok || cx.events.failed()) return;
   if (!has_camera) cx.diag.error(top, "the scene has no " + in_quotes("camera") + " (it is required)");
   if (!has_nodes) cx.diag.error(top, "the scene has no " + in_quotes("nodes") + " (it is required)");
 }
@@ -141,9 +142,9 @@ Scene load_scene_text(const std::string& text, const std::string& path) {
   ValueReader in(events, diag);
   Scene scene = fresh_scene(path);
   const std::string folder = std::filesystem::path(path).parent_path().string();
-  Context cx{in, diag, scene, folder.empty() ? "." : folder, {}};
+  Context cx{events, in, diag, scene, folder.empty() ? "." : folder, {}};
   read_top_level(cx);
-  resolve_names(cx);
+  if (!events.failed()) resolve_names(cx);
   if (!diag.empty()) throw SceneError{diag.formatted()};
   return scene;
 }

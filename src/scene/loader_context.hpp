@@ -22,6 +22,7 @@ struct NodeDraft {
 };
 
 struct Context {
+  YamlEvents& events;
   ValueReader& in;
   Diagnostics& diag;
   Scene& scene;

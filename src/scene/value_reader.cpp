@@ -82,9 +82,10 @@ std::optional<double> ValueReader::number(const std::string& what) {
 
 std::optional<double> ValueReader::positive(const std::string& what) {
   const SourceLoc at = loc();
+  const std::string text = peek().value;
   auto v = number(what);
   if (v && !(*v > 0)) {
-    diag_.error(at, what + " must be greater than 0, got " + std::to_string(*v));
+    diag_.error(at, what + " must be greater than 0, got " + text);
     return std::nullopt;
   }
   return v;
@@ -92,9 +93,10 @@ std::optional<double> ValueReader::positive(const std::string& what) {
 
 std::optional<double> ValueReader::non_negative(const std::string& what) {
   const SourceLoc at = loc();
+  const std::string text = peek().value;
   auto v = number(what);
   if (v && *v < 0) {
-    diag_.error(at, what + " must not be negative, got " + std::to_string(*v));
+    diag_.error(at, what + " must not be negative, got " + text);
     return std::nullopt;
   }
   return v;

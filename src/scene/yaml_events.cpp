@@ -71,7 +71,7 @@ bool YamlEvents::parse_one(yaml_event_t& raw) {
     const std::string context = parser_.context ? std::string(parser_.context) + ": " : "";
     diag_.error(loc_of(parser_.problem_mark),
                 "YAML syntax: " + context + (parser_.problem ? parser_.problem : "unknown problem"));
-    finished_ = true;
+    finished_ = failed_ = true;
     return false;
   }
   const SourceLoc loc = loc_of(raw.start_mark);

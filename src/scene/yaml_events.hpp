@@ -35,6 +35,8 @@ class YamlEvents {
 
   const YamlEvent& peek();
   YamlEvent next();
+  /// True once a syntax error was reported (the rest of the file was not read).
+  bool failed() const { return failed_; }
 
  private:
   void fill();
@@ -52,6 +54,7 @@ class YamlEvents {
   Diagnostics& diag_;
   yaml_parser_t parser_{};
   bool finished_ = false;
+  bool failed_ = false;
   bool document_seen_ = false;
   std::deque<YamlEvent> ready_;
   std::vector<Recording> recordings_;

@@ -1,0 +1,135 @@
+// The command line as a user meets it: exit statuses, messages, files written or not.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "test_support.hpp"
+
+namespace {
+
+struct Run {
+  int status;
+  std::string out;  ///< stdout
+  std::string err;  ///< stderr
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+Run quatray_cli(const std::string& args, const quatray::test::TempDir& dir) {
+  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
+  const std::string command = std::string(QUATRAY_BINARY) + " " + args + " >" + out + " 2>" + err;
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
+const char* kGoodScene =
+    "output: {width: 32, height: 24, samples: 1}\n"
+    "camera: {position: [0, 0, 6]}\n"
+    "nodes:\n"
+    "  - name: arm\n"
+    "    translate: [1, 0, 0]\n"
+    "    rotate: {axis: [0, 0, 1], angle: -90}\n"
+    "    children:\n"
+    "      - {name: hand, shape: sphere, translate: [0, 2, 0], rotate: {axis: [1, 0, 0], angle: 90}, scale: 0.3}\n";
+
+}  // namespace
+
+TEST_CASE("render writes the image and a one-line summary", "[cli]") {
+  quatray::test::TempDir dir;
+  const std::string scene = dir.write("good.yaml", kGoodScene);
+  const Run r = quatray_cli("render " + scene + " -o " + dir.file("sub/good.png"), dir);
+  CHECK(r.status == 0);
+  CHECK(std::filesystem::exists(dir.file("sub/good.png")));
+  CHECK(r.err.find("32x24, 1 spp") != std::string::npos);
+  CHECK(r.err.find("rays/s") != std::string::npos);
+}
+
+TEST_CASE("render defaults to out/<scene name>.png", "[cli]") {
+  quatray::test::TempDir dir;
+  const std::string scene = dir.write("named.yaml", kGoodScene);
+  const Run r = quatray_cli("render " + scene + " --width 8 --height 8", dir);
+  CHECK(r.status == 0);
+  CHECK(std::filesystem::exists("out/named.png"));
+  std::filesystem::remove("out/named.png");
+}
+
+TEST_CASE("A bad scene exits 2 with located errors and writes nothing", "[cli][errors]") {
+  quatray::test::TempDir dir;
+  const std::string scene = dir.write("bad.yaml", "camera: {}\nnodes:\n  - {name: a, rotate: {axis: [0, 0, 0], angle: 5}}\n");
+  const Run r = quatray_cli("render " + scene + " -o " + dir.file("bad.png"), dir);
+  CHECK(r.status == 2);
+  CHECK(r.err.rfind(scene + ":3:30: error: rotation axis in rotate of node \"a\" is zero", 0) == 0);
+  CHECK_FALSE(std::filesystem::exists(dir.file("bad.png")));
+}
+
+TEST_CASE("Missing scene files and bad options exit 2", "[cli][errors]") {
+  quatray::test::TempDir dir;
+  Run r = quatray_cli("render " + dir.file("missing.yaml"), dir);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("cannot read the scene file") != std::string::npos);
+  r = quatray_cli("render " + dir.write("s.yaml", kGoodScene) + " --samples 0", dir);
+  CHECK(r.status == 2);
+  r = quatray_cli("frobnicate", dir);
+  CHECK(r.status == 2);
+  r = quatray_cli("", dir);
+  CHECK(r.status == 2);
+}
+
+TEST_CASE("An unwritable output path exits 1 and writes nothing", "[cli][errors]") {
+  quatray::test::TempDir dir;
+  const std::string scene = dir.write("s.yaml", kGoodScene);
+  dir.write("file", "not a folder");
+  Run r = quatray_cli("render " + scene + " -o " + dir.file("file/x.png"), dir);
+  CHECK(r.status == 1);
+  CHECK(r.err.find("cannot write") != std::string::npos);
+  r = quatray_cli("render " + scene + " -o " + dir.file("x.nosuchformat"), dir);
+  CHECK(r.status == 1);
+  CHECK_FALSE(std::filesystem::exists(dir.file("x.nosuchformat")));
+}
+
+TEST_CASE("--help and --version", "[cli]") {
+  quatray::test::TempDir dir;
+  Run r = quatray_cli("--help", dir);
+  CHECK(r.status == 0);
+  CHECK(r.out.find("render") != std::string::npos);
+  CHECK(r.out.find("explain") != std::string::npos);
+  r = quatray_cli("render --help", dir);
+  CHECK(r.status == 0);
+  CHECK(r.out.find("--samples") != std::string::npos);
+  r = quatray_cli("--version", dir);
+  CHECK(r.status == 0);
+  CHECK(r.out.rfind("quatray ", 0) == 0);
+}
+
+TEST_CASE("explain prints each node's rotations in a fixed layout", "[cli][explain]") {
+  quatray::test::TempDir dir;
+  const std::string scene = dir.write("s.yaml", kGoodScene);
+  const Run r = quatray_cli("explain " + scene, dir);
+  CHECK(r.status == 0);
+  // hand: local 90° about X; world = q_arm q_hand; position = arm's (1,0,0) + R_z(−90)(0,2,0) = (3, 0, 0).
+  const std::string expected =
+      "arm\n"
+      "  local q = [0.707107, 0.000000, 0.000000, -0.707107]\n"
+      "  local axis = [0.000000, 0.000000, -1.000000] angle = 90.000000\n"
+      "  local matrix = [[0.000000, 1.000000, 0.000000], [-1.000000, 0.000000, 0.000000], [0.000000, 0.000000, 1.000000]]\n"
+      "  world q = [0.707107, 0.000000, 0.000000, -0.707107]\n"
+      "  world axis = [0.000000, 0.000000, -1.000000] angle = 90.000000\n"
+      "  world matrix = [[0.000000, 1.000000, 0.000000], [-1.000000, 0.000000, 0.000000], [0.000000, 0.000000, 1.000000]]\n"
+      "  world position = [1.000000, 0.000000, 0.000000]\n"
+      "hand\n"
+      "  local q = [0.707107, 0.707107, 0.000000, 0.000000]\n"
+      "  local axis = [1.000000, 0.000000, 0.000000] angle = 90.000000\n"
+      "  local matrix = [[1.000000, 0.000000, 0.000000], [0.000000, 0.000000, -1.000000], [0.000000, 1.000000, 0.000000]]\n"
+      "  world q = [0.500000, 0.500000, -0.500000, -0.500000]\n"
+      "  world axis = [0.577350, -0.577350, -0.577350] angle = 120.000000\n"
+      "  world matrix = [[0.000000, 0.000000, -1.000000], [-1.000000, 0.000000, 0.000000], [0.000000, 1.000000, 0.000000]]\n"
+      "  world position = [3.000000, 0.000000, 0.000000]\n";
+  CHECK(r.out == expected);
+}
