@@ -1,1 +1,2 @@
-
+add_executable(quatray_bench quatray_bench.cpp)
+target_link_libraries(quatray_bench PRIVATE quatray_image)
