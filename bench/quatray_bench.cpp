@@ -26,16 +26,19 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 /// Writes the scene as YAML, so loading is measured too.
 std::string write_scene(long count) {
   const double side = 3.0 * std::cbrt(static_cast<double>(count));
   const double cx = 0, cy = side / 2 + 1, cz = 0;
   const double d = 1.1 * side + 4;
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("quatray-bench-" + std::to_string(count) + "-" + std::to_string(::getpid()) + ".yaml"))
-                               .string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() /
+       ("quatray-bench-" + std::to_string(count) + "-" + std::to_string(::getpid()) + ".yaml"))
+          .string();
   std::ofstream f(path);
   f << "output: {width: 1280, height: 720, samples: 4, max_depth: 0}\n";
   f << "camera: {position: [" << cx + 0.55 * d << ", " << cy + 0.45 * d << ", " << cz + d
@@ -43,7 +46,8 @@ std::string write_scene(long count) {
   f << "lights:\n  - {type: directional, direction: [-1, -2, -1.5]}\n";
   f << "  - {type: point, position: [" << side << ", " << 2 * side + 4 << ", " << side
     << "], intensity: " << (side + 4) * (side + 4) << "}\n";
-  f << "materials:\n  check: {color: [0.9, 0.5, 0.2], color2: [0.2, 0.3, 0.8], pattern: checker, scale: 4}\n";
+  f << "materials:\n  check: {color: [0.9, 0.5, 0.2], color2: [0.2, 0.3, 0.8], pattern: checker, "
+       "scale: 4}\n";
   f << "  floor: {color: [0.6, 0.6, 0.6]}\n";
   f << "shapes:\n  ring: {type: torus, major: 1, minor: 0.25, segments: [48, 24]}\n";
   f << "nodes:\n  - {name: floor, shape: plane, material: floor, scale: " << side / 2 + 10 << "}\n";

@@ -7,6 +7,7 @@ add_executable(unit_tests
   unit/test_loader.cpp
   unit/test_loader_errors.cpp
   unit/test_render.cpp
+  unit/test_shapes.cpp
   unit/test_image_file.cpp
   unit/test_cli.cpp)
 target_link_libraries(unit_tests PRIVATE quatray_image Catch2::Catch2)

@@ -14,13 +14,15 @@ void report_error(void* /*user*/, RTCError code, const char* message) {
 Device::Device(const std::string& config) {
   device_ = rtcNewDevice(config.empty() ? nullptr : config.c_str());
   if (!device_) {
-    throw AccelError("cannot create the Embree device (config \"" + config +
-                     "\"): error " + std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))));
+    throw AccelError("cannot create the Embree device (config \"" + config + "\"): error " +
+                     std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))));
   }
   rtcSetDeviceErrorFunction(device_, report_error, nullptr);
 }
 
-Device::~Device() { rtcReleaseDevice(device_); }
+Device::~Device() {
+  rtcReleaseDevice(device_);
+}
 
 void Device::check(const char* what) const {
   const RTCError code = rtcGetDeviceError(device_);

@@ -13,15 +13,17 @@ RTCGeometry triangle_geometry(RTCDevice device, const TriangleMesh& mesh) {
       g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
   auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
       g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.triangles.size()));
-  if (vertices) std::memcpy(vertices, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
-  if (indices) std::memcpy(indices, mesh.triangles.data(), mesh.triangles.size() * sizeof(glm::uvec3));
+  if (vertices)
+    std::memcpy(vertices, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
+  if (indices)
+    std::memcpy(indices, mesh.triangles.data(), mesh.triangles.size() * sizeof(glm::uvec3));
   return g;
 }
 
 RTCGeometry sphere_geometry(RTCDevice device, float radius) {
   RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-  auto* point = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                            RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
+  auto* point = static_cast<float*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
   if (point) {
     point[0] = point[1] = point[2] = 0.0f;
     point[3] = radius;
@@ -60,7 +62,9 @@ Prototype::~Prototype() {
 }
 
 Prototype::Prototype(Prototype&& other) noexcept
-    : scene_(other.scene_), parts_(std::move(other.parts_)), triangle_count_(other.triangle_count_) {
+    : scene_(other.scene_),
+      parts_(std::move(other.parts_)),
+      triangle_count_(other.triangle_count_) {
   other.scene_ = nullptr;
 }
 

@@ -14,11 +14,11 @@ enum class Command { None, Render, Explain };
 struct Options {
   Command command = Command::None;
   std::string scene;
-  std::string output;            ///< empty: the scene's output.file, else out/<name>.png
+  std::string output;  ///< empty: the scene's output.file, else out/<name>.png
   std::optional<int> width, height, samples, max_depth, threads;
   std::optional<bool> alpha;
-  double time = 0.0;             ///< seconds
-  std::string isa;               ///< force an Embree code path: sse2, sse4.2, avx, avx2, avx512
+  double time = 0.0;  ///< seconds
+  std::string isa;    ///< force an Embree code path: sse2, sse4.2, avx, avx2, avx512
 };
 
 /// Parses argv. Returns an exit code when the program should stop at once (after

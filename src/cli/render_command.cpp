@@ -1,6 +1,6 @@
 // quatray render: scene file → posed instances → Embree → pixels → image file.
-#include <tbb/global_control.h>
 #include <OpenImageIO/imageio.h>
+#include <tbb/global_control.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -56,7 +56,8 @@ void check_writable(const std::string& path) {
   if (!fs::is_directory(folder, ec))
     throw ImageWriteError("cannot write " + path + ": " + folder.string() + " is not a folder");
   if (::access(folder.c_str(), W_OK) != 0)
-    throw ImageWriteError("cannot write " + path + ": folder " + folder.string() + " is not writable");
+    throw ImageWriteError("cannot write " + path + ": folder " + folder.string() +
+                          " is not writable");
 }
 
 std::string mega(double x) {

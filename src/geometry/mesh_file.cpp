@@ -28,19 +28,22 @@ TriangleMesh load_obj(const std::string& path) {
   TriangleMesh mesh;
   bool all_have_normals = normal_count > 0;
   for (const auto& shape : reader.GetShapes())
-    for (const auto& index : shape.mesh.indices) all_have_normals = all_have_normals && index.normal_index >= 0;
+    for (const auto& index : shape.mesh.indices)
+      all_have_normals = all_have_normals && index.normal_index >= 0;
 
   // One output vertex per distinct (position, normal) pair.
   std::unordered_map<uint64_t, uint32_t> vertex_of;
   auto vertex = [&](const tinyobj::index_t& index) -> uint32_t {
     if (index.vertex_index < 0 || static_cast<std::size_t>(index.vertex_index) >= vertex_count)
       throw GeometryError("cannot read mesh " + path + ": a face refers to vertex " +
-                          std::to_string(index.vertex_index + 1) + " of " + std::to_string(vertex_count));
+                          std::to_string(index.vertex_index + 1) + " of " +
+                          std::to_string(vertex_count));
     const int n = all_have_normals ? index.normal_index : -1;
     if (n >= 0 && static_cast<std::size_t>(n) >= normal_count)
       throw GeometryError("cannot read mesh " + path + ": a face refers to normal " +
                           std::to_string(n + 1) + " of " + std::to_string(normal_count));
-    const uint64_t key = (static_cast<uint64_t>(index.vertex_index) << 32) | static_cast<uint32_t>(n + 1);
+    const uint64_t key =
+        (static_cast<uint64_t>(index.vertex_index) << 32) | static_cast<uint32_t>(n + 1);
     auto [it, inserted] = vertex_of.emplace(key, static_cast<uint32_t>(mesh.positions.size()));
     if (inserted) {
       const float* p = &attrib.vertices[3 * index.vertex_index];
@@ -55,7 +58,8 @@ TriangleMesh load_obj(const std::string& path) {
   for (const auto& shape : reader.GetShapes()) {
     const auto& indices = shape.mesh.indices;
     for (std::size_t i = 0; i + 2 < indices.size(); i += 3)
-      mesh.triangles.push_back({vertex(indices[i]), vertex(indices[i + 1]), vertex(indices[i + 2])});
+      mesh.triangles.push_back(
+          {vertex(indices[i]), vertex(indices[i + 1]), vertex(indices[i + 2])});
   }
   if (mesh.triangles.empty()) throw GeometryError("mesh " + path + " has no triangles");
   for (const auto& n : mesh.normals)

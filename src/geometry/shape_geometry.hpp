@@ -23,9 +23,9 @@ struct TriangleMesh {
 struct ShapePart {
   enum class Kind { Triangles, Sphere };
   Kind kind = Kind::Triangles;
-  TriangleMesh mesh;                  ///< Triangles
-  float sphere_radius = 1.0f;         ///< Sphere, centred at the origin
-  std::optional<Color> fixed_color;   ///< overrides the material's colour
+  TriangleMesh mesh;                 ///< Triangles
+  float sphere_radius = 1.0f;        ///< Sphere, centred at the origin
+  std::optional<Color> fixed_color;  ///< overrides the material's colour
 };
 
 struct ShapeGeometry {

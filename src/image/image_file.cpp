@@ -31,9 +31,12 @@ std::vector<unsigned char> encoded_8bit(const Image& image, int channels) {
     const float inv_alpha = p.a > 0.0f ? 1.0f / p.a : 0.0f;
     for (int c = 0; c < 3; ++c) {
       const float v = channels == 4 ? p[c] * inv_alpha : p[c];
-      bytes[i * channels + c] = static_cast<unsigned char>(std::lround(255.0f * srgb_from_linear(v)));
+      bytes[i * channels + c] =
+          static_cast<unsigned char>(std::lround(255.0f * srgb_from_linear(v)));
     }
-    if (channels == 4) bytes[i * channels + 3] = static_cast<unsigned char>(std::lround(255.0f * std::min(1.0f, std::max(0.0f, p.a))));
+    if (channels == 4)
+      bytes[i * channels + 3] =
+          static_cast<unsigned char>(std::lround(255.0f * std::min(1.0f, std::max(0.0f, p.a))));
   }
   return bytes;
 }
@@ -52,8 +55,7 @@ std::string temporary_name(const fs::path& target) {
       .string();
 }
 
-void write_pixels(OIIO::ImageOutput& out, const Image& image, const std::string& file,
-                  bool alpha) {
+void write_pixels(OIIO::ImageOutput& out, const Image& image, const std::string& file, bool alpha) {
   const bool floating = is_float_format(out.format_name());
   const int channels = alpha && out.supports("alpha") ? 4 : 3;
   OIIO::ImageSpec spec(image.width, image.height, channels,
@@ -81,7 +83,9 @@ void write_image(const Image& image, const std::string& path, bool alpha) {
   std::error_code ec;
   if (!target.parent_path().empty()) {
     fs::create_directories(target.parent_path(), ec);
-    if (ec) throw ImageWriteError("cannot create folder " + target.parent_path().string() + ": " + ec.message());
+    if (ec)
+      throw ImageWriteError("cannot create folder " + target.parent_path().string() + ": " +
+                            ec.message());
   }
   auto out = OIIO::ImageOutput::create(path);
   if (!out) throw ImageWriteError("cannot write " + path + ": " + OIIO::geterror());

@@ -25,7 +25,9 @@ AxisAngle axis_angle(const Quat& q) {
   return {v / sin_half, 2.0 * std::atan2(sin_half, q.w)};
 }
 
-Mat3 rotation_matrix(const Quat& q) { return glm::mat3_cast(q); }
+Mat3 rotation_matrix(const Quat& q) {
+  return glm::mat3_cast(q);
+}
 
 Mat3 mat3_from_rows(const std::array<std::array<double, 3>, 3>& rows) {
   Mat3 m;
@@ -94,6 +96,8 @@ Mat4 left_multiplication_matrix(const Quat& q) {
   return m;
 }
 
-Quat canonical(const Quat& q) { return q.w < 0.0 ? -q : q; }
+Quat canonical(const Quat& q) {
+  return q.w < 0.0 ? -q : q;
+}
 
 }  // namespace quatray

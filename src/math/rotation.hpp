@@ -27,19 +27,29 @@ using Mat4 = glm::dmat4;
 
 constexpr double kPi = 3.14159265358979323846;
 
-constexpr double radians_from_degrees(double degrees) { return degrees * (kPi / 180.0); }
-constexpr double degrees_from_radians(double radians) { return radians * (180.0 / kPi); }
+constexpr double radians_from_degrees(double degrees) {
+  return degrees * (kPi / 180.0);
+}
+constexpr double degrees_from_radians(double radians) {
+  return radians * (180.0 / kPi);
+}
 
 /// The quaternion w + x i + y j + z k (scalar first, unlike GLM's storage).
-inline Quat quat_wxyz(double w, double x, double y, double z) { return Quat(w, x, y, z); }
+inline Quat quat_wxyz(double w, double x, double y, double z) {
+  return Quat(w, x, y, z);
+}
 /// Components scalar first: {w, x, y, z}.
-inline std::array<double, 4> wxyz(const Quat& q) { return {q.w, q.x, q.y, q.z}; }
+inline std::array<double, 4> wxyz(const Quat& q) {
+  return {q.w, q.x, q.y, q.z};
+}
 
 /// cos(θ/2) + u sin(θ/2) for u = axis/|axis|; the axis must be non-zero.
 Quat quat_from_axis_angle(const Vec3& axis, double radians);
 
 /// "Rotate by first, then by second": second · first.
-inline Quat then(const Quat& first, const Quat& second) { return second * first; }
+inline Quat then(const Quat& first, const Quat& second) {
+  return second * first;
+}
 
 /// q v q⁻¹ computed with Hamilton products (valid for any non-zero q).
 Vec3 sandwich(const Quat& q, const Vec3& v);

@@ -18,8 +18,12 @@ struct Trs {
 Mat4 matrix_from_trs(const Trs& trs);
 
 /// The image of a point (w = 1) under an affine matrix.
-inline Vec3 transform_point(const Mat4& m, const Vec3& p) { return Vec3(m * glm::dvec4(p, 1.0)); }
+inline Vec3 transform_point(const Mat4& m, const Vec3& p) {
+  return Vec3(m * glm::dvec4(p, 1.0));
+}
 /// The image of a direction (w = 0) under an affine matrix.
-inline Vec3 transform_vector(const Mat4& m, const Vec3& v) { return Vec3(m * glm::dvec4(v, 0.0)); }
+inline Vec3 transform_vector(const Mat4& m, const Vec3& v) {
+  return Vec3(m * glm::dvec4(v, 0.0));
+}
 
 }  // namespace quatray

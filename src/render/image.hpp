@@ -14,7 +14,9 @@ struct Image {
   std::vector<glm::vec4> pixels;
 
   glm::vec4& at(int x, int y) { return pixels[static_cast<std::size_t>(y) * width + x]; }
-  const glm::vec4& at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
+  const glm::vec4& at(int x, int y) const {
+    return pixels[static_cast<std::size_t>(y) * width + x];
+  }
 };
 
 }  // namespace quatray

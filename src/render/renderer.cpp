@@ -42,7 +42,8 @@ Image render(const Scene& scene, const InstancedScene& instances, const RenderSe
   const auto start = std::chrono::steady_clock::now();
   const CameraModel camera(scene.camera, s.width, s.height);
   const Tracer tracer(scene, instances, glm::normalize(scene.camera.up), s.max_depth);
-  Image image{s.width, s.height, std::vector<glm::vec4>(static_cast<std::size_t>(s.width) * s.height)};
+  Image image{s.width, s.height,
+              std::vector<glm::vec4>(static_cast<std::size_t>(s.width) * s.height)};
 
   std::vector<Tile> tiles;
   for (int y = 0; y < s.height; y += kTileSize)

@@ -15,8 +15,8 @@ struct RenderSettings {
   int height = 540;
   int samples = 16;
   int max_depth = 4;
-  bool alpha = false;   ///< background samples add nothing and alpha is the coverage
-  uint32_t frame = 0;   ///< varies the sample pattern between frames of a sequence
+  bool alpha = false;  ///< background samples add nothing and alpha is the coverage
+  uint32_t frame = 0;  ///< varies the sample pattern between frames of a sequence
 };
 
 struct RenderStats {

@@ -8,10 +8,10 @@ namespace quatray {
 
 struct Tracer::Hit {
   float distance;
-  glm::vec3 point;            ///< world
-  glm::vec3 local_point;      ///< object space of the shape (for patterns)
-  glm::vec3 normal;           ///< world shading normal, unit, facing the ray
-  glm::vec3 geometric_normal; ///< world, unit, facing the ray
+  glm::vec3 point;             ///< world
+  glm::vec3 local_point;       ///< object space of the shape (for patterns)
+  glm::vec3 normal;            ///< world shading normal, unit, facing the ray
+  glm::vec3 geometric_normal;  ///< world, unit, facing the ray
   const InstanceInfo* instance;
   const PrototypePart* part;
 };
@@ -37,11 +37,14 @@ RTCRayHit embree_ray(const Ray& ray, float tfar) {
 /// Where a secondary ray starts: off the surface along its geometric normal, by an
 /// amount that grows with the coordinates' magnitude (float spacing).
 glm::vec3 offset_origin(const glm::vec3& p, const glm::vec3& n, bool outward) {
-  const float scale = 1e-4f * std::max(1.0f, std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}));
+  const float scale =
+      1e-4f * std::max(1.0f, std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}));
   return p + (outward ? scale : -scale) * n;
 }
 
-bool is_even(double cells) { return static_cast<int64_t>(std::floor(cells)) % 2 == 0; }
+bool is_even(double cells) {
+  return static_cast<int64_t>(std::floor(cells)) % 2 == 0;
+}
 
 }  // namespace
 
@@ -54,7 +57,8 @@ bool Tracer::intersect(const Ray& ray, Hit& hit) const {
   const InstanceInfo& inst = instances_.instance(rh.hit.instID[0]);
   const Prototype& proto = instances_.prototype(inst.prototype);
   const glm::vec3 ng_local(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
-  const glm::vec3 n_local = proto.shading_normal(rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, ng_local);
+  const glm::vec3 n_local =
+      proto.shading_normal(rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, ng_local);
   hit.distance = rh.ray.tfar;
   hit.point = ray.origin + rh.ray.tfar * ray.direction;
   hit.instance = &inst;
@@ -62,12 +66,14 @@ bool Tracer::intersect(const Ray& ray, Hit& hit) const {
   // Normals go to world space by the inverse transpose, so non-uniform scales shade right.
   hit.geometric_normal = glm::normalize(inst.normal_to_world * ng_local);
   hit.normal = glm::normalize(inst.normal_to_world * n_local);
-  if (glm::dot(hit.geometric_normal, ray.direction) > 0) hit.geometric_normal = -hit.geometric_normal;
+  if (glm::dot(hit.geometric_normal, ray.direction) > 0)
+    hit.geometric_normal = -hit.geometric_normal;
   if (glm::dot(hit.normal, hit.geometric_normal) < 0) hit.normal = -hit.normal;
   // Patterns are read just below the visible surface, so a face lying exactly on a
   // cell boundary (a plane at y = 0) picks one cell instead of float noise.
   const glm::vec3 local = glm::vec3(inst.local_from_world * glm::vec4(hit.point, 1.0f));
-  const glm::vec3 local_direction = glm::vec3(inst.local_from_world * glm::vec4(ray.direction, 0.0f));
+  const glm::vec3 local_direction =
+      glm::vec3(inst.local_from_world * glm::vec4(ray.direction, 0.0f));
   glm::vec3 inward = glm::normalize(ng_local);
   if (glm::dot(inward, local_direction) < 0) inward = -inward;
   hit.local_point = local + 1e-4f * inward;
@@ -87,7 +93,8 @@ glm::vec3 Tracer::surface_color(const Material& m, const Hit& hit) const {
   const glm::dvec3 p = glm::dvec3(hit.local_point) * m.pattern_scale;
   switch (m.pattern) {
     case Pattern::Checker:
-      return glm::vec3(is_even(std::floor(p.x) + std::floor(p.y) + std::floor(p.z)) ? m.color : m.color2);
+      return glm::vec3(is_even(std::floor(p.x) + std::floor(p.y) + std::floor(p.z)) ? m.color
+                                                                                    : m.color2);
     case Pattern::Stripes:
       return glm::vec3(is_even(p.x) ? m.color : m.color2);
     case Pattern::None:
@@ -126,12 +133,14 @@ glm::vec3 Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayCounts& co
       ++counts.shadow;
       if (occluded(shadow_origin, to_light, distance)) continue;
     }
-    const glm::vec3 radiance = glm::vec3(light.color) * static_cast<float>(light.intensity) * falloff;
+    const glm::vec3 radiance =
+        glm::vec3(light.color) * static_cast<float>(light.intensity) * falloff;
     color += static_cast<float>(m.diffuse) * lambert * albedo * radiance;
     if (m.specular > 0) {
       const glm::vec3 half = glm::normalize(to_light + to_eye);
       const float nh = std::max(0.0f, glm::dot(n, half));
-      color += static_cast<float>(m.specular) * std::pow(nh, static_cast<float>(m.shininess)) * radiance;
+      color +=
+          static_cast<float>(m.specular) * std::pow(nh, static_cast<float>(m.shininess)) * radiance;
     }
   }
   if (m.reflect > 0) {
@@ -159,7 +168,8 @@ TraceResult Tracer::trace_camera(const Ray& ray, double image_v, RayCounts& coun
   Hit hit;
   if (!intersect(ray, hit)) {
     const auto t = static_cast<float>(glm::clamp(image_v, 0.0, 1.0));
-    return {glm::mix(glm::vec3(scene_.background.top), glm::vec3(scene_.background.bottom), t), false};
+    return {glm::mix(glm::vec3(scene_.background.top), glm::vec3(scene_.background.bottom), t),
+            false};
   }
   return {shade(ray, hit, 0, counts), true};
 }

@@ -10,8 +10,8 @@ namespace {
 
 void read_material(Context& cx, Material& m) {
   const std::string where = "material " + in_quotes(m.name);
-  const std::vector<std::string> keys = {"color", "diffuse", "specular", "shininess", "reflect",
-                                         "pattern", "color2", "scale"};
+  const std::vector<std::string> keys = {"color",   "diffuse", "specular", "shininess",
+                                         "reflect", "pattern", "color2",   "scale"};
   cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
     const std::string what = in_quotes(key) + " in " + where;
     if (key == "color") {
@@ -58,15 +58,22 @@ constexpr ShapeTypeName kShapeTypes[] = {
 /// The size keys each type takes, besides "type".
 std::vector<std::string> size_keys(ShapeType type) {
   switch (type) {
-    case ShapeType::Sphere: return {"radius"};
-    case ShapeType::Box: return {"size"};
+    case ShapeType::Sphere:
+      return {"radius"};
+    case ShapeType::Box:
+      return {"size"};
     case ShapeType::Cylinder:
-    case ShapeType::Cone: return {"radius", "height", "segments"};
-    case ShapeType::Torus: return {"major", "minor", "segments"};
-    case ShapeType::Plane: return {"size"};
+    case ShapeType::Cone:
+      return {"radius", "height", "segments"};
+    case ShapeType::Torus:
+      return {"major", "minor", "segments"};
+    case ShapeType::Plane:
+      return {"size"};
     case ShapeType::Arrow:
-    case ShapeType::Axes: return {"length", "radius", "segments"};
-    case ShapeType::Mesh: return {"file"};
+    case ShapeType::Axes:
+      return {"length", "radius", "segments"};
+    case ShapeType::Mesh:
+      return {"file"};
   }
   return {};
 }
@@ -141,8 +148,8 @@ void check_mesh_file(Context& cx, ShapeDesc& s, const std::string& where) {
   if (p.is_relative()) p = fs::path(cx.scene_folder) / p;
   std::error_code ec;
   if (!fs::is_regular_file(p, ec)) {
-    cx.diag.error(s.file_loc, "mesh file " + in_quotes(s.file) + " of " + where + " not found (looked for " +
-                                  p.string() + ")");
+    cx.diag.error(s.file_loc, "mesh file " + in_quotes(s.file) + " of " + where +
+                                  " not found (looked for " + p.string() + ")");
     return;
   }
   s.file = p.lexically_normal().string();
@@ -162,8 +169,8 @@ void read_shape(Context& cx, ShapeDesc& s) {
       if (auto t = find_type(cx, in_quotes("type") + " in " + where)) s.type = *t, has_type = true;
       return;
     }
-    static const std::vector<std::string> all = {"radius", "size",    "height", "major",
-                                                 "minor",  "length",  "segments", "file"};
+    static const std::vector<std::string> all = {"radius", "size",   "height",   "major",
+                                                 "minor",  "length", "segments", "file"};
     if (std::find(all.begin(), all.end(), key) == all.end()) {
       std::vector<std::string> known = all;
       known.push_back("type");
@@ -184,8 +191,8 @@ void read_shape(Context& cx, ShapeDesc& s) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
       cx.diag.error(k.loc, "key " + in_quotes(k.key) + " does not apply to " + where + " (a " +
-                               std::string(kShapeTypes[static_cast<int>(s.type)].name) +
-                               " takes " + list + ")");
+                               std::string(kShapeTypes[static_cast<int>(s.type)].name) + " takes " +
+                               list + ")");
     }
   }
   if (s.type == ShapeType::Mesh) check_mesh_file(cx, s, where);
@@ -206,7 +213,8 @@ void add_builtin_shapes(Scene& scene) {
 void read_materials(Context& cx) {
   cx.in.mapping("materials", [&](const std::string& name, SourceLoc loc) {
     auto& list = cx.scene.materials;
-    auto found = std::find_if(list.begin(), list.end(), [&](const Material& m) { return m.name == name; });
+    auto found =
+        std::find_if(list.begin(), list.end(), [&](const Material& m) { return m.name == name; });
     Material m;
     m.name = name;
     m.loc = loc;
@@ -221,7 +229,8 @@ void read_materials(Context& cx) {
 void read_shapes(Context& cx) {
   cx.in.mapping("shapes", [&](const std::string& name, SourceLoc loc) {
     auto& list = cx.scene.shapes;
-    auto found = std::find_if(list.begin(), list.end(), [&](const ShapeDesc& s) { return s.name == name; });
+    auto found =
+        std::find_if(list.begin(), list.end(), [&](const ShapeDesc& s) { return s.name == name; });
     ShapeDesc s;
     s.name = name;
     s.loc = loc;

@@ -34,7 +34,8 @@ std::optional<Quat> read_quaternion_value(Context& cx, const std::string& what) 
     });
     for (int i = 0; i < 4; ++i) {
       if (!c[i]) {
-        cx.diag.error(at, what + " needs all of w, x, y and z (" + names[i] + " is missing or wrong)");
+        cx.diag.error(at,
+                      what + " needs all of w, x, y and z (" + names[i] + " is missing or wrong)");
         return std::nullopt;
       }
     }
@@ -58,7 +59,8 @@ std::optional<Mat3> read_matrix_value(Context& cx, const std::string& what) {
       }))
     return std::nullopt;
   if (ok && count != 3) {
-    cx.diag.error(at, what + " must have 3 rows of 3 numbers, got " + std::to_string(count) + " rows");
+    cx.diag.error(at,
+                  what + " must have 3 rows of 3 numbers, got " + std::to_string(count) + " rows");
     return std::nullopt;
   }
   if (!ok) return std::nullopt;
@@ -114,7 +116,8 @@ std::optional<Quat> quaternion_of(Context& cx, const RotationForm& f, SourceLoc 
     return std::nullopt;
   }
   const std::string& form = f.forms[0];
-  if (form != "axis" && f.angle_degrees) cx.diag.error(at, where + ": \"angle\" goes with \"axis\"");
+  if (form != "axis" && f.angle_degrees)
+    cx.diag.error(at, where + ": \"angle\" goes with \"axis\"");
   if (form != "euler" && f.order) cx.diag.error(at, where + ": \"order\" goes with \"euler\"");
   if (form == "axis" && !f.angle_degrees && f.complete)
     cx.diag.error(at, where + " gives an axis but no \"angle\" (degrees)");
@@ -138,8 +141,8 @@ std::optional<Quat> quaternion_of(Context& cx, const RotationForm& f, SourceLoc 
   if (form == "euler")
     return quat_from_euler(glm::radians(*f.euler_degrees), f.order.value_or(EulerOrder::XYZ));
   if (auto problem = rotation_matrix_problem(*f.matrix)) {
-    cx.diag.error(f.matrix_loc, "matrix in " + where + " is not a rotation: " + std::string(*problem) +
-                                    " (within 1e-4)");
+    cx.diag.error(f.matrix_loc, "matrix in " + where + " is not a rotation: " +
+                                    std::string(*problem) + " (within 1e-4)");
     return std::nullopt;
   }
   return quat_from_rotation_matrix(*f.matrix);
@@ -161,7 +164,9 @@ std::optional<Quat> read_rotation(Context& cx, const std::string& where) {
     return composed;
   }
   if (!cx.in.at_mapping()) {
-    cx.in.wrong_type(where, "a rotation mapping ({axis, angle}, {quaternion}, {euler}, {matrix}) or a list of them");
+    cx.in.wrong_type(
+        where,
+        "a rotation mapping ({axis, angle}, {quaternion}, {euler}, {matrix}) or a list of them");
     return std::nullopt;
   }
   const RotationForm form = read_form_keys(cx, where);
@@ -214,8 +219,9 @@ void read_node_key(Context& cx, int index, const std::string& path, const std::s
       read_node(cx, index, path + ".children[" + std::to_string(i) + "]");
     });
   } else if (key == "animate" || key == "scatter" || key == "instances") {
-    cx.diag.error(key_loc, in_quotes(key) + " in " + where +
-                               " is part of the format but not implemented in this version of quatray yet");
+    cx.diag.error(key_loc,
+                  in_quotes(key) + " in " + where +
+                      " is part of the format but not implemented in this version of quatray yet");
     cx.in.skip();
   } else {
     cx.in.unknown_key(key, key_loc, where,
@@ -242,7 +248,8 @@ void read_node(Context& cx, int parent, const std::string& path) {
 }  // namespace
 
 void read_nodes(Context& cx) {
-  cx.in.sequence("nodes", [&](std::size_t i) { read_node(cx, -1, "nodes[" + std::to_string(i) + "]"); });
+  cx.in.sequence("nodes",
+                 [&](std::size_t i) { read_node(cx, -1, "nodes[" + std::to_string(i) + "]"); });
 }
 
 }  // namespace quatray::loading

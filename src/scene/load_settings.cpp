@@ -41,8 +41,8 @@ void check_camera(Context& cx) {
   const Vec3 forward = c.look_at - c.position;
   if (glm::length(forward) == 0.0) {
     cx.diag.error(c.loc, "camera position and look_at are the same point");
-  } else if (glm::length(glm::cross(forward, c.up)) <= 1e-9 * glm::length(forward) *
-                                                           glm::length(c.up)) {
+  } else if (glm::length(glm::cross(forward, c.up)) <=
+             1e-9 * glm::length(forward) * glm::length(c.up)) {
     cx.diag.error(c.loc, "camera up must not be zero or parallel to the viewing direction");
   }
 }
@@ -51,8 +51,8 @@ void check_camera(Context& cx) {
 void read_camera(Context& cx) {
   Camera& c = cx.scene.camera;
   c.loc = cx.in.loc();
-  const std::vector<std::string> keys = {"position", "look_at",    "up",     "fov",
-                                         "projection", "height", "shutter"};
+  const std::vector<std::string> keys = {"position",   "look_at", "up",     "fov",
+                                         "projection", "height",  "shutter"};
   const bool ok = cx.in.mapping("camera", [&](const std::string& key, SourceLoc loc) {
     const std::string what = in_quotes(key) + " in camera";
     if (key == "position") {
@@ -141,9 +141,11 @@ void read_light(Context& cx, std::size_t index) {
     }
   });
   if (!ok) return;
-  if (!has_type) light.type = has_position && !has_direction ? LightType::Point : LightType::Directional;
+  if (!has_type)
+    light.type = has_position && !has_direction ? LightType::Point : LightType::Directional;
   if (light.type == LightType::Directional && has_position)
-    cx.diag.error(light.loc, where + " is directional and has no position (did you mean type: point?)");
+    cx.diag.error(light.loc,
+                  where + " is directional and has no position (did you mean type: point?)");
   if (light.type == LightType::Point && has_direction)
     cx.diag.error(light.loc, where + " is a point light and has no direction");
   if (light.type == LightType::Directional && glm::length(light.direction) == 0.0)

@@ -23,9 +23,9 @@ void read_top_level(Context& cx) {
     return;
   }
   bool has_camera = false, has_nodes = false;
-  const std::vector<std::string> keys = {"format", "output", "background", "ambient", "camera",
-                                         "lights", "materials", "shapes", "nodes", "animation",
-                                         "labels"};
+  const std::vector<std::string> keys = {"format", "output",    "background", "ambient",
+                                         "camera", "lights",    "materials",  "shapes",
+                                         "nodes",  "animation", "labels"};
   const bool ok = cx.in.mapping("the scene", [&](const std::string& key, SourceLoc loc) {
     if (key == "format") {
       const SourceLoc at = cx.in.loc();
@@ -56,8 +56,9 @@ void read_top_level(Context& cx) {
     } else if (key == "animation") {
       loading::read_animation(cx);
     } else if (key == "labels") {
-      cx.diag.error(loc, in_quotes("labels") +
-                             " is part of the format but not implemented in this version of quatray yet");
+      cx.diag.error(
+          loc, in_quotes("labels") +
+                   " is part of the format but not implemented in this version of quatray yet");
       cx.in.skip();
     } else {
       cx.in.unknown_key(key, loc, "the scene", keys);
@@ -65,8 +66,10 @@ void read_top_level(Context& cx) {
   });
   if (cx.in.peek().kind != YamlEventKind::End) cx.in.skip();  // reports a second document
   if (!ok || cx.events.failed()) return;
-  if (!has_camera) cx.diag.error(top, "the scene has no " + in_quotes("camera") + " (it is required)");
-  if (!has_nodes) cx.diag.error(top, "the scene has no " + in_quotes("nodes") + " (it is required)");
+  if (!has_camera)
+    cx.diag.error(top, "the scene has no " + in_quotes("camera") + " (it is required)");
+  if (!has_nodes)
+    cx.diag.error(top, "the scene has no " + in_quotes("nodes") + " (it is required)");
 }
 
 template <typename T>
@@ -114,10 +117,11 @@ void resolve_names(Context& cx) {
     auto [it, inserted] = first_with_name.emplace(node.name, static_cast<int>(i));
     if (!inserted) {
       const Node& first = scene.nodes[it->second];
-      const SourceLoc first_loc = cx.node_drafts[it->second].named ? cx.node_drafts[it->second].name_loc : first.loc;
+      const SourceLoc first_loc =
+          cx.node_drafts[it->second].named ? cx.node_drafts[it->second].name_loc : first.loc;
       cx.diag.error_with_note(draft.named ? draft.name_loc : node.loc,
-                              "duplicate node name " + in_quotes(node.name),
-                              first_loc, "node " + in_quotes(first.name) + " is first defined here");
+                              "duplicate node name " + in_quotes(node.name), first_loc,
+                              "node " + in_quotes(first.name) + " is first defined here");
     }
   }
 }

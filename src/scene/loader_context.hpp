@@ -26,8 +26,8 @@ struct Context {
   ValueReader& in;
   Diagnostics& diag;
   Scene& scene;
-  std::string scene_folder;           ///< mesh paths are relative to it
-  std::vector<NodeDraft> node_drafts; ///< parallel to scene.nodes
+  std::string scene_folder;            ///< mesh paths are relative to it
+  std::vector<NodeDraft> node_drafts;  ///< parallel to scene.nodes
 };
 
 /// The token that messages about a node carry until the node's name is known.

@@ -10,9 +10,9 @@
 namespace quatray {
 
 struct PosedNode {
-  Trs local;                ///< parent_from_local as TRS
-  Quat world_rotation;      ///< q_parent_world · q_local (exact for uniform scales)
-  Mat4 world_from_local;    ///< parent_world_from_parent · T · R · S
+  Trs local;              ///< parent_from_local as TRS
+  Quat world_rotation;    ///< q_parent_world · q_local (exact for uniform scales)
+  Mat4 world_from_local;  ///< parent_world_from_parent · T · R · S
 };
 
 /// The pose of every node at `time` seconds, indexed like scene.nodes.

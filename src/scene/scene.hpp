@@ -25,11 +25,11 @@ struct SourceLoc {
 struct OutputSettings {
   int width = 960;
   int height = 540;
-  int samples = 16;   ///< samples per pixel
-  int max_depth = 4;  ///< reflection bounces
-  std::string file;   ///< still path; empty: out/<scene name>.png
-  std::string frames; ///< sequence pattern; empty: out/<scene name>/frame_####.png
-  bool alpha = false; ///< background pixels get alpha 0
+  int samples = 16;    ///< samples per pixel
+  int max_depth = 4;   ///< reflection bounces
+  std::string file;    ///< still path; empty: out/<scene name>.png
+  std::string frames;  ///< sequence pattern; empty: out/<scene name>/frame_####.png
+  bool alpha = false;  ///< background pixels get alpha 0
 };
 
 struct Background {
@@ -45,8 +45,8 @@ struct Camera {
   Vec3 up{0, 1, 0};
   double fov_degrees = 40.0;  ///< vertical field of view (perspective)
   Projection projection = Projection::Perspective;
-  double height = 10.0;       ///< world units visible vertically (orthographic)
-  double shutter = 0.0;       ///< in frames (1/fps); 0 = no motion blur
+  double height = 10.0;  ///< world units visible vertically (orthographic)
+  double shutter = 0.0;  ///< in frames (1/fps); 0 = no motion blur
   SourceLoc loc;
 };
 
@@ -83,25 +83,25 @@ enum class ShapeType { Sphere, Box, Cylinder, Cone, Torus, Plane, Arrow, Axes, M
 struct ShapeDesc {
   std::string name;
   ShapeType type = ShapeType::Sphere;
-  double radius = 0.0;     ///< sphere, cylinder, cone (base), arrow (shaft); 0 = type default
-  Vec3 size{0.0};          ///< box edges; plane x and z extent
-  double height = 0.0;     ///< cylinder, cone
-  double major = 0.0;      ///< torus
-  double minor = 0.0;      ///< torus
-  double length = 0.0;     ///< arrow, axes
+  double radius = 0.0;  ///< sphere, cylinder, cone (base), arrow (shaft); 0 = type default
+  Vec3 size{0.0};       ///< box edges; plane x and z extent
+  double height = 0.0;  ///< cylinder, cone
+  double major = 0.0;   ///< torus
+  double minor = 0.0;   ///< torus
+  double length = 0.0;  ///< arrow, axes
   std::array<int, 2> segments{0, 0};  ///< tessellation [around, across]; 0 = default
-  std::string file;        ///< mesh: path resolved against the scene file's folder
+  std::string file;                   ///< mesh: path resolved against the scene file's folder
   SourceLoc loc;
-  SourceLoc file_loc;      ///< where the mesh file was named
+  SourceLoc file_loc;  ///< where the mesh file was named
 };
 
 /// A node of the hierarchy. Nodes are stored parents before children.
 struct Node {
-  std::string name;      ///< unique; defaults to the node's path, e.g. nodes[2].children[0]
-  int parent = -1;       ///< index into Scene::nodes, -1 for a root
-  int shape = -1;        ///< index into Scene::shapes, -1 for a pure group
-  int material = 0;      ///< index into Scene::materials, inherited from the parent
-  Trs local;             ///< parent_from_local = T · R · S
+  std::string name;  ///< unique; defaults to the node's path, e.g. nodes[2].children[0]
+  int parent = -1;   ///< index into Scene::nodes, -1 for a root
+  int shape = -1;    ///< index into Scene::shapes, -1 for a pure group
+  int material = 0;  ///< index into Scene::materials, inherited from the parent
+  Trs local;         ///< parent_from_local = T · R · S
   SourceLoc loc;
 };
 

@@ -6,7 +6,9 @@
 
 namespace quatray {
 
-std::string in_quotes(const std::string& s) { return "\"" + s + "\""; }
+std::string in_quotes(const std::string& s) {
+  return "\"" + s + "\"";
+}
 
 void ValueReader::skip() {
   int depth = 0;
@@ -104,8 +106,8 @@ std::optional<double> ValueReader::non_negative(const std::string& what) {
 
 std::optional<int> ValueReader::integer(const std::string& what, int min, int max) {
   const YamlEvent& e = peek();
-  const std::string range = "a whole number from " + std::to_string(min) + " to " +
-                            std::to_string(max);
+  const std::string range =
+      "a whole number from " + std::to_string(min) + " to " + std::to_string(max);
   double value = 0;
   if (e.kind != YamlEventKind::Scalar || e.quoted || !parse_double(e.value, value) ||
       !std::isfinite(value) || value != std::floor(value) || value < min || value > max) {

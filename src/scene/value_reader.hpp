@@ -40,7 +40,8 @@ class ValueReader {
   /// [r, g, b] with components ≥ 0.
   std::optional<Color> color(const std::string& what);
   /// One of the given words.
-  std::optional<std::string> keyword(const std::string& what, const std::vector<std::string>& words);
+  std::optional<std::string> keyword(const std::string& what,
+                                     const std::vector<std::string>& words);
 
   /// Walks a mapping, calling on_key for each key; on_key must consume the value.
   /// Reports a non-mapping value and duplicate keys. Returns false if not a mapping.

@@ -20,7 +20,9 @@ YamlEvents::YamlEvents(std::string text, Diagnostics& diag) : text_(std::move(te
                                text_.size());
 }
 
-YamlEvents::~YamlEvents() { yaml_parser_delete(&parser_); }
+YamlEvents::~YamlEvents() {
+  yaml_parser_delete(&parser_);
+}
 
 const YamlEvent& YamlEvents::peek() {
   if (ready_.empty()) fill();
@@ -69,13 +71,16 @@ void YamlEvents::fill() {
 bool YamlEvents::parse_one(yaml_event_t& raw) {
   if (!yaml_parser_parse(&parser_, &raw)) {
     const std::string context = parser_.context ? std::string(parser_.context) + ": " : "";
-    diag_.error(loc_of(parser_.problem_mark),
-                "YAML syntax: " + context + (parser_.problem ? parser_.problem : "unknown problem"));
+    diag_.error(
+        loc_of(parser_.problem_mark),
+        "YAML syntax: " + context + (parser_.problem ? parser_.problem : "unknown problem"));
     finished_ = failed_ = true;
     return false;
   }
   const SourceLoc loc = loc_of(raw.start_mark);
-  auto anchor_of = [](const yaml_char_t* a) { return a ? std::string(reinterpret_cast<const char*>(a)) : std::string(); };
+  auto anchor_of = [](const yaml_char_t* a) {
+    return a ? std::string(reinterpret_cast<const char*>(a)) : std::string();
+  };
   switch (raw.type) {
     case YAML_DOCUMENT_START_EVENT:
       if (document_seen_) {
@@ -94,7 +99,8 @@ bool YamlEvents::parse_one(yaml_event_t& raw) {
       const std::string anchor =
           anchor_of(mapping ? raw.data.mapping_start.anchor : raw.data.sequence_start.anchor);
       if (!anchor.empty()) start_recording(anchor);
-      produce({mapping ? YamlEventKind::MappingStart : YamlEventKind::SequenceStart, {}, false, loc});
+      produce(
+          {mapping ? YamlEventKind::MappingStart : YamlEventKind::SequenceStart, {}, false, loc});
       break;
     }
     case YAML_MAPPING_END_EVENT:
@@ -106,10 +112,10 @@ bool YamlEvents::parse_one(yaml_event_t& raw) {
     case YAML_SCALAR_EVENT: {
       const std::string anchor = anchor_of(raw.data.scalar.anchor);
       if (!anchor.empty()) start_recording(anchor);
-      YamlEvent e{YamlEventKind::Scalar,
-                  std::string(reinterpret_cast<const char*>(raw.data.scalar.value),
-                              raw.data.scalar.length),
-                  raw.data.scalar.style != YAML_PLAIN_SCALAR_STYLE, loc};
+      YamlEvent e{
+          YamlEventKind::Scalar,
+          std::string(reinterpret_cast<const char*>(raw.data.scalar.value), raw.data.scalar.length),
+          raw.data.scalar.style != YAML_PLAIN_SCALAR_STYLE, loc};
       produce(std::move(e));
       break;
     }

@@ -6,7 +6,9 @@
 
 namespace quatray::test {
 
-inline Scene load(const std::string& yaml) { return load_scene_text(yaml, "test.yaml"); }
+inline Scene load(const std::string& yaml) {
+  return load_scene_text(yaml, "test.yaml");
+}
 
 /// The messages a bad scene gives (empty if it loads).
 inline std::vector<std::string> errors_of(const std::string& yaml) {

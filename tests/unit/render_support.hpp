@@ -27,6 +27,8 @@ inline Image render_scene(const std::string& yaml, int threads = 0) {
   return render(scene, instances, s, stats);
 }
 
-inline bool covered(const Image& image, int x, int y) { return image.at(x, y).a > 0.5f; }
+inline bool covered(const Image& image, int x, int y) {
+  return image.at(x, y).a > 0.5f;
+}
 
 }  // namespace quatray::test

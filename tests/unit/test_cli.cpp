@@ -37,7 +37,8 @@ const char* kGoodScene =
     "    translate: [1, 0, 0]\n"
     "    rotate: {axis: [0, 0, 1], angle: -90}\n"
     "    children:\n"
-    "      - {name: hand, shape: sphere, translate: [0, 2, 0], rotate: {axis: [1, 0, 0], angle: 90}, scale: 0.3}\n";
+    "      - {name: hand, shape: sphere, translate: [0, 2, 0], rotate: {axis: [1, 0, 0], angle: "
+    "90}, scale: 0.3}\n";
 
 }  // namespace
 
@@ -62,7 +63,8 @@ TEST_CASE("render defaults to out/<scene name>.png", "[cli]") {
 
 TEST_CASE("A bad scene exits 2 with located errors and writes nothing", "[cli][errors]") {
   quatray::test::TempDir dir;
-  const std::string scene = dir.write("bad.yaml", "camera: {}\nnodes:\n  - {name: a, rotate: {axis: [0, 0, 0], angle: 5}}\n");
+  const std::string scene = dir.write(
+      "bad.yaml", "camera: {}\nnodes:\n  - {name: a, rotate: {axis: [0, 0, 0], angle: 5}}\n");
   const Run r = quatray_cli("render " + scene + " -o " + dir.file("bad.png"), dir);
   CHECK(r.status == 2);
   CHECK(r.err.rfind(scene + ":3:30: error: rotation axis in rotate of node \"a\" is zero", 0) == 0);
@@ -113,23 +115,79 @@ TEST_CASE("explain prints each node's rotations in a fixed layout", "[cli][expla
   const std::string scene = dir.write("s.yaml", kGoodScene);
   const Run r = quatray_cli("explain " + scene, dir);
   CHECK(r.status == 0);
-  // hand: local 90° about X; world = q_arm q_hand; position = arm's (1,0,0) + R_z(−90)(0,2,0) = (3, 0, 0).
+  // hand: local 90° about X; world = q_arm q_hand; position = arm's (1,0,0) + R_z(−90)(0,2,0) = (3,
+  // 0, 0).
   const std::string expected =
       "arm\n"
       "  local q = [0.707107, 0.000000, 0.000000, -0.707107]\n"
       "  local axis = [0.000000, 0.000000, -1.000000] angle = 90.000000\n"
-      "  local matrix = [[0.000000, 1.000000, 0.000000], [-1.000000, 0.000000, 0.000000], [0.000000, 0.000000, 1.000000]]\n"
+      "  local matrix = [[0.000000, 1.000000, 0.000000], [-1.000000, 0.000000, 0.000000], "
+      "[0.000000, 0.000000, 1.000000]]\n"
       "  world q = [0.707107, 0.000000, 0.000000, -0.707107]\n"
       "  world axis = [0.000000, 0.000000, -1.000000] angle = 90.000000\n"
-      "  world matrix = [[0.000000, 1.000000, 0.000000], [-1.000000, 0.000000, 0.000000], [0.000000, 0.000000, 1.000000]]\n"
+      "  world matrix = [[0.000000, 1.000000, 0.000000], [-1.000000, 0.000000, 0.000000], "
+      "[0.000000, 0.000000, 1.000000]]\n"
       "  world position = [1.000000, 0.000000, 0.000000]\n"
       "hand\n"
       "  local q = [0.707107, 0.707107, 0.000000, 0.000000]\n"
       "  local axis = [1.000000, 0.000000, 0.000000] angle = 90.000000\n"
-      "  local matrix = [[1.000000, 0.000000, 0.000000], [0.000000, 0.000000, -1.000000], [0.000000, 1.000000, 0.000000]]\n"
+      "  local matrix = [[1.000000, 0.000000, 0.000000], [0.000000, 0.000000, -1.000000], "
+      "[0.000000, 1.000000, 0.000000]]\n"
       "  world q = [0.500000, 0.500000, -0.500000, -0.500000]\n"
       "  world axis = [0.577350, -0.577350, -0.577350] angle = 120.000000\n"
-      "  world matrix = [[0.000000, 0.000000, -1.000000], [-1.000000, 0.000000, 0.000000], [0.000000, 1.000000, 0.000000]]\n"
+      "  world matrix = [[0.000000, 0.000000, -1.000000], [-1.000000, 0.000000, 0.000000], "
+      "[0.000000, 1.000000, 0.000000]]\n"
       "  world position = [3.000000, 0.000000, 0.000000]\n";
   CHECK(r.out == expected);
+}
+
+TEST_CASE("Each kind of bad scene: exit 2, the located message first, no image", "[cli][errors]") {
+  struct Case {
+    const char* what;
+    const char* yaml;
+    const char* first_line;  ///< after "FILE:"
+  };
+  const Case cases[] = {
+      {"unknown key", "camera: {}\nnodes:\n  - {name: arm, rotaton: {axis: [0, 0, 1], angle: 5}}\n",
+       "3:17: error: unknown key \"rotaton\" in node \"arm\" (did you mean \"rotate\"?)"},
+      {"wrong type", "camera: {fov: [40]}\nnodes: []\n",
+       "1:15: error: \"fov\" in camera must be a number, got a list"},
+      {"zero axis", "camera: {}\nnodes:\n  - {name: a, rotate: {axis: [0, 0, 0], angle: 5}}\n",
+       "3:30: error: rotation axis in rotate of node \"a\" is zero"},
+      {"zero quaternion",
+       "camera: {}\nnodes:\n  - {name: q, rotate: {quaternion: {w: 0, x: 0, y: 0, z: 0}}}\n",
+       "3:36: error: quaternion in rotate of node \"q\" is zero"},
+      {"non-finite quaternion",
+       "camera: {}\nnodes:\n  - {name: q, rotate: {quaternion: [.inf, 0, 0, 0]}}\n",
+       "3:37: error: \"quaternion\" in rotate of node \"q\" [w, x, y, z][0] must be a finite "
+       "number, got \".inf\""},
+      {"non-orthonormal matrix",
+       "camera: {}\nnodes:\n  - {name: m, rotate: {matrix: [[1, 0, 0], [0, 1, 0], [0, 0.5, 1]]}}\n",
+       "3:32: error: matrix in rotate of node \"m\" is not a rotation: its columns are not "
+       "orthonormal (within 1e-4)"},
+      {"reflecting matrix",
+       "camera: {}\nnodes:\n  - {name: m, rotate: {matrix: [[1, 0, 0], [0, 1, 0], [0, 0, -1]]}}\n",
+       "3:32: error: matrix in rotate of node \"m\" is not a rotation: its determinant is -1 (a "
+       "reflection) (within 1e-4)"},
+      {"unknown shape", "camera: {}\nnodes:\n  - {name: b, shape: spere}\n",
+       "3:22: error: unknown shape \"spere\" in node \"b\" (did you mean \"sphere\"?)"},
+      {"unknown material", "camera: {}\nnodes:\n  - {name: b, shape: sphere, material: golf}\n",
+       "3:40: error: unknown material \"golf\" in node \"b\""},
+      {"duplicate name", "camera: {}\nnodes:\n  - {name: twin}\n  - {name: twin}\n",
+       "4:12: error: duplicate node name \"twin\""},
+      {"missing mesh", "camera: {}\nshapes: {m: {type: mesh, file: gone.obj}}\nnodes: []\n",
+       "2:32: error: mesh file \"gone.obj\" of shape \"m\" not found"},
+      {"format 2", "format: 2\ncamera: {}\nnodes: []\n",
+       "1:9: error: unsupported \"format\" 2 (this quatray reads format 1)"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.what);
+    quatray::test::TempDir dir;
+    const std::string scene = dir.write("bad.yaml", c.yaml);
+    const Run r = quatray_cli("render " + scene + " -o " + dir.file("bad.png"), dir);
+    CHECK(r.status == 2);
+    CHECK(r.err.rfind(scene + ":" + c.first_line, 0) == 0);
+    CHECK_FALSE(std::filesystem::exists(dir.file("bad.png")));
+    CHECK_FALSE(std::filesystem::exists("out/bad.png"));
+  }
 }

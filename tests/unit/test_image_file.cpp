@@ -12,7 +12,8 @@ namespace {
 Image gradient(int w, int h, float alpha) {
   Image img{w, h, std::vector<glm::vec4>(static_cast<std::size_t>(w) * h)};
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) img.at(x, y) = glm::vec4(x / float(w - 1) * alpha, 0.5f * alpha, 0.0f, alpha);
+    for (int x = 0; x < w; ++x)
+      img.at(x, y) = glm::vec4(x / float(w - 1) * alpha, 0.5f * alpha, 0.0f, alpha);
   return img;
 }
 
@@ -58,9 +59,9 @@ TEST_CASE("PNG with alpha stores the unassociated colour", "[image][alpha]") {
   CHECK(in->spec().nchannels == 4);
   std::vector<unsigned char> bytes(16 * 4 * 4);
   REQUIRE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, bytes.data()));
-  CHECK(int(bytes[3]) == 128);                                                  // alpha 0.5
-  CHECK(int(bytes[1]) == std::lround(255 * srgb_from_linear(0.5f)));            // 0.25 / 0.5
-  CHECK(int(bytes[15 * 4]) == 255);                                             // 0.5 / 0.5
+  CHECK(int(bytes[3]) == 128);                                        // alpha 0.5
+  CHECK(int(bytes[1]) == std::lround(255 * srgb_from_linear(0.5f)));  // 0.25 / 0.5
+  CHECK(int(bytes[15 * 4]) == 255);                                   // 0.5 / 0.5
 }
 
 TEST_CASE("EXR keeps linear values as half floats", "[image]") {
@@ -89,9 +90,11 @@ TEST_CASE("JPEG and TIFF by extension", "[image]") {
 
 TEST_CASE("Failed writes leave no file behind and say why", "[image][atomic]") {
   test::TempDir dir;
-  CHECK_THROWS_AS(write_image(gradient(4, 4, 1), dir.file("a.unknownformat"), false), ImageWriteError);
+  CHECK_THROWS_AS(write_image(gradient(4, 4, 1), dir.file("a.unknownformat"), false),
+                  ImageWriteError);
   std::filesystem::create_directories(dir.file("ro"));
-  std::filesystem::permissions(dir.file("ro"), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+  std::filesystem::permissions(
+      dir.file("ro"), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
   if (::access(dir.file("ro").c_str(), W_OK) != 0) {  // root may write anywhere
     CHECK_THROWS_AS(write_image(gradient(4, 4, 1), dir.file("ro/a.png"), false), ImageWriteError);
   }
@@ -119,6 +122,7 @@ TEST_CASE("A successful write replaces the old file and leaves no temporary", "[
   read_back(path, spec);
   CHECK(spec.width == 8);
   std::size_t files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir.file(""))) files += 1, (void)entry;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.file("")))
+    files += 1, (void)entry;
   CHECK(files == 1);
 }

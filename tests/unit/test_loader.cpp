@@ -68,7 +68,8 @@ nodes: []
 }
 
 TEST_CASE("A plain background colour and a number for ambient; lights: [] means none", "[loader]") {
-  const Scene s = load("background: [0.2, 0.3, 0.4]\nambient: 0.25\nlights: []\ncamera: {}\nnodes: []\n");
+  const Scene s =
+      load("background: [0.2, 0.3, 0.4]\nambient: 0.25\nlights: []\ncamera: {}\nnodes: []\n");
   CHECK(s.background.top == Color(0.2, 0.3, 0.4));
   CHECK(s.background.bottom == Color(0.2, 0.3, 0.4));
   CHECK(s.ambient == Color(0.25));
@@ -135,7 +136,8 @@ TEST_CASE("Unnamed nodes are named by their path", "[loader]") {
   CHECK(s.nodes[4].parent == 2);
 }
 
-TEST_CASE("All rotation forms give the same world transform as their equivalents", "[loader][forms]") {
+TEST_CASE("All rotation forms give the same world transform as their equivalents",
+          "[loader][forms]") {
   const Scene s = load(R"(
 camera: {}
 nodes:
@@ -152,7 +154,8 @@ nodes:
   for (std::size_t n = 1; n < s.nodes.size(); ++n) {
     INFO(s.nodes[n].name);
     CHECK(same_rotation(s.nodes[n].local.rotation, s.nodes[0].local.rotation, 1e-12));
-    for (int c = 0; c < 4; ++c) CHECK(near(Vec3(posed[n].world_from_local[c]), Vec3(reference[c]), 1e-12));
+    for (int c = 0; c < 4; ++c)
+      CHECK(near(Vec3(posed[n].world_from_local[c]), Vec3(reference[c]), 1e-12));
   }
 }
 
@@ -164,7 +167,8 @@ nodes:
   - {name: xyz, rotate: {euler: [90, 90, 0]}}
   - {name: zyx, rotate: {euler: [90, 90, 0], order: ZYX}}
 )");
-  const Quat x90 = quat_from_axis_angle({1, 0, 0}, kPi / 2), y90 = quat_from_axis_angle({0, 1, 0}, kPi / 2);
+  const Quat x90 = quat_from_axis_angle({1, 0, 0}, kPi / 2),
+             y90 = quat_from_axis_angle({0, 1, 0}, kPi / 2);
   CHECK(same_rotation(test::node_named(s, "ab").local.rotation, y90 * x90));
   CHECK(same_rotation(test::node_named(s, "xyz").local.rotation, y90 * x90));
   CHECK(same_rotation(test::node_named(s, "zyx").local.rotation, x90 * y90));
@@ -185,8 +189,8 @@ nodes:
   const int child = test::index_named(s, "child");
   // The child's origin: (1,0,0) scaled by 2 → (2,0,0), turned 90° about z → (0,2,0), + (1,0,0).
   CHECK(near(Vec3(posed[child].world_from_local[3]), Vec3(1, 2, 0), 1e-12));
-  CHECK(same_rotation(posed[child].world_rotation,
-                      quat_from_axis_angle({0, 0, 1}, kPi / 2) * quat_from_axis_angle({1, 0, 0}, kPi / 2)));
+  CHECK(same_rotation(posed[child].world_rotation, quat_from_axis_angle({0, 0, 1}, kPi / 2) *
+                                                       quat_from_axis_angle({1, 0, 0}, kPi / 2)));
   // The child's local z axis (scale 3), turned 90° about x → −y·3, scaled 2, turned about z → +x·6.
   CHECK(near(transform_vector(posed[child].world_from_local, {0, 0, 1}), Vec3(6, 0, 0), 1e-12));
 }
@@ -216,7 +220,9 @@ nodes:
 TEST_CASE("Mesh files resolve against the scene's folder", "[loader][mesh]") {
   test::TempDir dir;
   dir.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  const std::string path = dir.write("scene.yaml", "camera: {}\nshapes: {tri: {type: mesh, file: tri.obj}}\nnodes: [{shape: tri}]\n");
+  const std::string path =
+      dir.write("scene.yaml",
+                "camera: {}\nshapes: {tri: {type: mesh, file: tri.obj}}\nnodes: [{shape: tri}]\n");
   const Scene s = load_scene(path);
   CHECK(s.shapes[s.nodes[0].shape].file == dir.file("tri.obj"));
 }

@@ -15,7 +15,8 @@ std::string first_error(const std::string& yaml) {
 }  // namespace
 
 TEST_CASE("Unknown keys are errors with the closest known key suggested", "[errors]") {
-  CHECK(first_error("camera: {}\nnodes:\n  - name: arm\n    rotaton: {axis: [0, 0, 1], angle: 5}\n") ==
+  CHECK(first_error(
+            "camera: {}\nnodes:\n  - name: arm\n    rotaton: {axis: [0, 0, 1], angle: 5}\n") ==
         "test.yaml:4:5: error: unknown key \"rotaton\" in node \"arm\" (did you mean \"rotate\"?)");
   CHECK(first_error("camera: {fvo: 30}\nnodes: []\n") ==
         "test.yaml:1:10: error: unknown key \"fvo\" in camera (did you mean \"fov\"?)");
@@ -37,7 +38,8 @@ TEST_CASE("Wrong types name the key and what was found", "[errors]") {
   CHECK(first_error("camera: {fov: \"30\"}\nnodes: []\n") ==
         "test.yaml:1:15: error: \"fov\" in camera must be a number, got \"30\"");
   CHECK(first_error("output: {width: 12.5}\ncamera: {}\nnodes: []\n") ==
-        "test.yaml:1:17: error: \"width\" in output must be a whole number from 1 to 32768, got \"12.5\"");
+        "test.yaml:1:17: error: \"width\" in output must be a whole number from 1 to 32768, got "
+        "\"12.5\"");
   CHECK(first_error("camera: {}\nnodes: {}\n") ==
         "test.yaml:2:8: error: nodes must be a list, got a mapping");
   CHECK(first_error("camera: {}\nnodes: []\nmaterials: {m: {color: [1, 0]}}\n") ==
@@ -52,59 +54,77 @@ TEST_CASE("Zero axes and zero or non-finite quaternions are errors", "[errors][r
   CHECK(first_error("camera: {}\nnodes:\n  - {name: q, rotate: {quaternion: [1, .nan, 0, 0]}}\n") ==
         "test.yaml:3:40: error: \"quaternion\" in rotate of node \"q\" [w, x, y, z][1] must be a "
         "finite number, got \".nan\"");
-  CHECK(first_error("camera: {}\nnodes:\n  - {name: q, rotate: {quaternion: [1, 1e999, 0, 0]}}\n") ==
-        "test.yaml:3:40: error: \"quaternion\" in rotate of node \"q\" [w, x, y, z][1] must be a "
-        "finite number, got \"1e999\"");
+  CHECK(
+      first_error("camera: {}\nnodes:\n  - {name: q, rotate: {quaternion: [1, 1e999, 0, 0]}}\n") ==
+      "test.yaml:3:40: error: \"quaternion\" in rotate of node \"q\" [w, x, y, z][1] must be a "
+      "finite number, got \"1e999\"");
 }
 
 TEST_CASE("Matrices must be proper rotations within 1e-4", "[errors][rotation]") {
-  CHECK(first_error("camera: {}\nnodes:\n  - name: m\n    rotate: {matrix: [[2, 0, 0], [0, 1, 0], [0, 0, 1]]}\n") ==
-        "test.yaml:4:22: error: matrix in rotate of node \"m\" is not a rotation: its columns are not "
+  CHECK(first_error("camera: {}\nnodes:\n  - name: m\n    rotate: {matrix: [[2, 0, 0], [0, 1, 0], "
+                    "[0, 0, 1]]}\n") ==
+        "test.yaml:4:22: error: matrix in rotate of node \"m\" is not a rotation: its columns are "
+        "not "
         "orthonormal (within 1e-4)");
-  CHECK(first_error("camera: {}\nnodes:\n  - name: m\n    rotate: {matrix: [[-1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n") ==
-        "test.yaml:4:22: error: matrix in rotate of node \"m\" is not a rotation: its determinant is "
-        "-1 (a reflection) (within 1e-4)");
-  CHECK(errors_of("camera: {}\nnodes:\n  - rotate: {matrix: [[1, 0.00005, 0], [0, 1, 0], [0, 0, 1]]}\n").empty());
+  CHECK(
+      first_error("camera: {}\nnodes:\n  - name: m\n    rotate: {matrix: [[-1, 0, 0], [0, 1, 0], "
+                  "[0, 0, 1]]}\n") ==
+      "test.yaml:4:22: error: matrix in rotate of node \"m\" is not a rotation: its determinant is "
+      "-1 (a reflection) (within 1e-4)");
+  CHECK(errors_of(
+            "camera: {}\nnodes:\n  - rotate: {matrix: [[1, 0.00005, 0], [0, 1, 0], [0, 0, 1]]}\n")
+            .empty());
 }
 
 TEST_CASE("Rotation forms must be one per mapping and complete", "[errors][rotation]") {
   CHECK(first_error("camera: {}\nnodes:\n  - {name: a, rotate: {axis: [0, 1, 0]}}\n") ==
         "test.yaml:3:23: error: rotate of node \"a\" gives an axis but no \"angle\" (degrees)");
-  CHECK(first_error("camera: {}\nnodes:\n  - {name: a, rotate: {euler: [0, 1, 0], quaternion: [1, 0, 0, 0]}}\n") ==
+  CHECK(first_error("camera: {}\nnodes:\n  - {name: a, rotate: {euler: [0, 1, 0], quaternion: [1, "
+                    "0, 0, 0]}}\n") ==
         "test.yaml:3:23: error: rotate of node \"a\" gives both euler and quaternion; to compose "
         "rotations write a list [first, second]");
-  CHECK(first_error("camera: {}\nnodes:\n  - {name: a, rotate: {euler: [0, 1, 0], order: XYX}}\n") ==
-        "test.yaml:3:49: error: \"order\" in rotate of node \"a\" must be one of XYZ, XZY, YXZ, YZX, "
-        "ZXY, ZYX, got \"XYX\" (did you mean \"XYZ\"?)");
+  CHECK(
+      first_error("camera: {}\nnodes:\n  - {name: a, rotate: {euler: [0, 1, 0], order: XYX}}\n") ==
+      "test.yaml:3:49: error: \"order\" in rotate of node \"a\" must be one of XYZ, XZY, YXZ, YZX, "
+      "ZXY, ZYX, got \"XYX\" (did you mean \"XYZ\"?)");
 }
 
 TEST_CASE("Unknown shapes and materials name the node", "[errors][names]") {
-  CHECK(first_error("camera: {}\nnodes:\n  - {name: ball, shape: sphre}\n") ==
-        "test.yaml:3:25: error: unknown shape \"sphre\" in node \"ball\" (did you mean \"sphere\"?)");
+  CHECK(
+      first_error("camera: {}\nnodes:\n  - {name: ball, shape: sphre}\n") ==
+      "test.yaml:3:25: error: unknown shape \"sphre\" in node \"ball\" (did you mean \"sphere\"?)");
   CHECK(first_error("camera: {}\nnodes:\n  - {name: ball, shape: sphere, material: gold}\n") ==
         "test.yaml:3:43: error: unknown material \"gold\" in node \"ball\"");
 }
 
-TEST_CASE("A repeated node name is reported at its second occurrence, with a note", "[errors][names]") {
-  const auto errors = errors_of("camera: {}\nnodes:\n  - {name: arm}\n  - children:\n      - {name: arm}\n");
+TEST_CASE("A repeated node name is reported at its second occurrence, with a note",
+          "[errors][names]") {
+  const auto errors =
+      errors_of("camera: {}\nnodes:\n  - {name: arm}\n  - children:\n      - {name: arm}\n");
   REQUIRE(errors.size() == 2);
   CHECK(errors[0] == "test.yaml:5:16: error: duplicate node name \"arm\"");
   CHECK(errors[1] == "test.yaml:3:12: note: node \"arm\" is first defined here");
 }
 
 TEST_CASE("Missing mesh files, format other than 1, missing camera or nodes", "[errors]") {
-  CHECK(first_error("camera: {}\nshapes:\n  bunny: {type: mesh, file: nowhere/bunny.obj}\nnodes: []\n")
-            .rfind("test.yaml:3:29: error: mesh file \"nowhere/bunny.obj\" of shape \"bunny\" not found", 0) == 0);
+  CHECK(
+      first_error(
+          "camera: {}\nshapes:\n  bunny: {type: mesh, file: nowhere/bunny.obj}\nnodes: []\n")
+          .rfind(
+              "test.yaml:3:29: error: mesh file \"nowhere/bunny.obj\" of shape \"bunny\" not found",
+              0) == 0);
   CHECK(first_error("format: 2\ncamera: {}\nnodes: []\n") ==
         "test.yaml:1:9: error: unsupported \"format\" 2 (this quatray reads format 1)");
-  CHECK(first_error("nodes: []\n") == "test.yaml:1:1: error: the scene has no \"camera\" (it is required)");
-  CHECK(first_error("camera: {}\n") == "test.yaml:1:1: error: the scene has no \"nodes\" (it is required)");
+  CHECK(first_error("nodes: []\n") ==
+        "test.yaml:1:1: error: the scene has no \"camera\" (it is required)");
+  CHECK(first_error("camera: {}\n") ==
+        "test.yaml:1:1: error: the scene has no \"nodes\" (it is required)");
   CHECK(first_error("") == "test.yaml:1:1: error: the scene file is empty");
 }
 
 TEST_CASE("Errors come in file order, all of them", "[errors]") {
-  const auto errors = errors_of(
-      "camera: {fov: 0}\nnodes:\n  - {name: a, shape: nope}\n  - {name: b, scale: 0}\n");
+  const auto errors =
+      errors_of("camera: {fov: 0}\nnodes:\n  - {name: a, shape: nope}\n  - {name: b, scale: 0}\n");
   REQUIRE(errors.size() == 3);
   CHECK(errors[0].rfind("test.yaml:1:15: error: \"fov\" in camera", 0) == 0);
   CHECK(errors[1].rfind("test.yaml:3:22: error: unknown shape \"nope\"", 0) == 0);
@@ -114,14 +134,17 @@ TEST_CASE("Errors come in file order, all of them", "[errors]") {
 TEST_CASE("YAML syntax errors carry libyaml's position and words", "[errors][syntax]") {
   const auto errors = errors_of("camera: {position: [0, 0, 1}\nnodes: []\n");
   REQUIRE(errors.size() == 1);  // and no follow-on complaints about what could not be read
-  CHECK(errors[0] == "test.yaml:1:28: error: YAML syntax: while parsing a flow sequence: did not "
-                     "find expected ',' or ']'");
-  CHECK(first_error("camera: {}\nnodes: []\n---\ncamera: {}\n").rfind("test.yaml:3:1: error: a scene file holds one YAML document", 0) == 0);
+  CHECK(errors[0] ==
+        "test.yaml:1:28: error: YAML syntax: while parsing a flow sequence: did not "
+        "find expected ',' or ']'");
+  CHECK(first_error("camera: {}\nnodes: []\n---\ncamera: {}\n")
+            .rfind("test.yaml:3:1: error: a scene file holds one YAML document", 0) == 0);
 }
 
 TEST_CASE("Shape size keys are checked against the shape's type", "[errors][shapes]") {
-  CHECK(first_error("camera: {}\nshapes:\n  s: {type: sphere, major: 2}\nnodes: []\n") ==
-        "test.yaml:3:21: error: key \"major\" does not apply to shape \"s\" (a sphere takes radius)");
+  CHECK(
+      first_error("camera: {}\nshapes:\n  s: {type: sphere, major: 2}\nnodes: []\n") ==
+      "test.yaml:3:21: error: key \"major\" does not apply to shape \"s\" (a sphere takes radius)");
   CHECK(first_error("camera: {}\nshapes:\n  s: {radius: 2}\nnodes: []\n") ==
         "test.yaml:3:3: error: shape \"s\" needs a \"type\"");
   CHECK(first_error("camera: {}\nshapes:\n  s: {type: sphere, radius: -1}\nnodes: []\n") ==

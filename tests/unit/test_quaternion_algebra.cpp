@@ -15,7 +15,9 @@ const Quat i = quat_wxyz(0, 1, 0, 0);
 const Quat j = quat_wxyz(0, 0, 1, 0);
 const Quat k = quat_wxyz(0, 0, 0, 1);
 
-Vec3 vec(const Quat& q) { return {q.x, q.y, q.z}; }
+Vec3 vec(const Quat& q) {
+  return {q.x, q.y, q.z};
+}
 
 /// Rodrigues' rotation formula: v turned about unit u by θ.
 Vec3 rodrigues(const Vec3& u, const Vec3& v, double theta) {
@@ -23,7 +25,9 @@ Vec3 rodrigues(const Vec3& u, const Vec3& v, double theta) {
          u * glm::dot(u, v) * (1 - std::cos(theta));
 }
 
-glm::dvec4 column(const Quat& q) { return {q.w, q.x, q.y, q.z}; }
+glm::dvec4 column(const Quat& q) {
+  return {q.w, q.x, q.y, q.z};
+}
 }  // namespace
 
 TEST_CASE("GLM's constructor is (w, x, y, z) while it stores x, y, z, w", "[algebra][glm]") {
@@ -118,7 +122,8 @@ TEST_CASE("A quaternion is a pair of complex numbers z1 + z2 j", "[algebra]") {
     const C z1(p.w, p.x), z2(p.y, p.z), w1(q.w, q.x), w2(q.y, q.z);
     const C first = z1 * w1 - z2 * std::conj(w2);
     const C second = z1 * w2 + z2 * std::conj(w1);
-    REQUIRE(near(p * q, quat_wxyz(first.real(), first.imag(), second.real(), second.imag()), 1e-11));
+    REQUIRE(
+        near(p * q, quat_wxyz(first.real(), first.imag(), second.real(), second.imag()), 1e-11));
   }
 }
 
@@ -130,13 +135,15 @@ TEST_CASE("e^{Uφ} = cos φ + U sin φ for a unit pure quaternion U (U² = −1)
     const double phi = angle(rng);
     const Quat U = quat_wxyz(0, u.x, u.y, u.z);
     REQUIRE(near(U * U, -one, 1e-12));
-    const Quat expected = quat_wxyz(std::cos(phi), u.x * std::sin(phi), u.y * std::sin(phi), u.z * std::sin(phi));
+    const Quat expected =
+        quat_wxyz(std::cos(phi), u.x * std::sin(phi), u.y * std::sin(phi), u.z * std::sin(phi));
     REQUIRE(near(glm::exp(U * phi), expected, 1e-9));
     REQUIRE(near(quat_from_axis_angle(u, 2 * phi), expected, 1e-12));
   }
 }
 
-TEST_CASE("The sandwich e^{Uφ} V e^{−Uφ} turns V about U by 2φ (Rodrigues)", "[algebra][property]") {
+TEST_CASE("The sandwich e^{Uφ} V e^{−Uφ} turns V about U by 2φ (Rodrigues)",
+          "[algebra][property]") {
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> angle(-kPi, kPi);
   std::uniform_real_distribution<double> length(0.1, 10);
@@ -144,7 +151,8 @@ TEST_CASE("The sandwich e^{Uφ} V e^{−Uφ} turns V about U by 2φ (Rodrigues)"
     const Vec3 u = test::random_unit(rng);
     const Vec3 v = test::random_unit(rng) * length(rng);
     const double phi = angle(rng);
-    const Quat q = quat_wxyz(std::cos(phi), u.x * std::sin(phi), u.y * std::sin(phi), u.z * std::sin(phi));
+    const Quat q =
+        quat_wxyz(std::cos(phi), u.x * std::sin(phi), u.y * std::sin(phi), u.z * std::sin(phi));
     const Vec3 turned = sandwich(q, v);
     REQUIRE(near(turned, rodrigues(u, v, 2 * phi), 1e-11 * glm::length(v)));
     // GLM's q * v is the same rotation, and the 3x3 matrix agrees.

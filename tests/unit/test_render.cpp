@@ -16,27 +16,36 @@ std::string ortho_scene(const std::string& nodes, const std::string& extra = "")
          "camera: {position: [0, 0, 10], projection: orthographic, height: 4}\n" +
          extra + "nodes:\n" + nodes;
 }
-int px(double world_x) { return static_cast<int>((world_x + 2) / 4 * 64); }
-int py(double world_y) { return static_cast<int>((2 - world_y) / 4 * 64); }
+int px(double world_x) {
+  return static_cast<int>((world_x + 2) / 4 * 64);
+}
+int py(double world_y) {
+  return static_cast<int>((2 - world_y) / 4 * 64);
+}
 }  // namespace
 
 TEST_CASE("An arrow along +Y turned −90° about Z points to the image's right", "[render]") {
   const Image up = render_scene(ortho_scene("  - {shape: arrow, scale: 1.5}\n"));
   CHECK(covered(up, px(0), py(1.2)));
   CHECK_FALSE(covered(up, px(1.2), py(0)));
-  const Image turned = render_scene(ortho_scene("  - {shape: arrow, scale: 1.5, rotate: {axis: [0, 0, 1], angle: -90}}\n"));
-  CHECK(covered(turned, px(1.2), py(0)));   // tip region, right of centre
-  CHECK(covered(turned, px(0.3), py(0)));   // shaft
+  const Image turned = render_scene(
+      ortho_scene("  - {shape: arrow, scale: 1.5, rotate: {axis: [0, 0, 1], angle: -90}}\n"));
+  CHECK(covered(turned, px(1.2), py(0)));  // tip region, right of centre
+  CHECK(covered(turned, px(0.3), py(0)));  // shaft
   CHECK_FALSE(covered(turned, px(-0.5), py(0)));
   CHECK_FALSE(covered(turned, px(0), py(1.2)));
   CHECK_FALSE(covered(turned, px(0), py(-1.2)));
 }
 
-TEST_CASE("A parent rotating by A with a child rotating by B equals one node turned B then A", "[render][hierarchy]") {
+TEST_CASE("A parent rotating by A with a child rotating by B equals one node turned B then A",
+          "[render][hierarchy]") {
   const std::string a = "{axis: [1, 1, 0], angle: 50}", b = "{axis: [0, 0, 1], angle: 70}";
-  const std::string extra = "materials: {c: {pattern: checker, scale: 2, color2: [0.1, 0.2, 0.9]}}\n";
-  const Image nested = render_scene(ortho_scene(
-      "  - {rotate: " + a + ", children: [{shape: box, material: c, rotate: " + b + ", scale: 2}]}\n", extra));
+  const std::string extra =
+      "materials: {c: {pattern: checker, scale: 2, color2: [0.1, 0.2, 0.9]}}\n";
+  const Image nested = render_scene(
+      ortho_scene("  - {rotate: " + a + ", children: [{shape: box, material: c, rotate: " + b +
+                      ", scale: 2}]}\n",
+                  extra));
   const Image single = render_scene(ortho_scene(
       "  - {shape: box, material: c, rotate: [" + b + ", " + a + "], scale: 2}\n", extra));
   int differing = 0;
@@ -55,14 +64,18 @@ TEST_CASE("A parent rotating by A with a child rotating by B equals one node tur
 TEST_CASE("Patterns live in object space and turn with the object", "[render][pattern]") {
   // Stripes along x on a plane facing the camera: columns alternate, rows do not.
   const std::string extra =
-      "ambient: 1\nlights: []\nmaterials: {s: {pattern: stripes, scale: 1, color: [1, 1, 1], color2: [0, 0, 0], diffuse: 0}}\n";
-  const Image flat = render_scene(ortho_scene("  - {shape: plane, material: s, rotate: {axis: [1, 0, 0], angle: 90}}\n", extra));
+      "ambient: 1\nlights: []\nmaterials: {s: {pattern: stripes, scale: 1, color: [1, 1, 1], "
+      "color2: [0, 0, 0], diffuse: 0}}\n";
+  const Image flat = render_scene(ortho_scene(
+      "  - {shape: plane, material: s, rotate: {axis: [1, 0, 0], angle: 90}}\n", extra));
   CHECK(flat.at(px(0.5), py(0.5)).r > 0.9f);   // floor(0.5) = 0: colour
   CHECK(flat.at(px(-0.5), py(0.5)).r < 0.1f);  // floor(-0.5) = −1: colour2
   CHECK(flat.at(px(0.5), py(-0.5)).r > 0.9f);
   // Turned 90° about the view axis, the stripes run across instead.
-  const Image turned = render_scene(ortho_scene(
-      "  - {shape: plane, material: s, rotate: [{axis: [1, 0, 0], angle: 90}, {axis: [0, 0, 1], angle: 90}]}\n", extra));
+  const Image turned =
+      render_scene(ortho_scene("  - {shape: plane, material: s, rotate: [{axis: [1, 0, 0], angle: "
+                               "90}, {axis: [0, 0, 1], angle: 90}]}\n",
+                               extra));
   // Object x now runs along world y: rows alternate, columns do not.
   CHECK(turned.at(px(0.5), py(0.5)).r > 0.9f);
   CHECK(turned.at(px(-0.5), py(0.5)).r > 0.9f);
@@ -77,8 +90,8 @@ TEST_CASE("Shading normals stay right under non-uniform scale", "[render][normal
       "materials: {w: {color: [1, 1, 1], diffuse: 1}}\n";
   const Image image = render_scene(
       "output: {width: 65, height: 65, samples: 1}\n"
-      "camera: {position: [0, 0, 10], projection: orthographic, height: 4}\n" + extra +
-      "nodes: [{shape: sphere, material: w, scale: [2, 1, 1]}]\n");
+      "camera: {position: [0, 0, 10], projection: orthographic, height: 4}\n" +
+      extra + "nodes: [{shape: sphere, material: w, scale: [2, 1, 1]}]\n");
   // Pixel 48's centre is at x = (48.5 / 65) · 4 − 2 = 0.985.
   const double x = 48.5 / 65 * 4 - 2, z = std::sqrt(1 - x * x / 4);
   const double nz = z / std::sqrt(x * x / 16 + z * z);
@@ -88,21 +101,27 @@ TEST_CASE("Shading normals stay right under non-uniform scale", "[render][normal
 TEST_CASE("Hard shadows: a sphere shades the plane below it", "[render][shadow]") {
   const std::string scene =
       "output: {width: 64, height: 64, samples: 1}\n"
-      "camera: {position: [0, 10, 0], look_at: [0, 0, 0], up: [0, 0, -1], projection: orthographic, height: 8}\n"
+      "camera: {position: [0, 10, 0], look_at: [0, 0, 0], up: [0, 0, -1], projection: "
+      "orthographic, height: 8}\n"
       "ambient: 0.1\nlights: [{type: directional, direction: [0, -1, 0]}]\n"
       "nodes:\n  - {shape: plane}\n  - {shape: sphere, translate: [2, 2, 0], scale: 0.5}\n";
   const Image image = render_scene(scene);
   // World (x, z) → pixel: x right, z down (up is −Z).
-  auto at = [&](double x, double z) { return image.at(static_cast<int>((x + 4) / 8 * 64), static_cast<int>((z + 4) / 8 * 64)); };
+  auto at = [&](double x, double z) {
+    return image.at(static_cast<int>((x + 4) / 8 * 64), static_cast<int>((z + 4) / 8 * 64));
+  };
   CHECK(at(-2, -2).r == Approx(0.8 * (0.1 + 0.9)).margin(1e-3));  // lit: albedo (ambient + diffuse)
   // Light from +x+y: the sphere's shadow falls around the origin, off the sphere's own image.
   const std::string off_axis =
       "output: {width: 64, height: 64, samples: 1}\n"
-      "camera: {position: [0, 10, 0], look_at: [0, 0, 0], up: [0, 0, -1], projection: orthographic, height: 8}\n"
+      "camera: {position: [0, 10, 0], look_at: [0, 0, 0], up: [0, 0, -1], projection: "
+      "orthographic, height: 8}\n"
       "ambient: 0.1\nlights: [{type: directional, direction: [-1, -1, 0]}]\n"
       "nodes:\n  - {shape: plane}\n  - {shape: sphere, translate: [2, 2, 0], scale: 0.5}\n";
   const Image slanted = render_scene(off_axis);
-  auto at2 = [&](double x, double z) { return slanted.at(static_cast<int>((x + 4) / 8 * 64), static_cast<int>((z + 4) / 8 * 64)); };
+  auto at2 = [&](double x, double z) {
+    return slanted.at(static_cast<int>((x + 4) / 8 * 64), static_cast<int>((z + 4) / 8 * 64));
+  };
   CHECK(at2(0.05, 0).r == Approx(0.8 * 0.1).margin(1e-3));  // in the shadow: ambient only
   CHECK(at2(-2, 0).r > 0.4f);
 }
@@ -113,7 +132,8 @@ TEST_CASE("Mirror reflection and the background gradient", "[render][reflect]") 
       "camera: {position: [0, 0, 10], projection: orthographic, height: 4}\n"
       "background: {top: [0, 1, 0], bottom: [0, 0, 1]}\nlights: []\nambient: 0\n"
       "materials: {mirror: {reflect: 1, diffuse: 0}}\n"
-      "nodes: [{shape: plane, material: mirror, scale: 0.2, rotate: {axis: [1, 0, 0], angle: 90}}]\n");
+      "nodes: [{shape: plane, material: mirror, scale: 0.2, rotate: {axis: [1, 0, 0], angle: "
+      "90}}]\n");
   // The mirror faces the camera and sends rays back along +Z, level with the horizon.
   const glm::vec4 mirror = image.at(16, 16);
   CHECK(mirror.g == Approx(0.5).margin(1e-5));
@@ -123,7 +143,8 @@ TEST_CASE("Mirror reflection and the background gradient", "[render][reflect]") 
   CHECK(image.at(0, 31).b == Approx(1 - 0.5 / 32).margin(1e-5));
 }
 
-TEST_CASE("Alpha: background pixels get alpha 0, covered pixels 1, edges between", "[render][alpha]") {
+TEST_CASE("Alpha: background pixels get alpha 0, covered pixels 1, edges between",
+          "[render][alpha]") {
   const Image image = render_scene(
       "output: {width: 32, height: 32, samples: 16, alpha: true}\n"
       "camera: {position: [0, 0, 10], projection: orthographic, height: 4}\n"
@@ -152,10 +173,12 @@ nodes:
   const Image one = render_scene(scene, 1);
   const Image two = render_scene(scene, 2);
   REQUIRE(one.pixels.size() == two.pixels.size());
-  CHECK(std::memcmp(one.pixels.data(), two.pixels.data(), one.pixels.size() * sizeof(glm::vec4)) == 0);
+  CHECK(std::memcmp(one.pixels.data(), two.pixels.data(), one.pixels.size() * sizeof(glm::vec4)) ==
+        0);
 }
 
-TEST_CASE("Samples: one at the pixel centre, else stratified in 2D and in each axis", "[render][sampler]") {
+TEST_CASE("Samples: one at the pixel centre, else stratified in 2D and in each axis",
+          "[render][sampler]") {
   CHECK(sample_offset(3, 7, 0, 1, 0) == glm::dvec2(0.5, 0.5));
   for (int count : {4, 5, 16, 17}) {
     const int m = static_cast<int>(std::sqrt(count)), n = (count + m - 1) / m;

@@ -67,12 +67,15 @@ TEST_CASE("Matrix to quaternion and back round-trips for random rotations", "[fo
 
 TEST_CASE("Improper and non-orthonormal matrices are told apart", "[forms]") {
   CHECK_FALSE(rotation_matrix_problem(Mat3(1.0)).has_value());
-  const auto reflection = rotation_matrix_problem(mat3_from_rows({{{-1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}));
+  const auto reflection =
+      rotation_matrix_problem(mat3_from_rows({{{-1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}));
   REQUIRE(reflection.has_value());
   CHECK(std::string(*reflection).find("determinant") != std::string::npos);
   CHECK(rotation_matrix_problem(mat3_from_rows({{{2, 0, 0}, {0, 1, 0}, {0, 0, 1}}})).has_value());
-  CHECK(rotation_matrix_problem(mat3_from_rows({{{1, 0.001, 0}, {0, 1, 0}, {0, 0, 1}}})).has_value());
-  CHECK_FALSE(rotation_matrix_problem(mat3_from_rows({{{1, 0.00001, 0}, {0, 1, 0}, {0, 0, 1}}})).has_value());
+  CHECK(
+      rotation_matrix_problem(mat3_from_rows({{{1, 0.001, 0}, {0, 1, 0}, {0, 0, 1}}})).has_value());
+  CHECK_FALSE(rotation_matrix_problem(mat3_from_rows({{{1, 0.00001, 0}, {0, 1, 0}, {0, 0, 1}}}))
+                  .has_value());
 }
 
 TEST_CASE("axis_angle reads q itself: −q gives 360° − θ about the opposite axis", "[forms]") {
