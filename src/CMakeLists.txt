@@ -1,12 +1,12 @@
 # One static library per stage; each links only the stages upstream of it, so an
 # include that points the wrong way fails to link.
-add_library(quatray_math STATIC math/rotation.cpp math/transform.cpp)
+add_library(quatray_math STATIC math/rotation.cpp math/transform.cpp math/interpolation.cpp)
 target_include_directories(quatray_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatray_math PUBLIC glm::glm)
 
 add_library(quatray_scene STATIC
   scene/diagnostics.cpp scene/yaml_events.cpp scene/value_reader.cpp
-  scene/load_settings.cpp scene/load_library.cpp scene/load_nodes.cpp scene/loader.cpp
+  scene/load_settings.cpp scene/load_library.cpp scene/load_nodes.cpp scene/load_motion.cpp scene/loader.cpp
   scene/pose.cpp)
 target_link_libraries(quatray_scene PUBLIC quatray_math PRIVATE PkgConfig::YAML)
 
@@ -20,11 +20,11 @@ add_library(quatray_render STATIC render/camera.cpp render/sampler.cpp render/sh
   render/renderer.cpp)
 target_link_libraries(quatray_render PUBLIC quatray_accel TBB::tbb)
 
-add_library(quatray_image STATIC image/image_file.cpp)
+add_library(quatray_image STATIC image/image_file.cpp image/gif_writer.cpp image/frame_writer.cpp)
 target_link_libraries(quatray_image PUBLIC quatray_render OpenImageIO::OpenImageIO)
 
-add_library(quatray_cli STATIC cli/options.cpp cli/render_command.cpp cli/explain_command.cpp
-  cli/progress.cpp)
+add_library(quatray_cli STATIC cli/options.cpp cli/render_setup.cpp cli/frame_plan.cpp
+  cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp cli/progress.cpp)
 target_link_libraries(quatray_cli PUBLIC quatray_image CLI11::CLI11)
 target_compile_definitions(quatray_cli PRIVATE QUATRAY_VERSION="${PROJECT_VERSION}")
 

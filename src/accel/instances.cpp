@@ -27,7 +27,7 @@ Prototype build_prototype(const Device& device, const Scene& scene, int shape_in
 }  // namespace
 
 InstancedScene::InstancedScene(const Device& device, const Scene& scene,
-                               const std::vector<PosedNode>& posed)
+                               const std::vector<PosedNode>& posed, bool sequence)
     : device_(device) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<int> prototype_of_shape(scene.shapes.size(), -1);
@@ -38,11 +38,16 @@ InstancedScene::InstancedScene(const Device& device, const Scene& scene,
   }
   prototype_seconds_ = seconds_since(start);
 
+  const auto top_start = std::chrono::steady_clock::now();
   top_ = rtcNewScene(device.handle());
-  rtcSetSceneBuildQuality(top_, RTC_BUILD_QUALITY_MEDIUM);
+  rtcSetSceneBuildQuality(top_, sequence ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_MEDIUM);
+  if (sequence) rtcSetSceneFlags(top_, RTC_SCENE_FLAG_DYNAMIC);
+  std::vector<bool> moves(scene.nodes.size(), false);
   for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
     const Node& node = scene.nodes[i];
+    moves[i] = node.motion >= 0 || (node.parent >= 0 && moves[node.parent]);
     if (node.shape < 0) continue;
+    if (moves[i]) moving_.push_back(static_cast<unsigned>(instances_.size()));
     InstanceInfo info;
     info.node = static_cast<int>(i);
     info.prototype = prototype_of_shape[node.shape];
@@ -55,7 +60,10 @@ InstancedScene::InstancedScene(const Device& device, const Scene& scene,
     rtcAttachGeometryByID(top_, g, id);  // instID in hits is then our index
     rtcReleaseGeometry(g);
   }
-  update(posed);
+  for (unsigned id = 0; id < instances_.size(); ++id)
+    set_transform(id, posed[instances_[id].node].world_from_local);
+  commit_top_level();
+  top_level_seconds_ = seconds_since(top_start);
 }
 
 InstancedScene::~InstancedScene() {
@@ -78,9 +86,12 @@ void InstancedScene::set_transform(unsigned id, const Mat4& world_from_local) {
 }
 
 void InstancedScene::update(const std::vector<PosedNode>& posed) {
+  for (unsigned id : moving_) set_transform(id, posed[instances_[id].node].world_from_local);
+  commit_top_level();
+}
+
+void InstancedScene::commit_top_level() {
   const auto start = std::chrono::steady_clock::now();
-  for (unsigned id = 0; id < instances_.size(); ++id)
-    set_transform(id, posed[instances_[id].node].world_from_local);
   rtcCommitScene(top_);
   device_.check("build the top-level scene");
   top_level_seconds_ = seconds_since(start);

@@ -23,14 +23,19 @@ struct InstanceInfo {
 class InstancedScene {
  public:
   /// Builds a prototype for every shape some node uses and an instance per such node.
+  /// With `sequence`, the top level is built for frequent updates (Embree's dynamic,
+  /// low-quality build), as an animation re-commits it every frame.
   /// Throws SceneError (naming the shape) when a shape's geometry cannot be built.
-  InstancedScene(const Device& device, const Scene& scene, const std::vector<PosedNode>& posed);
+  InstancedScene(const Device& device, const Scene& scene, const std::vector<PosedNode>& posed,
+                 bool sequence = false);
   ~InstancedScene();
   InstancedScene(const InstancedScene&) = delete;
   InstancedScene& operator=(const InstancedScene&) = delete;
 
-  /// Moves every instance to its node's new pose and re-commits the top level.
+  /// Moves the instances that can move (a node or an ancestor has motion) to their
+  /// new poses and re-commits the top level; static instances are left alone.
   void update(const std::vector<PosedNode>& posed);
+  std::size_t moving_count() const { return moving_.size(); }
 
   RTCScene scene() const { return top_; }
   const InstanceInfo& instance(unsigned inst_id) const { return instances_[inst_id]; }
@@ -47,6 +52,7 @@ class InstancedScene {
   RTCScene top_ = nullptr;
   std::vector<Prototype> prototypes_;
   std::vector<InstanceInfo> instances_;
+  std::vector<unsigned> moving_;  ///< ids of instances whose transform depends on time
   double prototype_seconds_ = 0;
   double top_level_seconds_ = 0;
 };

@@ -7,5 +7,6 @@ namespace quatray {
 
 int run_render(const Options& options);
 int run_explain(const Options& options);
+int run_animate(const Options& options);
 
 }  // namespace quatray

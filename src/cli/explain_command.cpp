@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/render_setup.hpp"
 #include "scene/diagnostics.hpp"
 #include "scene/loader.hpp"
 #include "scene/pose.hpp"
@@ -32,9 +33,8 @@ std::string list(T... values) {
   return out + "]";
 }
 
-void print_rotation(const char* frame, const Quat& q) {
+void print_rotation(const char* frame, const Quat& q, const Mat3& m) {
   const AxisAngle aa = axis_angle(q);
-  const Mat3 m = rotation_matrix(q);
   std::printf("  %s q = %s\n", frame, list(q.w, q.x, q.y, q.z).c_str());
   std::printf("  %s axis = %s angle = %s\n", frame, list(aa.axis.x, aa.axis.y, aa.axis.z).c_str(),
               number(degrees_from_radians(aa.radians)).c_str());
@@ -47,12 +47,12 @@ void print_rotation(const char* frame, const Quat& q) {
 int run_explain(const Options& o) {
   try {
     const Scene scene = load_scene(o.scene);
-    const std::vector<PosedNode> posed = pose(scene, o.time);
+    const std::vector<PosedNode> posed = pose(scene, time_for(scene, o));
     for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
       const PosedNode& p = posed[i];
       std::printf("%s\n", scene.nodes[i].name.c_str());
-      print_rotation("local", p.local.rotation);
-      print_rotation("world", p.world_rotation);
+      print_rotation("local", p.local_rotation, p.local_matrix);
+      print_rotation("world", p.world_rotation, rotation_matrix(p.world_rotation));
       const glm::dvec4 origin = p.world_from_local[3];
       std::printf("  world position = %s\n", list(origin.x, origin.y, origin.z).c_str());
     }

@@ -6,6 +6,8 @@ int main(int argc, char** argv) {
   switch (options.command) {
     case quatray::Command::Render:
       return quatray::run_render(options);
+    case quatray::Command::Animate:
+      return quatray::run_animate(options);
     case quatray::Command::Explain:
       return quatray::run_explain(options);
     case quatray::Command::None:

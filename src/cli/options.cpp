@@ -2,30 +2,48 @@
 
 #include <CLI/CLI.hpp>
 
-#include <iostream>
-
 namespace quatray {
 
 namespace {
 
 void add_scene_argument(CLI::App& command, Options& o) {
   command.add_option("SCENE", o.scene, "Scene file (.yaml, .yml or .json)")->required();
-  command.add_option("--time", o.time, "Moment to show, in seconds (default 0)")
-      ->check(CLI::NonNegativeNumber);
 }
 
-void add_render_options(CLI::App& render, Options& o) {
-  render.add_option("-o,--output", o.output,
-                    "Image file; the extension picks the format (png, jpg, tif, exr)");
-  render.add_option("--width", o.width, "Image width in pixels")->check(CLI::Range(1, 32768));
-  render.add_option("--height", o.height, "Image height in pixels")->check(CLI::Range(1, 32768));
-  render.add_option("--samples", o.samples, "Samples per pixel")->check(CLI::Range(1, 65536));
-  render.add_option("--max-depth", o.max_depth, "Reflection bounces")->check(CLI::Range(0, 64));
-  render.add_option("--threads", o.threads, "Worker threads (default: all cores)")
+void add_moment_options(CLI::App& command, Options& o) {
+  auto* time = command.add_option("--time", o.time, "Moment to show, in seconds (default 0)")
+                   ->check(CLI::NonNegativeNumber);
+  command.add_option("--frame", o.frame, "Moment to show as a frame number (time = frame / fps)")
+      ->check(CLI::NonNegativeNumber)
+      ->excludes(time);
+  command.add_option("--fps", o.fps, "Frames per second for --frame (default: the scene's)")
+      ->check(CLI::PositiveNumber);
+}
+
+void add_image_options(CLI::App& command, Options& o) {
+  command.add_option("--width", o.width, "Image width in pixels")->check(CLI::Range(1, 32768));
+  command.add_option("--height", o.height, "Image height in pixels")->check(CLI::Range(1, 32768));
+  command.add_option("--samples", o.samples, "Samples per pixel")->check(CLI::Range(1, 65536));
+  command.add_option("--max-depth", o.max_depth, "Reflection bounces")->check(CLI::Range(0, 64));
+  command.add_option("--threads", o.threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
-  render.add_flag("--alpha,!--no-alpha", o.alpha, "Background pixels transparent (alpha 0)");
-  render.add_option("--isa", o.isa, "Force Embree's code path (sse2, sse4.2, avx, avx2, avx512)")
+  command.add_flag("--alpha,!--no-alpha", o.alpha, "Background pixels transparent (alpha 0)");
+  command.add_option("--isa", o.isa, "Force Embree's code path (sse2, sse4.2, avx, avx2, avx512)")
       ->check(CLI::IsMember({"sse2", "sse4.2", "avx", "avx2", "avx512"}));
+}
+
+void add_animate_options(CLI::App& animate, Options& o) {
+  animate.add_option("-o,--output", o.output,
+                     "Frame file pattern: #### or %04d becomes the frame number; a .gif name "
+                     "without one makes one animated GIF (default: the scene's output.frames)");
+  animate.add_option("--frames", o.frames, "Frames to render: A-B (inclusive) or A");
+  animate.add_option("--fps", o.fps, "Frames per second (default: the scene's)")
+      ->check(CLI::PositiveNumber);
+  animate.add_option("--duration", o.duration, "Seconds to animate (default: the scene's)")
+      ->check(CLI::PositiveNumber);
+  animate.add_option("--shard", o.shard, "Render only frames f with f mod N = I, given as I/N");
+  animate.add_flag("--skip-existing", o.skip_existing, "Keep frames whose file already exists");
+  animate.add_option("--gif", o.gif, "Also assemble the frames into this looping GIF");
 }
 
 }  // namespace
@@ -36,10 +54,18 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   app.require_subcommand(1);
   CLI::App* render = app.add_subcommand("render", "Render a still image of a scene");
   add_scene_argument(*render, o);
-  add_render_options(*render, o);
+  render->add_option("-o,--output", o.output,
+                     "Image file; the extension picks the format (png, jpg, tif, exr)");
+  add_moment_options(*render, o);
+  add_image_options(*render, o);
+  CLI::App* animate = app.add_subcommand("animate", "Render the frames of an animation");
+  add_scene_argument(*animate, o);
+  add_animate_options(*animate, o);
+  add_image_options(*animate, o);
   CLI::App* explain = app.add_subcommand(
       "explain", "Print every node's local and world rotation (quaternion, axis-angle, matrix)");
   add_scene_argument(*explain, o);
+  add_moment_options(*explain, o);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -52,7 +78,9 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
     app.exit(e);
     return kExitUsage;
   }
-  o.command = render->parsed() ? Command::Render : Command::Explain;
+  o.command = render->parsed()    ? Command::Render
+              : animate->parsed() ? Command::Animate
+                                  : Command::Explain;
   return std::nullopt;
 }
 

@@ -9,16 +9,23 @@ namespace quatray {
 
 enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitUsage = 2 };
 
-enum class Command { None, Render, Explain };
+enum class Command { None, Render, Explain, Animate };
 
 struct Options {
   Command command = Command::None;
   std::string scene;
-  std::string output;  ///< empty: the scene's output.file, else out/<name>.png
+  std::string output;  ///< render: the image; animate: the frame pattern
   std::optional<int> width, height, samples, max_depth, threads;
   std::optional<bool> alpha;
-  double time = 0.0;  ///< seconds
-  std::string isa;    ///< force an Embree code path: sse2, sse4.2, avx, avx2, avx512
+  std::optional<double> time;  ///< seconds (render, explain)
+  std::optional<int> frame;    ///< render/explain the moment frame / fps
+  std::string isa;             ///< force an Embree code path: sse2, sse4.2, avx, avx2, avx512
+  // animate
+  std::string frames;  ///< "A-B" or "A"
+  std::optional<double> fps, duration;
+  std::string shard;  ///< "I/N"
+  bool skip_existing = false;
+  std::string gif;
 };
 
 /// Parses argv. Returns an exit code when the program should stop at once (after

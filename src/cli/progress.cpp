@@ -6,11 +6,12 @@
 
 namespace quatray {
 
-Progress::Progress(std::string label)
+Progress::Progress(std::string label, bool quiet_lines)
     : label_(std::move(label)),
       terminal_(::isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()),
-      last_draw_(start_) {}
+      last_draw_(start_),
+      quiet_lines_(quiet_lines) {}
 
 void Progress::update(int done, int total) {
   const auto now = std::chrono::steady_clock::now();
@@ -28,11 +29,16 @@ void Progress::update(int done, int total) {
     drawn_ = true;
     return;
   }
+  if (quiet_lines_) return;
   const int tenth = static_cast<int>(10 * fraction);
   if (tenth > last_tenth_ && elapsed > 3.0 && done < total) {
     std::fprintf(stderr, "%s: %d%% (%.1f s)\n", label_.c_str(), 10 * tenth, elapsed);
     last_tenth_ = tenth;
   }
+}
+
+void Progress::note(const std::string& line) {
+  if (!terminal_) std::fprintf(stderr, "%s\n", line.c_str());
 }
 
 void Progress::finish() {

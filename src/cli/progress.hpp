@@ -9,11 +9,17 @@ namespace quatray {
 
 class Progress {
  public:
-  explicit Progress(std::string label);
+  /// With `quiet_lines`, no percentage lines are printed off a terminal (the caller
+  /// notes its own).
+  explicit Progress(std::string label, bool quiet_lines = false);
   /// Safe to call often; draws at most a few times a second.
   void update(int done, int total);
+  /// A line of its own for logs: printed when stderr is not a terminal (where the
+  /// bar says enough).
+  void note(const std::string& line);
   /// Clears the bar (terminal) before the summary line.
   void finish();
+  bool terminal() const { return terminal_; }
 
  private:
   std::string label_;
@@ -21,6 +27,7 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_draw_;
   int last_tenth_ = 0;
   bool drawn_ = false;
+  bool quiet_lines_ = false;
 };
 
 }  // namespace quatray

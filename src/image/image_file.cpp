@@ -23,7 +23,9 @@ bool is_float_format(const std::string& format) {
   return format == "openexr" || format == "hdr" || format == "fits";
 }
 
-std::vector<unsigned char> encoded_8bit(const Image& image, int channels) {
+}  // namespace
+
+std::vector<unsigned char> encode_srgb8(const Image& image, int channels) {
   std::vector<unsigned char> bytes(image.pixels.size() * channels);
   for (std::size_t i = 0; i < image.pixels.size(); ++i) {
     const glm::vec4& p = image.pixels[i];
@@ -40,6 +42,8 @@ std::vector<unsigned char> encoded_8bit(const Image& image, int channels) {
   }
   return bytes;
 }
+
+namespace {
 
 std::vector<float> linear_float(const Image& image, int channels) {
   std::vector<float> values(image.pixels.size() * channels);
@@ -69,7 +73,7 @@ void write_pixels(OIIO::ImageOutput& out, const Image& image, const std::string&
     const auto values = linear_float(image, channels);
     ok = out.write_image(OIIO::TypeDesc::FLOAT, values.data());
   } else {
-    const auto bytes = encoded_8bit(image, channels);
+    const auto bytes = encode_srgb8(image, channels);
     ok = out.write_image(OIIO::TypeDesc::UINT8, bytes.data());
   }
   ok = out.close() && ok;

@@ -6,6 +6,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "render/image.hpp"
 
@@ -20,6 +21,9 @@ struct ImageWriteError : std::runtime_error {
 /// alpha channel where the format has one (colour stored unassociated in PNG and TIFF,
 /// premultiplied in EXR).
 void write_image(const Image& image, const std::string& path, bool alpha);
+
+/// 8-bit sRGB values, `channels` (3 or 4) per pixel; with 4 the colour is unassociated.
+std::vector<unsigned char> encode_srgb8(const Image& image, int channels);
 
 /// The sRGB transfer function (IEC 61966-2-1) of a linear value in [0, 1].
 float srgb_from_linear(float linear);

@@ -150,7 +150,8 @@ std::optional<Quat> quaternion_of(Context& cx, const RotationForm& f, SourceLoc 
 
 }  // namespace
 
-std::optional<Quat> read_rotation(Context& cx, const std::string& where) {
+std::optional<Quat> read_rotation(Context& cx, const std::string& where,
+                                  std::optional<Vec3>* euler_xyz) {
   const SourceLoc at = cx.in.loc();
   if (cx.in.at_sequence()) {
     Quat composed(1, 0, 0, 0);
@@ -170,6 +171,9 @@ std::optional<Quat> read_rotation(Context& cx, const std::string& where) {
     return std::nullopt;
   }
   const RotationForm form = read_form_keys(cx, where);
+  if (euler_xyz && form.euler_degrees && form.forms.size() == 1 &&
+      form.order.value_or(EulerOrder::XYZ) == EulerOrder::XYZ)
+    *euler_xyz = glm::radians(*form.euler_degrees);
   return quaternion_of(cx, form, at, where);
 }
 
@@ -218,7 +222,9 @@ void read_node_key(Context& cx, int index, const std::string& path, const std::s
     cx.in.sequence(what, [&](std::size_t i) {
       read_node(cx, index, path + ".children[" + std::to_string(i) + "]");
     });
-  } else if (key == "animate" || key == "scatter" || key == "instances") {
+  } else if (key == "animate") {
+    if (auto m = read_motion(cx, "animate of " + where)) cx.scene.nodes[index].motion = *m;
+  } else if (key == "scatter" || key == "instances") {
     cx.diag.error(key_loc,
                   in_quotes(key) + " in " + where +
                       " is part of the format but not implemented in this version of quatray yet");

@@ -44,7 +44,13 @@ void read_shapes(Context& cx);
 void add_builtin_shapes(Scene& scene);
 void read_nodes(Context& cx);
 /// A rotation value: one form, or a list applied first to last. `where` names the
-/// owner in messages.
-std::optional<Quat> read_rotation(Context& cx, const std::string& where);
+/// owner in messages. When the value is a single XYZ Euler form, its angles (radians)
+/// go to *euler_xyz, for interpolating the written angles.
+std::optional<Quat> read_rotation(Context& cx, const std::string& where,
+                                  std::optional<Vec3>* euler_xyz = nullptr);
+/// A number as a message shows it (%g).
+std::string cx_number(double value);
+/// A node's "animate" mapping; returns an index into scene.motions.
+std::optional<int> read_motion(Context& cx, const std::string& where);
 
 }  // namespace quatray::loading

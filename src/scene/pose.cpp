@@ -2,21 +2,56 @@
 
 namespace quatray {
 
-std::vector<PosedNode> pose(const Scene& scene, double /*time: nodes are static so far*/) {
-  std::vector<PosedNode> posed(scene.nodes.size());
-  for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
-    const Node& node = scene.nodes[i];
-    PosedNode& p = posed[i];
-    p.local = node.local;
-    const Mat4 parent_from_local = matrix_from_trs(node.local);
+PosedNode local_pose(const Scene& scene, const Node& node, double time) {
+  PosedNode p;
+  p.local_rotation = node.local.rotation;
+  p.local_matrix = rotation_matrix(node.local.rotation);
+  p.local_translation = node.local.translation;
+  p.local_scale = node.local.scale;
+  if (node.motion < 0) return p;
+  const NodeMotion& m = scene.motions[node.motion];
+  if (!m.rotation_keys.empty()) {
+    const RotationSample r = sample_rotation(m.rotation_keys, time, m.interpolation, m.ease);
+    p.local_rotation = r.rotation;
+    p.local_matrix = r.matrix;
+  }
+  if (m.spin) {
+    // About an axis of the parent frame, after the node's own rotation.
+    const Quat turn = quat_from_axis_angle(m.spin->axis, m.spin->radians_per_second * time);
+    p.local_rotation = turn * p.local_rotation;
+    p.local_matrix = rotation_matrix(turn) * p.local_matrix;
+  }
+  if (!m.translation_keys.empty())
+    p.local_translation = sample_vector(m.translation_keys, time, m.ease);
+  if (!m.scale_keys.empty()) p.local_scale = sample_vector(m.scale_keys, time, m.ease);
+  return p;
+}
+
+namespace {
+Mat4 parent_from_local(const PosedNode& p) {
+  const Mat3 s(Vec3(p.local_scale.x, 0, 0), Vec3(0, p.local_scale.y, 0),
+               Vec3(0, 0, p.local_scale.z));
+  Mat4 m(p.local_matrix * s);
+  m[3] = glm::dvec4(p.local_translation, 1.0);
+  return m;
+}
+}  // namespace
+
+std::vector<PosedNode> pose(const Scene& scene, double time) {
+  std::vector<PosedNode> posed;
+  posed.reserve(scene.nodes.size());
+  for (const Node& node : scene.nodes) {
+    PosedNode p = local_pose(scene, node, time);
+    const Mat4 local = parent_from_local(p);
     if (node.parent < 0) {
-      p.world_rotation = node.local.rotation;
-      p.world_from_local = parent_from_local;
+      p.world_rotation = p.local_rotation;
+      p.world_from_local = local;
     } else {
       const PosedNode& parent = posed[node.parent];  // parents come first
-      p.world_rotation = parent.world_rotation * node.local.rotation;
-      p.world_from_local = parent.world_from_local * parent_from_local;
+      p.world_rotation = parent.world_rotation * p.local_rotation;
+      p.world_from_local = parent.world_from_local * local;
     }
+    posed.push_back(p);
   }
   return posed;
 }

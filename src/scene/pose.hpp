@@ -1,7 +1,7 @@
 #pragma once
-// Posing the hierarchy at a moment: every node's local TRS composed down from its
-// root into a world transform. Interpolation of local poses happens first (per
-// node), composition second, so animated parents carry their children.
+// Posing the hierarchy at a moment: each node's local pose is interpolated from its
+// keys (and spin) first, then composed down from its root, so animated parents carry
+// their children.
 
 #include <vector>
 
@@ -10,10 +10,16 @@
 namespace quatray {
 
 struct PosedNode {
-  Trs local;              ///< parent_from_local as TRS
-  Quat world_rotation;    ///< q_parent_world · q_local (exact for uniform scales)
-  Mat4 world_from_local;  ///< parent_world_from_parent · T · R · S
+  Quat local_rotation{1, 0, 0, 0};  ///< unit (the nearest one under matrix interpolation)
+  Mat3 local_matrix{1.0};  ///< what turns the node: a rotation, except under matrix interpolation
+  Vec3 local_translation{0.0};
+  Vec3 local_scale{1.0};
+  Quat world_rotation{1, 0, 0, 0};  ///< q_parent_world · q_local (exact for uniform scales)
+  Mat4 world_from_local{1.0};       ///< parent's world_from_local · T · R · S
 };
+
+/// The local pose of one node at `time` seconds (world fields left at identity).
+PosedNode local_pose(const Scene& scene, const Node& node, double time);
 
 /// The pose of every node at `time` seconds, indexed like scene.nodes.
 std::vector<PosedNode> pose(const Scene& scene, double time);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "math/interpolation.hpp"
 #include "math/transform.hpp"
 
 namespace quatray {
@@ -95,19 +96,39 @@ struct ShapeDesc {
   SourceLoc file_loc;  ///< where the mesh file was named
 };
 
+/// Constant angular velocity about an axis of the parent frame, applied after the
+/// node's rotation: R(t) = q(axis, speed · t) · R.
+struct Spin {
+  Vec3 axis{0, 1, 0};  ///< unit
+  double radians_per_second = 0;
+};
+
+/// A node's time-varying motion. Each channel comes from the keys that set it; a
+/// channel no key sets keeps the node's static value.
+struct NodeMotion {
+  std::optional<Spin> spin;
+  std::vector<RotationKey> rotation_keys;
+  std::vector<VectorKey> translation_keys;
+  std::vector<VectorKey> scale_keys;
+  Interpolation interpolation = Interpolation::Slerp;
+  Ease ease = Ease::Linear;
+};
+
 /// A node of the hierarchy. Nodes are stored parents before children.
 struct Node {
   std::string name;  ///< unique; defaults to the node's path, e.g. nodes[2].children[0]
   int parent = -1;   ///< index into Scene::nodes, -1 for a root
   int shape = -1;    ///< index into Scene::shapes, -1 for a pure group
   int material = 0;  ///< index into Scene::materials, inherited from the parent
-  Trs local;         ///< parent_from_local = T · R · S
+  Trs local;         ///< parent_from_local = T · R · S, at rest
+  int motion = -1;   ///< index into Scene::motions, -1 for a static node
   SourceLoc loc;
 };
 
 struct AnimationSettings {
   double duration = 0.0;  ///< seconds; 0 = no animation block
   double fps = 24.0;
+  SourceLoc loc;
 };
 
 struct Scene {
@@ -122,6 +143,7 @@ struct Scene {
   std::vector<Material> materials;  ///< [0] is "default"
   std::vector<ShapeDesc> shapes;    ///< the built-ins first, then the scene's own
   std::vector<Node> nodes;
+  std::vector<NodeMotion> motions;
   AnimationSettings animation;
 };
 

@@ -1,0 +1,174 @@
+// quatray animate: every frame of an animation, written while the next renders.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "accel/instances.hpp"
+#include "cli/commands.hpp"
+#include "cli/frame_plan.hpp"
+#include "cli/progress.hpp"
+#include "cli/render_setup.hpp"
+#include "image/frame_writer.hpp"
+#include "scene/diagnostics.hpp"
+#include "scene/loader.hpp"
+
+namespace quatray {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+/// A usage problem found after parsing (exit 2).
+struct UsageError {
+  std::string message;
+};
+
+struct Plan {
+  double fps = 24;
+  int count = 0;                        ///< frames in the whole animation (0: unknown)
+  std::vector<int> frames;              ///< the ones this run renders
+  std::optional<FramePattern> pattern;  ///< none: only a GIF
+  std::string gif;
+};
+
+bool is_gif(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  return ext == ".gif" || ext == ".GIF";
+}
+
+FrameRange whole_range(const Scene& scene, const Options& o, Plan& plan) {
+  const double duration = o.duration.value_or(scene.animation.duration);
+  if (duration > 0) plan.count = frame_count(duration, plan.fps);
+  if (!o.frames.empty()) {
+    auto range = parse_frame_range(o.frames);
+    if (!range)
+      throw UsageError{"--frames must be A-B or A (whole numbers, A <= B), got \"" + o.frames +
+                       "\""};
+    return *range;
+  }
+  if (plan.count == 0)
+    throw UsageError{
+        "the scene has no animation block with a duration: give --duration or --frames"};
+  return {0, plan.count - 1};
+}
+
+Plan plan_for(const Scene& scene, const Options& o) {
+  Plan plan;
+  plan.fps = fps_for(scene, o);
+  const FrameRange range = whole_range(scene, o, plan);
+  Shard shard;
+  if (!o.shard.empty()) {
+    auto s = parse_shard(o.shard);
+    if (!s) throw UsageError{"--shard must be I/N with 0 <= I < N, got \"" + o.shard + "\""};
+    shard = *s;
+  }
+  plan.frames = frames_to_render(range, shard);
+  std::string pattern = o.output;
+  if (pattern.empty()) pattern = scene.output.frames;
+  if (pattern.empty()) pattern = "out/" + scene.name + "/frame_####.png";
+  std::string error;
+  if (is_gif(pattern) && pattern.find('#') == std::string::npos &&
+      pattern.find('%') == std::string::npos) {
+    plan.gif = pattern;  // one animated GIF and no frame files
+  } else {
+    plan.pattern = FramePattern::parse(pattern, &error);
+    if (!plan.pattern) throw UsageError{error};
+    plan.gif = o.gif;
+  }
+  if (!plan.gif.empty() && shard.count > 1)
+    throw UsageError{
+        "a GIF needs every frame, so it cannot come from one shard: render the shards, "
+        "then run animate --skip-existing --gif FILE"};
+  return plan;
+}
+
+struct Timings {
+  double pose = 0, trace = 0;
+  RayCounts rays;
+  int rendered = 0, skipped = 0;
+};
+
+void print_summary(const Plan& plan, const Timings& t, double writing, double total) {
+  const double rate = t.trace > 0 ? t.rays.total() / t.trace : 0;
+  std::fprintf(stderr,
+               "quatray: %zu frames (%d rendered, %d kept) in %.2f s, %.2f frames/s, %srays/s; "
+               "time: update %.0f%%, trace %.0f%%, write %.0f%% (on its own thread)\n",
+               plan.frames.size(), t.rendered, t.skipped, total, t.rendered / std::max(total, 1e-9),
+               mega(rate).c_str(), 100 * t.pose / std::max(total, 1e-9),
+               100 * t.trace / std::max(total, 1e-9), 100 * writing / std::max(total, 1e-9));
+}
+
+std::optional<GifSettings> gif_settings(const Plan& plan) {
+  if (plan.gif.empty()) return std::nullopt;
+  return GifSettings{plan.gif, plan.fps, static_cast<int>(plan.frames.size())};
+}
+
+int animate(const Options& o) {
+  const auto start = Clock::now();
+  const Scene scene = load_scene(o.scene);
+  const Plan plan = plan_for(scene, o);
+  const RenderSettings base = settings_for(scene, o);
+  if (plan.pattern && !plan.frames.empty()) check_writable(plan.pattern->path(plan.frames.front()));
+  if (!plan.gif.empty()) check_writable(plan.gif);
+
+  Device device(embree_config(o));
+  const double first_time = plan.frames.empty() ? 0 : plan.frames.front() / plan.fps;
+  InstancedScene instances(device, scene, pose(scene, first_time), /*sequence=*/true);
+  FrameWriter writer(base.width, base.height, base.alpha, gif_settings(plan));
+  Progress progress("animate", /*quiet_lines=*/true);
+  Timings t;
+  const int total = static_cast<int>(plan.frames.size());
+  for (int n = 0; n < total; ++n) {
+    const int f = plan.frames[n];
+    const std::string path = plan.pattern ? plan.pattern->path(f) : "";
+    std::error_code ec;
+    if (o.skip_existing && !path.empty() && std::filesystem::is_regular_file(path, ec)) {
+      writer.reuse(path);
+      ++t.skipped;
+      continue;
+    }
+    auto phase = Clock::now();
+    instances.update(pose(scene, f / plan.fps));
+    t.pose += since(phase);
+    RenderSettings s = base;
+    s.frame = static_cast<uint32_t>(f);
+    RenderStats stats;
+    Image image = render(scene, instances, s, stats, [&](int done, int tiles) {
+      progress.update(n * tiles + done, total * tiles);
+    });
+    t.trace += stats.seconds;
+    t.rays += stats.rays;
+    ++t.rendered;
+    writer.write(std::move(image), path);
+    progress.note("animate: frame " + std::to_string(f) + " (" + std::to_string(n + 1) + "/" +
+                  std::to_string(total) + ") " + (path.empty() ? plan.gif : path));
+  }
+  writer.finish();
+  progress.finish();
+  print_summary(plan, t, writer.busy_seconds(), since(start));
+  return kExitOk;
+}
+
+}  // namespace
+
+int run_animate(const Options& o) {
+  const auto limit = thread_limit(o);
+  try {
+    return animate(o);
+  } catch (const UsageError& e) {
+    std::cerr << "quatray: error: " << e.message << '\n';
+    return kExitUsage;
+  } catch (const SceneError& e) {
+    for (const auto& line : e.messages) std::cerr << line << '\n';
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "quatray: error: " << e.what() << '\n';
+    return kExitFailure;
+  }
+}
+
+}  // namespace quatray

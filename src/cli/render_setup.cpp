@@ -1,0 +1,67 @@
+#include "cli/render_setup.hpp"
+
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "image/image_file.hpp"
+
+namespace quatray {
+
+RenderSettings settings_for(const Scene& scene, const Options& o) {
+  RenderSettings s;
+  s.width = o.width.value_or(scene.output.width);
+  s.height = o.height.value_or(scene.output.height);
+  s.samples = o.samples.value_or(scene.output.samples);
+  s.max_depth = o.max_depth.value_or(scene.output.max_depth);
+  s.alpha = o.alpha.value_or(scene.output.alpha);
+  return s;
+}
+
+std::string embree_config(const Options& o) {
+  std::string config;
+  if (o.threads) config += "threads=" + std::to_string(*o.threads);
+  if (!o.isa.empty()) config += std::string(config.empty() ? "" : ",") + "isa=" + o.isa;
+  return config;
+}
+
+std::unique_ptr<tbb::global_control> thread_limit(const Options& o) {
+  if (!o.threads) return nullptr;
+  return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                               static_cast<std::size_t>(*o.threads));
+}
+
+void check_writable(const std::string& path) {
+  if (!OIIO::ImageOutput::create(path))
+    throw ImageWriteError("cannot write " + path + ": " + OIIO::geterror());
+  namespace fs = std::filesystem;
+  // The nearest existing ancestor must be a writable folder (the rest is created).
+  fs::path folder = fs::absolute(path).parent_path();
+  std::error_code ec;
+  while (!fs::exists(folder, ec) && folder != folder.parent_path()) folder = folder.parent_path();
+  if (!fs::is_directory(folder, ec))
+    throw ImageWriteError("cannot write " + path + ": " + folder.string() + " is not a folder");
+  if (::access(folder.c_str(), W_OK) != 0)
+    throw ImageWriteError("cannot write " + path + ": folder " + folder.string() +
+                          " is not writable");
+}
+
+double fps_for(const Scene& scene, const Options& o) {
+  return o.fps.value_or(scene.animation.fps);
+}
+
+double time_for(const Scene& scene, const Options& o) {
+  if (o.time) return *o.time;
+  if (o.frame) return *o.frame / fps_for(scene, o);
+  return 0.0;
+}
+
+std::string mega(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f M", x / 1e6);
+  return buf;
+}
+
+}  // namespace quatray

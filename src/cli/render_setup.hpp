@@ -1,0 +1,36 @@
+#pragma once
+// What the render and animate commands share: settings from scene and options,
+// the Embree device configuration, a thread limit, output checks and the summary.
+
+#include <memory>
+#include <string>
+
+#include <tbb/global_control.h>
+
+#include "cli/options.hpp"
+#include "render/renderer.hpp"
+
+namespace quatray {
+
+/// Image settings: the command line over the scene's `output`.
+RenderSettings settings_for(const Scene& scene, const Options& options);
+
+/// Embree's device configuration for --threads and --isa.
+std::string embree_config(const Options& options);
+
+/// Limits TBB (and so Embree and the renderer) to --threads while it lives.
+std::unique_ptr<tbb::global_control> thread_limit(const Options& options);
+
+/// Throws ImageWriteError, before any rendering, for a path no image could be written to.
+void check_writable(const std::string& path);
+
+/// The frames per second an animation or --frame uses: --fps, else the scene's.
+double fps_for(const Scene& scene, const Options& options);
+
+/// The moment --time or --frame asks for (0 by default).
+double time_for(const Scene& scene, const Options& options);
+
+/// "12.34 M" for a count.
+std::string mega(double count);
+
+}  // namespace quatray

@@ -1,0 +1,117 @@
+#include "image/frame_writer.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include <chrono>
+
+#include "image/image_file.hpp"
+
+namespace quatray {
+
+namespace {
+constexpr std::size_t kMaxQueued = 2;
+
+std::vector<unsigned char> read_rgb8(const std::string& path, int width, int height) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw ImageWriteError("cannot read " + path + " back for the GIF: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width != width || spec.height != height)
+    throw ImageWriteError("cannot add " + path + " to the GIF: it is " +
+                          std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                          ", the animation " + std::to_string(width) + "x" +
+                          std::to_string(height));
+  std::vector<unsigned char> rgb(static_cast<std::size_t>(width) * height * 3);
+  if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, rgb.data()))
+    throw ImageWriteError("cannot read " + path + " back for the GIF: " + in->geterror());
+  return rgb;
+}
+}  // namespace
+
+FrameWriter::FrameWriter(int width, int height, bool alpha, std::optional<GifSettings> gif)
+    : width_(width), height_(height), alpha_(alpha) {
+  if (gif) gif_ = std::make_unique<GifWriter>(gif->path, width, height, gif->fps, gif->frame_count);
+  thread_ = std::thread([this] { run(); });
+}
+
+FrameWriter::~FrameWriter() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void FrameWriter::write(Image image, std::string path) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [&] { return queue_.size() < kMaxQueued || error_; });
+  if (error_) std::rethrow_exception(error_);
+  queue_.push_back({std::move(image), std::move(path)});
+  changed_.notify_all();
+}
+
+void FrameWriter::reuse(std::string path) {
+  if (!gif_) return;
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [&] { return queue_.size() < kMaxQueued || error_; });
+  if (error_) std::rethrow_exception(error_);
+  queue_.push_back({std::nullopt, std::move(path)});
+  changed_.notify_all();
+}
+
+void FrameWriter::finish() {
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return queue_.empty() || error_; });
+    closing_ = true;
+  }
+  changed_.notify_all();
+  if (thread_.joinable()) thread_.join();
+  if (error_) std::rethrow_exception(error_);
+  if (gif_) {
+    gif_->close();
+    gif_.reset();
+  }
+}
+
+double FrameWriter::busy_seconds() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return busy_;
+}
+
+void FrameWriter::handle(Job& job) {
+  if (job.image) {
+    if (!job.path.empty()) write_image(*job.image, job.path, alpha_);
+    if (gif_) gif_->append(encode_srgb8(*job.image, 3));
+  } else if (gif_) {
+    gif_->append(read_rgb8(job.path, width_, height_));
+  }
+}
+
+void FrameWriter::run() {
+  while (true) {
+    Job job;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [&] { return !queue_.empty() || closing_; });
+      if (queue_.empty()) return;
+      job = std::move(queue_.front());
+    }
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      handle(job);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      error_ = std::current_exception();
+      queue_.clear();
+      changed_.notify_all();
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    busy_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    queue_.pop_front();
+    changed_.notify_all();
+  }
+}
+
+}  // namespace quatray

@@ -1,0 +1,64 @@
+#pragma once
+// Writing an animation's frames on a thread of its own, so encoding and writing
+// overlap with rendering the next frame. Each frame file is written atomically;
+// an optional animated GIF collects the frames in order.
+
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "image/gif_writer.hpp"
+#include "render/image.hpp"
+
+namespace quatray {
+
+struct GifSettings {
+  std::string path;
+  double fps = 24;
+  int frame_count = 1;
+};
+
+class FrameWriter {
+ public:
+  FrameWriter(int width, int height, bool alpha, std::optional<GifSettings> gif);
+  /// Stops the thread; a GIF not yet finished is discarded.
+  ~FrameWriter();
+  FrameWriter(const FrameWriter&) = delete;
+  FrameWriter& operator=(const FrameWriter&) = delete;
+
+  /// Queues a rendered frame for `path` (empty: only the GIF). Blocks while two frames
+  /// wait. Rethrows the writer's first error.
+  void write(Image image, std::string path);
+  /// Queues an existing frame file (kept by --skip-existing) for the GIF, if any.
+  void reuse(std::string path);
+  /// Waits for every queued frame, closes the GIF; rethrows the first error.
+  void finish();
+  /// Seconds the writer spent encoding and writing.
+  double busy_seconds() const;
+
+ private:
+  struct Job {
+    std::optional<Image> image;  ///< nothing: read `path` back for the GIF
+    std::string path;
+  };
+  void run();
+  void handle(Job& job);
+
+  int width_, height_;
+  bool alpha_;
+  std::unique_ptr<GifWriter> gif_;
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Job> queue_;
+  bool closing_ = false;
+  std::exception_ptr error_;
+  double busy_ = 0;
+  std::thread thread_;
+};
+
+}  // namespace quatray

@@ -1,0 +1,143 @@
+// Reading a node's "animate": spin, keys, interpolation and ease.
+#include <cmath>
+
+#include "scene/loader_context.hpp"
+
+namespace quatray::loading {
+
+namespace {
+
+std::optional<Spin> read_spin(Context& cx, const std::string& where) {
+  std::optional<Vec3> axis;
+  std::optional<double> speed;
+  SourceLoc axis_loc;
+  const SourceLoc at = cx.in.loc();
+  const bool ok = cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
+    const std::string what = in_quotes(key) + " in " + where;
+    if (key == "axis") {
+      axis_loc = cx.in.loc();
+      axis = cx.in.vec3(what);
+    } else if (key == "speed") {
+      speed = cx.in.number(what);
+    } else {
+      cx.in.unknown_key(key, loc, where, {"axis", "speed"});
+    }
+  });
+  if (!ok) return std::nullopt;
+  if (!axis || !speed) {
+    if (!axis && axis_loc.line == 0) cx.diag.error(at, where + " needs an \"axis\"");
+    if (!speed) cx.diag.error(at, where + " needs a \"speed\" (degrees per second)");
+    return std::nullopt;
+  }
+  if (glm::length(*axis) == 0) {
+    cx.diag.error(axis_loc, "spin axis in " + where + " is zero");
+    return std::nullopt;
+  }
+  return Spin{glm::normalize(*axis), radians_from_degrees(*speed)};
+}
+
+std::optional<Vec3> read_key_scale(Context& cx, const std::string& what) {
+  const SourceLoc at = cx.in.loc();
+  std::optional<Vec3> scale;
+  if (cx.in.at_sequence())
+    scale = cx.in.vec3(what);
+  else if (auto s = cx.in.number(what))
+    scale = Vec3(*s);
+  if (scale && (scale->x == 0 || scale->y == 0 || scale->z == 0)) {
+    cx.diag.error(at, what + " must not be zero in any axis");
+    return std::nullopt;
+  }
+  return scale;
+}
+
+/// One key: its time and whichever channels it sets.
+void read_key(Context& cx, NodeMotion& motion, const std::string& where,
+              std::optional<double>& previous_time) {
+  const SourceLoc at = cx.in.loc();
+  std::optional<double> time;
+  SourceLoc time_loc;
+  std::optional<Quat> rotation;
+  std::optional<Vec3> euler, translation, scale;
+  const bool ok = cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
+    const std::string what = in_quotes(key) + " in " + where;
+    if (key == "time") {
+      time_loc = cx.in.loc();
+      time = cx.in.number(what);
+    } else if (key == "rotate") {
+      rotation = read_rotation(cx, what, &euler);
+    } else if (key == "translate") {
+      translation = cx.in.vec3(what);
+    } else if (key == "scale") {
+      scale = read_key_scale(cx, what);
+    } else {
+      cx.in.unknown_key(key, loc, where, {"time", "rotate", "translate", "scale"});
+    }
+  });
+  if (!ok) return;
+  if (!time) {
+    if (time_loc.line == 0) cx.diag.error(at, where + " needs a \"time\" (seconds)");
+    return;
+  }
+  if (previous_time && !(*time > *previous_time)) {
+    cx.diag.error(time_loc, "key times must increase strictly: " + where + " has time " +
+                                cx_number(*time) + " after " + cx_number(*previous_time));
+  }
+  previous_time = time;
+  if (rotation) motion.rotation_keys.push_back({*time, *rotation, euler});
+  if (translation) motion.translation_keys.push_back({*time, *translation});
+  if (scale) motion.scale_keys.push_back({*time, *scale});
+}
+
+void read_keys(Context& cx, NodeMotion& motion, const std::string& where) {
+  const SourceLoc at = cx.in.loc();
+  std::optional<double> previous_time;
+  std::size_t count = 0;
+  const bool ok = cx.in.sequence("keys in " + where, [&](std::size_t i) {
+    read_key(cx, motion, "keys[" + std::to_string(i) + "] in " + where, previous_time);
+    count = i + 1;
+  });
+  if (ok && count == 0) cx.diag.error(at, "keys in " + where + " is empty (give at least one key)");
+}
+
+Interpolation interpolation_from(const std::string& word) {
+  if (word == "squad") return Interpolation::Squad;
+  if (word == "nlerp") return Interpolation::Nlerp;
+  if (word == "step") return Interpolation::Step;
+  if (word == "euler") return Interpolation::Euler;
+  if (word == "matrix") return Interpolation::Matrix;
+  return Interpolation::Slerp;
+}
+
+}  // namespace
+
+std::string cx_number(double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", value);
+  return buf;
+}
+
+std::optional<int> read_motion(Context& cx, const std::string& where) {
+  NodeMotion motion;
+  const std::size_t errors_before = cx.diag.size();
+  const bool ok = cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
+    const std::string what = in_quotes(key) + " in " + where;
+    if (key == "spin") {
+      motion.spin = read_spin(cx, "spin in " + where);
+    } else if (key == "keys") {
+      read_keys(cx, motion, where);
+    } else if (key == "interpolation") {
+      if (auto w = cx.in.keyword(what, {"slerp", "squad", "nlerp", "step", "euler", "matrix"}))
+        motion.interpolation = interpolation_from(*w);
+    } else if (key == "ease") {
+      if (auto w = cx.in.keyword(what, {"linear", "smooth"}))
+        motion.ease = *w == "smooth" ? Ease::Smooth : Ease::Linear;
+    } else {
+      cx.in.unknown_key(key, loc, where, {"spin", "keys", "interpolation", "ease"});
+    }
+  });
+  if (!ok || cx.diag.size() != errors_before) return std::nullopt;
+  cx.scene.motions.push_back(std::move(motion));
+  return static_cast<int>(cx.scene.motions.size() - 1);
+}
+
+}  // namespace quatray::loading
