@@ -8,9 +8,13 @@ add_executable(unit_tests
   unit/test_loader_errors.cpp
   unit/test_render.cpp
   unit/test_shapes.cpp
+  unit/test_interpolation.cpp
+  unit/test_animation.cpp
+  unit/test_frames.cpp
   unit/test_image_file.cpp
-  unit/test_cli.cpp)
-target_link_libraries(unit_tests PRIVATE quatray_image Catch2::Catch2)
+  unit/test_cli.cpp
+  unit/test_cli_animate.cpp)
+target_link_libraries(unit_tests PRIVATE quatray_cli Catch2::Catch2)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_compile_definitions(unit_tests PRIVATE
   QUATRAY_BINARY="$<TARGET_FILE:quatray>"

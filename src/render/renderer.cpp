@@ -24,7 +24,7 @@ glm::vec4 render_pixel(const Tracer& tracer, const CameraModel& camera, const Re
   glm::vec3 sum(0.0f);
   int covered = 0;
   for (int i = 0; i < s.samples; ++i) {
-    const glm::dvec2 offset = sample_offset(x, y, i, s.samples, s.frame);
+    const glm::dvec2 offset = sample_offset(x, y, i, s.samples);
     const double px = x + offset.x, py = y + offset.y;
     const TraceResult r = tracer.trace_camera(camera.ray(px, py), py / s.height, counts);
     if (r.hit) ++covered;

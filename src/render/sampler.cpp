@@ -65,9 +65,9 @@ uint32_t pixel_pattern(int x, int y, uint32_t frame) {
 
 }  // namespace
 
-glm::dvec2 sample_offset(int x, int y, int index, int count, uint32_t frame) {
+glm::dvec2 sample_offset(int x, int y, int index, int count) {
   if (count <= 1) return {0.5, 0.5};
-  const uint32_t p = pixel_pattern(x, y, frame);
+  const uint32_t p = pixel_pattern(x, y, 0);
   const uint32_t n_total = static_cast<uint32_t>(count);
   const uint32_t m = static_cast<uint32_t>(std::sqrt(static_cast<double>(count)));
   const uint32_t n = (n_total + m - 1) / m;
@@ -77,6 +77,14 @@ glm::dvec2 sample_offset(int x, int y, int index, int count, uint32_t frame) {
   const double jx = hashed_unit(s, p * 0x967a889bu);
   const double jy = hashed_unit(s, p * 0x368cc8b7u);
   return {(sx + (sy + jx) / n) / m, (s + jy) / n_total};
+}
+
+double sample_time(int x, int y, int index, int count, uint32_t frame) {
+  if (count <= 1) return 0.5;
+  const uint32_t p = pixel_pattern(x, y, frame + 0x9e3779b9u);
+  const uint32_t n = static_cast<uint32_t>(count);
+  const uint32_t stratum = permute(static_cast<uint32_t>(index), n, p * 0x2e5be93u);
+  return (stratum + hashed_unit(static_cast<uint32_t>(index), p * 0x68bc21ebu)) / n;
 }
 
 }  // namespace quatray

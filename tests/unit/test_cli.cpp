@@ -7,27 +7,12 @@
 
 #include "test_support.hpp"
 
+#include "cli_support.hpp"
+
 namespace {
 
-struct Run {
-  int status;
-  std::string out;  ///< stdout
-  std::string err;  ///< stderr
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-Run quatray_cli(const std::string& args, const quatray::test::TempDir& dir) {
-  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
-  const std::string command = std::string(QUATRAY_BINARY) + " " + args + " >" + out + " 2>" + err;
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
+using quatray::test::quatray_cli;
+using quatray::test::Run;
 
 const char* kGoodScene =
     "output: {width: 32, height: 24, samples: 1}\n"

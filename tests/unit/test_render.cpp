@@ -179,12 +179,12 @@ nodes:
 
 TEST_CASE("Samples: one at the pixel centre, else stratified in 2D and in each axis",
           "[render][sampler]") {
-  CHECK(sample_offset(3, 7, 0, 1, 0) == glm::dvec2(0.5, 0.5));
+  CHECK(sample_offset(3, 7, 0, 1) == glm::dvec2(0.5, 0.5));
   for (int count : {4, 5, 16, 17}) {
     const int m = static_cast<int>(std::sqrt(count)), n = (count + m - 1) / m;
     std::vector<int> column(m), row(count);
     for (int i = 0; i < count; ++i) {
-      const glm::dvec2 o = sample_offset(10, 20, i, count, 3);
+      const glm::dvec2 o = sample_offset(10, 20, i, count);
       REQUIRE(o.x >= 0);
       REQUIRE(o.x < 1);
       REQUIRE(o.y >= 0);
@@ -194,7 +194,7 @@ TEST_CASE("Samples: one at the pixel centre, else stratified in 2D and in each a
     }
     for (int c : row) CHECK(c == 1);  // one sample in each of `count` horizontal strata
     for (int c : column) CHECK(c <= n);
-    CHECK(sample_offset(10, 20, 1, count, 3) == sample_offset(10, 20, 1, count, 3));
-    CHECK(sample_offset(10, 20, 1, count, 3) != sample_offset(11, 20, 1, count, 3));
+    CHECK(sample_offset(10, 20, 1, count) == sample_offset(10, 20, 1, count));
+    CHECK(sample_offset(10, 20, 1, count) != sample_offset(11, 20, 1, count));
   }
 }
