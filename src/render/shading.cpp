@@ -154,7 +154,7 @@ glm::vec3 Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayCounts& co
     }
     color = glm::mix(color, reflected, static_cast<float>(m.reflect));
   }
-  return color;
+  return color + glm::vec3(m.emission);
 }
 
 TraceResult Tracer::trace(const Ray& ray, int depth, RayCounts& counts) const {

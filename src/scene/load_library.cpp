@@ -16,6 +16,8 @@ void read_material(Context& cx, Material& m) {
     const std::string what = in_quotes(key) + " in " + where;
     if (key == "color") {
       if (auto v = cx.in.color(what)) m.color = *v;
+    } else if (key == "emission") {
+      if (auto v = cx.in.color(what)) m.emission = *v;
     } else if (key == "color2") {
       if (auto v = cx.in.color(what)) m.color2 = *v;
     } else if (key == "diffuse") {

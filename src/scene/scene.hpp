@@ -72,6 +72,7 @@ struct Material {
   double specular = 0.0;
   double shininess = 32.0;
   double reflect = 0.0;
+  Color emission{0.0};  ///< added unlit (an extension: a glowing sun, a highlighted part)
   Pattern pattern = Pattern::None;
   Color color2{0.2};
   double pattern_scale = 1.0;  ///< cells per unit length, in the shape's object space
