@@ -13,7 +13,7 @@ target_link_libraries(quatray_scene PUBLIC quatray_math PRIVATE PkgConfig::YAML)
 add_library(quatray_geometry STATIC geometry/tessellate.cpp geometry/mesh_file.cpp)
 target_link_libraries(quatray_geometry PUBLIC quatray_scene PRIVATE tinyobjloader::tinyobjloader)
 
-add_library(quatray_accel STATIC accel/device.cpp accel/prototypes.cpp accel/instances.cpp)
+add_library(quatray_accel STATIC accel/device.cpp accel/prototypes.cpp accel/instances.cpp accel/motion.cpp)
 target_link_libraries(quatray_accel PUBLIC quatray_geometry embree)
 
 add_library(quatray_render STATIC render/camera.cpp render/sampler.cpp render/shading.cpp

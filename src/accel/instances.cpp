@@ -45,6 +45,7 @@ InstancedScene::InstancedScene(const Device& device, const Scene& scene,
   std::vector<bool> moves(scene.nodes.size(), false);
   for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
     const Node& node = scene.nodes[i];
+    node_parents_.push_back(node.parent);
     moves[i] = node.motion >= 0 || (node.parent >= 0 && moves[node.parent]);
     if (node.shape < 0) continue;
     if (moves[i]) moving_.push_back(static_cast<unsigned>(instances_.size()));
@@ -70,16 +71,23 @@ InstancedScene::~InstancedScene() {
   if (top_) rtcReleaseScene(top_);
 }
 
+InstanceFrame frame_of(const Mat4& world_from_local) {
+  return {glm::mat4(world_from_local), glm::mat4(glm::inverse(world_from_local)),
+          glm::mat3(glm::transpose(glm::inverse(Mat3(world_from_local))))};
+}
+
 void InstancedScene::set_transform(unsigned id, const Mat4& world_from_local) {
   InstanceInfo& info = instances_[id];
-  info.world_from_local = glm::mat4(world_from_local);
-  info.local_from_world = glm::mat4(glm::inverse(world_from_local));
-  info.normal_to_world = glm::mat3(glm::transpose(glm::inverse(Mat3(world_from_local))));
+  info.frame = frame_of(world_from_local);
   RTCGeometry g = rtcGetGeometry(top_, id);
+  if (info.stepped) {
+    rtcSetGeometryTimeStepCount(g, 1);
+    info.stepped = false;
+  }
   // Embree reads a 3x4 column-major affine matrix, i.e. glm's first three rows per column.
   float xfm[12];
   for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 3; ++r) xfm[3 * c + r] = info.world_from_local[c][r];
+    for (int r = 0; r < 3; ++r) xfm[3 * c + r] = info.frame.world_from_local[c][r];
   rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
   // A changed instance must be committed again, or Embree keeps the old transform.
   rtcCommitGeometry(g);
@@ -87,6 +95,7 @@ void InstancedScene::set_transform(unsigned id, const Mat4& world_from_local) {
 
 void InstancedScene::update(const std::vector<PosedNode>& posed) {
   for (unsigned id : moving_) set_transform(id, posed[instances_[id].node].world_from_local);
+  time_steps_ = 1;
   commit_top_level();
 }
 

@@ -3,6 +3,7 @@
 // node's world transform. Per frame, only transforms change and the top level is
 // re-committed; prototypes are never rebuilt.
 
+#include <functional>
 #include <vector>
 
 #include "accel/prototypes.hpp"
@@ -10,15 +11,24 @@
 
 namespace quatray {
 
+/// Where an instance is: its transform and what shading derives from it.
+struct InstanceFrame {
+  glm::mat4 world_from_local{1.0f};
+  glm::mat4 local_from_world{1.0f};
+  glm::mat3 normal_to_world{1.0f};  ///< inverse transpose of the linear part
+};
+
 /// What shading needs to know of one instance (indexed by Embree's instID).
 struct InstanceInfo {
   int node = -1;
   int prototype = -1;
   int material = 0;
-  glm::mat4 world_from_local{1.0f};
-  glm::mat4 local_from_world{1.0f};
-  glm::mat3 normal_to_world{1.0f};  ///< inverse transpose of the linear part
+  InstanceFrame frame;   ///< at the frame's time (or the shutter's opening)
+  bool stepped = false;  ///< has motion time steps: use frame_at(time)
 };
+
+/// The frame of a world_from_local matrix.
+InstanceFrame frame_of(const Mat4& world_from_local);
 
 class InstancedScene {
  public:
@@ -37,6 +47,18 @@ class InstancedScene {
   void update(const std::vector<PosedNode>& posed);
   std::size_t moving_count() const { return moving_.size(); }
 
+  /// Motion blur: gives every moving instance time steps over the shutter interval
+  /// [open, close] as quaternion decompositions, so Embree sweeps rotations along
+  /// their true arcs (and lever arms through a constant shift, see motion.cpp).
+  /// `posed_at(t)` poses the whole scene at time t. Rays then carry a time in [0, 1].
+  void update_shutter(const std::function<std::vector<PosedNode>(double)>& posed_at, double open,
+                      double close);
+  /// The transform of a stepped instance at a ray's time in [0, 1], as Embree
+  /// interpolates it.
+  InstanceFrame frame_at(unsigned inst_id, float time) const;
+  /// Time steps each moving instance has after the last update_shutter (1: none).
+  unsigned time_steps() const { return time_steps_; }
+
   RTCScene scene() const { return top_; }
   const InstanceInfo& instance(unsigned inst_id) const { return instances_[inst_id]; }
   const Prototype& prototype(int index) const { return prototypes_[index]; }
@@ -52,7 +74,9 @@ class InstancedScene {
   RTCScene top_ = nullptr;
   std::vector<Prototype> prototypes_;
   std::vector<InstanceInfo> instances_;
-  std::vector<unsigned> moving_;  ///< ids of instances whose transform depends on time
+  std::vector<unsigned> moving_;   ///< ids of instances whose transform depends on time
+  std::vector<int> node_parents_;  ///< Scene::nodes' parents, for choosing motion pivots
+  unsigned time_steps_ = 1;
   double prototype_seconds_ = 0;
   double top_level_seconds_ = 0;
 };

@@ -132,7 +132,7 @@ int animate(const Options& o) {
       continue;
     }
     auto phase = Clock::now();
-    instances.update(pose(scene, f / plan.fps));
+    pose_instances(instances, scene, f / plan.fps, plan.fps);
     t.pose += since(phase);
     RenderSettings s = base;
     s.frame = static_cast<uint32_t>(f);

@@ -45,7 +45,9 @@ int run_render(const Options& o) {
     const std::string path = output_path(scene, o);
     check_writable(path);
     Device device(embree_config(o));
-    InstancedScene instances(device, scene, pose(scene, time_for(scene, o)));
+    const double t = time_for(scene, o);
+    InstancedScene instances(device, scene, pose(scene, t));
+    if (scene.camera.shutter > 0) pose_instances(instances, scene, t, fps_for(scene, o));
     Progress progress("render");
     RenderStats stats;
     const Image image = render(scene, instances, settings, stats,

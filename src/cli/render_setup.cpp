@@ -58,6 +58,15 @@ double time_for(const Scene& scene, const Options& o) {
   return 0.0;
 }
 
+void pose_instances(InstancedScene& instances, const Scene& scene, double t, double fps) {
+  if (scene.camera.shutter > 0 && instances.moving_count() > 0) {
+    instances.update_shutter([&](double at) { return pose(scene, at); }, t,
+                             t + scene.camera.shutter / fps);
+  } else {
+    instances.update(pose(scene, t));
+  }
+}
+
 std::string mega(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f M", x / 1e6);

@@ -7,6 +7,7 @@
 
 #include <tbb/global_control.h>
 
+#include "accel/instances.hpp"
 #include "cli/options.hpp"
 #include "render/renderer.hpp"
 
@@ -29,6 +30,10 @@ double fps_for(const Scene& scene, const Options& options);
 
 /// The moment --time or --frame asks for (0 by default).
 double time_for(const Scene& scene, const Options& options);
+
+/// Moves the instances to the moment t; with a camera shutter, over the interval
+/// [t, t + shutter / fps] (motion blur).
+void pose_instances(InstancedScene& instances, const Scene& scene, double t, double fps);
 
 /// "12.34 M" for a count.
 std::string mega(double count);

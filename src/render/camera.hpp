@@ -12,6 +12,7 @@ namespace quatray {
 struct Ray {
   glm::vec3 origin;
   glm::vec3 direction;  ///< unit length
+  float time = 0.0f;    ///< in the shutter interval, 0 (open) to 1 (closed)
 };
 
 /// A scene camera fitted to an image size.

@@ -20,13 +20,15 @@ struct Tile {
 };
 
 glm::vec4 render_pixel(const Tracer& tracer, const CameraModel& camera, const RenderSettings& s,
-                       int x, int y, RayCounts& counts) {
+                       bool blurred, int x, int y, RayCounts& counts) {
   glm::vec3 sum(0.0f);
   int covered = 0;
   for (int i = 0; i < s.samples; ++i) {
     const glm::dvec2 offset = sample_offset(x, y, i, s.samples);
     const double px = x + offset.x, py = y + offset.y;
-    const TraceResult r = tracer.trace_camera(camera.ray(px, py), py / s.height, counts);
+    Ray ray = camera.ray(px, py);
+    if (blurred) ray.time = static_cast<float>(sample_time(x, y, i, s.samples, s.frame));
+    const TraceResult r = tracer.trace_camera(ray, py / s.height, counts);
     if (r.hit) ++covered;
     if (r.hit || !s.alpha) sum += r.color;
   }
@@ -50,6 +52,7 @@ Image render(const Scene& scene, const InstancedScene& instances, const RenderSe
     for (int x = 0; x < s.width; x += kTileSize)
       tiles.push_back({x, y, std::min(x + kTileSize, s.width), std::min(y + kTileSize, s.height)});
 
+  const bool blurred = instances.time_steps() > 1;
   std::mutex merge;
   std::atomic<int> done{0};
   RayCounts total;
@@ -60,7 +63,7 @@ Image render(const Scene& scene, const InstancedScene& instances, const RenderSe
                         const Tile& tile = tiles[t];
                         for (int y = tile.y0; y < tile.y1; ++y)
                           for (int x = tile.x0; x < tile.x1; ++x)
-                            image.at(x, y) = render_pixel(tracer, camera, s, x, y, counts);
+                            image.at(x, y) = render_pixel(tracer, camera, s, blurred, x, y, counts);
                         std::lock_guard<std::mutex> lock(merge);
                         total += counts;
                         ++done;

@@ -28,6 +28,7 @@ RTCRayHit embree_ray(const Ray& ray, float tfar) {
   rh.ray.dir_x = ray.direction.x, rh.ray.dir_y = ray.direction.y, rh.ray.dir_z = ray.direction.z;
   rh.ray.tnear = 0.0f;
   rh.ray.tfar = tfar;
+  rh.ray.time = ray.time;
   rh.ray.mask = ~0u;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
@@ -56,6 +57,9 @@ bool Tracer::intersect(const Ray& ray, Hit& hit) const {
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
   const InstanceInfo& inst = instances_.instance(rh.hit.instID[0]);
   const Prototype& proto = instances_.prototype(inst.prototype);
+  // A moving, blurred instance is where it was at the ray's time.
+  const InstanceFrame frame =
+      inst.stepped ? instances_.frame_at(rh.hit.instID[0], ray.time) : inst.frame;
   const glm::vec3 ng_local(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
   const glm::vec3 n_local =
       proto.shading_normal(rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, ng_local);
@@ -64,26 +68,26 @@ bool Tracer::intersect(const Ray& ray, Hit& hit) const {
   hit.instance = &inst;
   hit.part = &proto.part(rh.hit.geomID);
   // Normals go to world space by the inverse transpose, so non-uniform scales shade right.
-  hit.geometric_normal = glm::normalize(inst.normal_to_world * ng_local);
-  hit.normal = glm::normalize(inst.normal_to_world * n_local);
+  hit.geometric_normal = glm::normalize(frame.normal_to_world * ng_local);
+  hit.normal = glm::normalize(frame.normal_to_world * n_local);
   if (glm::dot(hit.geometric_normal, ray.direction) > 0)
     hit.geometric_normal = -hit.geometric_normal;
   if (glm::dot(hit.normal, hit.geometric_normal) < 0) hit.normal = -hit.normal;
   // Patterns are read just below the visible surface, so a face lying exactly on a
   // cell boundary (a plane at y = 0) picks one cell instead of float noise.
-  const glm::vec3 local = glm::vec3(inst.local_from_world * glm::vec4(hit.point, 1.0f));
+  const glm::vec3 local = glm::vec3(frame.local_from_world * glm::vec4(hit.point, 1.0f));
   const glm::vec3 local_direction =
-      glm::vec3(inst.local_from_world * glm::vec4(ray.direction, 0.0f));
+      glm::vec3(frame.local_from_world * glm::vec4(ray.direction, 0.0f));
   glm::vec3 inward = glm::normalize(ng_local);
   if (glm::dot(inward, local_direction) < 0) inward = -inward;
   hit.local_point = local + 1e-4f * inward;
   return true;
 }
 
-bool Tracer::occluded(const glm::vec3& origin, const glm::vec3& direction, float distance) const {
+bool Tracer::occluded(const Ray& shadow_ray, float distance) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRay ray = embree_ray({origin, direction}, distance).ray;
+  RTCRay ray = embree_ray(shadow_ray, distance).ray;
   rtcOccluded1(instances_.scene(), &context, &ray);
   return ray.tfar < 0.0f;  // Embree marks an occluded ray with tfar = -inf
 }
@@ -131,7 +135,7 @@ glm::vec3 Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayCounts& co
     if (lambert <= 0.0f || glm::dot(hit.geometric_normal, to_light) <= 0.0f) continue;
     if (light.shadows) {
       ++counts.shadow;
-      if (occluded(shadow_origin, to_light, distance)) continue;
+      if (occluded({shadow_origin, to_light, ray.time}, distance)) continue;
     }
     const glm::vec3 radiance =
         glm::vec3(light.color) * static_cast<float>(light.intensity) * falloff;
@@ -148,7 +152,7 @@ glm::vec3 Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayCounts& co
     glm::vec3 reflected;
     if (depth < max_depth_) {
       ++counts.reflection;
-      reflected = trace({shadow_origin, mirrored}, depth + 1, counts).color;
+      reflected = trace({shadow_origin, mirrored, ray.time}, depth + 1, counts).color;
     } else {
       reflected = background_along(mirrored);
     }

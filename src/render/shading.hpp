@@ -38,7 +38,7 @@ class Tracer {
   struct Hit;
   TraceResult trace(const Ray& ray, int depth, RayCounts& counts) const;
   bool intersect(const Ray& ray, Hit& hit) const;
-  bool occluded(const glm::vec3& origin, const glm::vec3& direction, float distance) const;
+  bool occluded(const Ray& ray, float distance) const;
   glm::vec3 shade(const Ray& ray, const Hit& hit, int depth, RayCounts& counts) const;
   glm::vec3 surface_color(const Material& m, const Hit& hit) const;
   glm::vec3 background_along(const glm::vec3& direction) const;
