@@ -81,7 +81,7 @@ TEST_CASE("An unwritable output path exits 1 and writes nothing", "[cli][errors]
   CHECK_FALSE(std::filesystem::exists(dir.file("x.nosuchformat")));
 }
 
-TEST_CASE("--help and --version", "[cli]") {
+TEST_CASE("Help and version", "[cli]") {
   quatray::test::TempDir dir;
   Run r = quatray_cli("--help", dir);
   CHECK(r.status == 0);

@@ -17,7 +17,7 @@ TEST_CASE("Frame patterns: # runs and printf %0Nd", "[frames]") {
   CHECK(error.find("more than one") != std::string::npos);
 }
 
-TEST_CASE("--frames and --shard", "[frames]") {
+TEST_CASE("Frame ranges (--frames) and shards (--shard) parse", "[frames]") {
   CHECK(parse_frame_range("2-4")->first == 2);
   CHECK(parse_frame_range("2-4")->last == 4);
   CHECK(parse_frame_range("7")->last == 7);
