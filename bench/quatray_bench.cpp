@@ -6,6 +6,8 @@
 //   quatray_bench                 N = 1, 1000, 100000
 //   quatray_bench 1 1000 1000000  chosen N
 //   quatray_bench --count N       one N, one line (what the driver runs)
+//   quatray_bench --animate N F   F frames of N spinning tori through `quatray animate`
+//                                 (frames/s and the share of update, trace and write)
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -30,8 +32,9 @@ double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-/// Writes the scene as YAML, so loading is measured too.
-std::string write_scene(long count) {
+/// Writes the scene as YAML, so loading is measured too. With `spinning`, every torus
+/// turns about its own random axis at 90°/s and the scene has an animation block.
+std::string write_scene(long count, bool spinning = false) {
   const double side = 3.0 * std::cbrt(static_cast<double>(count));
   const double cx = 0, cy = side / 2 + 1, cz = 0;
   const double d = 1.1 * side + 4;
@@ -41,6 +44,7 @@ std::string write_scene(long count) {
           .string();
   std::ofstream f(path);
   f << "output: {width: 1280, height: 720, samples: 4, max_depth: 0}\n";
+  if (spinning) f << "animation: {duration: 10, fps: 24}\n";
   f << "camera: {position: [" << cx + 0.55 * d << ", " << cy + 0.45 * d << ", " << cz + d
     << "], look_at: [" << cx << ", " << cy << ", " << cz << "], fov: 45}\n";
   f << "lights:\n  - {type: directional, direction: [-1, -2, -1.5]}\n";
@@ -59,10 +63,16 @@ std::string write_scene(long count) {
     const double a = std::sqrt(1 - u1), b = std::sqrt(u1), t1 = 2 * M_PI * u2, t2 = 2 * M_PI * u3;
     std::snprintf(line, sizeof line,
                   "  - {shape: ring, material: check, translate: [%.4f, %.4f, %.4f], rotate: "
-                  "{quaternion: [%.6f, %.6f, %.6f, %.6f]}}\n",
+                  "{quaternion: [%.6f, %.6f, %.6f, %.6f]}",
                   cx + (u(rng) - 0.5) * side, 1.25 + u(rng) * side, cz + (u(rng) - 0.5) * side,
                   a * std::sin(t1), a * std::cos(t1), b * std::sin(t2), b * std::cos(t2));
     f << line;
+    if (spinning) {
+      std::snprintf(line, sizeof line, ", animate: {spin: {axis: [%.4f, %.4f, %.4f], speed: 90}}",
+                    u(rng) - 0.5, u(rng) - 0.5, u(rng) + 0.1);
+      f << line;
+    }
+    f << "}\n";
   }
   return path;
 }
@@ -94,8 +104,23 @@ int run_one(long count) {
 
 }  // namespace
 
+int run_animation(long count, int frames) {
+  const std::string scene = write_scene(count, true);
+  const std::string folder = std::filesystem::temp_directory_path() / ("quatray-bench-frames-" + std::to_string(::getpid()));
+  std::printf("animate: %ld spinning tori, %d frames, 1280x720, 4 spp\n", count, frames);
+  std::fflush(stdout);
+  const std::string command = std::string("/usr/bin/time -f '  peak %M KiB' \"") + QUATRAY_BINARY +
+                              "\" animate " + scene + " --frames 0-" + std::to_string(frames - 1) + " -o " +
+                              folder + "/f_####.png 2>&1 | grep -v '^animate: frame'";
+  const int status = std::system(command.c_str());
+  std::filesystem::remove_all(folder);
+  std::filesystem::remove(scene);
+  return status == 0 ? 0 : 1;
+}
+
 int main(int argc, char** argv) {
   if (argc == 3 && std::string(argv[1]) == "--count") return run_one(std::stol(argv[2]));
+  if (argc == 4 && std::string(argv[1]) == "--animate") return run_animation(std::stol(argv[2]), std::stoi(argv[3]));
   std::vector<std::string> counts;
   for (int i = 1; i < argc; ++i) counts.push_back(argv[i]);
   if (counts.empty()) counts = {"1", "1000", "100000"};
