@@ -22,11 +22,6 @@ double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-/// A usage problem found after parsing (exit 2).
-struct UsageError {
-  std::string message;
-};
-
 struct Plan {
   double fps = 24;
   int count = 0;                        ///< frames in the whole animation (0: unknown)
@@ -157,18 +152,7 @@ int animate(const Options& o) {
 
 int run_animate(const Options& o) {
   const auto limit = thread_limit(o);
-  try {
-    return animate(o);
-  } catch (const UsageError& e) {
-    std::cerr << "quatray: error: " << e.message << '\n';
-    return kExitUsage;
-  } catch (const SceneError& e) {
-    for (const auto& line : e.messages) std::cerr << line << '\n';
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "quatray: error: " << e.what() << '\n';
-    return kExitFailure;
-  }
+  return exit_status_of([&] { return animate(o); });
 }
 
 }  // namespace quatray

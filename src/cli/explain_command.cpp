@@ -42,25 +42,24 @@ void print_rotation(const char* frame, const Quat& q, const Mat3& m) {
               list(m[0][1], m[1][1], m[2][1]).c_str(), list(m[0][2], m[1][2], m[2][2]).c_str());
 }
 
+int explain(const Options& o) {
+  const Scene scene = load_scene(o.scene);
+  const std::vector<PosedNode> posed = pose(scene, time_for(scene, o));
+  for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
+    const PosedNode& p = posed[i];
+    std::printf("%s\n", scene.nodes[i].name.c_str());
+    print_rotation("local", p.local_rotation, p.local_matrix);
+    print_rotation("world", p.world_rotation, rotation_matrix(p.world_rotation));
+    const glm::dvec4 origin = p.world_from_local[3];
+    std::printf("  world position = %s\n", list(origin.x, origin.y, origin.z).c_str());
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int run_explain(const Options& o) {
-  try {
-    const Scene scene = load_scene(o.scene);
-    const std::vector<PosedNode> posed = pose(scene, time_for(scene, o));
-    for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
-      const PosedNode& p = posed[i];
-      std::printf("%s\n", scene.nodes[i].name.c_str());
-      print_rotation("local", p.local_rotation, p.local_matrix);
-      print_rotation("world", p.world_rotation, rotation_matrix(p.world_rotation));
-      const glm::dvec4 origin = p.world_from_local[3];
-      std::printf("  world position = %s\n", list(origin.x, origin.y, origin.z).c_str());
-    }
-    return kExitOk;
-  } catch (const SceneError& e) {
-    for (const auto& line : e.messages) std::cerr << line << '\n';
-    return kExitUsage;
-  }
+  return exit_status_of([&] { return explain(o); });
 }
 
 }  // namespace quatray

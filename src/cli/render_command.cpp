@@ -34,36 +34,32 @@ void print_summary(const std::string& path, const RenderSettings& s, const Rende
                mega(static_cast<double>(stats.rays.reflection)).c_str());
 }
 
+int render_still(const Options& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const Scene scene = load_scene(o.scene);
+  const RenderSettings settings = settings_for(scene, o);
+  const std::string path = output_path(scene, o);
+  check_writable(path);
+  Device device(embree_config(o));
+  const double t = time_for(scene, o);
+  InstancedScene instances(device, scene, pose(scene, t));
+  if (scene.camera.shutter > 0) pose_instances(instances, scene, t, fps_for(scene, o));
+  Progress progress("render");
+  RenderStats stats;
+  const Image image = render(scene, instances, settings, stats,
+                             [&](int done, int total) { progress.update(done, total); });
+  progress.finish();
+  write_image(image, path, settings.alpha);
+  print_summary(path, settings, stats,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return kExitOk;
+}
+
 }  // namespace
 
 int run_render(const Options& o) {
-  const auto start = std::chrono::steady_clock::now();
   const auto limit = thread_limit(o);
-  try {
-    const Scene scene = load_scene(o.scene);
-    const RenderSettings settings = settings_for(scene, o);
-    const std::string path = output_path(scene, o);
-    check_writable(path);
-    Device device(embree_config(o));
-    const double t = time_for(scene, o);
-    InstancedScene instances(device, scene, pose(scene, t));
-    if (scene.camera.shutter > 0) pose_instances(instances, scene, t, fps_for(scene, o));
-    Progress progress("render");
-    RenderStats stats;
-    const Image image = render(scene, instances, settings, stats,
-                               [&](int done, int total) { progress.update(done, total); });
-    progress.finish();
-    write_image(image, path, settings.alpha);
-    print_summary(path, settings, stats,
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    return kExitOk;
-  } catch (const SceneError& e) {
-    for (const auto& line : e.messages) std::cerr << line << '\n';
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "quatray: error: " << e.what() << '\n';
-    return kExitFailure;
-  }
+  return exit_status_of([&] { return render_still(o); });
 }
 
 }  // namespace quatray

@@ -5,10 +5,27 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 
 #include "image/image_file.hpp"
+#include "scene/diagnostics.hpp"
 
 namespace quatray {
+
+int exit_status_of(const std::function<int()>& command) {
+  try {
+    return command();
+  } catch (const UsageError& e) {
+    std::cerr << "quatray: error: " << e.message << '\n';
+    return kExitUsage;
+  } catch (const SceneError& e) {
+    for (const auto& line : e.messages) std::cerr << line << '\n';
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "quatray: error: " << e.what() << '\n';
+    return kExitFailure;
+  }
+}
 
 RenderSettings settings_for(const Scene& scene, const Options& o) {
   RenderSettings s;

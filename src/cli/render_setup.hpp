@@ -2,6 +2,7 @@
 // What the render and animate commands share: settings from scene and options,
 // the Embree device configuration, a thread limit, output checks and the summary.
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -12,6 +13,15 @@
 #include "render/renderer.hpp"
 
 namespace quatray {
+
+/// A usage problem found after parsing (exit status 2).
+struct UsageError {
+  std::string message;
+};
+
+/// Runs a command, turning what it throws into stderr messages and an exit status:
+/// 2 for scene and usage errors, 1 for render and I/O failures.
+int exit_status_of(const std::function<int()>& command);
 
 /// Image settings: the command line over the scene's `output`.
 RenderSettings settings_for(const Scene& scene, const Options& options);
