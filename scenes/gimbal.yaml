@@ -6,6 +6,7 @@
 format: 1
 
 output: {width: 960, height: 540, samples: 16}
+check: {frames: [0, 24, 48]}   # the moments `quatray check` compares with tests/golden
 animation: {duration: 4, fps: 24}
 
 camera:

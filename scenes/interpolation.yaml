@@ -10,6 +10,7 @@
 # quatray animate scenes/interpolation.yaml --gif out/interpolation.gif --width 480 --height 200
 format: 1
 output: {width: 960, height: 400, samples: 16}
+check: {frames: [0, 24, 36, 72]}   # the moments `quatray check` compares with tests/golden
 animation: {duration: 4, fps: 24}
 camera: {position: [0, 2.5, 12.5], look_at: [0, -0.2, 0], fov: 38}
 background: {top: [0.95, 0.95, 0.97], bottom: [0.8, 0.83, 0.88]}

@@ -6,6 +6,7 @@
 # quatray animate scenes/solar-system.yaml --gif out/solar-system.gif --width 480 --height 270
 format: 1
 output: {width: 960, height: 540, samples: 16}
+check: {frames: [0, 36, 72]}   # the moments `quatray check` compares with tests/golden
 animation: {duration: 6, fps: 24}
 camera: {position: [0, 7, 12], look_at: [0, 0, 0], fov: 40}
 background: {top: [0.0, 0.0, 0.005], bottom: [0.01, 0.01, 0.03]}

@@ -20,11 +20,13 @@ add_library(quatray_render STATIC render/camera.cpp render/sampler.cpp render/sh
   render/renderer.cpp)
 target_link_libraries(quatray_render PUBLIC quatray_accel TBB::tbb)
 
-add_library(quatray_image STATIC image/image_file.cpp image/gif_writer.cpp image/frame_writer.cpp)
+add_library(quatray_image STATIC image/image_file.cpp image/gif_writer.cpp image/frame_writer.cpp
+  image/compare.cpp)
 target_link_libraries(quatray_image PUBLIC quatray_render OpenImageIO::OpenImageIO)
 
 add_library(quatray_cli STATIC cli/options.cpp cli/render_setup.cpp cli/frame_plan.cpp
-  cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp cli/progress.cpp)
+  cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp cli/progress.cpp
+  cli/compare_command.cpp cli/check_command.cpp)
 target_link_libraries(quatray_cli PUBLIC quatray_image CLI11::CLI11)
 target_compile_definitions(quatray_cli PRIVATE QUATRAY_VERSION="${PROJECT_VERSION}")
 

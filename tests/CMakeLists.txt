@@ -14,7 +14,8 @@ add_executable(unit_tests
   unit/test_frames.cpp
   unit/test_image_file.cpp
   unit/test_cli.cpp
-  unit/test_cli_animate.cpp)
+  unit/test_cli_animate.cpp
+  unit/test_compare.cpp)
 target_link_libraries(unit_tests PRIVATE quatray_cli Catch2::Catch2)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_compile_definitions(unit_tests PRIVATE
@@ -23,11 +24,13 @@ target_compile_definitions(unit_tests PRIVATE
 add_dependencies(unit_tests quatray)
 catch_discover_tests(unit_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
-# Every scene the project ships must load and render (small and quick).
+# The golden suite: every scene the project ships, rendered small and compared with
+# its reference in tests/golden (thresholds and how they were chosen: golden/README.md).
 file(GLOB shipped_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.yaml)
 foreach(scene IN LISTS shipped_scenes)
   get_filename_component(name ${scene} NAME_WE)
-  add_test(NAME scene.${name}
-           COMMAND quatray render ${scene} --width 160 --height 90 --samples 1
-                   -o ${CMAKE_CURRENT_BINARY_DIR}/scenes/${name}.png)
+  add_test(NAME golden.${name}
+           COMMAND quatray check ${scene} --golden ${PROJECT_SOURCE_DIR}/tests/golden
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/check/${name})
+  set_tests_properties(golden.${name} PROPERTIES LABELS golden)
 endforeach()

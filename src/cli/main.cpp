@@ -8,6 +8,10 @@ int main(int argc, char** argv) {
       return quatray::run_render(options);
     case quatray::Command::Animate:
       return quatray::run_animate(options);
+    case quatray::Command::Compare:
+      return quatray::run_compare(options);
+    case quatray::Command::Check:
+      return quatray::run_check(options);
     case quatray::Command::Explain:
       return quatray::run_explain(options);
     case quatray::Command::None:

@@ -46,6 +46,43 @@ void add_animate_options(CLI::App& animate, Options& o) {
   animate.add_option("--gif", o.gif, "Also assemble the frames into this looping GIF");
 }
 
+void add_threshold_options(CLI::App& command, Options& o) {
+  command
+      .add_option("--fail", o.fail,
+                  "A value differing by more than this fails its pixel (default 0.004)")
+      ->check(CLI::NonNegativeNumber);
+  command
+      .add_option("--fail-percent", o.fail_percent,
+                  "Images differ when more than this % of pixels fail (default 0.02)")
+      ->check(CLI::NonNegativeNumber);
+  command
+      .add_option("--hard-fail", o.hard_fail,
+                  "Images differ when any value differs by more than this (default 0.25)")
+      ->check(CLI::NonNegativeNumber);
+  command.add_option("--warn", o.warn, "A value differing by more than this warns (default 0.004)")
+      ->check(CLI::NonNegativeNumber);
+  command
+      .add_option("--warn-percent", o.warn_percent,
+                  "Warn when more than this % of pixels warn (default 0)")
+      ->check(CLI::NonNegativeNumber);
+}
+
+void add_check_options(CLI::App& check, Options& o) {
+  check.add_option("SCENES", o.inputs, "Scenes to check (default: every scenes/*.yaml)");
+  check.add_option("--golden", o.golden, "Folder of golden images (default tests/golden)");
+  check.add_option("--out", o.check_out, "Where failures and report.html go (default out/check)");
+  check.add_option("--frames", o.frames, "Frames of animated scenes to check, e.g. 0,24,48");
+  check.add_flag("--update", o.update, "Rewrite the goldens from new renders");
+  check.add_option("--width", o.width, "Test image width")->check(CLI::Range(1, 32768));
+  check.add_option("--height", o.height, "Test image height")->check(CLI::Range(1, 32768));
+  check.add_option("--samples", o.samples, "Test samples per pixel")->check(CLI::Range(1, 65536));
+  check.add_option("--threads", o.threads, "Worker threads (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  check.add_option("--isa", o.isa, "Force Embree's code path (sse2, sse4.2, avx, avx2, avx512)")
+      ->check(CLI::IsMember({"sse2", "sse4.2", "avx", "avx2", "avx512"}));
+  add_threshold_options(check, o);
+}
+
 }  // namespace
 
 std::optional<int> parse_options(int argc, char** argv, Options& o) {
@@ -66,6 +103,15 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
       "explain", "Print every node's local and world rotation (quaternion, axis-angle, matrix)");
   add_scene_argument(*explain, o);
   add_moment_options(*explain, o);
+  CLI::App* compare =
+      app.add_subcommand("compare", "Compare two images (exit 0 same, 1 different, 2 unreadable)");
+  compare->add_option("A", o.inputs, "Two images")->required()->expected(2);
+  compare->add_option("--diff", o.diff,
+                      "Write a difference image, scaled so small differences show");
+  add_threshold_options(*compare, o);
+  CLI::App* check =
+      app.add_subcommand("check", "Render scenes small and compare them with golden images");
+  add_check_options(*check, o);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -80,6 +126,8 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   }
   o.command = render->parsed()    ? Command::Render
               : animate->parsed() ? Command::Animate
+              : compare->parsed() ? Command::Compare
+              : check->parsed()   ? Command::Check
                                   : Command::Explain;
   return std::nullopt;
 }

@@ -4,12 +4,13 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace quatray {
 
 enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitUsage = 2 };
 
-enum class Command { None, Render, Explain, Animate };
+enum class Command { None, Render, Explain, Animate, Compare, Check };
 
 struct Options {
   Command command = Command::None;
@@ -26,6 +27,13 @@ struct Options {
   std::string shard;  ///< "I/N"
   bool skip_existing = false;
   std::string gif;
+  // compare and check
+  std::vector<std::string> inputs;  ///< compare: the two images; check: scenes
+  std::optional<double> fail, fail_percent, hard_fail, warn, warn_percent;
+  std::string diff;  ///< compare: difference image to write
+  std::string golden = "tests/golden";
+  std::string check_out = "out/check";
+  bool update = false;
 };
 
 /// Parses argv. Returns an exit code when the program should stop at once (after

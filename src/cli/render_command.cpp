@@ -40,14 +40,11 @@ int render_still(const Options& o) {
   const RenderSettings settings = settings_for(scene, o);
   const std::string path = output_path(scene, o);
   check_writable(path);
-  Device device(embree_config(o));
-  const double t = time_for(scene, o);
-  InstancedScene instances(device, scene, pose(scene, t));
-  if (scene.camera.shutter > 0) pose_instances(instances, scene, t, fps_for(scene, o));
   Progress progress("render");
   RenderStats stats;
-  const Image image = render(scene, instances, settings, stats,
-                             [&](int done, int total) { progress.update(done, total); });
+  const Image image =
+      render_moment(scene, settings, time_for(scene, o), fps_for(scene, o), o, stats,
+                    [&](int done, int total) { progress.update(done, total); });
   progress.finish();
   write_image(image, path, settings.alpha);
   print_summary(path, settings, stats,

@@ -84,6 +84,14 @@ void pose_instances(InstancedScene& instances, const Scene& scene, double t, dou
   }
 }
 
+Image render_moment(const Scene& scene, const RenderSettings& settings, double t, double fps,
+                    const Options& o, RenderStats& stats, const ProgressCallback& progress) {
+  Device device(embree_config(o));
+  InstancedScene instances(device, scene, pose(scene, t));
+  if (scene.camera.shutter > 0) pose_instances(instances, scene, t, fps);
+  return render(scene, instances, settings, stats, progress);
+}
+
 std::string mega(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f M", x / 1e6);

@@ -45,6 +45,12 @@ double time_for(const Scene& scene, const Options& options);
 /// [t, t + shutter / fps] (motion blur).
 void pose_instances(InstancedScene& instances, const Scene& scene, double t, double fps);
 
+/// Renders the scene at moment t (with motion blur when the camera has a shutter).
+/// `progress`, if given, hears of finished tiles.
+Image render_moment(const Scene& scene, const RenderSettings& settings, double t, double fps,
+                    const Options& options, RenderStats& stats,
+                    const ProgressCallback& progress = {});
+
 /// "12.34 M" for a count.
 std::string mega(double count);
 

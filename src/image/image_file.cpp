@@ -25,7 +25,10 @@ bool is_float_format(const std::string& format) {
 
 }  // namespace
 
-std::vector<unsigned char> encode_srgb8(const Image& image, int channels) {
+std::vector<unsigned char> encode_srgb8(const Image& image, int channels, Encoding encoding) {
+  auto encode = [encoding](float v) {
+    return encoding == Encoding::Srgb ? srgb_from_linear(v) : std::min(1.0f, std::max(0.0f, v));
+  };
   std::vector<unsigned char> bytes(image.pixels.size() * channels);
   for (std::size_t i = 0; i < image.pixels.size(); ++i) {
     const glm::vec4& p = image.pixels[i];
@@ -59,7 +62,8 @@ std::string temporary_name(const fs::path& target) {
       .string();
 }
 
-void write_pixels(OIIO::ImageOutput& out, const Image& image, const std::string& file, bool alpha) {
+void write_pixels(OIIO::ImageOutput& out, const Image& image, const std::string& file, bool alpha,
+                  Encoding encoding) {
   const bool floating = is_float_format(out.format_name());
   const int channels = alpha && out.supports("alpha") ? 4 : 3;
   OIIO::ImageSpec spec(image.width, image.height, channels,
@@ -73,7 +77,7 @@ void write_pixels(OIIO::ImageOutput& out, const Image& image, const std::string&
     const auto values = linear_float(image, channels);
     ok = out.write_image(OIIO::TypeDesc::FLOAT, values.data());
   } else {
-    const auto bytes = encode_srgb8(image, channels);
+    const auto bytes = encode_srgb8(image, channels, encoding);
     ok = out.write_image(OIIO::TypeDesc::UINT8, bytes.data());
   }
   ok = out.close() && ok;
@@ -82,7 +86,7 @@ void write_pixels(OIIO::ImageOutput& out, const Image& image, const std::string&
 
 }  // namespace
 
-void write_image(const Image& image, const std::string& path, bool alpha) {
+void write_image(const Image& image, const std::string& path, bool alpha, Encoding encoding) {
   const fs::path target(path);
   std::error_code ec;
   if (!target.parent_path().empty()) {
@@ -95,7 +99,7 @@ void write_image(const Image& image, const std::string& path, bool alpha) {
   if (!out) throw ImageWriteError("cannot write " + path + ": " + OIIO::geterror());
   const std::string tmp = temporary_name(target);
   try {
-    write_pixels(*out, image, tmp, alpha);
+    write_pixels(*out, image, tmp, alpha, encoding);
   } catch (const ImageWriteError& e) {
     fs::remove(tmp, ec);
     throw ImageWriteError("cannot write " + path + ": " + e.what());

@@ -17,13 +17,19 @@ struct ImageWriteError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// How 8-bit files store values: sRGB-encoded (renders) or as they are (diagrams such
+/// as difference images).
+enum class Encoding { Srgb, Raw };
+
 /// Writes `image` to `path`, creating parent folders. With `alpha`, the file gets an
 /// alpha channel where the format has one (colour stored unassociated in PNG and TIFF,
 /// premultiplied in EXR).
-void write_image(const Image& image, const std::string& path, bool alpha);
+void write_image(const Image& image, const std::string& path, bool alpha,
+                 Encoding encoding = Encoding::Srgb);
 
-/// 8-bit sRGB values, `channels` (3 or 4) per pixel; with 4 the colour is unassociated.
-std::vector<unsigned char> encode_srgb8(const Image& image, int channels);
+/// 8-bit values, `channels` (3 or 4) per pixel; with 4 the colour is unassociated.
+std::vector<unsigned char> encode_srgb8(const Image& image, int channels,
+                                        Encoding encoding = Encoding::Srgb);
 
 /// The sRGB transfer function (IEC 61966-2-1) of a linear value in [0, 1].
 float srgb_from_linear(float linear);

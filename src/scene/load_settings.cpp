@@ -173,4 +173,38 @@ void read_animation(Context& cx) {
   });
 }
 
+void read_check(Context& cx) {
+  CheckSettings& c = cx.scene.check;
+  const std::vector<std::string> keys = {"width",     "height", "samples",
+                                         "frames",    "fail",   "fail_percent",
+                                         "hard_fail", "warn",   "warn_percent"};
+  cx.in.mapping("check", [&](const std::string& key, SourceLoc loc) {
+    const std::string what = in_quotes(key) + " in check";
+    if (key == "width") {
+      c.width = cx.in.integer(what, 1, kMaxImageSide);
+    } else if (key == "height") {
+      c.height = cx.in.integer(what, 1, kMaxImageSide);
+    } else if (key == "samples") {
+      c.samples = cx.in.integer(what, 1, 65536);
+    } else if (key == "frames") {
+      cx.in.sequence(what, [&](std::size_t i) {
+        if (auto f = cx.in.integer(what + "[" + std::to_string(i) + "]", 0, 100000000))
+          c.frames.push_back(*f);
+      });
+    } else if (key == "fail") {
+      c.fail = cx.in.non_negative(what);
+    } else if (key == "fail_percent") {
+      c.fail_percent = cx.in.non_negative(what);
+    } else if (key == "hard_fail") {
+      c.hard_fail = cx.in.non_negative(what);
+    } else if (key == "warn") {
+      c.warn = cx.in.non_negative(what);
+    } else if (key == "warn_percent") {
+      c.warn_percent = cx.in.non_negative(what);
+    } else {
+      cx.in.unknown_key(key, loc, "check", keys);
+    }
+  });
+}
+
 }  // namespace quatray::loading

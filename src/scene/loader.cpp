@@ -25,7 +25,7 @@ void read_top_level(Context& cx) {
   bool has_camera = false, has_nodes = false;
   const std::vector<std::string> keys = {"format", "output",    "background", "ambient",
                                          "camera", "lights",    "materials",  "shapes",
-                                         "nodes",  "animation", "labels"};
+                                         "nodes",  "animation", "labels",     "check"};
   const bool ok = cx.in.mapping("the scene", [&](const std::string& key, SourceLoc loc) {
     if (key == "format") {
       const SourceLoc at = cx.in.loc();
@@ -55,6 +55,8 @@ void read_top_level(Context& cx) {
       loading::read_nodes(cx);
     } else if (key == "animation") {
       loading::read_animation(cx);
+    } else if (key == "check") {
+      loading::read_check(cx);
     } else if (key == "labels") {
       cx.diag.error(
           loc, in_quotes("labels") +

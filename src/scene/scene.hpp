@@ -132,6 +132,14 @@ struct AnimationSettings {
   SourceLoc loc;
 };
 
+/// How `quatray check` renders and judges this scene (a quatray extension; each
+/// field unset falls back to the command line, then to the defaults).
+struct CheckSettings {
+  std::optional<int> width, height, samples;
+  std::vector<int> frames;  ///< animated scenes: the frames to check
+  std::optional<double> fail, fail_percent, hard_fail, warn, warn_percent;
+};
+
 struct Scene {
   std::string source_path;  ///< the scene file as named on the command line
   std::string name;         ///< file name without folder and extension
@@ -146,6 +154,7 @@ struct Scene {
   std::vector<Node> nodes;
   std::vector<NodeMotion> motions;
   AnimationSettings animation;
+  CheckSettings check;
 };
 
 }  // namespace quatray
