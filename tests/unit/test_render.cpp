@@ -198,3 +198,26 @@ TEST_CASE("Samples: one at the pixel centre, else stratified in 2D and in each a
     CHECK(sample_offset(10, 20, 1, count) != sample_offset(11, 20, 1, count));
   }
 }
+
+TEST_CASE("A matrix-interpolated pose that collapses flat renders as nothing, not a crash",
+          "[render][matrix]") {
+  const Scene scene = test::load(
+      "camera: {position: [0, 0, 6]}\n"
+      "nodes:\n  - shape: box\n    animate:\n      interpolation: matrix\n      keys:\n"
+      "        - {time: 0, rotate: {axis: [0, 1, 0], angle: 0}}\n"
+      "        - {time: 2, rotate: {axis: [0, 1, 0], angle: 180}}\n");
+  Device device;
+  for (double t : {0.9, 1.0}) {
+    InstancedScene instances(device, scene, pose(scene, t));
+    RenderSettings s{32, 32, 4, 2, true, 0};
+    RenderStats stats;
+    const Image image = render(scene, instances, s, stats);
+    int covered = 0;
+    for (const auto& p : image.pixels) {
+      REQUIRE(std::isfinite(p.r));
+      covered += p.a > 0;
+    }
+    if (t == 1.0) CHECK(covered == 0);  // x and z collapse: a line seen end-on is nothing
+    if (t == 0.9) CHECK(covered > 0);   // thin, but there
+  }
+}
