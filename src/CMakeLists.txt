@@ -6,7 +6,8 @@ target_link_libraries(quatray_math PUBLIC glm::glm)
 
 add_library(quatray_scene STATIC
   scene/diagnostics.cpp scene/yaml_events.cpp scene/value_reader.cpp
-  scene/load_settings.cpp scene/load_library.cpp scene/load_nodes.cpp scene/load_motion.cpp scene/loader.cpp
+  scene/load_settings.cpp scene/load_library.cpp scene/load_nodes.cpp scene/load_motion.cpp scene/load_many.cpp scene/loader.cpp
+  scene/scatter.cpp scene/instances_csv.cpp
   scene/pose.cpp)
 target_link_libraries(quatray_scene PUBLIC quatray_math PRIVATE PkgConfig::YAML)
 

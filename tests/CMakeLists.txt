@@ -8,6 +8,7 @@ add_executable(unit_tests
   unit/test_loader_errors.cpp
   unit/test_render.cpp
   unit/test_shapes.cpp
+  unit/test_many.cpp
   unit/test_motion_blur.cpp
   unit/test_interpolation.cpp
   unit/test_animation.cpp

@@ -26,9 +26,21 @@ Prototype build_prototype(const Device& device, const Scene& scene, int shape_in
 
 }  // namespace
 
+InstanceFrame frame_of(const glm::mat4x3& m) {
+  const glm::mat3 linear(m);
+  const glm::mat3 inverse = glm::inverse(linear);
+  InstanceFrame f;
+  f.world_from_local =
+      glm::mat4(glm::vec4(m[0], 0), glm::vec4(m[1], 0), glm::vec4(m[2], 0), glm::vec4(m[3], 1));
+  f.local_from_world = glm::mat4(inverse);
+  f.local_from_world[3] = glm::vec4(-(inverse * m[3]), 1);
+  f.normal_to_world = glm::transpose(inverse);
+  return f;
+}
+
 InstancedScene::InstancedScene(const Device& device, const Scene& scene,
-                               const std::vector<PosedNode>& posed, bool sequence)
-    : device_(device) {
+                               const std::vector<PosedNode>& posed, double time, bool sequence)
+    : device_(device), scene_(scene) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<int> prototype_of_shape(scene.shapes.size(), -1);
   for (const Node& node : scene.nodes) {
@@ -45,24 +57,20 @@ InstancedScene::InstancedScene(const Device& device, const Scene& scene,
   std::vector<bool> moves(scene.nodes.size(), false);
   for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
     const Node& node = scene.nodes[i];
-    node_parents_.push_back(node.parent);
     moves[i] = node.motion >= 0 || (node.parent >= 0 && moves[node.parent]);
     if (node.shape < 0) continue;
-    if (moves[i]) moving_.push_back(static_cast<unsigned>(instances_.size()));
-    InstanceInfo info;
-    info.node = static_cast<int>(i);
-    info.prototype = prototype_of_shape[node.shape];
-    info.material = node.material;
-    const unsigned id = static_cast<unsigned>(instances_.size());
-    instances_.push_back(info);
-    RTCGeometry g = rtcNewGeometry(device.handle(), RTC_GEOMETRY_TYPE_INSTANCE);
-    rtcSetGeometryInstancedScene(g, prototypes_[info.prototype].scene());
-    rtcSetGeometryTimeStepCount(g, 1);
-    rtcAttachGeometryByID(top_, g, id);  // instID in hits is then our index
-    rtcReleaseGeometry(g);
+    const int prototype = prototype_of_shape[node.shape];
+    if (node.instance_set < 0) {
+      add_instance(static_cast<int>(i), -1, prototype, node.material, moves[i]);
+      continue;
+    }
+    const InstanceSet& set = scene.instance_sets[node.instance_set];
+    const bool copies_move = moves[i] || !set.spin_axes.empty();
+    for (std::size_t k = 0; k < set.size(); ++k)
+      add_instance(static_cast<int>(i), static_cast<int>(k), prototype, node.material, copies_move);
   }
   for (unsigned id = 0; id < instances_.size(); ++id)
-    set_transform(id, posed[instances_[id].node].world_from_local);
+    set_transform(id, world_from_local(instances_[id], posed, time));
   commit_top_level();
   top_level_seconds_ = seconds_since(top_start);
 }
@@ -71,30 +79,54 @@ InstancedScene::~InstancedScene() {
   if (top_) rtcReleaseScene(top_);
 }
 
-InstanceFrame frame_of(const Mat4& world_from_local) {
-  return {glm::mat4(world_from_local), glm::mat4(glm::inverse(world_from_local)),
-          glm::mat3(glm::transpose(glm::inverse(Mat3(world_from_local))))};
+void InstancedScene::add_instance(int node, int copy, int prototype, int material, bool moves) {
+  const unsigned id = static_cast<unsigned>(instances_.size());
+  if (moves) moving_.push_back(id);
+  InstanceInfo info;
+  info.node = node;
+  info.copy = copy;
+  info.prototype = prototype;
+  info.material = material;
+  instances_.push_back(info);
+  RTCGeometry g = rtcNewGeometry(device_.handle(), RTC_GEOMETRY_TYPE_INSTANCE);
+  rtcSetGeometryInstancedScene(g, prototypes_[prototype].scene());
+  rtcSetGeometryTimeStepCount(g, 1);
+  rtcAttachGeometryByID(top_, g, id);  // instID in hits is then our index
+  rtcReleaseGeometry(g);
+}
+
+Mat4 InstancedScene::world_from_local(const InstanceInfo& info, const std::vector<PosedNode>& posed,
+                                      double time) const {
+  const Mat4& node = posed[info.node].world_from_local;
+  if (info.copy < 0) return node;
+  return node * node_from_copy(scene_.instance_sets[scene_.nodes[info.node].instance_set],
+                               info.copy, time);
+}
+
+Quat InstancedScene::world_rotation(const InstanceInfo& info, const std::vector<PosedNode>& posed,
+                                    double time) const {
+  const Quat& node = posed[info.node].world_rotation;
+  if (info.copy < 0) return node;
+  return node *
+         copy_rotation(scene_.instance_sets[scene_.nodes[info.node].instance_set], info.copy, time);
 }
 
 void InstancedScene::set_transform(unsigned id, const Mat4& world_from_local) {
   InstanceInfo& info = instances_[id];
-  info.frame = frame_of(world_from_local);
+  info.world_from_local = glm::mat4x3(glm::mat4(world_from_local));
   RTCGeometry g = rtcGetGeometry(top_, id);
   if (info.stepped) {
     rtcSetGeometryTimeStepCount(g, 1);
     info.stepped = false;
   }
-  // Embree reads a 3x4 column-major affine matrix, i.e. glm's first three rows per column.
-  float xfm[12];
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 3; ++r) xfm[3 * c + r] = info.frame.world_from_local[c][r];
-  rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+  // Embree reads a 3x4 column-major affine matrix: glm::mat4x3's layout exactly.
+  rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, &info.world_from_local[0][0]);
   // A changed instance must be committed again, or Embree keeps the old transform.
   rtcCommitGeometry(g);
 }
 
-void InstancedScene::update(const std::vector<PosedNode>& posed) {
-  for (unsigned id : moving_) set_transform(id, posed[instances_[id].node].world_from_local);
+void InstancedScene::update(const std::vector<PosedNode>& posed, double time) {
+  for (unsigned id : moving_) set_transform(id, world_from_local(instances_[id], posed, time));
   time_steps_ = 1;
   commit_top_level();
 }

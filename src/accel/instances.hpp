@@ -1,6 +1,7 @@
 #pragma once
-// The top-level Embree scene: one instance per node with a shape, carrying that
-// node's world transform. Per frame, only transforms change and the top level is
+// The top-level Embree scene: one instance per node with a shape (and one per copy
+// of a node's scatter or instances), carrying its world transform. Per frame only
+// the transforms of instances that can move change and the top level is
 // re-committed; prototypes are never rebuilt.
 
 #include <functional>
@@ -18,64 +19,74 @@ struct InstanceFrame {
   glm::mat3 normal_to_world{1.0f};  ///< inverse transpose of the linear part
 };
 
-/// What shading needs to know of one instance (indexed by Embree's instID).
+/// The frame of an affine world_from_local (one 3x3 inverse).
+InstanceFrame frame_of(const glm::mat4x3& world_from_local);
+
+/// What shading needs to know of one instance (indexed by Embree's instID). Kept
+/// small: a million instances cost some 70 MB here.
 struct InstanceInfo {
   int node = -1;
+  int copy = -1;  ///< index in the node's instance set; -1: the node itself
   int prototype = -1;
   int material = 0;
-  InstanceFrame frame;   ///< at the frame's time (or the shutter's opening)
-  bool stepped = false;  ///< has motion time steps: use frame_at(time)
+  glm::mat4x3 world_from_local{1.0f};  ///< at the frame's time (or the shutter's opening)
+  bool stepped = false;                ///< has motion time steps: use frame_at(time)
 };
-
-/// The frame of a world_from_local matrix.
-InstanceFrame frame_of(const Mat4& world_from_local);
 
 class InstancedScene {
  public:
-  /// Builds a prototype for every shape some node uses and an instance per such node.
-  /// With `sequence`, the top level is built for frequent updates (Embree's dynamic,
-  /// low-quality build), as an animation re-commits it every frame.
+  /// Builds a prototype for every shape some node uses and the instances, posed at
+  /// `time`. With `sequence`, the top level is built for frequent updates (Embree's
+  /// dynamic, low-quality build), as an animation re-commits it every frame.
   /// Throws SceneError (naming the shape) when a shape's geometry cannot be built.
+  /// The scene must outlive this object.
   InstancedScene(const Device& device, const Scene& scene, const std::vector<PosedNode>& posed,
-                 bool sequence = false);
+                 double time = 0.0, bool sequence = false);
   ~InstancedScene();
   InstancedScene(const InstancedScene&) = delete;
   InstancedScene& operator=(const InstancedScene&) = delete;
 
-  /// Moves the instances that can move (a node or an ancestor has motion) to their
-  /// new poses and re-commits the top level; static instances are left alone.
-  void update(const std::vector<PosedNode>& posed);
-  std::size_t moving_count() const { return moving_.size(); }
+  /// Moves the instances that can move (a node or an ancestor has motion, or a
+  /// scatter spins) to their poses at `time` and re-commits the top level.
+  void update(const std::vector<PosedNode>& posed, double time);
 
   /// Motion blur: gives every moving instance time steps over the shutter interval
   /// [open, close] as quaternion decompositions, so Embree sweeps rotations along
-  /// their true arcs (and lever arms through a constant shift, see motion.cpp).
-  /// `posed_at(t)` poses the whole scene at time t. Rays then carry a time in [0, 1].
+  /// their true arcs (see motion.cpp). `posed_at(t)` poses the whole scene at time t.
+  /// Rays then carry a time in [0, 1].
   void update_shutter(const std::function<std::vector<PosedNode>(double)>& posed_at, double open,
                       double close);
+
+  RTCScene scene() const { return top_; }
+  const InstanceInfo& instance(unsigned inst_id) const { return instances_[inst_id]; }
+  const Prototype& prototype(int index) const { return prototypes_[index]; }
+  std::size_t instance_count() const { return instances_.size(); }
+  std::size_t moving_count() const { return moving_.size(); }
+  double prototype_seconds() const { return prototype_seconds_; }
+  double top_level_seconds() const { return top_level_seconds_; }
   /// The transform of a stepped instance at a ray's time in [0, 1], as Embree
   /// interpolates it.
   InstanceFrame frame_at(unsigned inst_id, float time) const;
   /// Time steps each moving instance has after the last update_shutter (1: none).
   unsigned time_steps() const { return time_steps_; }
 
-  RTCScene scene() const { return top_; }
-  const InstanceInfo& instance(unsigned inst_id) const { return instances_[inst_id]; }
-  const Prototype& prototype(int index) const { return prototypes_[index]; }
-  std::size_t instance_count() const { return instances_.size(); }
-  double prototype_seconds() const { return prototype_seconds_; }
-  double top_level_seconds() const { return top_level_seconds_; }
-
  private:
+  Mat4 world_from_local(const InstanceInfo& info, const std::vector<PosedNode>& posed,
+                        double time) const;
+  Quat world_rotation(const InstanceInfo& info, const std::vector<PosedNode>& posed,
+                      double time) const;
+  void add_instance(int node, int copy, int prototype, int material, bool moves);
   void set_transform(unsigned inst_id, const Mat4& world_from_local);
+  void set_motion_steps(unsigned inst_id, const std::vector<std::vector<PosedNode>>& poses,
+                        const std::vector<double>& times);
   void commit_top_level();
 
   const Device& device_;
+  const Scene& scene_;
   RTCScene top_ = nullptr;
   std::vector<Prototype> prototypes_;
   std::vector<InstanceInfo> instances_;
-  std::vector<unsigned> moving_;   ///< ids of instances whose transform depends on time
-  std::vector<int> node_parents_;  ///< Scene::nodes' parents, for choosing motion pivots
+  std::vector<unsigned> moving_;  ///< ids of instances whose transform depends on time
   unsigned time_steps_ = 1;
   double prototype_seconds_ = 0;
   double top_level_seconds_ = 0;

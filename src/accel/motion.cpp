@@ -5,11 +5,11 @@
 // swinging round a pivot must therefore not put its lever arm into T (which would
 // cut the chord): each instance is decomposed about a pivot c that stays (nearly)
 // still during the shutter, M p = M c + R U (p − c), so T = M c barely moves and the
-// swing lives in R. Candidate pivots are the world origins of the instance's own
-// node and its ancestors; the stillest wins. Steps are spaced so that no moving
-// instance turns more than kMaxStepDegrees between two of them, which also keeps
-// every step far below Embree's 180° limit. All steps use the quaternion form:
-// Embree must not mix it with matrices.
+// swing lives in R. Candidate pivots are the instance's own origin and the world
+// origins of its node and the node's ancestors; the stillest wins. Steps are spaced
+// so that no moving instance turns more than kMaxStepDegrees between two of them,
+// which also keeps every step far below Embree's 180° limit. All steps use the
+// quaternion form: Embree must not mix it with matrices.
 #include <cmath>
 #include <limits>
 
@@ -28,6 +28,26 @@ double rotation_angle(const Quat& a, const Quat& b) {
   return 2 * std::atan2(glm::length(Vec3(d.x, d.y, d.z)), std::abs(d.w));
 }
 
+RTCQuaternionDecomposition decomposition(const Mat4& m, const Vec3& pivot, Quat& previous,
+                                         bool first) {
+  RotationScaleSplit split = split_rotation_scale(Mat3(m));
+  // Consecutive steps agree in sign, so Embree's shorter-way slerp is the motion's way.
+  if (!first && glm::dot(previous, split.rotation) < 0) split.rotation = -split.rotation;
+  previous = split.rotation;
+  const Vec3 shift = -(split.upper * pivot);
+  const Vec3 t = transform_point(m, pivot);
+  const Mat3& u = split.upper;
+  RTCQuaternionDecomposition qd;
+  rtcInitQuaternionDecomposition(&qd);
+  rtcQuaternionDecompositionSetScale(&qd, float(u[0][0]), float(u[1][1]), float(u[2][2]));
+  rtcQuaternionDecompositionSetSkew(&qd, float(u[1][0]), float(u[2][0]), float(u[2][1]));
+  rtcQuaternionDecompositionSetShift(&qd, float(shift.x), float(shift.y), float(shift.z));
+  rtcQuaternionDecompositionSetQuaternion(&qd, float(split.rotation.w), float(split.rotation.x),
+                                          float(split.rotation.y), float(split.rotation.z));
+  rtcQuaternionDecompositionSetTranslation(&qd, float(t.x), float(t.y), float(t.z));
+  return qd;
+}
+
 }  // namespace
 
 void InstancedScene::update_shutter(const std::function<std::vector<PosedNode>(double)>& posed_at,
@@ -36,10 +56,13 @@ void InstancedScene::update_shutter(const std::function<std::vector<PosedNode>(d
   std::vector<double> travelled(moving_.size(), 0.0);
   std::vector<PosedNode> previous = posed_at(open);
   for (int k = 1; k <= kProbeSteps; ++k) {
-    std::vector<PosedNode> now = posed_at(open + (close - open) * k / kProbeSteps);
+    const double t0 = open + (close - open) * (k - 1) / kProbeSteps;
+    const double t1 = open + (close - open) * k / kProbeSteps;
+    std::vector<PosedNode> now = posed_at(t1);
     for (std::size_t m = 0; m < moving_.size(); ++m) {
-      const int node = instances_[moving_[m]].node;
-      travelled[m] += rotation_angle(previous[node].world_rotation, now[node].world_rotation);
+      const InstanceInfo& info = instances_[moving_[m]];
+      travelled[m] +=
+          rotation_angle(world_rotation(info, previous, t0), world_rotation(info, now, t1));
     }
     previous = std::move(now);
   }
@@ -47,65 +70,49 @@ void InstancedScene::update_shutter(const std::function<std::vector<PosedNode>(d
   for (double a : travelled) most = std::max(most, a);
   const unsigned steps = std::min<unsigned>(
       kMaxTimeSteps, 2 + static_cast<unsigned>(degrees_from_radians(most) / kMaxStepDegrees));
-
+  std::vector<double> times;
   std::vector<std::vector<PosedNode>> poses;
-  for (unsigned k = 0; k < steps; ++k)
-    poses.push_back(posed_at(open + (close - open) * k / (steps - 1)));
-  const std::vector<PosedNode>& last = poses.back();
-
-  for (unsigned id : moving_) {
-    InstanceInfo& info = instances_[id];
-    info.frame = frame_of(poses[0][info.node].world_from_local);
-    // The pivot: the world origin (at the opening) of this node or an ancestor that
-    // the instance's own motion displaces least.
-    const Mat4 first = poses[0][info.node].world_from_local;
-    const Mat4 first_inverse = glm::inverse(first);
-    const Mat4 final = last[info.node].world_from_local;
-    Vec3 pivot(0.0);
-    double best = std::numeric_limits<double>::infinity();
-    for (int n = info.node; n >= 0; n = node_parents_[n]) {
-      const Vec3 local = transform_point(first_inverse, Vec3(poses[0][n].world_from_local[3]));
-      const double moved =
-          glm::length(transform_point(final, local) - transform_point(first, local));
-      if (moved < best - 1e-12) best = moved, pivot = local;
-    }
-    RTCGeometry g = rtcGetGeometry(top_, id);
-    rtcSetGeometryTimeStepCount(g, steps);
-    Quat previous_rotation(1, 0, 0, 0);
-    for (unsigned k = 0; k < steps; ++k) {
-      const Mat4& m = poses[k][info.node].world_from_local;
-      RotationScaleSplit split = split_rotation_scale(Mat3(m));
-      // Consecutive steps agree in sign, so Embree's shorter-way slerp is the motion's way.
-      if (k > 0 && glm::dot(previous_rotation, split.rotation) < 0)
-        split.rotation = -split.rotation;
-      previous_rotation = split.rotation;
-      const Vec3 shift = -(split.upper * pivot);
-      const Vec3 t = transform_point(m, pivot);
-      RTCQuaternionDecomposition qd;
-      rtcInitQuaternionDecomposition(&qd);
-      rtcQuaternionDecompositionSetScale(&qd, float(split.upper[0][0]), float(split.upper[1][1]),
-                                         float(split.upper[2][2]));
-      rtcQuaternionDecompositionSetSkew(&qd, float(split.upper[1][0]), float(split.upper[2][0]),
-                                        float(split.upper[2][1]));
-      rtcQuaternionDecompositionSetShift(&qd, float(shift.x), float(shift.y), float(shift.z));
-      rtcQuaternionDecompositionSetQuaternion(&qd, float(split.rotation.w), float(split.rotation.x),
-                                              float(split.rotation.y), float(split.rotation.z));
-      rtcQuaternionDecompositionSetTranslation(&qd, float(t.x), float(t.y), float(t.z));
-      rtcSetGeometryTransformQuaternion(g, k, &qd);
-    }
-    rtcCommitGeometry(g);
-    info.stepped = true;
+  for (unsigned k = 0; k < steps; ++k) {
+    times.push_back(open + (close - open) * k / (steps - 1));
+    poses.push_back(posed_at(times.back()));
   }
+  for (unsigned id : moving_) set_motion_steps(id, poses, times);
   time_steps_ = steps;
   commit_top_level();
 }
 
+void InstancedScene::set_motion_steps(unsigned id, const std::vector<std::vector<PosedNode>>& poses,
+                                      const std::vector<double>& times) {
+  InstanceInfo& info = instances_[id];
+  const Mat4 first = world_from_local(info, poses.front(), times.front());
+  const Mat4 last = world_from_local(info, poses.back(), times.back());
+  info.world_from_local = glm::mat4x3(glm::mat4(first));
+  // The pivot: of the instance's origin and its node's and ancestors' origins (at the
+  // opening), the one the instance's own motion displaces least.
+  const Mat4 first_inverse = glm::inverse(first);
+  Vec3 pivot(0.0);
+  double best = glm::length(Vec3(last[3]) - Vec3(first[3]));
+  for (int n = info.node; n >= 0; n = scene_.nodes[n].parent) {
+    const Vec3 local = transform_point(first_inverse, Vec3(poses.front()[n].world_from_local[3]));
+    const double moved = glm::length(transform_point(last, local) - transform_point(first, local));
+    if (moved < best - 1e-12) best = moved, pivot = local;
+  }
+  RTCGeometry g = rtcGetGeometry(top_, id);
+  rtcSetGeometryTimeStepCount(g, static_cast<unsigned>(times.size()));
+  Quat previous(1, 0, 0, 0);
+  for (unsigned k = 0; k < times.size(); ++k) {
+    const RTCQuaternionDecomposition qd =
+        decomposition(world_from_local(info, poses[k], times[k]), pivot, previous, k == 0);
+    rtcSetGeometryTransformQuaternion(g, k, &qd);
+  }
+  rtcCommitGeometry(g);
+  info.stepped = true;
+}
+
 InstanceFrame InstancedScene::frame_at(unsigned id, float time) const {
-  float xfm[12];
-  rtcGetGeometryTransform(rtcGetGeometry(top_, id), time, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
-  Mat4 m(1.0);
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 3; ++r) m[c][r] = xfm[3 * c + r];
+  glm::mat4x3 m;
+  rtcGetGeometryTransform(rtcGetGeometry(top_, id), time, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR,
+                          &m[0][0]);
   return frame_of(m);
 }
 

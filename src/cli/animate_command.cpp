@@ -112,7 +112,7 @@ int animate(const Options& o) {
 
   Device device(embree_config(o));
   const double first_time = plan.frames.empty() ? 0 : plan.frames.front() / plan.fps;
-  InstancedScene instances(device, scene, pose(scene, first_time), /*sequence=*/true);
+  InstancedScene instances(device, scene, pose(scene, first_time), first_time, /*sequence=*/true);
   FrameWriter writer(base.width, base.height, base.alpha, gif_settings(plan));
   Progress progress("animate", /*quiet_lines=*/true);
   Timings t;

@@ -42,16 +42,35 @@ void print_rotation(const char* frame, const Quat& q, const Mat3& m) {
               list(m[0][1], m[1][1], m[2][1]).c_str(), list(m[0][2], m[1][2], m[2][2]).c_str());
 }
 
+void print_entry(const std::string& name, const Quat& local, const Mat3& local_matrix,
+                 const Quat& world, const Mat4& world_from_local) {
+  std::printf("%s\n", name.c_str());
+  print_rotation("local", local, local_matrix);
+  print_rotation("world", world, rotation_matrix(world));
+  const glm::dvec4 origin = world_from_local[3];
+  std::printf("  world position = %s\n", list(origin.x, origin.y, origin.z).c_str());
+}
+
+/// Copy k of a scatter or instances node is "<node name>[k]"; its local rotation is
+/// its own, in the node's frame.
+void print_copies(const Scene& scene, const Node& node, const PosedNode& p, double t) {
+  const InstanceSet& set = scene.instance_sets[node.instance_set];
+  for (std::size_t k = 0; k < set.size(); ++k) {
+    const Quat local = copy_rotation(set, k, t);
+    print_entry(node.name + "[" + std::to_string(k) + "]", local, rotation_matrix(local),
+                p.world_rotation * local, p.world_from_local * node_from_copy(set, k, t));
+  }
+}
+
 int explain(const Options& o) {
   const Scene scene = load_scene(o.scene);
-  const std::vector<PosedNode> posed = pose(scene, time_for(scene, o));
+  const double t = time_for(scene, o);
+  const std::vector<PosedNode> posed = pose(scene, t);
   for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
     const PosedNode& p = posed[i];
-    std::printf("%s\n", scene.nodes[i].name.c_str());
-    print_rotation("local", p.local_rotation, p.local_matrix);
-    print_rotation("world", p.world_rotation, rotation_matrix(p.world_rotation));
-    const glm::dvec4 origin = p.world_from_local[3];
-    std::printf("  world position = %s\n", list(origin.x, origin.y, origin.z).c_str());
+    print_entry(scene.nodes[i].name, p.local_rotation, p.local_matrix, p.world_rotation,
+                p.world_from_local);
+    if (scene.nodes[i].instance_set >= 0) print_copies(scene, scene.nodes[i], p, t);
   }
   return kExitOk;
 }

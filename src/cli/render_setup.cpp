@@ -80,14 +80,14 @@ void pose_instances(InstancedScene& instances, const Scene& scene, double t, dou
     instances.update_shutter([&](double at) { return pose(scene, at); }, t,
                              t + scene.camera.shutter / fps);
   } else {
-    instances.update(pose(scene, t));
+    instances.update(pose(scene, t), t);
   }
 }
 
 Image render_moment(const Scene& scene, const RenderSettings& settings, double t, double fps,
                     const Options& o, RenderStats& stats, const ProgressCallback& progress) {
   Device device(embree_config(o));
-  InstancedScene instances(device, scene, pose(scene, t));
+  InstancedScene instances(device, scene, pose(scene, t), t);
   if (scene.camera.shutter > 0) pose_instances(instances, scene, t, fps);
   return render(scene, instances, settings, stats, progress);
 }

@@ -58,8 +58,8 @@ bool Tracer::intersect(const Ray& ray, Hit& hit) const {
   const InstanceInfo& inst = instances_.instance(rh.hit.instID[0]);
   const Prototype& proto = instances_.prototype(inst.prototype);
   // A moving, blurred instance is where it was at the ray's time.
-  const InstanceFrame frame =
-      inst.stepped ? instances_.frame_at(rh.hit.instID[0], ray.time) : inst.frame;
+  const InstanceFrame frame = inst.stepped ? instances_.frame_at(rh.hit.instID[0], ray.time)
+                                           : frame_of(inst.world_from_local);
   const glm::vec3 ng_local(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
   const glm::vec3 n_local =
       proto.shading_normal(rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, ng_local);

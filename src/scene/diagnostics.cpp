@@ -6,12 +6,17 @@
 namespace quatray {
 
 void Diagnostics::error(SourceLoc loc, std::string message) {
-  errors_.push_back({loc, std::move(message), {}, {}});
+  errors_.push_back({loc, std::move(message), {}, {}, {}, {}});
 }
 
 void Diagnostics::error_with_note(SourceLoc loc, std::string message, SourceLoc note_loc,
                                   std::string note) {
-  errors_.push_back({loc, std::move(message), note_loc, std::move(note)});
+  errors_.push_back({loc, std::move(message), note_loc, std::move(note), {}, {}});
+}
+
+void Diagnostics::error_in(SourceLoc scene_loc, std::string file, SourceLoc loc,
+                           std::string message) {
+  errors_.push_back({scene_loc, std::move(message), {}, {}, std::move(file), loc});
 }
 
 void Diagnostics::relabel(std::size_t from, const std::string& token, const std::string& label) {
@@ -40,7 +45,10 @@ std::vector<std::string> Diagnostics::formatted() const {
   });
   std::vector<std::string> lines;
   for (const Diagnostic* d : sorted) {
-    lines.push_back(located(file_, d->loc, "error", d->message));
+    if (!d->other_file.empty())
+      lines.push_back(located(d->other_file, d->other_loc, "error", d->message));
+    else
+      lines.push_back(located(file_, d->loc, "error", d->message));
     if (!d->note.empty()) lines.push_back(located(file_, d->note_loc, "note", d->note));
   }
   return lines;

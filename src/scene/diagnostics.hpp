@@ -11,10 +11,12 @@
 namespace quatray {
 
 struct Diagnostic {
-  SourceLoc loc;
+  SourceLoc loc;  ///< in the scene file (where an error in another file is sorted)
   std::string message;
   SourceLoc note_loc;  ///< where a "note:" line points (line 0: none)
   std::string note;
+  std::string other_file;  ///< the error is in this file (a CSV the scene names), at other_loc
+  SourceLoc other_loc;
 };
 
 class Diagnostics {
@@ -23,6 +25,9 @@ class Diagnostics {
 
   void error(SourceLoc loc, std::string message);
   void error_with_note(SourceLoc loc, std::string message, SourceLoc note_loc, std::string note);
+  /// An error in another file the scene reads (e.g. an instances CSV), sorted as if
+  /// at `scene_loc`.
+  void error_in(SourceLoc scene_loc, std::string file, SourceLoc loc, std::string message);
 
   /// Replaces token by label in every message added since index `from` (messages about
   /// a node are written before the node's name is known).

@@ -225,10 +225,18 @@ void read_node_key(Context& cx, int index, const std::string& path, const std::s
   } else if (key == "animate") {
     if (auto m = read_motion(cx, "animate of " + where)) cx.scene.nodes[index].motion = *m;
   } else if (key == "scatter" || key == "instances") {
-    cx.diag.error(key_loc,
-                  in_quotes(key) + " in " + where +
-                      " is part of the format but not implemented in this version of quatray yet");
-    cx.in.skip();
+    if (draft.many_loc.line) {
+      cx.diag.error(key_loc, where + " has both scatter and instances; give one");
+      cx.in.skip();
+      return;
+    }
+    draft.many_loc = key_loc;
+    auto set = key == "scatter" ? read_scatter(cx, "scatter in " + where)
+                                : read_instances(cx, "instances in " + where);
+    if (set) {
+      cx.scene.instance_sets.push_back(std::move(*set));
+      cx.scene.nodes[index].instance_set = static_cast<int>(cx.scene.instance_sets.size() - 1);
+    }
   } else {
     cx.in.unknown_key(key, key_loc, where,
                       {"name", "shape", "material", "translate", "rotate", "scale", "animate",

@@ -116,6 +116,9 @@ void resolve_names(Context& cx) {
       else
         node.material = m;
     }
+    if (draft.many_loc.line && node.shape < 0 && draft.shape.name.empty())
+      cx.diag.error(draft.many_loc, "node " + in_quotes(node.name) +
+                                        " has scatter or instances but no shape to copy");
     auto [it, inserted] = first_with_name.emplace(node.name, static_cast<int>(i));
     if (!inserted) {
       const Node& first = scene.nodes[it->second];

@@ -19,6 +19,7 @@ struct NodeDraft {
   NameRef material;  ///< empty name: inherit
   SourceLoc name_loc;
   bool named = false;
+  SourceLoc many_loc;  ///< where scatter or instances was given
 };
 
 struct Context {
@@ -49,6 +50,10 @@ void read_nodes(Context& cx);
 /// go to *euler_xyz, for interpolating the written angles.
 std::optional<Quat> read_rotation(Context& cx, const std::string& where,
                                   std::optional<Vec3>* euler_xyz = nullptr);
+/// A node's "scatter" and "instances" (load_many.cpp).
+std::optional<InstanceSet> read_scatter(Context& cx, const std::string& where);
+std::optional<InstanceSet> read_instances(Context& cx, const std::string& where);
+
 /// A number as a message shows it (%g).
 std::string cx_number(double value);
 /// A node's "animate" mapping; returns an index into scene.motions.

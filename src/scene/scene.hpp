@@ -115,14 +115,27 @@ struct NodeMotion {
   Ease ease = Ease::Linear;
 };
 
+/// Many copies of one node's shape (from `scatter` or `instances`), kept compact so a
+/// million stay small: copy k sits at T(position) · R(rotation) · S(scale) in the
+/// node's frame, turning about spin_axes[k] at spin speed when there is a spin.
+struct InstanceSet {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::quat> rotations;  ///< unit
+  std::vector<float> scales;         ///< empty: all 1
+  std::vector<glm::vec3> spin_axes;  ///< empty: no spin; unit, in the node's frame
+  double spin_radians_per_second = 0;
+  std::size_t size() const { return positions.size(); }
+};
+
 /// A node of the hierarchy. Nodes are stored parents before children.
 struct Node {
-  std::string name;  ///< unique; defaults to the node's path, e.g. nodes[2].children[0]
-  int parent = -1;   ///< index into Scene::nodes, -1 for a root
-  int shape = -1;    ///< index into Scene::shapes, -1 for a pure group
-  int material = 0;  ///< index into Scene::materials, inherited from the parent
-  Trs local;         ///< parent_from_local = T · R · S, at rest
-  int motion = -1;   ///< index into Scene::motions, -1 for a static node
+  std::string name;       ///< unique; defaults to the node's path, e.g. nodes[2].children[0]
+  int parent = -1;        ///< index into Scene::nodes, -1 for a root
+  int shape = -1;         ///< index into Scene::shapes, -1 for a pure group
+  int material = 0;       ///< index into Scene::materials, inherited from the parent
+  Trs local;              ///< parent_from_local = T · R · S, at rest
+  int motion = -1;        ///< index into Scene::motions, -1 for a static node
+  int instance_set = -1;  ///< index into Scene::instance_sets: many copies instead of one
   SourceLoc loc;
 };
 
@@ -153,6 +166,7 @@ struct Scene {
   std::vector<ShapeDesc> shapes;    ///< the built-ins first, then the scene's own
   std::vector<Node> nodes;
   std::vector<NodeMotion> motions;
+  std::vector<InstanceSet> instance_sets;
   AnimationSettings animation;
   CheckSettings check;
 };

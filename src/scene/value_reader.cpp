@@ -118,6 +118,21 @@ std::optional<int> ValueReader::integer(const std::string& what, int min, int ma
   return static_cast<int>(value);
 }
 
+std::optional<uint64_t> ValueReader::unsigned64(const std::string& what) {
+  const YamlEvent& e = peek();
+  if (e.kind == YamlEventKind::Scalar && !e.quoted && !e.value.empty() &&
+      e.value.find_first_not_of("0123456789") == std::string::npos) {
+    errno = 0;
+    const unsigned long long v = std::strtoull(e.value.c_str(), nullptr, 10);
+    if (errno == 0) {
+      events_.next();
+      return static_cast<uint64_t>(v);
+    }
+  }
+  wrong_type(what, "a whole number from 0 to 18446744073709551615");
+  return std::nullopt;
+}
+
 std::optional<bool> ValueReader::boolean(const std::string& what) {
   const YamlEvent& e = peek();
   if (e.kind == YamlEventKind::Scalar && !e.quoted) {

@@ -3,6 +3,7 @@
 // value; on a type error it reports "WHAT must be ..., got ..." at the value, skips
 // it and returns nothing, so loading goes on and finds the next problem too.
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -32,6 +33,8 @@ class ValueReader {
   std::optional<double> positive(const std::string& what);
   std::optional<double> non_negative(const std::string& what);
   std::optional<int> integer(const std::string& what, int min, int max);
+  /// A whole number from 0 to 2⁶⁴ − 1 (seeds).
+  std::optional<uint64_t> unsigned64(const std::string& what);
   std::optional<bool> boolean(const std::string& what);
   std::optional<std::string> string(const std::string& what);
   /// A sequence of exactly `count` numbers (count 0: any length).

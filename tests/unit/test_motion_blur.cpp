@@ -15,7 +15,7 @@ Image blurred(const std::string& nodes, double open, double close, int samples =
       "nodes:\n" +
       nodes);
   Device device;
-  InstancedScene instances(device, scene, pose(scene, open), true);
+  InstancedScene instances(device, scene, pose(scene, open), open, true);
   if (close > open) instances.update_shutter([&](double t) { return pose(scene, t); }, open, close);
   RenderSettings s{100, 100, samples, 0, true, 0};
   RenderStats stats;

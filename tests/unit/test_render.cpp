@@ -208,7 +208,7 @@ TEST_CASE("A matrix-interpolated pose that collapses flat renders as nothing, no
       "        - {time: 2, rotate: {axis: [0, 1, 0], angle: 180}}\n");
   Device device;
   for (double t : {0.9, 1.0}) {
-    InstancedScene instances(device, scene, pose(scene, t));
+    InstancedScene instances(device, scene, pose(scene, t), t);
     RenderSettings s{32, 32, 4, 2, true, 0};
     RenderStats stats;
     const Image image = render(scene, instances, s, stats);

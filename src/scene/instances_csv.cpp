@@ -1,0 +1,138 @@
+#include "scene/instances_csv.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+
+namespace quatray {
+
+namespace {
+
+constexpr int kMaxErrors = 20;
+const char* const kColumns[] = {"x", "y", "z", "qw", "qx", "qy", "qz", "s"};
+
+std::string trimmed(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
+}
+
+/// Splits at commas, keeping each field's 1-based column.
+struct Field {
+  std::string text;
+  int column;
+};
+std::vector<Field> fields_of(const std::string& line) {
+  std::vector<Field> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    const std::size_t end = comma == std::string::npos ? line.size() : comma;
+    fields.push_back({trimmed(line.substr(start, end - start)), static_cast<int>(start) + 1});
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return fields;
+}
+
+class CsvReader {
+ public:
+  CsvReader(std::string path, SourceLoc scene_loc, Diagnostics& diag)
+      : path_(std::move(path)), scene_loc_(scene_loc), diag_(diag) {}
+
+  std::optional<InstanceSet> read() {
+    std::ifstream in(path_);
+    if (!in) {
+      diag_.error_in(scene_loc_, path_, {1, 1},
+                     std::string("cannot read the instances file: ") + std::strerror(errno));
+      return std::nullopt;
+    }
+    std::string line;
+    int number = 0;
+    bool header_seen = false;
+    while (std::getline(in, line) && errors_ < kMaxErrors) {
+      ++number;
+      if (trimmed(line).empty()) continue;
+      if (!header_seen) {
+        header_seen = true;
+        if (!read_header(line, number)) return std::nullopt;
+        continue;
+      }
+      read_row(line, number);
+    }
+    if (!header_seen)
+      error({1, 1}, "the instances file is empty (it needs the header x,y,z,qw,qx,qy,qz)");
+    if (errors_ >= kMaxErrors) error({number, 1}, "too many errors; stopped reading");
+    if (errors_ > 0) return std::nullopt;
+    return std::move(set_);
+  }
+
+ private:
+  void error(SourceLoc loc, const std::string& message) {
+    diag_.error_in(scene_loc_, path_, loc, message);
+    ++errors_;
+  }
+
+  bool read_header(const std::string& line, int number) {
+    const auto fields = fields_of(line);
+    columns_ = static_cast<int>(fields.size());
+    bool ok = columns_ == 7 || columns_ == 8;
+    for (int i = 0; ok && i < columns_; ++i) ok = fields[i].text == kColumns[i];
+    if (!ok)
+      error({number, 1}, "the header must be x,y,z,qw,qx,qy,qz or x,y,z,qw,qx,qy,qz,s, got \"" +
+                             trimmed(line) + "\"");
+    return ok;
+  }
+
+  void read_row(const std::string& line, int number) {
+    const auto fields = fields_of(line);
+    if (static_cast<int>(fields.size()) != columns_) {
+      error({number, 1}, "a row needs " + std::to_string(columns_) + " values, this one has " +
+                             std::to_string(fields.size()));
+      return;
+    }
+    double v[8];
+    for (int i = 0; i < columns_; ++i) {
+      char* end = nullptr;
+      const char* text = fields[i].text.c_str();
+      v[i] = std::strtod(text, &end);
+      if (fields[i].text.empty() || *end != '\0' || !std::isfinite(v[i])) {
+        error({number, fields[i].column}, std::string("\"") + kColumns[i] +
+                                              "\" must be a finite number, got \"" +
+                                              fields[i].text + "\"");
+        return;
+      }
+    }
+    const Quat q = quat_wxyz(v[3], v[4], v[5], v[6]);
+    const double norm = glm::length(q);
+    if (norm == 0) {
+      error({number, fields[3].column}, "the quaternion (qw, qx, qy, qz) is zero");
+      return;
+    }
+    if (columns_ == 8 && v[7] == 0) {
+      error({number, fields[7].column}, "the scale \"s\" must not be zero");
+      return;
+    }
+    set_.positions.emplace_back(v[0], v[1], v[2]);
+    set_.rotations.emplace_back(glm::quat(q / norm));
+    if (columns_ == 8) set_.scales.push_back(static_cast<float>(v[7]));
+  }
+
+  std::string path_;
+  SourceLoc scene_loc_;
+  Diagnostics& diag_;
+  InstanceSet set_;
+  int columns_ = 0;
+  int errors_ = 0;
+};
+
+}  // namespace
+
+std::optional<InstanceSet> read_instances_csv(const std::string& path, SourceLoc scene_loc,
+                                              Diagnostics& diag) {
+  return CsvReader(path, scene_loc, diag).read();
+}
+
+}  // namespace quatray

@@ -1,0 +1,119 @@
+// Reading a node's "scatter" and "instances": many copies of its shape.
+#include <filesystem>
+
+#include "scene/instances_csv.hpp"
+#include "scene/loader_context.hpp"
+#include "scene/scatter.hpp"
+
+namespace quatray::loading {
+
+namespace {
+
+/// More would not fit in memory anyway (Embree needs some 300 bytes an instance).
+constexpr long long kMaxScatter = 50'000'000;
+
+std::optional<std::pair<Vec3, Vec3>> read_box(Context& cx, const std::string& what) {
+  std::vector<Vec3> corners;
+  bool ok = cx.in.sequence(what, [&](std::size_t i) {
+    auto v = cx.in.vec3(what + "[" + std::to_string(i) + "]");
+    ok = ok && v.has_value();
+    if (v) corners.push_back(*v);
+  });
+  if (!ok) return std::nullopt;
+  if (corners.size() != 2) {
+    cx.diag.error(cx.in.loc(), what + " must be two corners [[x0, y0, z0], [x1, y1, z1]]");
+    return std::nullopt;
+  }
+  return std::make_pair(corners[0], corners[1]);
+}
+
+void read_scale_range(Context& cx, ScatterSpec& spec, const std::string& what) {
+  const SourceLoc at = cx.in.loc();
+  if (!cx.in.at_sequence()) {
+    if (auto s = cx.in.positive(what)) spec.scale_min = spec.scale_max = *s;
+    return;
+  }
+  auto range = cx.in.numbers(what, 2);
+  if (!range) return;
+  if (!((*range)[0] > 0 && (*range)[1] >= (*range)[0])) {
+    cx.diag.error(at, what + " must be [smin, smax] with 0 < smin <= smax");
+    return;
+  }
+  spec.scale_min = (*range)[0], spec.scale_max = (*range)[1];
+}
+
+}  // namespace
+
+std::optional<InstanceSet> read_scatter(Context& cx, const std::string& where) {
+  ScatterSpec spec;
+  const SourceLoc at = cx.in.loc();
+  bool has_count = false, has_within = false;
+  const std::size_t errors_before = cx.diag.size();
+  const std::vector<std::string> keys = {"count", "seed", "within", "orientation", "scale", "spin"};
+  const bool ok = cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
+    const std::string what = in_quotes(key) + " in " + where;
+    if (key == "count") {
+      const SourceLoc count_at = cx.in.loc();
+      if (auto v = cx.in.number(what)) {
+        if (*v < 0 || *v != std::floor(*v))
+          cx.diag.error(count_at, what + " must be a whole number of 0 or more");
+        else if (*v > kMaxScatter)
+          cx.diag.error(count_at, what + " is " + cx_number(*v) + "; at most " +
+                                      cx_number(kMaxScatter) + " instances fit in memory");
+        else
+          spec.count = static_cast<long long>(*v), has_count = true;
+      }
+    } else if (key == "seed") {
+      if (auto v = cx.in.unsigned64(what)) spec.seed = *v;
+    } else if (key == "within") {
+      if (auto box = read_box(cx, what))
+        spec.low = box->first, spec.high = box->second, has_within = true;
+    } else if (key == "orientation") {
+      if (auto v = cx.in.keyword(what, {"uniform", "fixed"}))
+        spec.uniform_orientation = *v == "uniform";
+    } else if (key == "scale") {
+      read_scale_range(cx, spec, what);
+    } else if (key == "spin") {
+      if (auto v = cx.in.number(what)) spec.spin_degrees_per_second = *v;
+    } else {
+      cx.in.unknown_key(key, loc, where, keys);
+    }
+  });
+  if (!ok) return std::nullopt;
+  if (!has_count && cx.diag.size() == errors_before)
+    cx.diag.error(at, where + " needs a \"count\"");
+  if (!has_within && cx.diag.size() == errors_before)
+    cx.diag.error(at, where + " needs \"within\": [[x0, y0, z0], [x1, y1, z1]]");
+  if (cx.diag.size() != errors_before) return std::nullopt;
+  return scatter_instances(spec);
+}
+
+std::optional<InstanceSet> read_instances(Context& cx, const std::string& where) {
+  std::string file;
+  SourceLoc file_loc;
+  const SourceLoc at = cx.in.loc();
+  const bool ok = cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
+    if (key == "file") {
+      file_loc = cx.in.loc();
+      if (auto v = cx.in.string(in_quotes(key) + " in " + where)) file = *v;
+    } else {
+      cx.in.unknown_key(key, loc, where, {"file"});
+    }
+  });
+  if (!ok) return std::nullopt;
+  if (file.empty()) {
+    if (file_loc.line == 0) cx.diag.error(at, where + " needs a \"file\" (a .csv)");
+    return std::nullopt;
+  }
+  std::filesystem::path path(file);
+  if (path.is_relative()) path = std::filesystem::path(cx.scene_folder) / path;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    cx.diag.error(file_loc, "instances file " + in_quotes(file) + " of " + where +
+                                " not found (looked for " + path.string() + ")");
+    return std::nullopt;
+  }
+  return read_instances_csv(path.lexically_normal().string(), file_loc, cx.diag);
+}
+
+}  // namespace quatray::loading

@@ -1,0 +1,47 @@
+#include "scene/scatter.hpp"
+
+#include <cmath>
+
+namespace quatray {
+
+Quat shoemake_quaternion(double u1, double u2, double u3) {
+  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+  const double t2 = 2 * kPi * u2, t3 = 2 * kPi * u3;
+  return quat_wxyz(a * std::sin(t2), a * std::cos(t2), b * std::sin(t3), b * std::cos(t3));
+}
+
+InstanceSet scatter_instances(const ScatterSpec& spec) {
+  InstanceSet set;
+  const auto n = static_cast<std::size_t>(spec.count);
+  set.positions.reserve(n);
+  set.rotations.reserve(n);
+  const bool scaled = spec.scale_min != 1 || spec.scale_max != 1;
+  if (scaled) set.scales.reserve(n);
+  if (spec.spin_degrees_per_second) {
+    set.spin_axes.reserve(n);
+    set.spin_radians_per_second = radians_from_degrees(*spec.spin_degrees_per_second);
+  }
+  SplitMix64 rng(spec.seed);
+  for (std::size_t k = 0; k < n; ++k) {
+    // All nine numbers are drawn whatever the options, so a seed always gives the
+    // same positions.
+    Vec3 p;
+    for (int c = 0; c < 3; ++c) p[c] = spec.low[c] + rng.uniform() * (spec.high[c] - spec.low[c]);
+    const double u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform();
+    const double us = rng.uniform();
+    const double uz = rng.uniform(), uphi = rng.uniform();
+    set.positions.emplace_back(p);
+    set.rotations.push_back(spec.uniform_orientation ? glm::quat(shoemake_quaternion(u1, u2, u3))
+                                                     : glm::quat(1, 0, 0, 0));
+    if (scaled)
+      set.scales.push_back(
+          static_cast<float>(spec.scale_min + us * (spec.scale_max - spec.scale_min)));
+    if (spec.spin_degrees_per_second) {
+      const double z = 2 * uz - 1, phi = 2 * kPi * uphi, r = std::sqrt(std::max(0.0, 1 - z * z));
+      set.spin_axes.emplace_back(r * std::cos(phi), r * std::sin(phi), z);
+    }
+  }
+  return set;
+}
+
+}  // namespace quatray

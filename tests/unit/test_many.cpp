@@ -1,0 +1,185 @@
+// Many instances: scatter generated exactly as the format specifies, uniform random
+// rotations, instances from CSV files, and their errors.
+#include <algorithm>
+
+#include "loader_support.hpp"
+#include "render_support.hpp"
+#include "scene/scatter.hpp"
+
+using namespace quatray;
+using test::load;
+
+TEST_CASE("SplitMix64 is the reference generator", "[many][scatter]") {
+  SplitMix64 rng(0);
+  CHECK(rng.next() == 0xe220a8397b1dcdafull);
+  CHECK(rng.next() == 0x6e789e6aa1b965f4ull);
+  CHECK(rng.next() == 0x06c45d188009454full);
+  SplitMix64 u(7);
+  for (int i = 0; i < 1000; ++i) {
+    const double x = u.uniform();
+    REQUIRE(x >= 0);
+    REQUIRE(x < 1);
+  }
+}
+
+TEST_CASE("A seed's instances are stable (values from an independent implementation)",
+          "[many][scatter]") {
+  // Computed from the format's text by a separate Python script: seed 42, within
+  // [[-3,-1,-1],[3,1,1]], scale [0.3, 0.6], spin.
+  const Scene s = load(
+      "camera: {}\nnodes:\n  - name: cloud\n    shape: torus\n"
+      "    scatter: {count: 3, seed: 42, within: [[-3, -1, -1], [3, 1, 1]], scale: [0.3, 0.6], "
+      "spin: 45}\n");
+  REQUIRE(s.instance_sets.size() == 1);
+  const InstanceSet& set = s.instance_sets[0];
+  REQUIRE(set.size() == 3);
+  const double expected[3][11] = {{1.449389, -0.680179, -0.442798, 0.191671, 0.786811, -0.432114,
+                                   0.396822, 0.365522, -0.427860, 0.674846, 0.601264},
+                                  {0.710892, -0.590196, -0.014022, -0.087487, -0.692062, -0.617101,
+                                   -0.364119, 0.361031, -0.609171, 0.017234, -0.792852},
+                                  {-2.439434, 0.377893, 0.914650, -0.565009, -0.779558, -0.184798,
+                                   -0.197239, 0.322248, -0.045115, -0.894460, -0.444865}};
+  for (int k = 0; k < 3; ++k) {
+    INFO("instance " << k);
+    const double* e = expected[k];
+    for (int c = 0; c < 3; ++c) CHECK(set.positions[k][c] == Approx(e[c]).margin(1e-6));
+    CHECK(set.rotations[k].w == Approx(e[3]).margin(1e-6));
+    CHECK(set.rotations[k].x == Approx(e[4]).margin(1e-6));
+    CHECK(set.rotations[k].y == Approx(e[5]).margin(1e-6));
+    CHECK(set.rotations[k].z == Approx(e[6]).margin(1e-6));
+    CHECK(set.scales[k] == Approx(e[7]).margin(1e-6));
+    for (int c = 0; c < 3; ++c) CHECK(set.spin_axes[k][c] == Approx(e[8 + c]).margin(1e-6));
+  }
+}
+
+TEST_CASE("All nine numbers are drawn whatever the options: positions never change",
+          "[many][scatter]") {
+  ScatterSpec a;
+  a.count = 50, a.seed = 9, a.low = Vec3(-1), a.high = Vec3(1);
+  ScatterSpec b = a;
+  b.uniform_orientation = false, b.scale_min = 0.5, b.scale_max = 2, b.spin_degrees_per_second = 30;
+  const InstanceSet sa = scatter_instances(a), sb = scatter_instances(b);
+  for (int k = 0; k < 50; ++k) REQUIRE(sa.positions[k] == sb.positions[k]);
+  CHECK(sb.rotations[7] == glm::quat(1, 0, 0, 0));  // fixed: the node's own orientation
+  CHECK(sa.scales.empty());
+  CHECK(sa.spin_axes.empty());
+}
+
+TEST_CASE("Scattered orientations are uniform over all rotations", "[many][scatter][property]") {
+  ScatterSpec spec;
+  spec.count = 200000, spec.seed = 2026, spec.low = Vec3(0), spec.high = Vec3(1);
+  const InstanceSet set = scatter_instances(spec);
+  // The mean of R·e over uniform rotations is 0 for every axis e.
+  for (int axis = 0; axis < 3; ++axis) {
+    Vec3 e(0.0), mean(0.0);
+    e[axis] = 1;
+    for (const auto& q : set.rotations) mean += Quat(q) * e;
+    mean /= static_cast<double>(set.size());
+    INFO("axis " << axis);
+    CHECK(glm::length(mean) < 0.006);  // 3σ for 200 000 samples is about 0.004 per component
+  }
+  // The rotation angle θ has CDF (θ − sin θ)/π: Kolmogorov-Smirnov distance.
+  std::vector<double> angles;
+  for (const auto& q : set.rotations) angles.push_back(axis_angle(canonical(Quat(q))).radians);
+  std::sort(angles.begin(), angles.end());
+  double ks = 0;
+  const double n = static_cast<double>(angles.size());
+  for (std::size_t i = 0; i < angles.size(); ++i) {
+    const double cdf = (angles[i] - std::sin(angles[i])) / kPi;
+    ks = std::max({ks, std::abs(cdf - i / n), std::abs(cdf - (i + 1) / n)});
+  }
+  CHECK(ks < 1.63 / std::sqrt(n));  // the 1 % critical value
+  for (const auto& q : set.rotations) REQUIRE(glm::length(q) == Approx(1).margin(1e-6));
+}
+
+TEST_CASE("Scatter copies are named <node>[k], posed in the node's frame, and render",
+          "[many][scatter]") {
+  const std::string yaml =
+      "output: {width: 64, height: 64, samples: 1, alpha: true}\n"
+      "camera: {position: [0, 0, 10], projection: orthographic, height: 8}\n"
+      "nodes:\n  - {name: grid, shape: sphere, translate: [1, 0, 0], scale: 0.5,\n"
+      "     scatter: {count: 20, seed: 1, within: [[-4, -4, 0], [4, 4, 0]], orientation: fixed}}\n";
+  const Scene s = load(yaml);
+  const InstanceSet& set = s.instance_sets[0];
+  const auto posed = pose(s, 0);
+  const Mat4 world = posed[0].world_from_local * node_from_copy(set, 3, 0);
+  CHECK(test::near(Vec3(world[3]), Vec3(1 + 0.5 * set.positions[3].x, 0.5 * set.positions[3].y, 0),
+                   1e-6));
+  Device device;
+  InstancedScene instances(device, s, posed);
+  CHECK(instances.instance_count() == 20);
+  const Image image = test::render_scene(yaml);
+  const glm::vec3 p = glm::vec3(world[3]);
+  CHECK(test::covered(image, static_cast<int>((p.x + 4) / 8 * 64),
+                      static_cast<int>((4 - p.y) / 8 * 64)));
+}
+
+TEST_CASE("instances: CSV rows with and without a scale column", "[many][csv]") {
+  test::TempDir dir;
+  dir.write("a.csv", "x,y,z,qw,qx,qy,qz\n1,2,3,1,0,0,0\n\n0,0,0,0,0,0,2\n");
+  dir.write("b.csv", "x, y, z, qw, qx, qy, qz, s\n0,0,0,1,0,0,0,2.5\n");
+  const std::string scene = dir.write("s.yaml",
+                                      "camera: {}\nnodes:\n  - {shape: box, instances: {file: "
+                                      "a.csv}}\n  - {shape: box, instances: {file: b.csv}}\n");
+  const Scene s = load_scene(scene);
+  REQUIRE(s.instance_sets.size() == 2);
+  CHECK(s.instance_sets[0].size() == 2);
+  CHECK(s.instance_sets[0].positions[0] == glm::vec3(1, 2, 3));
+  CHECK(s.instance_sets[0].rotations[1] == glm::quat(0, 0, 0, 1));  // normalised
+  CHECK(s.instance_sets[0].scales.empty());
+  CHECK(s.instance_sets[1].scales == std::vector<float>{2.5f});
+}
+
+TEST_CASE("CSV errors name the file, line and column", "[many][csv][errors]") {
+  test::TempDir dir;
+  auto first_error = [&](const std::string& csv) {
+    dir.write("i.csv", csv);
+    const std::string scene =
+        dir.write("s.yaml", "camera: {}\nnodes:\n  - {shape: box, instances: {file: i.csv}}\n");
+    try {
+      load_scene(scene);
+    } catch (const SceneError& e) {
+      return e.messages.front();
+    }
+    return std::string("no error");
+  };
+  const std::string file = dir.file("i.csv");
+  CHECK(first_error("x,y,z,w,x,y,z\n") == file +
+                                              ":1:1: error: the header must be x,y,z,qw,qx,qy,qz "
+                                              "or x,y,z,qw,qx,qy,qz,s, got \"x,y,z,w,x,y,z\"");
+  CHECK(first_error("x,y,z,qw,qx,qy,qz\n0,0,0,1,0,0,0\n1,2,oops,1,0,0,0\n") ==
+        file + ":3:5: error: \"z\" must be a finite number, got \"oops\"");
+  CHECK(first_error("x,y,z,qw,qx,qy,qz\n0,0,0,1,0,0\n") ==
+        file + ":2:1: error: a row needs 7 values, this one has 6");
+  CHECK(first_error("x,y,z,qw,qx,qy,qz\n0,0,0,0,0,0,0\n") ==
+        file + ":2:7: error: the quaternion (qw, qx, qy, qz) is zero");
+  CHECK(first_error("x,y,z,qw,qx,qy,qz\n0,0,nan,1,0,0,0\n") ==
+        file + ":2:5: error: \"z\" must be a finite number, got \"nan\"");
+  CHECK(first_error("") ==
+        file + ":1:1: error: the instances file is empty (it needs the header x,y,z,qw,qx,qy,qz)");
+}
+
+TEST_CASE("Bad scatter and instances keys are located errors", "[many][errors]") {
+  auto first = [](const std::string& yaml) {
+    const auto e = test::errors_of(yaml);
+    REQUIRE_FALSE(e.empty());
+    return e.front();
+  };
+  CHECK(first("camera: {}\nnodes:\n  - {name: a, scatter: {count: 3, within: [[0, 0, 0], [1, 1, "
+              "1]]}}\n") ==
+        "test.yaml:3:15: error: node \"a\" has scatter or instances but no shape to copy");
+  CHECK(first("camera: {}\nnodes:\n  - {name: a, shape: box, scatter: {within: [[0, 0, 0], [1, 1, "
+              "1]]}}\n") == "test.yaml:3:36: error: scatter in node \"a\" needs a \"count\"");
+  CHECK(first("camera: {}\nnodes:\n  - {name: a, shape: box, scatter: {count: -1, within: [[0, 0, "
+              "0], [1, 1, 1]]}}\n") ==
+        "test.yaml:3:44: error: \"count\" in scatter in node \"a\" must be a whole number of 0 or "
+        "more");
+  CHECK(first("camera: {}\nnodes:\n  - {name: a, shape: box, scatter: {count: 1e12, within: [[0, "
+              "0, 0], [1, 1, 1]]}}\n")
+            .find("instances fit in memory") != std::string::npos);
+  CHECK(first("camera: {}\nnodes:\n  - {name: a, shape: box, instances: {file: nope.csv}}\n")
+            .find("instances file \"nope.csv\"") != std::string::npos);
+  CHECK(first("camera: {}\nnodes:\n  - {name: a, shape: box, scatter: {count: 1, within: [[0, 0, "
+              "0], [1, 1, 1]]}, instances: {file: x.csv}}\n") ==
+        "test.yaml:3:80: error: node \"a\" has both scatter and instances; give one");
+}
