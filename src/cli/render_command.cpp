@@ -26,12 +26,12 @@ void print_summary(const std::string& path, const RenderSettings& s, const Rende
   const double rate = stats.seconds > 0 ? stats.rays.total() / stats.seconds : 0;
   std::fprintf(stderr,
                "quatray: wrote %s: %dx%d, %d spp, %.2f s (render %.2f s), %srays, %srays/s "
-               "(camera %s, shadow %s, reflection %s)\n",
+               "(camera %s, shadow %s, reflection %s) frame_s=%.4f\n",
                path.c_str(), s.width, s.height, s.samples, total_seconds, stats.seconds,
                mega(static_cast<double>(stats.rays.total())).c_str(), mega(rate).c_str(),
                mega(static_cast<double>(stats.rays.camera)).c_str(),
                mega(static_cast<double>(stats.rays.shadow)).c_str(),
-               mega(static_cast<double>(stats.rays.reflection)).c_str());
+               mega(static_cast<double>(stats.rays.reflection)).c_str(), stats.seconds);
 }
 
 int render_still(const Options& o) {

@@ -19,22 +19,41 @@ struct Tile {
   int x0, y0, x1, y1;
 };
 
-glm::vec4 render_pixel(const Tracer& tracer, const CameraModel& camera, const RenderSettings& s,
-                       bool blurred, int x, int y, RayCounts& counts) {
-  glm::vec3 sum(0.0f);
-  int covered = 0;
+/// The 4x4 pixel blocks of a tile: every sample index is traced for the 16 pixels at
+/// once as one packet, then accumulated per pixel in sample order (so the sum, and
+/// the image, do not depend on how tiles are scheduled).
+void render_block(const Tracer& tracer, const CameraModel& camera, const RenderSettings& s,
+                  bool blurred, int x0, int y0, int x1, int y1, Image& image, RayCounts& counts) {
+  Ray rays[16];
+  bool valid[16];
+  double image_v[16];
+  TraceResult results[16];
+  glm::vec3 sums[16] = {};
+  int covered[16] = {};
   for (int i = 0; i < s.samples; ++i) {
-    const glm::dvec2 offset = sample_offset(x, y, i, s.samples);
-    const double px = x + offset.x, py = y + offset.y;
-    Ray ray = camera.ray(px, py);
-    if (blurred) ray.time = static_cast<float>(sample_time(x, y, i, s.samples, s.frame));
-    const TraceResult r = tracer.trace_camera(ray, py / s.height, counts);
-    if (r.hit) ++covered;
-    if (r.hit || !s.alpha) sum += r.color;
+    for (int k = 0; k < 16; ++k) {
+      const int x = x0 + k % 4, y = y0 + k / 4;
+      valid[k] = x < x1 && y < y1;
+      if (!valid[k]) continue;
+      const glm::dvec2 offset = sample_offset(x, y, i, s.samples);
+      const double px = x + offset.x, py = y + offset.y;
+      rays[k] = camera.ray(px, py);
+      if (blurred) rays[k].time = static_cast<float>(sample_time(x, y, i, s.samples, s.frame));
+      image_v[k] = py / s.height;
+    }
+    tracer.trace_camera_packet(rays, valid, image_v, results, counts);
+    for (int k = 0; k < 16; ++k) {
+      if (!valid[k]) continue;
+      if (results[k].hit) ++covered[k];
+      if (results[k].hit || !s.alpha) sums[k] += results[k].color;
+    }
   }
   const float inv = 1.0f / static_cast<float>(s.samples);
-  const float alpha = s.alpha ? static_cast<float>(covered) * inv : 1.0f;
-  return glm::vec4(sum * inv, alpha);
+  for (int k = 0; k < 16; ++k) {
+    if (!valid[k]) continue;
+    const float alpha = s.alpha ? static_cast<float>(covered[k]) * inv : 1.0f;
+    image.at(x0 + k % 4, y0 + k / 4) = glm::vec4(sums[k] * inv, alpha);
+  }
 }
 
 }  // namespace
@@ -61,9 +80,9 @@ Image render(const Scene& scene, const InstancedScene& instances, const RenderSe
                       for (std::size_t t = range.begin(); t != range.end(); ++t) {
                         RayCounts counts;
                         const Tile& tile = tiles[t];
-                        for (int y = tile.y0; y < tile.y1; ++y)
-                          for (int x = tile.x0; x < tile.x1; ++x)
-                            image.at(x, y) = render_pixel(tracer, camera, s, blurred, x, y, counts);
+                        for (int y = tile.y0; y < tile.y1; y += 4)
+                          for (int x = tile.x0; x < tile.x1; x += 4)
+                            render_block(tracer, camera, s, blurred, x, y, tile.x1, tile.y1, image, counts);
                         std::lock_guard<std::mutex> lock(merge);
                         total += counts;
                         ++done;

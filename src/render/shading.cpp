@@ -9,16 +9,44 @@ namespace quatray {
 struct Tracer::Hit {
   float distance;
   glm::vec3 point;             ///< world
-  glm::vec3 local_point;       ///< object space of the shape (for patterns)
   glm::vec3 normal;            ///< world shading normal, unit, facing the ray
   glm::vec3 geometric_normal;  ///< world, unit, facing the ray
+  glm::vec3 local_normal;      ///< object space geometric normal, unnormalised
+  glm::mat4x3 world_from_local;
   const InstanceInfo* instance;
   const PrototypePart* part;
+  Ray ray;
+
+  /// The hit point in the shape's object space, read a hair below the visible
+  /// surface so that a face lying exactly on a pattern cell boundary (a plane at
+  /// y = 0) shows one cell instead of float noise. Only patterns need it.
+  glm::vec3 local_point() const {
+    const InstanceFrame frame = frame_of(world_from_local);
+    const glm::vec3 local = glm::vec3(frame.local_from_world * glm::vec4(point, 1.0f));
+    const glm::vec3 local_direction = glm::vec3(frame.local_from_world * glm::vec4(ray.direction, 0.0f));
+    glm::vec3 inward = glm::normalize(local_normal);
+    if (glm::dot(inward, local_direction) < 0) inward = -inward;
+    return local + 1e-4f * inward;
+  }
 };
 
 Tracer::Tracer(const Scene& scene, const InstancedScene& instances, const glm::dvec3& camera_up,
                int max_depth)
-    : scene_(scene), instances_(instances), camera_up_(camera_up), max_depth_(max_depth) {}
+    : scene_(scene),
+      instances_(instances),
+      ambient_(scene.ambient),
+      camera_up_(camera_up),
+      max_depth_(max_depth) {
+  for (const Light& l : scene.lights)
+    lights_.push_back({l.type == LightType::Directional, -glm::normalize(glm::vec3(l.direction)),
+                       glm::vec3(l.position), glm::vec3(l.color) * static_cast<float>(l.intensity),
+                       l.shadows});
+  for (const Material& m : scene.materials)
+    materials_.push_back({glm::vec3(m.color), glm::vec3(m.color2), glm::vec3(m.emission),
+                          static_cast<float>(m.diffuse), static_cast<float>(m.specular),
+                          static_cast<float>(m.shininess), static_cast<float>(m.reflect),
+                          static_cast<float>(m.pattern_scale), m.pattern});
+}
 
 namespace {
 
@@ -55,33 +83,74 @@ bool Tracer::intersect(const Ray& ray, Hit& hit) const {
   RTCRayHit rh = embree_ray(ray, std::numeric_limits<float>::infinity());
   rtcIntersect1(instances_.scene(), &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-  const InstanceInfo& inst = instances_.instance(rh.hit.instID[0]);
+  resolve(ray, {rh.ray.tfar, rh.hit.u, rh.hit.v, {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z},
+                rh.hit.geomID, rh.hit.primID, rh.hit.instID[0]},
+          hit);
+  return true;
+}
+
+void Tracer::resolve(const Ray& ray, const EmbreeHit& h, Hit& hit) const {
+  const InstanceInfo& inst = instances_.instance(h.inst);
   const Prototype& proto = instances_.prototype(inst.prototype);
   // A moving, blurred instance is where it was at the ray's time.
-  const InstanceFrame frame = inst.stepped ? instances_.frame_at(rh.hit.instID[0], ray.time)
-                                           : frame_of(inst.world_from_local);
-  const glm::vec3 ng_local(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
-  const glm::vec3 n_local =
-      proto.shading_normal(rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, ng_local);
-  hit.distance = rh.ray.tfar;
-  hit.point = ray.origin + rh.ray.tfar * ray.direction;
+  hit.world_from_local = inst.stepped ? glm::mat4x3(instances_.frame_at(h.inst, ray.time).world_from_local)
+                                      : inst.world_from_local;
+  const glm::vec3 n_local = proto.shading_normal(h.geom, h.prim, h.u, h.v, h.ng);
+  hit.distance = h.t;
+  hit.point = ray.origin + h.t * ray.direction;
   hit.instance = &inst;
-  hit.part = &proto.part(rh.hit.geomID);
-  // Normals go to world space by the inverse transpose, so non-uniform scales shade right.
-  hit.geometric_normal = glm::normalize(frame.normal_to_world * ng_local);
-  hit.normal = glm::normalize(frame.normal_to_world * n_local);
+  hit.part = &proto.part(h.geom);
+  hit.local_normal = h.ng;
+  hit.ray = ray;
+  // Normals go to world space by the inverse transpose, so non-uniform scales shade
+  // right; the cofactor matrix is that up to a factor, which normalising removes.
+  const glm::mat3 l(hit.world_from_local);
+  const glm::mat3 cofactor(glm::cross(l[1], l[2]), glm::cross(l[2], l[0]), glm::cross(l[0], l[1]));
+  hit.geometric_normal = glm::normalize(cofactor * h.ng);
+  hit.normal = glm::normalize(cofactor * n_local);
   if (glm::dot(hit.geometric_normal, ray.direction) > 0)
     hit.geometric_normal = -hit.geometric_normal;
   if (glm::dot(hit.normal, hit.geometric_normal) < 0) hit.normal = -hit.normal;
-  // Patterns are read just below the visible surface, so a face lying exactly on a
-  // cell boundary (a plane at y = 0) picks one cell instead of float noise.
-  const glm::vec3 local = glm::vec3(frame.local_from_world * glm::vec4(hit.point, 1.0f));
-  const glm::vec3 local_direction =
-      glm::vec3(frame.local_from_world * glm::vec4(ray.direction, 0.0f));
-  glm::vec3 inward = glm::normalize(ng_local);
-  if (glm::dot(inward, local_direction) < 0) inward = -inward;
-  hit.local_point = local + 1e-4f * inward;
-  return true;
+}
+
+void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
+                                 const double (&image_v)[16], TraceResult (&results)[16],
+                                 RayCounts& counts) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring pixels, one sample each
+  alignas(64) RTCRayHit16 packet;
+  alignas(64) int mask[16];
+  for (int k = 0; k < 16; ++k) {
+    mask[k] = valid[k] ? -1 : 0;
+    const Ray& r = rays[k];
+    packet.ray.org_x[k] = r.origin.x, packet.ray.org_y[k] = r.origin.y, packet.ray.org_z[k] = r.origin.z;
+    packet.ray.dir_x[k] = r.direction.x, packet.ray.dir_y[k] = r.direction.y, packet.ray.dir_z[k] = r.direction.z;
+    packet.ray.tnear[k] = 0.0f;
+    packet.ray.tfar[k] = std::numeric_limits<float>::infinity();
+    packet.ray.time[k] = r.time;
+    packet.ray.mask[k] = ~0u;
+    packet.ray.id[k] = 0;
+    packet.ray.flags[k] = 0;
+    packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect16(mask, instances_.scene(), &context, &packet);
+  for (int k = 0; k < 16; ++k) {
+    if (!valid[k]) continue;
+    ++counts.camera;
+    if (packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
+      results[k] = {gradient(image_v[k]), false};
+      continue;
+    }
+    Hit hit;
+    resolve(rays[k],
+            {packet.ray.tfar[k], packet.hit.u[k], packet.hit.v[k],
+             {packet.hit.Ng_x[k], packet.hit.Ng_y[k], packet.hit.Ng_z[k]}, packet.hit.geomID[k],
+             packet.hit.primID[k], packet.hit.instID[0][k]},
+            hit);
+    results[k] = {shade(rays[k], hit, 0, counts), true};
+  }
 }
 
 bool Tracer::occluded(const Ray& shadow_ray, float distance) const {
@@ -92,19 +161,13 @@ bool Tracer::occluded(const Ray& shadow_ray, float distance) const {
   return ray.tfar < 0.0f;  // Embree marks an occluded ray with tfar = -inf
 }
 
-glm::vec3 Tracer::surface_color(const Material& m, const Hit& hit) const {
+glm::vec3 Tracer::surface_color(const ShadingMaterial& m, const Hit& hit) const {
   if (hit.part->fixed_color) return glm::vec3(*hit.part->fixed_color);
-  const glm::dvec3 p = glm::dvec3(hit.local_point) * m.pattern_scale;
-  switch (m.pattern) {
-    case Pattern::Checker:
-      return glm::vec3(is_even(std::floor(p.x) + std::floor(p.y) + std::floor(p.z)) ? m.color
-                                                                                    : m.color2);
-    case Pattern::Stripes:
-      return glm::vec3(is_even(p.x) ? m.color : m.color2);
-    case Pattern::None:
-      break;
-  }
-  return glm::vec3(m.color);
+  if (m.pattern == Pattern::None) return m.color;
+  const glm::dvec3 p = glm::dvec3(hit.local_point()) * static_cast<double>(m.pattern_scale);
+  if (m.pattern == Pattern::Checker)
+    return is_even(std::floor(p.x) + std::floor(p.y) + std::floor(p.z)) ? m.color : m.color2;
+  return is_even(p.x) ? m.color : m.color2;
 }
 
 glm::vec3 Tracer::background_along(const glm::vec3& direction) const {
@@ -112,43 +175,44 @@ glm::vec3 Tracer::background_along(const glm::vec3& direction) const {
   return glm::mix(glm::vec3(scene_.background.bottom), glm::vec3(scene_.background.top), t);
 }
 
-glm::vec3 Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayCounts& counts) const {
-  const Material& m = scene_.materials[hit.instance->material];
-  const glm::vec3 albedo = surface_color(m, hit);
-  const glm::vec3 n = hit.normal;
-  const glm::vec3 to_eye = -ray.direction;
-  const glm::vec3 shadow_origin = offset_origin(hit.point, hit.geometric_normal, true);
-  glm::vec3 color = glm::vec3(scene_.ambient) * albedo;
-  for (const Light& light : scene_.lights) {
-    glm::vec3 to_light;
+glm::vec3 Tracer::shade_lights(const Ray& ray, const Hit& hit, const ShadingMaterial& m,
+                               const glm::vec3& albedo, const glm::vec3& shadow_origin,
+                               RayCounts& counts) const {
+  glm::vec3 color(0.0f);
+  for (const ShadingLight& light : lights_) {
+    glm::vec3 to_light = light.to_light;
     float distance = std::numeric_limits<float>::infinity();
     float falloff = 1.0f;
-    if (light.type == LightType::Directional) {
-      to_light = -glm::normalize(glm::vec3(light.direction));
-    } else {
-      const glm::vec3 d = glm::vec3(light.position) - hit.point;
+    if (!light.directional) {
+      const glm::vec3 d = light.position - hit.point;
       distance = glm::length(d);
       to_light = d / distance;
       falloff = 1.0f / (distance * distance);
     }
-    const float lambert = glm::dot(n, to_light);
+    const float lambert = glm::dot(hit.normal, to_light);
     if (lambert <= 0.0f || glm::dot(hit.geometric_normal, to_light) <= 0.0f) continue;
     if (light.shadows) {
       ++counts.shadow;
       if (occluded({shadow_origin, to_light, ray.time}, distance)) continue;
     }
-    const glm::vec3 radiance =
-        glm::vec3(light.color) * static_cast<float>(light.intensity) * falloff;
-    color += static_cast<float>(m.diffuse) * lambert * albedo * radiance;
+    const glm::vec3 radiance = light.radiance * falloff;
+    color += m.diffuse * lambert * albedo * radiance;
     if (m.specular > 0) {
-      const glm::vec3 half = glm::normalize(to_light + to_eye);
-      const float nh = std::max(0.0f, glm::dot(n, half));
-      color +=
-          static_cast<float>(m.specular) * std::pow(nh, static_cast<float>(m.shininess)) * radiance;
+      const glm::vec3 half = glm::normalize(to_light - ray.direction);
+      const float nh = std::max(0.0f, glm::dot(hit.normal, half));
+      color += m.specular * std::pow(nh, m.shininess) * radiance;
     }
   }
+  return color;
+}
+
+glm::vec3 Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayCounts& counts) const {
+  const ShadingMaterial& m = materials_[hit.instance->material];
+  const glm::vec3 albedo = surface_color(m, hit);
+  const glm::vec3 shadow_origin = offset_origin(hit.point, hit.geometric_normal, true);
+  glm::vec3 color = ambient_ * albedo + shade_lights(ray, hit, m, albedo, shadow_origin, counts);
   if (m.reflect > 0) {
-    const glm::vec3 mirrored = glm::normalize(glm::reflect(ray.direction, n));
+    const glm::vec3 mirrored = glm::normalize(glm::reflect(ray.direction, hit.normal));
     glm::vec3 reflected;
     if (depth < max_depth_) {
       ++counts.reflection;
@@ -156,9 +220,9 @@ glm::vec3 Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayCounts& co
     } else {
       reflected = background_along(mirrored);
     }
-    color = glm::mix(color, reflected, static_cast<float>(m.reflect));
+    color = glm::mix(color, reflected, m.reflect);
   }
-  return color + glm::vec3(m.emission);
+  return color + m.emission;
 }
 
 TraceResult Tracer::trace(const Ray& ray, int depth, RayCounts& counts) const {
@@ -167,14 +231,15 @@ TraceResult Tracer::trace(const Ray& ray, int depth, RayCounts& counts) const {
   return {shade(ray, hit, depth, counts), true};
 }
 
+glm::vec3 Tracer::gradient(double image_v) const {
+  const auto t = static_cast<float>(glm::clamp(image_v, 0.0, 1.0));
+  return glm::mix(glm::vec3(scene_.background.top), glm::vec3(scene_.background.bottom), t);
+}
+
 TraceResult Tracer::trace_camera(const Ray& ray, double image_v, RayCounts& counts) const {
   ++counts.camera;
   Hit hit;
-  if (!intersect(ray, hit)) {
-    const auto t = static_cast<float>(glm::clamp(image_v, 0.0, 1.0));
-    return {glm::mix(glm::vec3(scene_.background.top), glm::vec3(scene_.background.bottom), t),
-            false};
-  }
+  if (!intersect(ray, hit)) return {gradient(image_v), false};
   return {shade(ray, hit, 0, counts), true};
 }
 

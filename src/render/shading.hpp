@@ -34,17 +34,51 @@ class Tracer {
   /// background gradient if it misses.
   TraceResult trace_camera(const Ray& ray, double image_v, RayCounts& counts) const;
 
+  /// The same for a 4x4 block of camera rays traced as one Embree packet (coherent
+  /// rays share traversal work); lanes not `valid` are left alone.
+  void trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16], const double (&image_v)[16],
+                           TraceResult (&results)[16], RayCounts& counts) const;
+
  private:
   struct Hit;
+  /// Lights and materials in the float form shading uses, converted once.
+  struct ShadingLight {
+    bool directional;
+    glm::vec3 to_light;  ///< directional: unit, towards the light
+    glm::vec3 position;  ///< point
+    glm::vec3 radiance;  ///< colour · intensity
+    bool shadows;
+  };
+  struct ShadingMaterial {
+    glm::vec3 color, color2, emission;
+    float diffuse, specular, shininess, reflect, pattern_scale;
+    Pattern pattern;
+  };
+
+  /// What Embree reports of a hit, from a single ray or a packet lane.
+  struct EmbreeHit {
+    float t, u, v;
+    glm::vec3 ng;  ///< object space, unnormalised
+    unsigned geom, prim, inst;
+  };
+  void resolve(const Ray& ray, const EmbreeHit& embree_hit, Hit& hit) const;
+  glm::vec3 gradient(double image_v) const;
   TraceResult trace(const Ray& ray, int depth, RayCounts& counts) const;
   bool intersect(const Ray& ray, Hit& hit) const;
   bool occluded(const Ray& ray, float distance) const;
   glm::vec3 shade(const Ray& ray, const Hit& hit, int depth, RayCounts& counts) const;
-  glm::vec3 surface_color(const Material& m, const Hit& hit) const;
+  glm::vec3 surface_color(const ShadingMaterial& m, const Hit& hit) const;
   glm::vec3 background_along(const glm::vec3& direction) const;
+
+  glm::vec3 shade_lights(const Ray& ray, const Hit& hit, const ShadingMaterial& m,
+                         const glm::vec3& albedo, const glm::vec3& shadow_origin,
+                         RayCounts& counts) const;
 
   const Scene& scene_;
   const InstancedScene& instances_;
+  std::vector<ShadingLight> lights_;
+  std::vector<ShadingMaterial> materials_;
+  glm::vec3 ambient_;
   glm::vec3 camera_up_;
   int max_depth_;
 };

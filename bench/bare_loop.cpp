@@ -1,0 +1,145 @@
+#include "bare_loop.hpp"
+
+#include <tbb/blocked_range2d.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <chrono>
+#include <limits>
+
+#include "render/sampler.hpp"
+
+namespace quatray::bench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Counts {
+  std::atomic<long long> camera{0}, shadow{0};
+};
+
+/// Per-block tallies, merged once per block (an atomic per ray would be the bottleneck).
+struct Tally {
+  long long camera = 0, shadow = 0;
+  void merge_into(Counts& c) const { c.camera += camera, c.shadow += shadow; }
+};
+
+/// Shadow rays from a hit point towards every light in front of the surface (what
+/// quatray traces too). The bench's scales are uniform, so L·Ng points along the normal.
+void shadow_rays(const Scene& scene, const InstancedScene& instances, const glm::vec3& p,
+                 unsigned inst, const glm::vec3& ng_local, const glm::vec3& dir, Tally& counts) {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  glm::vec3 n = glm::mat3(instances.instance(inst).world_from_local) * ng_local;
+  if (glm::dot(n, dir) > 0) n = -n;
+  for (const Light& light : scene.lights) {
+    RTCRay r{};
+    glm::vec3 d;
+    float far = std::numeric_limits<float>::infinity();
+    if (light.type == LightType::Directional) {
+      d = -glm::normalize(glm::vec3(light.direction));
+    } else {
+      d = glm::vec3(light.position) - p;
+      far = glm::length(d) * 0.999f;
+      d /= glm::length(d);
+    }
+    if (glm::dot(n, d) <= 0) continue;
+    const glm::vec3 o = p + 1e-3f * d;
+    r.org_x = o.x, r.org_y = o.y, r.org_z = o.z, r.dir_x = d.x, r.dir_y = d.y, r.dir_z = d.z;
+    r.tnear = 0, r.tfar = far, r.mask = ~0u;
+    rtcOccluded1(instances.scene(), &context, &r);
+    counts.shadow += 1;
+  }
+}
+
+RTCRayHit camera_ray(const CameraModel& camera, const RenderSettings& s, int x, int y, int i) {
+  const glm::dvec2 o = sample_offset(x, y, i, s.samples);
+  const Ray ray = camera.ray(x + o.x, y + o.y);
+  RTCRayHit rh{};
+  rh.ray.org_x = ray.origin.x, rh.ray.org_y = ray.origin.y, rh.ray.org_z = ray.origin.z;
+  rh.ray.dir_x = ray.direction.x, rh.ray.dir_y = ray.direction.y, rh.ray.dir_z = ray.direction.z;
+  rh.ray.tnear = 0, rh.ray.tfar = std::numeric_limits<float>::infinity(), rh.ray.mask = ~0u;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
+double single(const Scene& scene, const InstancedScene& instances, const CameraModel& camera,
+              const RenderSettings& s, Counts& c) {
+  RTCScene top = instances.scene();
+  const auto start = Clock::now();
+  tbb::parallel_for(tbb::blocked_range2d<int>(0, s.height, 32, 0, s.width, 32), [&](const auto& r) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    Tally tally;
+    for (int y = r.rows().begin(); y < r.rows().end(); ++y)
+      for (int x = r.cols().begin(); x < r.cols().end(); ++x)
+        for (int i = 0; i < s.samples; ++i) {
+          RTCRayHit rh = camera_ray(camera, s, x, y, i);
+          rtcIntersect1(top, &context, &rh);
+          ++tally.camera;
+          if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+            const glm::vec3 d(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
+            const glm::vec3 p = glm::vec3(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z) + rh.ray.tfar * d;
+            shadow_rays(scene, instances, p, rh.hit.instID[0], {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, d, tally);
+          }
+        }
+    tally.merge_into(c);
+  });
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double packets(const Scene& scene, const InstancedScene& instances, const CameraModel& camera,
+               const RenderSettings& s, Counts& c) {
+  RTCScene top = instances.scene();
+  const auto start = Clock::now();
+  tbb::parallel_for(tbb::blocked_range2d<int>(0, s.height, 32, 0, s.width, 32), [&](const auto& r) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    Tally tally;
+    for (int y0 = r.rows().begin(); y0 < r.rows().end(); y0 += 4)
+      for (int x0 = r.cols().begin(); x0 < r.cols().end(); x0 += 4)
+        for (int i = 0; i < s.samples; ++i) {
+          alignas(64) RTCRayHit16 packet;
+          alignas(64) int valid[16];
+          for (int k = 0; k < 16; ++k) {
+            const int x = x0 + k % 4, y = y0 + k / 4;
+            valid[k] = x < r.cols().end() && y < r.rows().end() ? -1 : 0;
+            const RTCRayHit one = camera_ray(camera, s, std::min(x, s.width - 1), std::min(y, s.height - 1), i);
+            packet.ray.org_x[k] = one.ray.org_x, packet.ray.org_y[k] = one.ray.org_y, packet.ray.org_z[k] = one.ray.org_z;
+            packet.ray.dir_x[k] = one.ray.dir_x, packet.ray.dir_y[k] = one.ray.dir_y, packet.ray.dir_z[k] = one.ray.dir_z;
+            packet.ray.tnear[k] = 0, packet.ray.tfar[k] = one.ray.tfar, packet.ray.mask[k] = ~0u;
+            packet.ray.time[k] = 0, packet.ray.flags[k] = 0;
+            packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+          }
+          rtcIntersect16(valid, top, &context, &packet);
+          for (int k = 0; k < 16; ++k) {
+            if (!valid[k]) continue;
+            ++tally.camera;
+            if (packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+            const glm::vec3 d(packet.ray.dir_x[k], packet.ray.dir_y[k], packet.ray.dir_z[k]);
+            const glm::vec3 p = glm::vec3(packet.ray.org_x[k], packet.ray.org_y[k], packet.ray.org_z[k]) +
+                                packet.ray.tfar[k] * d;
+            shadow_rays(scene, instances, p, packet.hit.instID[0][k],
+                        {packet.hit.Ng_x[k], packet.hit.Ng_y[k], packet.hit.Ng_z[k]}, d, tally);
+          }
+        }
+    tally.merge_into(c);
+  });
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+BareTimes bare_frame(const Scene& scene, const InstancedScene& instances, const RenderSettings& s) {
+  const CameraModel camera(scene.camera, s.width, s.height);
+  BareTimes t;
+  Counts single_counts, packet_counts;
+  t.single_seconds = single(scene, instances, camera, s, single_counts);
+  t.packet_seconds = packets(scene, instances, camera, s, packet_counts);
+  t.camera_rays = single_counts.camera, t.shadow_rays = single_counts.shadow;
+  return t;
+}
+
+}  // namespace quatray::bench
