@@ -14,6 +14,9 @@ namespace quatray {
 namespace {
 
 constexpr int kTileSize = 32;
+/// Packets of camera rays pay off while neighbouring rays meet the same instances;
+/// measured (bench/quatray_bench): faster up to 100 000 tori, 16 % slower at 1 000 000.
+constexpr std::size_t kPacketInstanceLimit = 250000;
 
 struct Tile {
   int x0, y0, x1, y1;
@@ -23,7 +26,8 @@ struct Tile {
 /// once as one packet, then accumulated per pixel in sample order (so the sum, and
 /// the image, do not depend on how tiles are scheduled).
 void render_block(const Tracer& tracer, const CameraModel& camera, const RenderSettings& s,
-                  bool blurred, int x0, int y0, int x1, int y1, Image& image, RayCounts& counts) {
+                  bool blurred, bool packets, int x0, int y0, int x1, int y1, Image& image,
+                  RayCounts& counts) {
   Ray rays[16];
   bool valid[16];
   double image_v[16];
@@ -41,7 +45,12 @@ void render_block(const Tracer& tracer, const CameraModel& camera, const RenderS
       if (blurred) rays[k].time = static_cast<float>(sample_time(x, y, i, s.samples, s.frame));
       image_v[k] = py / s.height;
     }
-    tracer.trace_camera_packet(rays, valid, image_v, results, counts);
+    if (packets) {
+      tracer.trace_camera_packet(rays, valid, image_v, results, counts);
+    } else {
+      for (int k = 0; k < 16; ++k)
+        if (valid[k]) results[k] = tracer.trace_camera(rays[k], image_v[k], counts);
+    }
     for (int k = 0; k < 16; ++k) {
       if (!valid[k]) continue;
       if (results[k].hit) ++covered[k];
@@ -72,6 +81,7 @@ Image render(const Scene& scene, const InstancedScene& instances, const RenderSe
       tiles.push_back({x, y, std::min(x + kTileSize, s.width), std::min(y + kTileSize, s.height)});
 
   const bool blurred = instances.time_steps() > 1;
+  const bool packets = instances.instance_count() <= kPacketInstanceLimit;
   std::mutex merge;
   std::atomic<int> done{0};
   RayCounts total;
@@ -82,7 +92,7 @@ Image render(const Scene& scene, const InstancedScene& instances, const RenderSe
                         const Tile& tile = tiles[t];
                         for (int y = tile.y0; y < tile.y1; y += 4)
                           for (int x = tile.x0; x < tile.x1; x += 4)
-                            render_block(tracer, camera, s, blurred, x, y, tile.x1, tile.y1, image, counts);
+                            render_block(tracer, camera, s, blurred, packets, x, y, tile.x1, tile.y1, image, counts);
                         std::lock_guard<std::mutex> lock(merge);
                         total += counts;
                         ++done;
