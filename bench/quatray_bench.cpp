@@ -10,6 +10,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -55,13 +56,21 @@ int run_load(long count) {
   const std::string path = quatray::bench::temporary_file("nodes", quatray::bench::node_scene(count));
   const auto bytes = std::filesystem::file_size(path);
   const double before = peak_mib();
-  const auto t = Clock::now();
-  const quatray::Scene scene = quatray::load_scene(path);
-  const double load = since(t);
+  std::vector<double> times;
+  std::size_t nodes = 0;
+  double after_first = 0;
+  for (int run = 0; run < 5; ++run) {  // best and median of five: this machine is noisy
+    const auto t = Clock::now();
+    const quatray::Scene scene = quatray::load_scene(path);
+    times.push_back(since(t));
+    nodes = scene.nodes.size();
+    if (run == 0) after_first = peak_mib();
+  }
   std::filesystem::remove(path);
-  std::printf("load: %ld nodes, %.1f MB file: %.3f s, peak %.1f MiB (%.1f MiB before loading)\n", count,
-              bytes / 1e6, load, peak_mib(), before);
-  return scene.nodes.size() == static_cast<std::size_t>(count + 1) ? 0 : 1;
+  std::sort(times.begin(), times.end());
+  std::printf("load: %ld nodes, %.1f MB file: best %.3f s, median %.3f s of 5; peak %.1f MiB (%.1f MiB before loading)\n",
+              count, bytes / 1e6, times.front(), times[2], after_first, before);
+  return nodes == static_cast<std::size_t>(count + 1) ? 0 : 1;
 }
 
 int run_animation(long count, int frames) {

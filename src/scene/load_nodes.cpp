@@ -1,5 +1,6 @@
 // Reading the node hierarchy and the rotation forms a node's "rotate" may take.
 #include <cmath>
+#include <unordered_map>
 
 #include "scene/loader_context.hpp"
 
@@ -197,10 +198,19 @@ void read_scale(Context& cx, Node& node, const std::string& what) {
 
 void read_node(Context& cx, int parent, const std::string& path);
 
+/// `"key" in node <token>`: the same text for every node until relabelled, so made
+/// once per key rather than once per node (a scene may have a million nodes).
+const std::string& node_key_label(const std::string& key) {
+  static std::unordered_map<std::string, std::string> labels;
+  auto found = labels.find(key);
+  if (found == labels.end()) found = labels.emplace(key, in_quotes(key) + " in node " + kNodeToken).first;
+  return found->second;
+}
+
 void read_node_key(Context& cx, int index, const std::string& path, const std::string& key,
                    SourceLoc key_loc) {
-  const std::string where = "node " + kNodeToken;
-  const std::string what = in_quotes(key) + " in " + where;
+  static const std::string where = "node " + kNodeToken;
+  const std::string& what = node_key_label(key);
   Node& node = cx.scene.nodes[index];
   NodeDraft& draft = cx.node_drafts[index];
   if (key == "name") {
@@ -215,7 +225,8 @@ void read_node_key(Context& cx, int index, const std::string& path, const std::s
   } else if (key == "translate") {
     if (auto v = cx.in.vec3(what)) node.local.translation = *v;
   } else if (key == "rotate") {
-    if (auto q = read_rotation(cx, "rotate of " + where)) node.local.rotation = *q;
+    static const std::string rotate_where = "rotate of " + where;
+    if (auto q = read_rotation(cx, rotate_where)) node.local.rotation = *q;
   } else if (key == "scale") {
     read_scale(cx, node, what);
   } else if (key == "children") {

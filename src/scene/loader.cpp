@@ -145,9 +145,9 @@ Scene fresh_scene(const std::string& path) {
 
 }  // namespace
 
-Scene load_scene_text(const std::string& text, const std::string& path) {
+Scene load_scene_text(std::string text, const std::string& path) {
   Diagnostics diag(path);
-  YamlEvents events(text, diag);
+  YamlEvents events(std::move(text), diag);
   ValueReader in(events, diag);
   Scene scene = fresh_scene(path);
   const std::string folder = std::filesystem::path(path).parent_path().string();
@@ -164,9 +164,12 @@ Scene load_scene(const std::string& path) {
   if (!file || std::filesystem::is_directory(path, ec))
     throw SceneError{{path + ": error: cannot read the scene file: " +
                       (errno ? std::strerror(errno) : "not a regular file")}};
-  std::ostringstream text;
-  text << file.rdbuf();
-  return load_scene_text(text.str(), path);
+  std::string text;
+  file.seekg(0, std::ios::end);
+  text.resize(static_cast<std::size_t>(std::max<std::streamoff>(0, file.tellg())));
+  file.seekg(0, std::ios::beg);
+  file.read(text.data(), static_cast<std::streamsize>(text.size()));
+  return load_scene_text(std::move(text), path);
 }
 
 }  // namespace quatray

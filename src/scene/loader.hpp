@@ -13,6 +13,6 @@ Scene load_scene(const std::string& path);
 
 /// The same for text already in memory; `path` names it in messages and anchors
 /// relative mesh paths.
-Scene load_scene_text(const std::string& text, const std::string& path);
+Scene load_scene_text(std::string text, const std::string& path);
 
 }  // namespace quatray

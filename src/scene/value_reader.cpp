@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <algorithm>
 #include <cstdlib>
 
 namespace quatray {
@@ -156,24 +157,35 @@ std::optional<std::string> ValueReader::string(const std::string& what) {
 
 std::optional<std::vector<double>> ValueReader::numbers(const std::string& what,
                                                         std::size_t count) {
-  const std::string expected =
-      count ? "a list of " + std::to_string(count) + " numbers" : "a list of numbers";
+  auto expected = [count] {
+    return count ? "a list of " + std::to_string(count) + " numbers" : std::string("a list of numbers");
+  };
   if (!at_sequence()) {
-    wrong_type(what, expected);
+    wrong_type(what, expected());
     return std::nullopt;
   }
   const SourceLoc start = loc();
   events_.next();
   std::vector<double> values;
+  values.reserve(count ? count : 4);
   bool ok = true;
   while (peek().kind != YamlEventKind::SequenceEnd && peek().kind != YamlEventKind::End) {
+    // The common case without building a message: a plain, finite number.
+    const YamlEvent& e = peek();
+    double value = 0;
+    if (e.kind == YamlEventKind::Scalar && !e.quoted && parse_double(e.value, value) &&
+        std::isfinite(value)) {
+      events_.next();
+      values.push_back(value);
+      continue;
+    }
     auto v = number(what + "[" + std::to_string(values.size()) + "]");
     ok = ok && v.has_value();
     values.push_back(v.value_or(0.0));
   }
   events_.next();
   if (ok && count && values.size() != count) {
-    diag_.error(start, what + " must be " + expected + ", got " + std::to_string(values.size()));
+    diag_.error(start, what + " must be " + expected() + ", got " + std::to_string(values.size()));
     return std::nullopt;
   }
   if (!ok) return std::nullopt;
@@ -211,50 +223,57 @@ std::optional<std::string> ValueReader::keyword(const std::string& what,
   return std::nullopt;
 }
 
-bool ValueReader::mapping(const std::string& what,
-                          const std::function<void(const std::string&, SourceLoc)>& on_key) {
-  if (!at_mapping()) {
-    wrong_type(what, "a mapping");
+bool ValueReader::begin(const std::string& what, YamlEventKind kind) {
+  const bool is_mapping = kind == YamlEventKind::MappingStart;
+  if (peek().kind != kind) {
+    wrong_type(what, is_mapping ? "a mapping" : "a list");
     return false;
-  }
-  events_.next();
-  std::vector<std::string> seen;
-  while (true) {
-    const YamlEvent& key = peek();
-    if (key.kind == YamlEventKind::MappingEnd || key.kind == YamlEventKind::End) break;
-    if (key.kind != YamlEventKind::Scalar) {
-      diag_.error(key.loc, "a key in " + what + " must be a plain name");
-      skip();
-      skip();
-      continue;
-    }
-    const YamlEvent k = events_.next();
-    bool duplicate = false;
-    for (const auto& s : seen) duplicate = duplicate || s == k.value;
-    if (duplicate) {
-      diag_.error(k.loc, "duplicate key " + in_quotes(k.value) + " in " + what);
-      skip();
-      continue;
-    }
-    seen.push_back(k.value);
-    on_key(k.value, k.loc);
   }
   events_.next();
   return true;
 }
 
-bool ValueReader::sequence(const std::string& what,
-                           const std::function<void(std::size_t)>& on_item) {
-  if (!at_sequence()) {
-    wrong_type(what, "a list");
-    return false;
+bool ValueReader::at_end_of_container() {
+  const YamlEventKind k = peek().kind;
+  if (k == YamlEventKind::MappingEnd || k == YamlEventKind::SequenceEnd || k == YamlEventKind::End) {
+    events_.next();
+    return true;
   }
-  events_.next();
-  for (std::size_t i = 0;
-       peek().kind != YamlEventKind::SequenceEnd && peek().kind != YamlEventKind::End; ++i)
-    on_item(i);
-  events_.next();
-  return true;
+  return false;
+}
+
+bool ValueReader::SeenKeys::contains(const std::string& key) const {
+  for (std::size_t i = 0; i < std::min(count, first.size()); ++i)
+    if (first[i] == key) return true;
+  return std::find(more.begin(), more.end(), key) != more.end();
+}
+
+void ValueReader::SeenKeys::add(std::string key) {
+  if (count < first.size())
+    first[count] = std::move(key);
+  else
+    more.push_back(std::move(key));
+  ++count;
+}
+
+std::optional<YamlEvent> ValueReader::next_key(const std::string& what, SeenKeys& seen) {
+  while (!at_end_of_container()) {
+    if (peek().kind != YamlEventKind::Scalar) {
+      diag_.error(loc(), "a key in " + what + " must be a plain name");
+      skip();
+      skip();
+      continue;
+    }
+    YamlEvent k = events_.next();
+    if (seen.contains(k.value)) {
+      diag_.error(k.loc, "duplicate key " + in_quotes(k.value) + " in " + what);
+      skip();
+      continue;
+    }
+    seen.add(k.value);
+    return k;
+  }
+  return std::nullopt;
 }
 
 void ValueReader::unknown_key(const std::string& key, SourceLoc key_loc, const std::string& where,

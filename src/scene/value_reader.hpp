@@ -3,8 +3,8 @@
 // value; on a type error it reports "WHAT must be ..., got ..." at the value, skips
 // it and returns nothing, so loading goes on and finds the next problem too.
 
+#include <array>
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,12 +46,23 @@ class ValueReader {
   std::optional<std::string> keyword(const std::string& what,
                                      const std::vector<std::string>& words);
 
-  /// Walks a mapping, calling on_key for each key; on_key must consume the value.
-  /// Reports a non-mapping value and duplicate keys. Returns false if not a mapping.
-  bool mapping(const std::string& what,
-               const std::function<void(const std::string& key, SourceLoc key_loc)>& on_key);
+  /// Walks a mapping, calling on_key(key, key_loc) for each key; on_key must consume
+  /// the value. Reports a non-mapping value and duplicate keys. Returns false if not a
+  /// mapping. (A template, not std::function: this runs for every node of a scene.)
+  template <typename OnKey>
+  bool mapping(const std::string& what, OnKey&& on_key) {
+    if (!begin(what, YamlEventKind::MappingStart)) return false;
+    SeenKeys seen;
+    while (auto key = next_key(what, seen)) on_key(key->value, key->loc);
+    return true;
+  }
   /// Walks a sequence, calling on_item(index) at each item; on_item must consume it.
-  bool sequence(const std::string& what, const std::function<void(std::size_t index)>& on_item);
+  template <typename OnItem>
+  bool sequence(const std::string& what, OnItem&& on_item) {
+    if (!begin(what, YamlEventKind::SequenceStart)) return false;
+    for (std::size_t i = 0; !at_end_of_container(); ++i) on_item(i);
+    return true;
+  }
 
   /// Reports an unknown key (suggesting the closest known one) and skips its value.
   void unknown_key(const std::string& key, SourceLoc loc, const std::string& where,
@@ -61,7 +72,20 @@ class ValueReader {
   void wrong_type(const std::string& what, const std::string& expected);
 
  private:
+  /// The keys of one mapping so far, for reporting duplicates; the first few live on
+  /// the stack (no allocation for the usual short mapping).
+  struct SeenKeys {
+    std::array<std::string, 12> first;
+    std::size_t count = 0;
+    std::vector<std::string> more;
+    bool contains(const std::string& key) const;
+    void add(std::string key);
+  };
   std::string describe_next();
+  bool begin(const std::string& what, YamlEventKind kind);
+  /// Consumes the end of a mapping or list (or notes the end of the file).
+  bool at_end_of_container();
+  std::optional<YamlEvent> next_key(const std::string& what, SeenKeys& seen);
 
   YamlEvents& events_;
   Diagnostics& diag_;
