@@ -6,6 +6,9 @@
 //   quatray_bench 1000 100000        chosen N
 //   quatray_bench --load N           a file of N nodes written node by node: load time, memory
 //   quatray_bench --animate N F      F frames of N spinning tori through `quatray animate`
+//   quatray_bench --scene N FILE     write the scene of N tori (scatter) as YAML
+//   quatray_bench --instances N DIR  the same instances as CSV, with a quatray scene using it and
+//                                    POV-Ray scenes (native torus, mesh2) of the same picture
 //   quatray_bench --one N            one N, one line (what the driver runs)
 #include <sys/resource.h>
 #include <unistd.h>
@@ -14,6 +17,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -95,6 +99,11 @@ int main(int argc, char** argv) {
   if (args.size() == 2 && args[0] == "--one") return run_one(std::stol(args[1]));
   if (args.size() == 2 && args[0] == "--load") return run_load(std::stol(args[1]));
   if (args.size() == 3 && args[0] == "--animate") return run_animation(std::stol(args[1]), std::stoi(args[2]));
+  if (args.size() == 3 && args[0] == "--instances") return quatray::bench::write_instance_files(std::stol(args[1]), args[2]);
+  if (args.size() == 3 && args[0] == "--scene") {  // the benchmark scene, to render or compare elsewhere
+    std::ofstream(args[2]) << quatray::bench::scatter_scene(std::stol(args[1]));
+    return 0;
+  }
   std::vector<std::string> counts = args;
   if (counts.empty()) counts = {"1", "1000", "100000", "1000000"};
   std::printf("1280x720, 4 spp, tori of 2304 triangles, %u hardware threads; bare = the same camera and\n"
