@@ -80,8 +80,10 @@ double single(const Scene& scene, const InstancedScene& instances, const CameraM
           ++tally.camera;
           if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
             const glm::vec3 d(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
-            const glm::vec3 p = glm::vec3(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z) + rh.ray.tfar * d;
-            shadow_rays(scene, instances, p, rh.hit.instID[0], {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, d, tally);
+            const glm::vec3 p =
+                glm::vec3(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z) + rh.ray.tfar * d;
+            shadow_rays(scene, instances, p, rh.hit.instID[0],
+                        {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, d, tally);
           }
         }
     tally.merge_into(c);
@@ -106,9 +108,12 @@ double packets(const Scene& scene, const InstancedScene& instances, const Camera
           for (int k = 0; k < 16; ++k) {
             const int x = x0 + k % 4, y = y0 + k / 4;
             valid[k] = x < r.cols().end() && y < r.rows().end() ? -1 : 0;
-            const RTCRayHit one = camera_ray(camera, s, std::min(x, s.width - 1), std::min(y, s.height - 1), i);
-            packet.ray.org_x[k] = one.ray.org_x, packet.ray.org_y[k] = one.ray.org_y, packet.ray.org_z[k] = one.ray.org_z;
-            packet.ray.dir_x[k] = one.ray.dir_x, packet.ray.dir_y[k] = one.ray.dir_y, packet.ray.dir_z[k] = one.ray.dir_z;
+            const RTCRayHit one =
+                camera_ray(camera, s, std::min(x, s.width - 1), std::min(y, s.height - 1), i);
+            packet.ray.org_x[k] = one.ray.org_x, packet.ray.org_y[k] = one.ray.org_y,
+            packet.ray.org_z[k] = one.ray.org_z;
+            packet.ray.dir_x[k] = one.ray.dir_x, packet.ray.dir_y[k] = one.ray.dir_y,
+            packet.ray.dir_z[k] = one.ray.dir_z;
             packet.ray.tnear[k] = 0, packet.ray.tfar[k] = one.ray.tfar, packet.ray.mask[k] = ~0u;
             packet.ray.time[k] = 0, packet.ray.flags[k] = 0;
             packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
@@ -119,8 +124,9 @@ double packets(const Scene& scene, const InstancedScene& instances, const Camera
             ++tally.camera;
             if (packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
             const glm::vec3 d(packet.ray.dir_x[k], packet.ray.dir_y[k], packet.ray.dir_z[k]);
-            const glm::vec3 p = glm::vec3(packet.ray.org_x[k], packet.ray.org_y[k], packet.ray.org_z[k]) +
-                                packet.ray.tfar[k] * d;
+            const glm::vec3 p =
+                glm::vec3(packet.ray.org_x[k], packet.ray.org_y[k], packet.ray.org_z[k]) +
+                packet.ray.tfar[k] * d;
             shadow_rays(scene, instances, p, packet.hit.instID[0][k],
                         {packet.hit.Ng_x[k], packet.hit.Ng_y[k], packet.hit.Ng_z[k]}, d, tally);
           }

@@ -15,6 +15,7 @@ struct BareTimes {
 };
 
 /// Traces every camera sample of the frame and, at each hit, one shadow ray per light.
-BareTimes bare_frame(const Scene& scene, const InstancedScene& instances, const RenderSettings& settings);
+BareTimes bare_frame(const Scene& scene, const InstancedScene& instances,
+                     const RenderSettings& settings);
 
 }  // namespace quatray::bench

@@ -15,7 +15,9 @@ namespace quatray::bench {
 
 namespace {
 
-double side_for(long count) { return 3.0 * std::cbrt(static_cast<double>(std::max(1L, count))); }
+double side_for(long count) {
+  return 3.0 * std::cbrt(static_cast<double>(std::max(1L, count)));
+}
 
 std::string common(long count, int samples, bool spinning) {
   const double side = side_for(count);
@@ -23,12 +25,13 @@ std::string common(long count, int samples, bool spinning) {
   std::ostringstream f;
   f << "output: {width: 1280, height: 720, samples: " << samples << ", max_depth: 0}\n";
   if (spinning) f << "animation: {duration: 10, fps: 24}\n";
-  f << "camera: {position: [" << 0.55 * d << ", " << cy + 0.45 * d << ", " << d << "], look_at: [0, " << cy
-    << ", 0], fov: 45}\n";
+  f << "camera: {position: [" << 0.55 * d << ", " << cy + 0.45 * d << ", " << d
+    << "], look_at: [0, " << cy << ", 0], fov: 45}\n";
   f << "lights:\n  - {type: directional, direction: [-1, -2, -1.5]}\n";
   f << "  - {type: point, position: [" << side << ", " << 2 * side + 4 << ", " << side
     << "], intensity: " << (side + 4) * (side + 4) << "}\n";
-  f << "materials:\n  check: {color: [0.9, 0.5, 0.2], color2: [0.2, 0.3, 0.8], pattern: checker, scale: 4}\n";
+  f << "materials:\n  check: {color: [0.9, 0.5, 0.2], color2: [0.2, 0.3, 0.8], pattern: checker, "
+       "scale: 4}\n";
   f << "  floor: {color: [0.6, 0.6, 0.6]}\n";
   f << "shapes:\n  ring: {type: torus, major: 1, minor: 0.25, segments: [48, 24]}\n";
   f << "nodes:\n  - {name: floor, shape: plane, material: floor, scale: " << side / 2 + 10 << "}\n";
@@ -42,25 +45,27 @@ std::string scatter_scene(long count, bool spinning, int samples) {
   std::ostringstream f;
   f << common(count, samples, spinning);
   f << "  - name: tori\n    shape: ring\n    material: check\n    scatter: {count: " << count
-    << ", seed: 42, within: [[" << -h << ", 1.25, " << -h << "], [" << h << ", " << 2 * h + 1.25 << ", " << h
-    << "]]" << (spinning ? ", spin: 90" : "") << "}\n";
+    << ", seed: 42, within: [[" << -h << ", 1.25, " << -h << "], [" << h << ", " << 2 * h + 1.25
+    << ", " << h << "]]" << (spinning ? ", spin: 90" : "") << "}\n";
   return f.str();
 }
 
 std::string node_scene(long count) {
   const double h = side_for(count) / 2;
   ScatterSpec spec;
-  spec.count = count, spec.seed = 42, spec.low = Vec3(-h, 1.25, -h), spec.high = Vec3(h, 2 * h + 1.25, h);
+  spec.count = count, spec.seed = 42, spec.low = Vec3(-h, 1.25, -h),
+  spec.high = Vec3(h, 2 * h + 1.25, h);
   const InstanceSet set = scatter_instances(spec);
   std::string text = common(count, 4, false);
   char line[256];
   for (std::size_t k = 0; k < set.size(); ++k) {
     const auto& p = set.positions[k];
     const auto& q = set.rotations[k];
-    std::snprintf(line, sizeof line,
-                  "  - {name: t%zu, shape: ring, material: check, translate: [%.5f, %.5f, %.5f], rotate: "
-                  "{quaternion: [%.6f, %.6f, %.6f, %.6f]}}\n",
-                  k, p.x, p.y, p.z, q.w, q.x, q.y, q.z);
+    std::snprintf(
+        line, sizeof line,
+        "  - {name: t%zu, shape: ring, material: check, translate: [%.5f, %.5f, %.5f], rotate: "
+        "{quaternion: [%.6f, %.6f, %.6f, %.6f]}}\n",
+        k, p.x, p.y, p.z, q.w, q.x, q.y, q.z);
     text += line;
   }
   return text;
@@ -87,8 +92,10 @@ std::string pov_matrix(const glm::vec3& p, const glm::quat& q) {
   const glm::mat3 s(1, 0, 0, 0, 1, 0, 0, 0, -1);
   m = s * m * s;
   char text[256];
-  std::snprintf(text, sizeof text, "matrix <%.6f,%.6f,%.6f, %.6f,%.6f,%.6f, %.6f,%.6f,%.6f, %.5f,%.5f,%.5f>",
-                m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2], p.x, p.y, -p.z);
+  std::snprintf(text, sizeof text,
+                "matrix <%.6f,%.6f,%.6f, %.6f,%.6f,%.6f, %.6f,%.6f,%.6f, %.5f,%.5f,%.5f>", m[0][0],
+                m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2], p.x, p.y,
+                -p.z);
   return text;
 }
 
@@ -96,8 +103,9 @@ std::string pov_header(long count) {
   const double side = side_for(count), cy = side / 2 + 1, d = 1.1 * side + 4;
   std::ostringstream f;
   f << "#version 3.7;\nglobal_settings { assumed_gamma 1.0 ambient_light 0 }\n";
-  f << "camera { perspective location <" << 0.55 * d << ", " << cy + 0.45 * d << ", " << -d << "> look_at <0, " << cy
-    << ", 0> right x*1280/720 angle " << 2 * std::atan(std::tan(45.0 * kPi / 360) * 1280 / 720) * 180 / kPi << " }\n";
+  f << "camera { perspective location <" << 0.55 * d << ", " << cy + 0.45 * d << ", " << -d
+    << "> look_at <0, " << cy << ", 0> right x*1280/720 angle "
+    << 2 * std::atan(std::tan(45.0 * kPi / 360) * 1280 / 720) * 180 / kPi << " }\n";
   f << "light_source { <1, 2, -1.5>*100000 color rgb 1 parallel point_at <0, 0, 0> }\n";
   // fade_distance 1, fade_power 2 attenuates by 2 / (1 + d²): half quatray's intensity / d².
   f << "light_source { <" << side << ", " << 2 * side + 4 << ", " << -side << "> color rgb "
@@ -105,7 +113,8 @@ std::string pov_header(long count) {
   const double floor = 5 * (side / 2 + 10);  // quatray's 10 x 10 plane, scaled
   f << "box { <" << -floor << ", -0.01, " << -floor << ">, <" << floor << ", 0, " << floor
     << "> pigment { color rgb 0.6 } finish { diffuse 0.9 ambient 0.05 } }\n";
-  f << "#declare Check = texture { pigment { checker color rgb <0.9, 0.5, 0.2> color rgb <0.2, 0.3, 0.8> scale 0.25 } "
+  f << "#declare Check = texture { pigment { checker color rgb <0.9, 0.5, 0.2> color rgb <0.2, "
+       "0.3, 0.8> scale 0.25 } "
        "finish { diffuse 0.9 ambient 0.05 } }\n";
   return f.str();
 }
@@ -119,13 +128,15 @@ std::string pov_torus_mesh() {
     for (int j = 0; j < across; ++j) {
       const double phi = 2 * kPi * i / around, theta = 2 * kPi * j / across;
       const double r = 1 + 0.25 * std::cos(theta);
-      f << ", <" << r * std::cos(phi) << ", " << 0.25 * std::sin(theta) << ", " << r * std::sin(phi) << ">";
+      f << ", <" << r * std::cos(phi) << ", " << 0.25 * std::sin(theta) << ", " << r * std::sin(phi)
+        << ">";
     }
   f << " }\n  face_indices { " << 2 * around * across;
   for (int i = 0; i < around; ++i)
     for (int j = 0; j < across; ++j) {
       const int a = i * across + j, b = ((i + 1) % around) * across + j;
-      const int c = ((i + 1) % around) * across + (j + 1) % across, d = i * across + (j + 1) % across;
+      const int c = ((i + 1) % around) * across + (j + 1) % across,
+                d = i * across + (j + 1) % across;
       f << ", <" << a << "," << b << "," << c << ">, <" << a << "," << c << "," << d << ">";
     }
   f << " }\n}\n";
@@ -139,7 +150,8 @@ int write_instance_files(long count, const std::string& dir) {
   fs::create_directories(dir);
   const double h = side_for(count) / 2;
   ScatterSpec spec;
-  spec.count = count, spec.seed = 42, spec.low = Vec3(-h, 1.25, -h), spec.high = Vec3(h, 2 * h + 1.25, h);
+  spec.count = count, spec.seed = 42, spec.low = Vec3(-h, 1.25, -h),
+  spec.high = Vec3(h, 2 * h + 1.25, h);
   const InstanceSet set = scatter_instances(spec);
   std::ofstream csv(fs::path(dir) / "tori.csv");
   std::ofstream native(fs::path(dir) / "native.pov"), mesh(fs::path(dir) / "mesh.pov");
@@ -150,7 +162,8 @@ int write_instance_files(long count, const std::string& dir) {
   for (std::size_t k = 0; k < set.size(); ++k) {
     const auto& p = set.positions[k];
     const auto& q = set.rotations[k];
-    std::snprintf(line, sizeof line, "%.5f,%.5f,%.5f,%.6f,%.6f,%.6f,%.6f\n", p.x, p.y, p.z, q.w, q.x, q.y, q.z);
+    std::snprintf(line, sizeof line, "%.5f,%.5f,%.5f,%.6f,%.6f,%.6f,%.6f\n", p.x, p.y, p.z, q.w,
+                  q.x, q.y, q.z);
     csv << line;
     const std::string m = pov_matrix(p, q);
     native << "torus { 1, 0.25 texture { Check } " << m << " }\n";
@@ -158,7 +171,8 @@ int write_instance_files(long count, const std::string& dir) {
   }
   std::string scene = scatter_scene(count);
   const auto at = scene.find("  - name: tori");
-  scene = scene.substr(0, at) + "  - {name: tori, shape: ring, material: check, instances: {file: tori.csv}}\n";
+  scene = scene.substr(0, at) +
+          "  - {name: tori, shape: ring, material: check, instances: {file: tori.csv}}\n";
   std::ofstream(fs::path(dir) / "quatray.yaml") << scene;
   return 0;
 }

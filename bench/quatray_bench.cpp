@@ -29,7 +29,9 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 double peak_mib() {
   rusage usage{};
@@ -38,7 +40,8 @@ double peak_mib() {
 }
 
 int run_one(long count) {
-  const std::string path = quatray::bench::temporary_file("scatter", quatray::bench::scatter_scene(count));
+  const std::string path =
+      quatray::bench::temporary_file("scatter", quatray::bench::scatter_scene(count));
   auto t = Clock::now();
   const quatray::Scene scene = quatray::load_scene(path);
   const double load = since(t);
@@ -49,15 +52,17 @@ int run_one(long count) {
   quatray::RenderStats stats;
   quatray::render(scene, instances, s, stats);
   const quatray::bench::BareTimes bare = quatray::bench::bare_frame(scene, instances, s);
-  std::printf("%9ld %7.3f %7.3f %7.3f %8.3f %8.3f %8.3f %6.2f %8.2f %8.2f %8.2f %8.1f\n", count, load,
-              instances.prototype_seconds(), instances.top_level_seconds(), stats.seconds, bare.single_seconds,
-              bare.packet_seconds, bare.best() / stats.seconds, stats.rays.camera / stats.seconds / 1e6,
-              stats.rays.shadow / stats.seconds / 1e6, stats.rays.total() / stats.seconds / 1e6, peak_mib());
+  std::printf("%9ld %7.3f %7.3f %7.3f %8.3f %8.3f %8.3f %6.2f %8.2f %8.2f %8.2f %8.1f\n", count,
+              load, instances.prototype_seconds(), instances.top_level_seconds(), stats.seconds,
+              bare.single_seconds, bare.packet_seconds, bare.best() / stats.seconds,
+              stats.rays.camera / stats.seconds / 1e6, stats.rays.shadow / stats.seconds / 1e6,
+              stats.rays.total() / stats.seconds / 1e6, peak_mib());
   return 0;
 }
 
 int run_load(long count) {
-  const std::string path = quatray::bench::temporary_file("nodes", quatray::bench::node_scene(count));
+  const std::string path =
+      quatray::bench::temporary_file("nodes", quatray::bench::node_scene(count));
   const auto bytes = std::filesystem::file_size(path);
   const double before = peak_mib();
   std::vector<double> times;
@@ -72,20 +77,24 @@ int run_load(long count) {
   }
   std::filesystem::remove(path);
   std::sort(times.begin(), times.end());
-  std::printf("load: %ld nodes, %.1f MB file: best %.3f s, median %.3f s of 5; peak %.1f MiB (%.1f MiB before loading)\n",
-              count, bytes / 1e6, times.front(), times[2], after_first, before);
+  std::printf(
+      "load: %ld nodes, %.1f MB file: best %.3f s, median %.3f s of 5; peak %.1f MiB (%.1f MiB "
+      "before loading)\n",
+      count, bytes / 1e6, times.front(), times[2], after_first, before);
   return nodes == static_cast<std::size_t>(count + 1) ? 0 : 1;
 }
 
 int run_animation(long count, int frames) {
-  const std::string scene = quatray::bench::temporary_file("spin", quatray::bench::scatter_scene(count, true, 1));
-  const std::string folder =
-      std::filesystem::temp_directory_path() / ("quatray-bench-frames-" + std::to_string(::getpid()));
-  std::printf("animate: %ld spinning tori, %d frames, 1280x720, 1 spp, PNGs written\n", count, frames);
+  const std::string scene =
+      quatray::bench::temporary_file("spin", quatray::bench::scatter_scene(count, true, 1));
+  const std::string folder = std::filesystem::temp_directory_path() /
+                             ("quatray-bench-frames-" + std::to_string(::getpid()));
+  std::printf("animate: %ld spinning tori, %d frames, 1280x720, 1 spp, PNGs written\n", count,
+              frames);
   std::fflush(stdout);
   const std::string command = std::string("/usr/bin/time -f '  peak %M KiB' \"") + QUATRAY_BINARY +
-                              "\" animate " + scene + " --frames 0-" + std::to_string(frames - 1) + " -o " +
-                              folder + "/f_####.png 2>&1 | grep -v '^animate: frame'";
+                              "\" animate " + scene + " --frames 0-" + std::to_string(frames - 1) +
+                              " -o " + folder + "/f_####.png 2>&1 | grep -v '^animate: frame'";
   const int status = std::system(command.c_str());
   std::filesystem::remove_all(folder);
   std::filesystem::remove(scene);
@@ -98,19 +107,25 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.size() == 2 && args[0] == "--one") return run_one(std::stol(args[1]));
   if (args.size() == 2 && args[0] == "--load") return run_load(std::stol(args[1]));
-  if (args.size() == 3 && args[0] == "--animate") return run_animation(std::stol(args[1]), std::stoi(args[2]));
-  if (args.size() == 3 && args[0] == "--instances") return quatray::bench::write_instance_files(std::stol(args[1]), args[2]);
-  if (args.size() == 3 && args[0] == "--scene") {  // the benchmark scene, to render or compare elsewhere
+  if (args.size() == 3 && args[0] == "--animate")
+    return run_animation(std::stol(args[1]), std::stoi(args[2]));
+  if (args.size() == 3 && args[0] == "--instances")
+    return quatray::bench::write_instance_files(std::stol(args[1]), args[2]);
+  if (args.size() == 3 &&
+      args[0] == "--scene") {  // the benchmark scene, to render or compare elsewhere
     std::ofstream(args[2]) << quatray::bench::scatter_scene(std::stol(args[1]));
     return 0;
   }
   std::vector<std::string> counts = args;
   if (counts.empty()) counts = {"1", "1000", "100000", "1000000"};
-  std::printf("1280x720, 4 spp, tori of 2304 triangles, %u hardware threads; bare = the same camera and\n"
-              "shadow rays through the same Embree scene, single rays / 4x4 packets; eff = best bare / quatray\n",
-              std::thread::hardware_concurrency());
-  std::printf("%9s %7s %7s %7s %8s %8s %8s %6s %8s %8s %8s %8s\n", "N", "load s", "proto s", "top s", "frame s",
-              "bare1 s", "bare16 s", "eff", "cam M/s", "shd M/s", "all M/s", "peak MiB");
+  std::printf(
+      "1280x720, 4 spp, tori of 2304 triangles, %u hardware threads; bare = the same camera and\n"
+      "shadow rays through the same Embree scene, single rays / 4x4 packets; eff = best bare / "
+      "quatray\n",
+      std::thread::hardware_concurrency());
+  std::printf("%9s %7s %7s %7s %8s %8s %8s %6s %8s %8s %8s %8s\n", "N", "load s", "proto s",
+              "top s", "frame s", "bare1 s", "bare16 s", "eff", "cam M/s", "shd M/s", "all M/s",
+              "peak MiB");
   std::fflush(stdout);
   for (const auto& n : counts) {
     const std::string command = std::string("\"") + argv[0] + "\" --one " + n;

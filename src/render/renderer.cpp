@@ -92,7 +92,8 @@ Image render(const Scene& scene, const InstancedScene& instances, const RenderSe
                         const Tile& tile = tiles[t];
                         for (int y = tile.y0; y < tile.y1; y += 4)
                           for (int x = tile.x0; x < tile.x1; x += 4)
-                            render_block(tracer, camera, s, blurred, packets, x, y, tile.x1, tile.y1, image, counts);
+                            render_block(tracer, camera, s, blurred, packets, x, y, tile.x1,
+                                         tile.y1, image, counts);
                         std::lock_guard<std::mutex> lock(merge);
                         total += counts;
                         ++done;

@@ -23,7 +23,8 @@ struct Tracer::Hit {
   glm::vec3 local_point() const {
     const InstanceFrame frame = frame_of(world_from_local);
     const glm::vec3 local = glm::vec3(frame.local_from_world * glm::vec4(point, 1.0f));
-    const glm::vec3 local_direction = glm::vec3(frame.local_from_world * glm::vec4(ray.direction, 0.0f));
+    const glm::vec3 local_direction =
+        glm::vec3(frame.local_from_world * glm::vec4(ray.direction, 0.0f));
     glm::vec3 inward = glm::normalize(local_normal);
     if (glm::dot(inward, local_direction) < 0) inward = -inward;
     return local + 1e-4f * inward;
@@ -83,8 +84,14 @@ bool Tracer::intersect(const Ray& ray, Hit& hit) const {
   RTCRayHit rh = embree_ray(ray, std::numeric_limits<float>::infinity());
   rtcIntersect1(instances_.scene(), &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-  resolve(ray, {rh.ray.tfar, rh.hit.u, rh.hit.v, {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z},
-                rh.hit.geomID, rh.hit.primID, rh.hit.instID[0]},
+  resolve(ray,
+          {rh.ray.tfar,
+           rh.hit.u,
+           rh.hit.v,
+           {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z},
+           rh.hit.geomID,
+           rh.hit.primID,
+           rh.hit.instID[0]},
           hit);
   return true;
 }
@@ -93,8 +100,9 @@ void Tracer::resolve(const Ray& ray, const EmbreeHit& h, Hit& hit) const {
   const InstanceInfo& inst = instances_.instance(h.inst);
   const Prototype& proto = instances_.prototype(inst.prototype);
   // A moving, blurred instance is where it was at the ray's time.
-  hit.world_from_local = inst.stepped ? glm::mat4x3(instances_.frame_at(h.inst, ray.time).world_from_local)
-                                      : inst.world_from_local;
+  hit.world_from_local = inst.stepped
+                             ? glm::mat4x3(instances_.frame_at(h.inst, ray.time).world_from_local)
+                             : inst.world_from_local;
   const glm::vec3 n_local = proto.shading_normal(h.geom, h.prim, h.u, h.v, h.ng);
   hit.distance = h.t;
   hit.point = ray.origin + h.t * ray.direction;
@@ -124,8 +132,10 @@ void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
   for (int k = 0; k < 16; ++k) {
     mask[k] = valid[k] ? -1 : 0;
     const Ray& r = rays[k];
-    packet.ray.org_x[k] = r.origin.x, packet.ray.org_y[k] = r.origin.y, packet.ray.org_z[k] = r.origin.z;
-    packet.ray.dir_x[k] = r.direction.x, packet.ray.dir_y[k] = r.direction.y, packet.ray.dir_z[k] = r.direction.z;
+    packet.ray.org_x[k] = r.origin.x, packet.ray.org_y[k] = r.origin.y,
+    packet.ray.org_z[k] = r.origin.z;
+    packet.ray.dir_x[k] = r.direction.x, packet.ray.dir_y[k] = r.direction.y,
+    packet.ray.dir_z[k] = r.direction.z;
     packet.ray.tnear[k] = 0.0f;
     packet.ray.tfar[k] = std::numeric_limits<float>::infinity();
     packet.ray.time[k] = r.time;
@@ -145,9 +155,13 @@ void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
     }
     Hit hit;
     resolve(rays[k],
-            {packet.ray.tfar[k], packet.hit.u[k], packet.hit.v[k],
-             {packet.hit.Ng_x[k], packet.hit.Ng_y[k], packet.hit.Ng_z[k]}, packet.hit.geomID[k],
-             packet.hit.primID[k], packet.hit.instID[0][k]},
+            {packet.ray.tfar[k],
+             packet.hit.u[k],
+             packet.hit.v[k],
+             {packet.hit.Ng_x[k], packet.hit.Ng_y[k], packet.hit.Ng_z[k]},
+             packet.hit.geomID[k],
+             packet.hit.primID[k],
+             packet.hit.instID[0][k]},
             hit);
     results[k] = {shade(rays[k], hit, 0, counts), true};
   }

@@ -203,7 +203,8 @@ void read_node(Context& cx, int parent, const std::string& path);
 const std::string& node_key_label(const std::string& key) {
   static std::unordered_map<std::string, std::string> labels;
   auto found = labels.find(key);
-  if (found == labels.end()) found = labels.emplace(key, in_quotes(key) + " in node " + kNodeToken).first;
+  if (found == labels.end())
+    found = labels.emplace(key, in_quotes(key) + " in node " + kNodeToken).first;
   return found->second;
 }
 

@@ -1,8 +1,8 @@
 #include "scene/value_reader.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <algorithm>
 #include <cstdlib>
 
 namespace quatray {
@@ -158,7 +158,8 @@ std::optional<std::string> ValueReader::string(const std::string& what) {
 std::optional<std::vector<double>> ValueReader::numbers(const std::string& what,
                                                         std::size_t count) {
   auto expected = [count] {
-    return count ? "a list of " + std::to_string(count) + " numbers" : std::string("a list of numbers");
+    return count ? "a list of " + std::to_string(count) + " numbers"
+                 : std::string("a list of numbers");
   };
   if (!at_sequence()) {
     wrong_type(what, expected());
@@ -235,7 +236,8 @@ bool ValueReader::begin(const std::string& what, YamlEventKind kind) {
 
 bool ValueReader::at_end_of_container() {
   const YamlEventKind k = peek().kind;
-  if (k == YamlEventKind::MappingEnd || k == YamlEventKind::SequenceEnd || k == YamlEventKind::End) {
+  if (k == YamlEventKind::MappingEnd || k == YamlEventKind::SequenceEnd ||
+      k == YamlEventKind::End) {
     events_.next();
     return true;
   }
