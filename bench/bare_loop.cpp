@@ -119,16 +119,47 @@ double packets(const Scene& scene, const InstancedScene& instances, const Camera
             packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
           }
           rtcIntersect16(valid, top, &context, &packet);
+          // Shadow rays as packets too, one per light, from the lanes that hit.
+          glm::vec3 points[16], normals[16];
+          bool hit[16];
           for (int k = 0; k < 16; ++k) {
-            if (!valid[k]) continue;
-            ++tally.camera;
-            if (packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+            hit[k] = valid[k] && packet.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+            if (valid[k]) ++tally.camera;
+            if (!hit[k]) continue;
             const glm::vec3 d(packet.ray.dir_x[k], packet.ray.dir_y[k], packet.ray.dir_z[k]);
-            const glm::vec3 p =
-                glm::vec3(packet.ray.org_x[k], packet.ray.org_y[k], packet.ray.org_z[k]) +
-                packet.ray.tfar[k] * d;
-            shadow_rays(scene, instances, p, packet.hit.instID[0][k],
-                        {packet.hit.Ng_x[k], packet.hit.Ng_y[k], packet.hit.Ng_z[k]}, d, tally);
+            points[k] = glm::vec3(packet.ray.org_x[k], packet.ray.org_y[k], packet.ray.org_z[k]) +
+                        packet.ray.tfar[k] * d;
+            normals[k] = glm::mat3(instances.instance(packet.hit.instID[0][k]).world_from_local) *
+                         glm::vec3(packet.hit.Ng_x[k], packet.hit.Ng_y[k], packet.hit.Ng_z[k]);
+            if (glm::dot(normals[k], d) > 0) normals[k] = -normals[k];
+          }
+          for (const Light& light : scene.lights) {
+            alignas(64) RTCRay16 shadow;
+            alignas(64) int mask[16];
+            for (int k = 0; k < 16; ++k) {
+              mask[k] = 0;
+              if (!hit[k]) continue;
+              glm::vec3 d;
+              float far = std::numeric_limits<float>::infinity();
+              if (light.type == LightType::Directional) {
+                d = -glm::normalize(glm::vec3(light.direction));
+              } else {
+                d = glm::vec3(light.position) - points[k];
+                far = glm::length(d) * 0.999f;
+                d /= glm::length(d);
+              }
+              if (glm::dot(normals[k], d) <= 0) continue;
+              mask[k] = -1;
+              ++tally.shadow;
+              const glm::vec3 o = points[k] + 1e-3f * d;
+              shadow.org_x[k] = o.x, shadow.org_y[k] = o.y, shadow.org_z[k] = o.z;
+              shadow.dir_x[k] = d.x, shadow.dir_y[k] = d.y, shadow.dir_z[k] = d.z;
+              shadow.tnear[k] = 0, shadow.tfar[k] = far, shadow.mask[k] = ~0u;
+              shadow.time[k] = 0, shadow.flags[k] = 0, shadow.id[k] = 0;
+            }
+            RTCIntersectContext shadow_context;
+            rtcInitIntersectContext(&shadow_context);
+            rtcOccluded16(mask, top, &shadow_context, &shadow);
           }
         }
     tally.merge_into(c);

@@ -146,14 +146,13 @@ void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
     packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
   }
   rtcIntersect16(mask, instances_.scene(), &context, &packet);
+  Hit hits[16];
+  bool hit_valid[16];
   for (int k = 0; k < 16; ++k) {
-    if (!valid[k]) continue;
-    ++counts.camera;
-    if (packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
-      results[k] = {gradient(image_v[k]), false};
-      continue;
-    }
-    Hit hit;
+    hit_valid[k] = valid[k] && packet.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+    if (valid[k]) ++counts.camera;
+    if (valid[k] && !hit_valid[k]) results[k] = {gradient(image_v[k]), false};
+    if (!hit_valid[k]) continue;
     resolve(rays[k],
             {packet.ray.tfar[k],
              packet.hit.u[k],
@@ -162,9 +161,44 @@ void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
              packet.hit.geomID[k],
              packet.hit.primID[k],
              packet.hit.instID[0][k]},
-            hit);
-    results[k] = {shade(rays[k], hit, 0, counts), true};
+            hits[k]);
   }
+  if (lights_.size() > kMaxPacketLights) {
+    for (int k = 0; k < 16; ++k)
+      if (hit_valid[k]) results[k] = {shade(rays[k], hits[k], 0, counts), true};
+    return;
+  }
+  // The hits' shadow rays towards each light go as packets too: neighbouring points
+  // towards one light are about as coherent as the camera rays were.
+  bool blocked[16][kMaxPacketLights] = {};
+  for (std::size_t l = 0; l < lights_.size(); ++l) {
+    if (!lights_[l].shadows) continue;
+    alignas(64) RTCRay16 shadow;
+    alignas(64) int shadow_mask[16];
+    bool any = false;
+    for (int k = 0; k < 16; ++k) {
+      shadow_mask[k] = 0;
+      if (!hit_valid[k]) continue;
+      const LightSample ls = sample_light(lights_[l], hits[k]);
+      if (!ls.lit) continue;
+      const glm::vec3 o = offset_origin(hits[k].point, hits[k].geometric_normal, true);
+      shadow_mask[k] = -1;
+      any = true;
+      shadow.org_x[k] = o.x, shadow.org_y[k] = o.y, shadow.org_z[k] = o.z;
+      shadow.dir_x[k] = ls.to_light.x, shadow.dir_y[k] = ls.to_light.y,
+      shadow.dir_z[k] = ls.to_light.z;
+      shadow.tnear[k] = 0.0f, shadow.tfar[k] = ls.distance, shadow.time[k] = rays[k].time;
+      shadow.mask[k] = ~0u, shadow.id[k] = 0, shadow.flags[k] = 0;
+    }
+    if (!any) continue;
+    RTCIntersectContext shadow_context;
+    rtcInitIntersectContext(&shadow_context);
+    rtcOccluded16(shadow_mask, instances_.scene(), &shadow_context, &shadow);
+    for (int k = 0; k < 16; ++k)
+      if (shadow_mask[k]) blocked[k][l] = shadow.tfar[k] < 0.0f;  // -inf marks occluded
+  }
+  for (int k = 0; k < 16; ++k)
+    if (hit_valid[k]) results[k] = {shade(rays[k], hits[k], 0, counts, blocked[k]), true};
 }
 
 bool Tracer::occluded(const Ray& shadow_ray, float distance) const {
@@ -189,27 +223,37 @@ glm::vec3 Tracer::background_along(const glm::vec3& direction) const {
   return glm::mix(glm::vec3(scene_.background.bottom), glm::vec3(scene_.background.top), t);
 }
 
+Tracer::LightSample Tracer::sample_light(const ShadingLight& light, const Hit& hit) const {
+  LightSample ls;
+  ls.to_light = light.to_light;
+  if (!light.directional) {
+    const glm::vec3 d = light.position - hit.point;
+    ls.distance = glm::length(d);
+    ls.to_light = d / ls.distance;
+    ls.falloff = 1.0f / (ls.distance * ls.distance);
+  }
+  ls.lambert = glm::dot(hit.normal, ls.to_light);
+  ls.lit = ls.lambert > 0.0f && glm::dot(hit.geometric_normal, ls.to_light) > 0.0f;
+  return ls;
+}
+
 glm::vec3 Tracer::shade_lights(const Ray& ray, const Hit& hit, const ShadingMaterial& m,
                                const glm::vec3& albedo, const glm::vec3& shadow_origin,
-                               RayCounts& counts) const {
+                               RayCounts& counts, const bool* blocked) const {
   glm::vec3 color(0.0f);
-  for (const ShadingLight& light : lights_) {
-    glm::vec3 to_light = light.to_light;
-    float distance = std::numeric_limits<float>::infinity();
-    float falloff = 1.0f;
-    if (!light.directional) {
-      const glm::vec3 d = light.position - hit.point;
-      distance = glm::length(d);
-      to_light = d / distance;
-      falloff = 1.0f / (distance * distance);
-    }
-    const float lambert = glm::dot(hit.normal, to_light);
-    if (lambert <= 0.0f || glm::dot(hit.geometric_normal, to_light) <= 0.0f) continue;
+  for (std::size_t l = 0; l < lights_.size(); ++l) {
+    const ShadingLight& light = lights_[l];
+    const LightSample ls = sample_light(light, hit);
+    if (!ls.lit) continue;
     if (light.shadows) {
       ++counts.shadow;
-      if (occluded({shadow_origin, to_light, ray.time}, distance)) continue;
+      const bool in_shadow =
+          blocked ? blocked[l] : occluded({shadow_origin, ls.to_light, ray.time}, ls.distance);
+      if (in_shadow) continue;
     }
-    const glm::vec3 radiance = light.radiance * falloff;
+    const glm::vec3 to_light = ls.to_light;
+    const float lambert = ls.lambert;
+    const glm::vec3 radiance = light.radiance * ls.falloff;
     color += m.diffuse * lambert * albedo * radiance;
     if (m.specular > 0) {
       const glm::vec3 half = glm::normalize(to_light - ray.direction);
@@ -220,11 +264,13 @@ glm::vec3 Tracer::shade_lights(const Ray& ray, const Hit& hit, const ShadingMate
   return color;
 }
 
-glm::vec3 Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayCounts& counts) const {
+glm::vec3 Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayCounts& counts,
+                        const bool* blocked) const {
   const ShadingMaterial& m = materials_[hit.instance->material];
   const glm::vec3 albedo = surface_color(m, hit);
   const glm::vec3 shadow_origin = offset_origin(hit.point, hit.geometric_normal, true);
-  glm::vec3 color = ambient_ * albedo + shade_lights(ray, hit, m, albedo, shadow_origin, counts);
+  glm::vec3 color =
+      ambient_ * albedo + shade_lights(ray, hit, m, albedo, shadow_origin, counts, blocked);
   if (m.reflect > 0) {
     const glm::vec3 mirrored = glm::normalize(glm::reflect(ray.direction, hit.normal));
     glm::vec3 reflected;
