@@ -14,12 +14,13 @@ constexpr long long kMaxScatter = 50'000'000;
 
 std::optional<std::pair<Vec3, Vec3>> read_box(Context& cx, const std::string& what) {
   std::vector<Vec3> corners;
-  bool ok = cx.in.sequence(what, [&](std::size_t i) {
+  bool ok = true;
+  const bool is_list = cx.in.sequence(what, [&](std::size_t i) {
     auto v = cx.in.vec3(what + "[" + std::to_string(i) + "]");
     ok = ok && v.has_value();
     if (v) corners.push_back(*v);
   });
-  if (!ok) return std::nullopt;
+  if (!is_list || !ok) return std::nullopt;
   if (corners.size() != 2) {
     cx.diag.error(cx.in.loc(), what + " must be two corners [[x0, y0, z0], [x1, y1, z1]]");
     return std::nullopt;
