@@ -151,6 +151,12 @@ float or_default(double value, double fallback) {
   return static_cast<float>(value > 0 ? value : fallback);
 }
 
+/// Flat faces shade with their geometric normal: no per-vertex normals to interpolate.
+TriangleMesh flat(TriangleMesh mesh) {
+  mesh.normals.clear();
+  return mesh;
+}
+
 ShapeGeometry single(TriangleMesh mesh) {
   ShapeGeometry g;
   g.parts.push_back({ShapePart::Kind::Triangles, std::move(mesh), 0, std::nullopt});
@@ -168,7 +174,7 @@ ShapeGeometry build_shape(const ShapeDesc& s) {
       return g;
     }
     case ShapeType::Box:
-      return single(box(s.size.x > 0 ? glm::vec3(s.size) : glm::vec3(1.0f)));
+      return single(flat(box(s.size.x > 0 ? glm::vec3(s.size) : glm::vec3(1.0f))));
     case ShapeType::Cylinder:
       return single(cylinder(or_default(s.radius, 0.5), or_default(s.height, 1.0), around));
     case ShapeType::Cone: {
@@ -181,7 +187,7 @@ ShapeGeometry build_shape(const ShapeDesc& s) {
       return single(torus(or_default(s.major, 1.0), or_default(s.minor, 0.25), around,
                           s.segments[1] > 0 ? s.segments[1] : kDefaultTorusAcross));
     case ShapeType::Plane:
-      return single(plane(or_default(s.size.x, 10.0), or_default(s.size.z, 10.0)));
+      return single(flat(plane(or_default(s.size.x, 10.0), or_default(s.size.z, 10.0))));
     case ShapeType::Arrow:
       return single(arrow(or_default(s.length, 1.0), or_default(s.radius, 0.04),
                           s.segments[0] > 0 ? s.segments[0] : kDefaultArrowAround));

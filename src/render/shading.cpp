@@ -15,7 +15,7 @@ struct Tracer::Hit {
   glm::mat4x3 world_from_local;
   const InstanceInfo* instance;
   const PrototypePart* part;
-  Ray ray;
+  const Ray* ray;
 
   /// The hit point in the shape's object space, read a hair below the visible
   /// surface so that a face lying exactly on a pattern cell boundary (a plane at
@@ -24,7 +24,7 @@ struct Tracer::Hit {
     const InstanceFrame frame = frame_of(world_from_local);
     const glm::vec3 local = glm::vec3(frame.local_from_world * glm::vec4(point, 1.0f));
     const glm::vec3 local_direction =
-        glm::vec3(frame.local_from_world * glm::vec4(ray.direction, 0.0f));
+        glm::vec3(frame.local_from_world * glm::vec4(ray->direction, 0.0f));
     glm::vec3 inward = glm::normalize(local_normal);
     if (glm::dot(inward, local_direction) < 0) inward = -inward;
     return local + 1e-4f * inward;
@@ -109,7 +109,7 @@ void Tracer::resolve(const Ray& ray, const EmbreeHit& h, Hit& hit) const {
   hit.instance = &inst;
   hit.part = &proto.part(h.geom);
   hit.local_normal = h.ng;
-  hit.ray = ray;
+  hit.ray = &ray;
   // Normals go to world space by the inverse transpose, so non-uniform scales shade
   // right; the cofactor matrix is that up to a factor, which normalising removes.
   const glm::mat3 l(hit.world_from_local);
