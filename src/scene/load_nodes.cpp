@@ -198,6 +198,15 @@ void read_scale(Context& cx, Node& node, const std::string& what) {
 
 void read_node(Context& cx, int parent, const std::string& path);
 
+/// Deeper hierarchies are surely mistakes, and would make paths (and messages) huge.
+constexpr int kMaxNodeDepth = 64;
+
+int depth_of(const Context& cx, int index) {
+  int depth = 0;
+  for (int n = index; n >= 0; n = cx.scene.nodes[n].parent) ++depth;
+  return depth;
+}
+
 /// `"key" in node <token>`: the same text for every node until relabelled, so made
 /// once per key rather than once per node (a scene may have a million nodes).
 const std::string& node_key_label(const std::string& key) {
@@ -232,6 +241,12 @@ void read_node_key(Context& cx, int index, const std::string& path, const std::s
     read_scale(cx, node, what);
   } else if (key == "children") {
     cx.in.sequence(what, [&](std::size_t i) {
+      if (depth_of(cx, index) >= kMaxNodeDepth) {
+        cx.diag.error(cx.in.loc(), "nodes nested deeper than " + std::to_string(kMaxNodeDepth) +
+                                       " levels (node " + kNodeToken + "); flatten the hierarchy");
+        cx.in.skip();
+        return;
+      }
       read_node(cx, index, path + ".children[" + std::to_string(i) + "]");
     });
   } else if (key == "animate") {

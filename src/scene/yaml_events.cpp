@@ -95,6 +95,12 @@ bool YamlEvents::parse_one(yaml_event_t& raw) {
       break;
     case YAML_MAPPING_START_EVENT:
     case YAML_SEQUENCE_START_EVENT: {
+      if (++depth_ > kMaxNesting) {
+        // The loader reads nested values recursively: a bound keeps the stack safe.
+        diag_.error(loc, "values nested deeper than " + std::to_string(kMaxNesting) + " levels");
+        finished_ = failed_ = true;
+        break;
+      }
       const bool mapping = raw.type == YAML_MAPPING_START_EVENT;
       const std::string anchor =
           anchor_of(mapping ? raw.data.mapping_start.anchor : raw.data.sequence_start.anchor);
@@ -104,9 +110,11 @@ bool YamlEvents::parse_one(yaml_event_t& raw) {
       break;
     }
     case YAML_MAPPING_END_EVENT:
+      --depth_;
       produce({YamlEventKind::MappingEnd, {}, false, loc});
       break;
     case YAML_SEQUENCE_END_EVENT:
+      --depth_;
       produce({YamlEventKind::SequenceEnd, {}, false, loc});
       break;
     case YAML_SCALAR_EVENT: {

@@ -55,6 +55,8 @@ class YamlEvents {
   yaml_parser_t parser_{};
   bool finished_ = false;
   bool failed_ = false;
+  int depth_ = 0;
+  static constexpr int kMaxNesting = 256;
   bool document_seen_ = false;
   std::deque<YamlEvent> ready_;
   std::vector<Recording> recordings_;

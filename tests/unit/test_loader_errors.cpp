@@ -150,3 +150,18 @@ TEST_CASE("Shape size keys are checked against the shape's type", "[errors][shap
   CHECK(first_error("camera: {}\nshapes:\n  s: {type: sphere, radius: -1}\nnodes: []\n") ==
         "test.yaml:3:29: error: \"radius\" in shape \"s\" must be greater than 0, got -1");
 }
+
+TEST_CASE("Nesting is bounded: a clear error, never a stack overflow", "[errors][limits]") {
+  const std::string deep_list = "camera: {}\nnodes:\n  - rotate: " + std::string(100000, '[') +
+                                std::string(100000, ']') + "\n";
+  CHECK(first_error(deep_list) == "test.yaml:3:266: error: values nested deeper than 256 levels");
+  std::string deep_nodes = "camera: {}\nnodes:\n";
+  for (int i = 1; i <= 80; ++i) deep_nodes += std::string(2 * i, ' ') + "- children:\n";
+  const std::string e = first_error(deep_nodes);
+  CHECK(e.rfind("test.yaml:67:", 0) == 0);
+  CHECK(e.find("nodes nested deeper than 64 levels") != std::string::npos);
+  // Within the bound, a deep rotation list still composes.
+  const std::string ok = "camera: {}\nnodes:\n  - rotate: " + std::string(200, '[') +
+                         "{axis: [0, 0, 1], angle: 5}" + std::string(200, ']') + "\n";
+  CHECK(errors_of(ok).empty());
+}
