@@ -36,8 +36,7 @@ std::vector<unsigned char> encode_srgb8(const Image& image, int channels, Encodi
     const float inv_alpha = p.a > 0.0f ? 1.0f / p.a : 0.0f;
     for (int c = 0; c < 3; ++c) {
       const float v = channels == 4 ? p[c] * inv_alpha : p[c];
-      bytes[i * channels + c] =
-          static_cast<unsigned char>(std::lround(255.0f * srgb_from_linear(v)));
+      bytes[i * channels + c] = static_cast<unsigned char>(std::lround(255.0f * encode(v)));
     }
     if (channels == 4)
       bytes[i * channels + 3] =

@@ -126,3 +126,20 @@ TEST_CASE("A successful write replaces the old file and leaves no temporary", "[
     files += 1, (void)entry;
   CHECK(files == 1);
 }
+
+TEST_CASE("Raw encoding stores values as they are (difference images)", "[image]") {
+  test::TempDir dir;
+  Image img{2, 1, {glm::vec4(0.5f, 0.25f, 0.0f, 1.0f), glm::vec4(1.0f)}};
+  write_image(img, dir.file("raw.png"), false, Encoding::Raw);
+  write_image(img, dir.file("srgb.png"), false);
+  auto raw = OIIO::ImageInput::open(dir.file("raw.png"));
+  auto srgb = OIIO::ImageInput::open(dir.file("srgb.png"));
+  REQUIRE(raw);
+  REQUIRE(srgb);
+  unsigned char a[6], b[6];
+  REQUIRE(raw->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, a));
+  REQUIRE(srgb->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, b));
+  CHECK(int(a[0]) == 128);  // 0.5 · 255, no curve
+  CHECK(int(a[1]) == 64);
+  CHECK(int(b[0]) == std::lround(255 * srgb_from_linear(0.5f)));
+}
