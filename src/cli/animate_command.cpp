@@ -107,6 +107,9 @@ int animate(const Options& o) {
   const Scene scene = load_scene(o.scene);
   const Plan plan = plan_for(scene, o);
   const RenderSettings base = settings_for(scene, o);
+  if (plan.pattern)
+    for (int f : plan.frames) check_not_an_input(scene, plan.pattern->path(f));
+  if (!plan.gif.empty()) check_not_an_input(scene, plan.gif);
   if (plan.pattern && !plan.frames.empty()) check_writable(plan.pattern->path(plan.frames.front()));
   if (!plan.gif.empty()) check_writable(plan.gif);
 

@@ -39,6 +39,7 @@ int render_still(const Options& o) {
   const Scene scene = load_scene(o.scene);
   const RenderSettings settings = settings_for(scene, o);
   const std::string path = output_path(scene, o);
+  check_not_an_input(scene, path);
   check_writable(path);
   Progress progress("render");
   RenderStats stats;

@@ -65,6 +65,19 @@ void check_writable(const std::string& path) {
                           " is not writable");
 }
 
+void check_not_an_input(const Scene& scene, const std::string& output) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path out = fs::weakly_canonical(output, ec);
+  for (const std::string& input : scene.input_files) {
+    if (fs::weakly_canonical(input, ec) == out)
+      throw UsageError{"the output " + output + " is " +
+                       (input == scene.source_path ? "the scene file"
+                                                   : "a file the scene reads (" + input + ")") +
+                       "; refusing to overwrite it"};
+  }
+}
+
 double fps_for(const Scene& scene, const Options& o) {
   return o.fps.value_or(scene.animation.fps);
 }

@@ -35,6 +35,10 @@ std::unique_ptr<tbb::global_control> thread_limit(const Options& options);
 /// Throws ImageWriteError, before any rendering, for a path no image could be written to.
 void check_writable(const std::string& path);
 
+/// Throws UsageError when an output path is a file the scene reads (the scene file, a
+/// mesh, an instances CSV): a slip of -o must not destroy the input.
+void check_not_an_input(const Scene& scene, const std::string& output);
+
 /// The frames per second an animation or --frame uses: --fps, else the scene's.
 double fps_for(const Scene& scene, const Options& options);
 

@@ -155,6 +155,7 @@ void check_mesh_file(Context& cx, ShapeDesc& s, const std::string& where) {
     return;
   }
   s.file = p.lexically_normal().string();
+  cx.scene.input_files.push_back(s.file);
 }
 
 void read_shape(Context& cx, ShapeDesc& s) {

@@ -114,6 +114,7 @@ std::optional<InstanceSet> read_instances(Context& cx, const std::string& where)
                                 " not found (looked for " + path.string() + ")");
     return std::nullopt;
   }
+  cx.scene.input_files.push_back(path.lexically_normal().string());
   return read_instances_csv(path.lexically_normal().string(), file_loc, cx.diag);
 }
 

@@ -134,6 +134,7 @@ void resolve_names(Context& cx) {
 Scene fresh_scene(const std::string& path) {
   Scene scene;
   scene.source_path = path;
+  scene.input_files.push_back(path);
   scene.name = std::filesystem::path(path).stem().string();
   Material grey;
   grey.name = "default";

@@ -154,8 +154,9 @@ struct CheckSettings {
 };
 
 struct Scene {
-  std::string source_path;  ///< the scene file as named on the command line
-  std::string name;         ///< file name without folder and extension
+  std::string source_path;               ///< the scene file as named on the command line
+  std::vector<std::string> input_files;  ///< every file the scene reads (itself, meshes, CSVs)
+  std::string name;                      ///< file name without folder and extension
   int format = 1;
   OutputSettings output;
   Background background;

@@ -176,3 +176,19 @@ TEST_CASE("Each kind of bad scene: exit 2, the located message first, no image",
     CHECK_FALSE(std::filesystem::exists("out/bad.png"));
   }
 }
+
+TEST_CASE("An output that is one of the scene's own files is refused", "[cli][errors]") {
+  quatray::test::TempDir dir;
+  dir.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string text =
+      "camera: {}\nshapes: {tri: {type: mesh, file: tri.obj}}\nnodes: [{shape: tri}]\n";
+  const std::string scene = dir.write("s.yaml", text);
+  Run r = quatray_cli("render " + scene + " -o " + scene, dir);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("is the scene file; refusing to overwrite it") != std::string::npos);
+  CHECK(quatray::test::slurp(scene) == text);
+  r = quatray_cli("render " + scene + " -o " + dir.file("./tri.obj"), dir);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("a file the scene reads") != std::string::npos);
+  CHECK(quatray::test::slurp(dir.file("tri.obj")).rfind("v 0 0 0", 0) == 0);
+}
