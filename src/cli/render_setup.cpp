@@ -27,6 +27,13 @@ int exit_status_of(const std::function<int()>& command) {
   }
 }
 
+namespace {
+std::size_t physical_memory() {
+  return static_cast<std::size_t>(::sysconf(_SC_PHYS_PAGES)) *
+         static_cast<std::size_t>(::sysconf(_SC_PAGE_SIZE));
+}
+}  // namespace
+
 RenderSettings settings_for(const Scene& scene, const Options& o) {
   RenderSettings s;
   s.width = o.width.value_or(scene.output.width);
@@ -34,6 +41,9 @@ RenderSettings settings_for(const Scene& scene, const Options& o) {
   s.samples = o.samples.value_or(scene.output.samples);
   s.max_depth = o.max_depth.value_or(scene.output.max_depth);
   s.alpha = o.alpha.value_or(scene.output.alpha);
+  // Checked before anything is allocated, so a typo in --width fails at once and clearly.
+  const std::string problem = image_memory_problem(s.width, s.height, physical_memory());
+  if (!problem.empty()) throw UsageError{problem};
   return s;
 }
 

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <mutex>
 
 #include "render/sampler.hpp"
@@ -66,6 +67,21 @@ void render_block(const Tracer& tracer, const CameraModel& camera, const RenderS
 }
 
 }  // namespace
+
+std::size_t image_bytes(int width, int height) {
+  const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  return pixels * (sizeof(glm::vec4) + 4);
+}
+
+std::string image_memory_problem(int width, int height, std::size_t available) {
+  const std::size_t needed = image_bytes(width, height);
+  if (needed <= available / 4 * 3) return "";
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "a %dx%d image needs %.1f GiB, more than this machine can spare (%.1f GiB)", width,
+                height, needed / 1073741824.0, available / 1073741824.0);
+  return text;
+}
 
 Image render(const Scene& scene, const InstancedScene& instances, const RenderSettings& s,
              RenderStats& stats, const ProgressCallback& progress) {

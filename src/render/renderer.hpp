@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 
 #include "render/image.hpp"
 #include "render/shading.hpp"
@@ -27,6 +28,14 @@ struct RenderStats {
 /// Called now and then with the number of finished and total tiles (from any thread,
 /// one call at a time).
 using ProgressCallback = std::function<void(int done, int total)>;
+
+/// Bytes a render of this size holds at once (the float image, plus an 8-bit copy
+/// while it is encoded).
+std::size_t image_bytes(int width, int height);
+
+/// Why an image of this size cannot be rendered with `available` bytes of memory
+/// (it would need more than 3/4 of them), or "" if it can.
+std::string image_memory_problem(int width, int height, std::size_t available);
 
 Image render(const Scene& scene, const InstancedScene& instances, const RenderSettings& settings,
              RenderStats& stats, const ProgressCallback& progress = {});

@@ -221,3 +221,14 @@ TEST_CASE("A matrix-interpolated pose that collapses flat renders as nothing, no
     if (t == 0.9) CHECK(covered > 0);   // thin, but there
   }
 }
+
+TEST_CASE("Image sizes that would exhaust memory are refused before allocating",
+          "[render][limits]") {
+  const std::size_t gib = std::size_t(1) << 30;
+  CHECK(image_bytes(1920, 1080) == 1920u * 1080u * 20u);
+  CHECK(image_memory_problem(1920, 1080, 24 * gib).empty());
+  const std::string problem = image_memory_problem(32768, 32768, 24 * gib);
+  CHECK(problem ==
+        "a 32768x32768 image needs 20.0 GiB, more than this machine can spare (24.0 GiB)");
+  CHECK_FALSE(image_memory_problem(16384, 16384, 4 * gib).empty());
+}
