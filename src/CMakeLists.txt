@@ -27,7 +27,7 @@ target_link_libraries(quatray_image PUBLIC quatray_render OpenImageIO::OpenImage
 
 add_library(quatray_cli STATIC cli/options.cpp cli/render_setup.cpp cli/frame_plan.cpp
   cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp cli/progress.cpp
-  cli/compare_command.cpp cli/check_command.cpp)
+  cli/compare_command.cpp cli/check_command.cpp cli/interrupt.cpp)
 target_link_libraries(quatray_cli PUBLIC quatray_image CLI11::CLI11)
 target_compile_definitions(quatray_cli PRIVATE QUATRAY_VERSION="${PROJECT_VERSION}")
 

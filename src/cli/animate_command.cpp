@@ -7,6 +7,7 @@
 #include "accel/instances.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_plan.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/progress.hpp"
 #include "cli/render_setup.hpp"
 #include "image/frame_writer.hpp"
@@ -122,6 +123,7 @@ int animate(const Options& o) {
   const int total = static_cast<int>(plan.frames.size());
   for (int n = 0; n < total; ++n) {
     const int f = plan.frames[n];
+    if (interrupt_flag()) throw RenderInterrupted();
     const std::string path = plan.pattern ? plan.pattern->path(f) : "";
     std::error_code ec;
     if (o.skip_existing && !path.empty() && std::filesystem::is_regular_file(path, ec)) {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cli/interrupt.hpp"
 #include "image/image_file.hpp"
 #include "scene/diagnostics.hpp"
 
@@ -15,6 +16,9 @@ namespace quatray {
 int exit_status_of(const std::function<int()>& command) {
   try {
     return command();
+  } catch (const RenderInterrupted&) {
+    std::cerr << "quatray: interrupted; finished frames are kept, nothing partial was written\n";
+    return 128 + (interrupt_signal() ? interrupt_signal() : 2);
   } catch (const UsageError& e) {
     std::cerr << "quatray: error: " << e.message << '\n';
     return kExitUsage;
@@ -41,6 +45,7 @@ RenderSettings settings_for(const Scene& scene, const Options& o) {
   s.samples = o.samples.value_or(scene.output.samples);
   s.max_depth = o.max_depth.value_or(scene.output.max_depth);
   s.alpha = o.alpha.value_or(scene.output.alpha);
+  s.stop = &interrupt_flag();
   // Checked before anything is allocated, so a typo in --width fails at once and clearly.
   const std::string problem = image_memory_problem(s.width, s.height, physical_memory());
   if (!problem.empty()) throw UsageError{problem};

@@ -104,6 +104,7 @@ Image render(const Scene& scene, const InstancedScene& instances, const RenderSe
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size(), 1),
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       for (std::size_t t = range.begin(); t != range.end(); ++t) {
+                        if (s.stop && s.stop->load(std::memory_order_relaxed)) return;
                         RayCounts counts;
                         const Tile& tile = tiles[t];
                         for (int y = tile.y0; y < tile.y1; y += 4)
@@ -116,6 +117,7 @@ Image render(const Scene& scene, const InstancedScene& instances, const RenderSe
                         if (progress) progress(done, static_cast<int>(tiles.size()));
                       }
                     });
+  if (s.stop && s.stop->load()) throw RenderInterrupted();
   stats.rays = total;
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return image;

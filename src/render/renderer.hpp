@@ -2,8 +2,10 @@
 // The tiled renderer: image tiles in parallel (TBB), each pixel computed on its own,
 // so the pixels do not depend on the number of threads.
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 #include "render/image.hpp"
@@ -11,13 +13,21 @@
 
 namespace quatray {
 
+/// Thrown by render() when its stop flag was raised: the image is incomplete.
+struct RenderInterrupted : std::runtime_error {
+  RenderInterrupted() : std::runtime_error("interrupted") {}
+};
+
 struct RenderSettings {
   int width = 960;
   int height = 540;
   int samples = 16;
   int max_depth = 4;
   bool alpha = false;  ///< background samples add nothing and alpha is the coverage
-  uint32_t frame = 0;  ///< varies the sample pattern between frames of a sequence
+  uint32_t frame = 0;  ///< varies the shutter times between frames of a sequence
+  /// When set and raised (a signal handler does), remaining tiles are skipped and
+  /// render() throws RenderInterrupted.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct RenderStats {

@@ -154,3 +154,39 @@ TEST_CASE("animate: bad requests are clear errors that write nothing", "[cli][an
   CHECK_FALSE(fs::exists(dir.file("out")));
   CHECK_FALSE(fs::exists("out/spin"));
 }
+
+TEST_CASE("animate: SIGINT stops cleanly, keeps finished frames, and a rerun finishes the rest",
+          "[cli][animate][signal]") {
+  TempDir dir;
+  const std::string scene = dir.write(
+      "long.yaml",
+      "animation: {duration: 10, fps: 6}\noutput: {width: 200, height: 150, samples: 16}\n"
+      "camera: {position: [0, 1, 6]}\n"
+      "nodes: [{shape: torus, animate: {spin: {axis: [1, 1, 0], speed: 30}}}]\n");
+  const std::string frames = dir.file("seq");
+  const std::string script = dir.write("run.sh", "\"" + std::string(QUATRAY_BINARY) +
+                                                     "\" animate " + scene + " -o " + frames +
+                                                     "/f_####.png 2>/dev/null &\n"
+                                                     "pid=$!\n"
+                                                     "for i in $(seq 1 2000); do [ -e " +
+                                                     frames +
+                                                     "/f_0002.png ] && break; sleep 0.01; done\n"
+                                                     "kill -INT $pid\nwait $pid\necho $? > " +
+                                                     dir.file("status") + "\n");
+  REQUIRE(std::system(("bash " + script).c_str()) == 0);
+  CHECK(std::stoi(slurp(dir.file("status"))) == 130);
+  const auto kept = files_in(frames);
+  CHECK(kept.size() >= 3);
+  CHECK(kept.size() < 60);
+  for (const auto& name : kept) {
+    INFO(name);
+    CHECK(name.find(".tmp") == std::string::npos);  // no temporary left behind
+    auto in = OIIO::ImageInput::open(frames + "/" + name);
+    CHECK(in);  // every frame that exists is complete
+  }
+  const Run rerun =
+      quatray_cli("animate " + scene + " --skip-existing -o " + frames + "/f_####.png", dir);
+  CHECK(rerun.status == 0);
+  CHECK(rerun.err.find(std::to_string(kept.size()) + " kept") != std::string::npos);
+  CHECK(files_in(frames).size() == 60);
+}
