@@ -25,6 +25,15 @@ struct Tally {
   void merge_into(Counts& c) const { c.camera += camera, c.shadow += shadow; }
 };
 
+/// The unit direction towards a light from p, and how far a shadow ray may go.
+std::pair<glm::vec3, float> towards(const Light& light, const glm::vec3& p) {
+  if (light.type == LightType::Directional)
+    return {-glm::normalize(glm::vec3(light.direction)), std::numeric_limits<float>::infinity()};
+  const glm::vec3 d = glm::vec3(light.position) - p;
+  const float length = glm::length(d);
+  return {d / length, length * 0.999f};
+}
+
 /// Shadow rays from a hit point towards every light in front of the surface (what
 /// quatray traces too). The bench's scales are uniform, so L·Ng points along the normal.
 void shadow_rays(const Scene& scene, const InstancedScene& instances, const glm::vec3& p,
@@ -35,15 +44,7 @@ void shadow_rays(const Scene& scene, const InstancedScene& instances, const glm:
   if (glm::dot(n, dir) > 0) n = -n;
   for (const Light& light : scene.lights) {
     RTCRay r{};
-    glm::vec3 d;
-    float far = std::numeric_limits<float>::infinity();
-    if (light.type == LightType::Directional) {
-      d = -glm::normalize(glm::vec3(light.direction));
-    } else {
-      d = glm::vec3(light.position) - p;
-      far = glm::length(d) * 0.999f;
-      d /= glm::length(d);
-    }
+    const auto [d, far] = towards(light, p);
     if (glm::dot(n, d) <= 0) continue;
     const glm::vec3 o = p + 1e-3f * d;
     r.org_x = o.x, r.org_y = o.y, r.org_z = o.z, r.dir_x = d.x, r.dir_y = d.y, r.dir_z = d.z;
@@ -139,15 +140,7 @@ double packets(const Scene& scene, const InstancedScene& instances, const Camera
             for (int k = 0; k < 16; ++k) {
               mask[k] = 0;
               if (!hit[k]) continue;
-              glm::vec3 d;
-              float far = std::numeric_limits<float>::infinity();
-              if (light.type == LightType::Directional) {
-                d = -glm::normalize(glm::vec3(light.direction));
-              } else {
-                d = glm::vec3(light.position) - points[k];
-                far = glm::length(d) * 0.999f;
-                d /= glm::length(d);
-              }
+              const auto [d, far] = towards(light, points[k]);
               if (glm::dot(normals[k], d) <= 0) continue;
               mask[k] = -1;
               ++tally.shadow;
