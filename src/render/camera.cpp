@@ -16,11 +16,14 @@ CameraModel::CameraModel(const Camera& camera, int width, int height)
   half_height_ = projection_ == Projection::Perspective
                      ? std::tan(radians_from_degrees(camera.fov_degrees) / 2)
                      : camera.height / 2;
+  // Per-ray work is then multiplications only: no divisions in the hot path.
+  x_scale_ = 2.0 * aspect_ * half_height_ / width_;
+  y_scale_ = -2.0 * half_height_ / height_;
 }
 
 Ray CameraModel::ray(double x, double y) const {
-  const double sx = (2.0 * x / width_ - 1.0) * aspect_ * half_height_;
-  const double sy = (1.0 - 2.0 * y / height_) * half_height_;
+  const double sx = x * x_scale_ - aspect_ * half_height_;
+  const double sy = y * y_scale_ + half_height_;
   if (projection_ == Projection::Orthographic)
     return {glm::vec3(position_ + sx * right_ + sy * up_), glm::vec3(forward_)};
   return {glm::vec3(position_), glm::vec3(glm::normalize(forward_ + sx * right_ + sy * up_))};

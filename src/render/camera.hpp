@@ -30,6 +30,7 @@ class CameraModel {
   glm::dvec3 position_, forward_, right_, up_;
   double half_height_;  ///< perspective: tan(fov/2); orthographic: half the visible height
   double aspect_;
+  double x_scale_, y_scale_;  ///< image-plane units per pixel
   int width_, height_;
 };
 
