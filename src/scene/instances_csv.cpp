@@ -1,6 +1,7 @@
 #include "scene/instances_csv.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -17,6 +18,16 @@ std::string trimmed(const std::string& s) {
   const auto a = s.find_first_not_of(" \t\r");
   if (a == std::string::npos) return "";
   return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
+}
+
+/// A whole field as a number: std::from_chars first (fast), strtod for the rest.
+bool parse_number(const std::string& text, double& out) {
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, out);
+  if (error == std::errc() && stop == end) return true;
+  char* strtod_end = nullptr;
+  out = std::strtod(text.c_str(), &strtod_end);
+  return strtod_end == text.c_str() + text.size();
 }
 
 /// Splits at commas, keeping each field's 1-based column.
@@ -95,10 +106,7 @@ class CsvReader {
     }
     double v[8];
     for (int i = 0; i < columns_; ++i) {
-      char* end = nullptr;
-      const char* text = fields[i].text.c_str();
-      v[i] = std::strtod(text, &end);
-      if (fields[i].text.empty() || *end != '\0' || !std::isfinite(v[i])) {
+      if (fields[i].text.empty() || !parse_number(fields[i].text, v[i]) || !std::isfinite(v[i])) {
         error({number, fields[i].column}, std::string("\"") + kColumns[i] +
                                               "\" must be a finite number, got \"" +
                                               fields[i].text + "\"");

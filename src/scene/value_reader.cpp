@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 
@@ -54,10 +55,15 @@ void ValueReader::wrong_type(const std::string& what, const std::string& expecte
 namespace {
 bool parse_double(const std::string& text, double& out) {
   if (text.empty()) return false;
+  // std::from_chars is several times faster than strtod (a scene is mostly numbers);
+  // strtod stays for what it does not take (a leading '+', hex, out-of-range values).
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, out);
+  if (error == std::errc() && stop == end) return true;
   errno = 0;
-  char* end = nullptr;
-  out = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size();
+  char* strtod_end = nullptr;
+  out = std::strtod(text.c_str(), &strtod_end);
+  return strtod_end == text.c_str() + text.size();
 }
 }  // namespace
 
