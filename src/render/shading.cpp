@@ -103,7 +103,6 @@ void Tracer::resolve(const Ray& ray, const EmbreeHit& h, Hit& hit) const {
   hit.world_from_local = inst.stepped
                              ? glm::mat4x3(instances_.frame_at(h.inst, ray.time).world_from_local)
                              : inst.world_from_local;
-  const glm::vec3 n_local = proto.shading_normal(h.geom, h.prim, h.u, h.v, h.ng);
   hit.distance = h.t;
   hit.point = ray.origin + h.t * ray.direction;
   hit.instance = &inst;
@@ -115,9 +114,13 @@ void Tracer::resolve(const Ray& ray, const EmbreeHit& h, Hit& hit) const {
   const glm::mat3 l(hit.world_from_local);
   const glm::mat3 cofactor(glm::cross(l[1], l[2]), glm::cross(l[2], l[0]), glm::cross(l[0], l[1]));
   hit.geometric_normal = glm::normalize(cofactor * h.ng);
-  hit.normal = glm::normalize(cofactor * n_local);
   if (glm::dot(hit.geometric_normal, ray.direction) > 0)
     hit.geometric_normal = -hit.geometric_normal;
+  if (hit.part->normals.empty()) {  // flat: the shading normal is the geometric one
+    hit.normal = hit.geometric_normal;
+    return;
+  }
+  hit.normal = glm::normalize(cofactor * proto.shading_normal(h.geom, h.prim, h.u, h.v, h.ng));
   if (glm::dot(hit.normal, hit.geometric_normal) < 0) hit.normal = -hit.normal;
 }
 
