@@ -139,6 +139,12 @@ double packets(const Scene& scene, const InstancedScene& instances, const Camera
             alignas(64) int mask[16];
             for (int k = 0; k < 16; ++k) {
               mask[k] = 0;
+              // Inactive lanes hold finite values with tnear > tfar: Embree's narrower
+              // code paths may look at them.
+              shadow.org_x[k] = shadow.org_y[k] = shadow.org_z[k] = 0,
+              shadow.dir_x[k] = shadow.dir_y[k] = 0;
+              shadow.dir_z[k] = 1, shadow.tnear[k] = 1, shadow.tfar[k] = 0, shadow.time[k] = 0;
+              shadow.mask[k] = 0, shadow.flags[k] = 0, shadow.id[k] = 0;
               if (!hit[k]) continue;
               const auto [d, far] = towards(light, points[k]);
               if (glm::dot(normals[k], d) <= 0) continue;

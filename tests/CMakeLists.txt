@@ -35,3 +35,14 @@ foreach(scene IN LISTS shipped_scenes)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/check/${name})
   set_tests_properties(golden.${name} PROPERTIES LABELS golden)
 endforeach()
+
+# The same goldens through Embree's other code paths (this machine picks AVX-512 by
+# default; a user's may not): catches packet bugs that only narrower paths show, and
+# keeps the measured ISA differences inside the thresholds.
+foreach(isa avx2 sse4.2)
+  add_test(NAME golden.isa.${isa}
+           COMMAND quatray check --isa ${isa} --golden ${PROJECT_SOURCE_DIR}/tests/golden
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/check-${isa}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(golden.isa.${isa} PROPERTIES LABELS golden)
+endforeach()

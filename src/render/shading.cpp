@@ -72,6 +72,16 @@ glm::vec3 offset_origin(const glm::vec3& p, const glm::vec3& n, bool outward) {
   return p + (outward ? scale : -scale) * n;
 }
 
+/// An inactive packet lane: finite values and tnear > tfar. Embree's narrower code
+/// paths split a 16-packet and may look at every lane, so none may hold garbage.
+template <typename Packet>
+void park_lane(Packet& ray, int k) {
+  ray.org_x[k] = ray.org_y[k] = ray.org_z[k] = 0.0f;
+  ray.dir_x[k] = ray.dir_y[k] = 0.0f, ray.dir_z[k] = 1.0f;
+  ray.tnear[k] = 1.0f, ray.tfar[k] = 0.0f, ray.time[k] = 0.0f;
+  ray.mask[k] = 0, ray.id[k] = 0, ray.flags[k] = 0;
+}
+
 bool is_even(double cells) {
   return static_cast<int64_t>(std::floor(cells)) % 2 == 0;
 }
@@ -134,6 +144,12 @@ void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
   alignas(64) int mask[16];
   for (int k = 0; k < 16; ++k) {
     mask[k] = valid[k] ? -1 : 0;
+    packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    if (!valid[k]) {
+      park_lane(packet.ray, k);
+      continue;
+    }
     const Ray& r = rays[k];
     packet.ray.org_x[k] = r.origin.x, packet.ray.org_y[k] = r.origin.y,
     packet.ray.org_z[k] = r.origin.z;
@@ -181,6 +197,7 @@ void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
     bool any = false;
     for (int k = 0; k < 16; ++k) {
       shadow_mask[k] = 0;
+      park_lane(shadow, k);
       if (!hit_valid[k]) continue;
       const LightSample ls = sample_light(lights_[l], hits[k]);
       if (!ls.lit) continue;
