@@ -46,3 +46,7 @@ foreach(isa avx2 sse4.2)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(golden.isa.${isa} PROPERTIES LABELS golden)
 endforeach()
+
+# The unit tests once more through Embree's SSE4.2 path (packets, motion blur, CLI).
+add_test(NAME unit_tests.isa.sse4.2 COMMAND unit_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(unit_tests.isa.sse4.2 PROPERTIES ENVIRONMENT "QUATRAY_EMBREE_CONFIG=isa=sse4.2")

@@ -1,5 +1,6 @@
 #include "accel/device.hpp"
 
+#include <cstdlib>
 #include <iostream>
 
 namespace quatray {
@@ -11,7 +12,18 @@ void report_error(void* /*user*/, RTCError code, const char* message) {
 }
 }  // namespace
 
-Device::Device(const std::string& config) {
+namespace {
+/// The configuration with QUATRAY_EMBREE_CONFIG appended, so tests (and users) can run
+/// everything through another of Embree's code paths, e.g. "isa=sse4.2".
+std::string with_environment(const std::string& config) {
+  const char* extra = std::getenv("QUATRAY_EMBREE_CONFIG");
+  if (!extra || !*extra) return config;
+  return config.empty() ? std::string(extra) : config + "," + extra;
+}
+}  // namespace
+
+Device::Device(const std::string& requested) {
+  const std::string config = with_environment(requested);
   device_ = rtcNewDevice(config.empty() ? nullptr : config.c_str());
   if (!device_) {
     throw AccelError("cannot create the Embree device (config \"" + config + "\"): error " +

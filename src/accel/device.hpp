@@ -21,7 +21,8 @@ struct AccelError : std::runtime_error {
 /// Owns an RTCDevice; reports Embree's errors as AccelError.
 class Device {
  public:
-  /// `config` is Embree's device configuration string, e.g. "isa=avx2" or "threads=1".
+  /// `config` is Embree's device configuration string, e.g. "isa=avx2" or "threads=1";
+  /// the environment's QUATRAY_EMBREE_CONFIG, if set, is appended.
   explicit Device(const std::string& config = "");
   ~Device();
   Device(const Device&) = delete;
