@@ -161,8 +161,6 @@ void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
     packet.ray.mask[k] = ~0u;
     packet.ray.id[k] = 0;
     packet.ray.flags[k] = 0;
-    packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-    packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
   }
   rtcIntersect16(mask, instances_.scene(), &context, &packet);
   Hit hits[16];
@@ -184,12 +182,21 @@ void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
   }
   if (lights_.size() > kMaxPacketLights) {
     for (int k = 0; k < 16; ++k)
-      if (hit_valid[k]) results[k] = {shade(rays[k], hits[k], 0, counts), true};
+      if (hit_valid[k]) results[k] = {shade(rays[k], hits[k], 0, counts, Presampled{}), true};
     return;
   }
   // The hits' shadow rays towards each light go as packets too: neighbouring points
-  // towards one light are about as coherent as the camera rays were.
+  // towards one light are about as coherent as the camera rays were. Each hit's light
+  // samples are made once here and handed to shading.
+  LightSample samples[16][kMaxPacketLights];
   bool blocked[16][kMaxPacketLights] = {};
+  glm::vec3 origins[16];
+  for (int k = 0; k < 16; ++k) {
+    if (!hit_valid[k]) continue;
+    origins[k] = offset_origin(hits[k].point, hits[k].geometric_normal, true);
+    for (std::size_t l = 0; l < lights_.size(); ++l)
+      samples[k][l] = sample_light(lights_[l], hits[k]);
+  }
   for (std::size_t l = 0; l < lights_.size(); ++l) {
     if (!lights_[l].shadows) continue;
     alignas(64) RTCRay16 shadow;
@@ -198,10 +205,9 @@ void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
     for (int k = 0; k < 16; ++k) {
       shadow_mask[k] = 0;
       park_lane(shadow, k);
-      if (!hit_valid[k]) continue;
-      const LightSample ls = sample_light(lights_[l], hits[k]);
-      if (!ls.lit) continue;
-      const glm::vec3 o = offset_origin(hits[k].point, hits[k].geometric_normal, true);
+      if (!hit_valid[k] || !samples[k][l].lit) continue;
+      const LightSample& ls = samples[k][l];
+      const glm::vec3& o = origins[k];
       shadow_mask[k] = -1;
       any = true;
       shadow.org_x[k] = o.x, shadow.org_y[k] = o.y, shadow.org_z[k] = o.z;
@@ -218,7 +224,8 @@ void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
       if (shadow_mask[k]) blocked[k][l] = shadow.tfar[k] < 0.0f;  // -inf marks occluded
   }
   for (int k = 0; k < 16; ++k)
-    if (hit_valid[k]) results[k] = {shade(rays[k], hits[k], 0, counts, blocked[k]), true};
+    if (hit_valid[k])
+      results[k] = {shade(rays[k], hits[k], 0, counts, Presampled{samples[k], blocked[k]}), true};
 }
 
 bool Tracer::occluded(const Ray& shadow_ray, float distance) const {
@@ -259,16 +266,17 @@ Tracer::LightSample Tracer::sample_light(const ShadingLight& light, const Hit& h
 
 glm::vec3 Tracer::shade_lights(const Ray& ray, const Hit& hit, const ShadingMaterial& m,
                                const glm::vec3& albedo, const glm::vec3& shadow_origin,
-                               RayCounts& counts, const bool* blocked) const {
+                               RayCounts& counts, const Presampled& given) const {
   glm::vec3 color(0.0f);
   for (std::size_t l = 0; l < lights_.size(); ++l) {
     const ShadingLight& light = lights_[l];
-    const LightSample ls = sample_light(light, hit);
+    const LightSample ls = given.lights ? given.lights[l] : sample_light(light, hit);
     if (!ls.lit) continue;
     if (light.shadows) {
       ++counts.shadow;
-      const bool in_shadow =
-          blocked ? blocked[l] : occluded({shadow_origin, ls.to_light, ray.time}, ls.distance);
+      const bool in_shadow = given.blocked
+                                 ? given.blocked[l]
+                                 : occluded({shadow_origin, ls.to_light, ray.time}, ls.distance);
       if (in_shadow) continue;
     }
     const glm::vec3 to_light = ls.to_light;
@@ -285,12 +293,12 @@ glm::vec3 Tracer::shade_lights(const Ray& ray, const Hit& hit, const ShadingMate
 }
 
 glm::vec3 Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayCounts& counts,
-                        const bool* blocked) const {
+                        const Presampled& given) const {
   const ShadingMaterial& m = materials_[hit.instance->material];
   const glm::vec3 albedo = surface_color(m, hit);
   const glm::vec3 shadow_origin = offset_origin(hit.point, hit.geometric_normal, true);
   glm::vec3 color =
-      ambient_ * albedo + shade_lights(ray, hit, m, albedo, shadow_origin, counts, blocked);
+      ambient_ * albedo + shade_lights(ray, hit, m, albedo, shadow_origin, counts, given);
   if (m.reflect > 0) {
     const glm::vec3 mirrored = glm::normalize(glm::reflect(ray.direction, hit.normal));
     glm::vec3 reflected;
@@ -308,7 +316,7 @@ glm::vec3 Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayCounts& co
 TraceResult Tracer::trace(const Ray& ray, int depth, RayCounts& counts) const {
   Hit hit;
   if (!intersect(ray, hit)) return {background_along(ray.direction), false};
-  return {shade(ray, hit, depth, counts), true};
+  return {shade(ray, hit, depth, counts, Presampled{}), true};
 }
 
 glm::vec3 Tracer::gradient(double image_v) const {
@@ -320,7 +328,7 @@ TraceResult Tracer::trace_camera(const Ray& ray, double image_v, RayCounts& coun
   ++counts.camera;
   Hit hit;
   if (!intersect(ray, hit)) return {gradient(image_v), false};
-  return {shade(ray, hit, 0, counts), true};
+  return {shade(ray, hit, 0, counts, Presampled{}), true};
 }
 
 }  // namespace quatray

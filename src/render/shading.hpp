@@ -68,16 +68,6 @@ class Tracer {
   TraceResult trace(const Ray& ray, int depth, RayCounts& counts) const;
   bool intersect(const Ray& ray, Hit& hit) const;
   bool occluded(const Ray& ray, float distance) const;
-  /// `blocked`, when given, says for each light whether its shadow ray (already traced
-  /// in a packet) was occluded.
-  glm::vec3 shade(const Ray& ray, const Hit& hit, int depth, RayCounts& counts,
-                  const bool* blocked = nullptr) const;
-  glm::vec3 surface_color(const ShadingMaterial& m, const Hit& hit) const;
-  glm::vec3 background_along(const glm::vec3& direction) const;
-
-  glm::vec3 shade_lights(const Ray& ray, const Hit& hit, const ShadingMaterial& m,
-                         const glm::vec3& albedo, const glm::vec3& shadow_origin, RayCounts& counts,
-                         const bool* blocked) const;
   /// Where a light is seen from a hit, and whether it lights the surface at all.
   struct LightSample {
     glm::vec3 to_light;
@@ -86,6 +76,19 @@ class Tracer {
     float lambert = 0.0f;
     bool lit = false;
   };
+  /// What a packet already worked out per light for one hit: where the light is and
+  /// whether its shadow ray was occluded (null: shading works it out itself).
+  struct Presampled {
+    const LightSample* lights = nullptr;
+    const bool* blocked = nullptr;
+  };
+  glm::vec3 shade(const Ray& ray, const Hit& hit, int depth, RayCounts& counts,
+                  const Presampled& given) const;
+  glm::vec3 surface_color(const ShadingMaterial& m, const Hit& hit) const;
+  glm::vec3 background_along(const glm::vec3& direction) const;
+  glm::vec3 shade_lights(const Ray& ray, const Hit& hit, const ShadingMaterial& m,
+                         const glm::vec3& albedo, const glm::vec3& shadow_origin, RayCounts& counts,
+                         const Presampled& given) const;
   LightSample sample_light(const ShadingLight& light, const Hit& hit) const;
   /// Shadow rays of a camera packet are traced as packets for up to this many lights.
   static constexpr std::size_t kMaxPacketLights = 8;
