@@ -10,6 +10,8 @@
 //   quatray_bench --instances N DIR  the same instances as CSV, with a quatray scene using it and
 //                                    POV-Ray scenes (native torus, mesh2) of the same picture
 //   quatray_bench --one N            one N, one line (what the driver runs)
+//
+// Frame times are the best of three runs (quatray and the bare loop alternating).
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -39,6 +41,8 @@ double peak_mib() {
   return usage.ru_maxrss / 1024.0;
 }
 
+constexpr int kRepeats = 3;
+
 int run_one(long count) {
   const std::string path =
       quatray::bench::temporary_file("scatter", quatray::bench::scatter_scene(count));
@@ -49,9 +53,19 @@ int run_one(long count) {
   quatray::Device device;
   quatray::InstancedScene instances(device, scene, quatray::pose(scene, 0));
   quatray::RenderSettings s{1280, 720, 4, 0, false, 0};
+  // Best of a few runs, alternating quatray and the bare loop, so that both see the
+  // same noise of this shared machine and neither pays alone for warming up.
   quatray::RenderStats stats;
-  quatray::render(scene, instances, s, stats);
-  const quatray::bench::BareTimes bare = quatray::bench::bare_frame(scene, instances, s);
+  quatray::bench::BareTimes bare;
+  for (int run = 0; run < kRepeats; ++run) {
+    quatray::RenderStats this_run;
+    quatray::render(scene, instances, s, this_run);
+    if (run == 0 || this_run.seconds < stats.seconds) stats = this_run;
+    const quatray::bench::BareTimes b = quatray::bench::bare_frame(scene, instances, s);
+    if (run == 0) bare = b;
+    bare.single_seconds = std::min(bare.single_seconds, b.single_seconds);
+    bare.packet_seconds = std::min(bare.packet_seconds, b.packet_seconds);
+  }
   std::printf("%9ld %7.3f %7.3f %7.3f %8.3f %8.3f %8.3f %6.2f %8.2f %8.2f %8.2f %8.1f\n", count,
               load, instances.prototype_seconds(), instances.top_level_seconds(), stats.seconds,
               bare.single_seconds, bare.packet_seconds, bare.best() / stats.seconds,
@@ -116,6 +130,11 @@ int main(int argc, char** argv) {
     std::ofstream(args[2]) << quatray::bench::scatter_scene(std::stol(args[1]));
     return 0;
   }
+  for (const auto& a : args)
+    if (a.empty() || a.find_first_not_of("0123456789") != std::string::npos) {
+      std::fprintf(stderr, "usage: see the comment at the top of bench/quatray_bench.cpp\n");
+      return 2;
+    }
   std::vector<std::string> counts = args;
   if (counts.empty()) counts = {"1", "1000", "100000", "1000000"};
   std::printf(

@@ -35,6 +35,7 @@ void render_block(const Tracer& tracer, const CameraModel& camera, const RenderS
   TraceResult results[16];
   glm::vec3 sums[16] = {};
   int covered[16] = {};
+  const double inverse_height = 1.0 / s.height;
   for (int i = 0; i < s.samples; ++i) {
     for (int k = 0; k < 16; ++k) {
       const int x = x0 + k % 4, y = y0 + k / 4;
@@ -44,7 +45,7 @@ void render_block(const Tracer& tracer, const CameraModel& camera, const RenderS
       const double px = x + offset.x, py = y + offset.y;
       rays[k] = camera.ray(px, py);
       if (blurred) rays[k].time = static_cast<float>(sample_time(x, y, i, s.samples, s.frame));
-      image_v[k] = py / s.height;
+      image_v[k] = py * inverse_height;
     }
     if (packets) {
       tracer.trace_camera_packet(rays, valid, image_v, results, counts);

@@ -13,6 +13,7 @@ struct Tracer::Hit {
   glm::vec3 geometric_normal;  ///< world, unit, facing the ray
   glm::vec3 local_normal;      ///< object space geometric normal, unnormalised
   glm::mat4x3 world_from_local;
+  glm::mat3 cofactor;  ///< of world_from_local's linear part: its inverse is cofactorᵀ / det
   const InstanceInfo* instance;
   const PrototypePart* part;
   const Ray* ray;
@@ -21,10 +22,10 @@ struct Tracer::Hit {
   /// surface so that a face lying exactly on a pattern cell boundary (a plane at
   /// y = 0) shows one cell instead of float noise. Only patterns need it.
   glm::vec3 local_point() const {
-    const InstanceFrame frame = frame_of(world_from_local);
-    const glm::vec3 local = glm::vec3(frame.local_from_world * glm::vec4(point, 1.0f));
-    const glm::vec3 local_direction =
-        glm::vec3(frame.local_from_world * glm::vec4(ray->direction, 0.0f));
+    const glm::mat3 inverse =
+        glm::transpose(cofactor) * (1.0f / glm::dot(world_from_local[0], cofactor[0]));
+    const glm::vec3 local = inverse * (point - world_from_local[3]);
+    const glm::vec3 local_direction = inverse * ray->direction;
     glm::vec3 inward = glm::normalize(local_normal);
     if (glm::dot(inward, local_direction) < 0) inward = -inward;
     return local + 1e-4f * inward;
@@ -110,9 +111,13 @@ void Tracer::resolve(const Ray& ray, const EmbreeHit& h, Hit& hit) const {
   const InstanceInfo& inst = instances_.instance(h.inst);
   const Prototype& proto = instances_.prototype(inst.prototype);
   // A moving, blurred instance is where it was at the ray's time.
-  hit.world_from_local = inst.stepped
-                             ? glm::mat4x3(instances_.frame_at(h.inst, ray.time).world_from_local)
-                             : inst.world_from_local;
+  glm::mat4x3 stepped_frame;
+  if (inst.stepped)
+    stepped_frame = glm::mat4x3(instances_.frame_at(h.inst, ray.time).world_from_local);
+  // Read from the source, not from the copy in `hit`: reading a just-written copy back
+  // in other widths stalls store forwarding (a sixth of this function's time).
+  const glm::mat4x3& world_from_local = inst.stepped ? stepped_frame : inst.world_from_local;
+  hit.world_from_local = world_from_local;
   hit.distance = h.t;
   hit.point = ray.origin + h.t * ray.direction;
   hit.instance = &inst;
@@ -121,8 +126,9 @@ void Tracer::resolve(const Ray& ray, const EmbreeHit& h, Hit& hit) const {
   hit.ray = &ray;
   // Normals go to world space by the inverse transpose, so non-uniform scales shade
   // right; the cofactor matrix is that up to a factor, which normalising removes.
-  const glm::mat3 l(hit.world_from_local);
-  const glm::mat3 cofactor(glm::cross(l[1], l[2]), glm::cross(l[2], l[0]), glm::cross(l[0], l[1]));
+  const glm::vec3 &a = world_from_local[0], &b = world_from_local[1], &c = world_from_local[2];
+  const glm::mat3 cofactor(glm::cross(b, c), glm::cross(c, a), glm::cross(a, b));
+  hit.cofactor = cofactor;
   hit.geometric_normal = glm::normalize(cofactor * h.ng);
   if (glm::dot(hit.geometric_normal, ray.direction) > 0)
     hit.geometric_normal = -hit.geometric_normal;
@@ -195,7 +201,7 @@ void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
     if (!hit_valid[k]) continue;
     origins[k] = offset_origin(hits[k].point, hits[k].geometric_normal, true);
     for (std::size_t l = 0; l < lights_.size(); ++l)
-      samples[k][l] = sample_light(lights_[l], hits[k]);
+      sample_light(lights_[l], hits[k], samples[k][l]);
   }
   for (std::size_t l = 0; l < lights_.size(); ++l) {
     if (!lights_[l].shadows) continue;
@@ -225,7 +231,9 @@ void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
   }
   for (int k = 0; k < 16; ++k)
     if (hit_valid[k])
-      results[k] = {shade(rays[k], hits[k], 0, counts, Presampled{samples[k], blocked[k]}), true};
+      results[k].color =
+          shade(rays[k], hits[k], 0, counts, Presampled{samples[k], blocked[k], &origins[k]}),
+      results[k].hit = true;
 }
 
 bool Tracer::occluded(const Ray& shadow_ray, float distance) const {
@@ -250,18 +258,19 @@ glm::vec3 Tracer::background_along(const glm::vec3& direction) const {
   return glm::mix(glm::vec3(scene_.background.bottom), glm::vec3(scene_.background.top), t);
 }
 
-Tracer::LightSample Tracer::sample_light(const ShadingLight& light, const Hit& hit) const {
-  LightSample ls;
+void Tracer::sample_light(const ShadingLight& light, const Hit& hit, LightSample& ls) const {
   ls.to_light = light.to_light;
+  ls.distance = std::numeric_limits<float>::infinity();
+  ls.falloff = 1.0f;
   if (!light.directional) {
     const glm::vec3 d = light.position - hit.point;
     ls.distance = glm::length(d);
-    ls.to_light = d / ls.distance;
-    ls.falloff = 1.0f / (ls.distance * ls.distance);
+    const float inverse = 1.0f / ls.distance;  // one division for both
+    ls.to_light = d * inverse;
+    ls.falloff = inverse * inverse;
   }
   ls.lambert = glm::dot(hit.normal, ls.to_light);
   ls.lit = ls.lambert > 0.0f && glm::dot(hit.geometric_normal, ls.to_light) > 0.0f;
-  return ls;
 }
 
 glm::vec3 Tracer::shade_lights(const Ray& ray, const Hit& hit, const ShadingMaterial& m,
@@ -270,7 +279,9 @@ glm::vec3 Tracer::shade_lights(const Ray& ray, const Hit& hit, const ShadingMate
   glm::vec3 color(0.0f);
   for (std::size_t l = 0; l < lights_.size(); ++l) {
     const ShadingLight& light = lights_[l];
-    const LightSample ls = given.lights ? given.lights[l] : sample_light(light, hit);
+    LightSample own;
+    if (!given.lights) sample_light(light, hit, own);
+    const LightSample& ls = given.lights ? given.lights[l] : own;
     if (!ls.lit) continue;
     if (light.shadows) {
       ++counts.shadow;
@@ -296,7 +307,9 @@ glm::vec3 Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayCounts& co
                         const Presampled& given) const {
   const ShadingMaterial& m = materials_[hit.instance->material];
   const glm::vec3 albedo = surface_color(m, hit);
-  const glm::vec3 shadow_origin = offset_origin(hit.point, hit.geometric_normal, true);
+  const glm::vec3 shadow_origin = given.shadow_origin
+                                      ? *given.shadow_origin
+                                      : offset_origin(hit.point, hit.geometric_normal, true);
   glm::vec3 color =
       ambient_ * albedo + shade_lights(ray, hit, m, albedo, shadow_origin, counts, given);
   if (m.reflect > 0) {

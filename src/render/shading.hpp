@@ -69,18 +69,21 @@ class Tracer {
   bool intersect(const Ray& ray, Hit& hit) const;
   bool occluded(const Ray& ray, float distance) const;
   /// Where a light is seen from a hit, and whether it lights the surface at all.
+  /// No default values: a packet keeps 16 x kMaxPacketLights of them and fills only
+  /// those it uses (sample_light sets every field).
   struct LightSample {
     glm::vec3 to_light;
-    float distance = std::numeric_limits<float>::infinity();
-    float falloff = 1.0f;
-    float lambert = 0.0f;
-    bool lit = false;
+    float distance;
+    float falloff;
+    float lambert;
+    bool lit;
   };
   /// What a packet already worked out per light for one hit: where the light is and
   /// whether its shadow ray was occluded (null: shading works it out itself).
   struct Presampled {
     const LightSample* lights = nullptr;
     const bool* blocked = nullptr;
+    const glm::vec3* shadow_origin = nullptr;
   };
   glm::vec3 shade(const Ray& ray, const Hit& hit, int depth, RayCounts& counts,
                   const Presampled& given) const;
@@ -89,7 +92,9 @@ class Tracer {
   glm::vec3 shade_lights(const Ray& ray, const Hit& hit, const ShadingMaterial& m,
                          const glm::vec3& albedo, const glm::vec3& shadow_origin, RayCounts& counts,
                          const Presampled& given) const;
-  LightSample sample_light(const ShadingLight& light, const Hit& hit) const;
+  /// Written in place: returning it by value and copying it into a packet's array
+  /// stalled on store forwarding.
+  void sample_light(const ShadingLight& light, const Hit& hit, LightSample& sample) const;
   /// Shadow rays of a camera packet are traced as packets for up to this many lights.
   static constexpr std::size_t kMaxPacketLights = 8;
 
