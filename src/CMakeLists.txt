@@ -6,7 +6,8 @@ target_link_libraries(quatray_math PUBLIC glm::glm)
 
 add_library(quatray_scene STATIC
   scene/diagnostics.cpp scene/yaml_events.cpp scene/value_reader.cpp
-  scene/load_settings.cpp scene/load_library.cpp scene/load_nodes.cpp scene/load_motion.cpp scene/load_many.cpp scene/loader.cpp
+  scene/load_settings.cpp scene/load_library.cpp scene/load_nodes.cpp scene/load_motion.cpp scene/load_many.cpp scene/load_labels.cpp
+  scene/loader.cpp
   scene/scatter.cpp scene/instances_csv.cpp
   scene/pose.cpp)
 target_link_libraries(quatray_scene PUBLIC quatray_math PRIVATE PkgConfig::YAML)
@@ -21,6 +22,9 @@ add_library(quatray_render STATIC render/camera.cpp render/sampler.cpp render/sh
   render/renderer.cpp)
 target_link_libraries(quatray_render PUBLIC quatray_accel TBB::tbb)
 
+add_library(quatray_overlay STATIC overlay/labels.cpp)
+target_link_libraries(quatray_overlay PUBLIC quatray_render PRIVATE PkgConfig::PANGOCAIRO)
+
 add_library(quatray_image STATIC image/image_file.cpp image/gif_writer.cpp image/frame_writer.cpp
   image/compare.cpp)
 target_link_libraries(quatray_image PUBLIC quatray_render OpenImageIO::OpenImageIO)
@@ -28,7 +32,7 @@ target_link_libraries(quatray_image PUBLIC quatray_render OpenImageIO::OpenImage
 add_library(quatray_cli STATIC cli/options.cpp cli/render_setup.cpp cli/frame_plan.cpp
   cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp cli/progress.cpp
   cli/compare_command.cpp cli/check_command.cpp cli/interrupt.cpp)
-target_link_libraries(quatray_cli PUBLIC quatray_image CLI11::CLI11)
+target_link_libraries(quatray_cli PUBLIC quatray_image quatray_overlay CLI11::CLI11)
 target_compile_definitions(quatray_cli PRIVATE QUATRAY_VERSION="${PROJECT_VERSION}")
 
 add_executable(quatray cli/main.cpp)

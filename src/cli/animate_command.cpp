@@ -11,6 +11,7 @@
 #include "cli/progress.hpp"
 #include "cli/render_setup.hpp"
 #include "image/frame_writer.hpp"
+#include "overlay/labels.hpp"
 #include "scene/diagnostics.hpp"
 #include "scene/loader.hpp"
 
@@ -105,7 +106,7 @@ std::optional<GifSettings> gif_settings(const Plan& plan) {
 
 int animate(const Options& o) {
   const auto start = Clock::now();
-  const Scene scene = load_scene(o.scene);
+  const Scene scene = load_scene_for_images(o.scene);
   const Plan plan = plan_for(scene, o);
   const RenderSettings base = settings_for(scene, o);
   if (plan.pattern)
@@ -140,6 +141,7 @@ int animate(const Options& o) {
     Image image = render(scene, instances, s, stats, [&](int done, int tiles) {
       progress.update(n * tiles + done, total * tiles);
     });
+    if (!o.no_labels) draw_labels(scene, f / plan.fps, image);
     t.trace += stats.seconds;
     t.rays += stats.rays;
     ++t.rendered;

@@ -28,6 +28,7 @@ void add_image_options(CLI::App& command, Options& o) {
   command.add_option("--threads", o.threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
   command.add_flag("--alpha,!--no-alpha", o.alpha, "Background pixels transparent (alpha 0)");
+  command.add_flag("--no-labels", o.no_labels, "Leave the scene's labels off the image");
   command.add_option("--isa", o.isa, "Force Embree's code path (sse2, sse4.2, avx, avx2, avx512)")
       ->check(CLI::IsMember({"sse2", "sse4.2", "avx", "avx2", "avx512"}));
 }

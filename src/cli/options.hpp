@@ -18,6 +18,7 @@ struct Options {
   std::string output;  ///< render: the image; animate: the frame pattern
   std::optional<int> width, height, samples, max_depth, threads;
   std::optional<bool> alpha;
+  bool no_labels = false;      ///< leave the scene's labels off the image
   std::optional<double> time;  ///< seconds (render, explain)
   std::optional<int> frame;    ///< render/explain the moment frame / fps
   std::string isa;             ///< force an Embree code path: sse2, sse4.2, avx, avx2, avx512

@@ -9,7 +9,9 @@
 
 #include "cli/interrupt.hpp"
 #include "image/image_file.hpp"
+#include "overlay/labels.hpp"
 #include "scene/diagnostics.hpp"
+#include "scene/loader.hpp"
 
 namespace quatray {
 
@@ -112,12 +114,20 @@ void pose_instances(InstancedScene& instances, const Scene& scene, double t, dou
   }
 }
 
+Scene load_scene_for_images(const std::string& path) {
+  Scene scene = load_scene(path);
+  check_labels(scene);
+  return scene;
+}
+
 Image render_moment(const Scene& scene, const RenderSettings& settings, double t, double fps,
                     const Options& o, RenderStats& stats, const ProgressCallback& progress) {
   Device device(embree_config(o));
   InstancedScene instances(device, scene, pose(scene, t), t);
   if (scene.camera.shutter > 0) pose_instances(instances, scene, t, fps);
-  return render(scene, instances, settings, stats, progress);
+  Image image = render(scene, instances, settings, stats, progress);
+  if (!o.no_labels) draw_labels(scene, t, image);
+  return image;
 }
 
 std::string mega(double x) {

@@ -23,6 +23,10 @@ struct UsageError {
 /// 2 for scene and usage errors, 1 for render and I/O failures.
 int exit_status_of(const std::function<int()>& command);
 
+/// Loads a scene for making images: the scene file, then what later stages check
+/// before anything renders (the labels' markup and fonts). Throws SceneError.
+Scene load_scene_for_images(const std::string& path);
+
 /// Image settings: the command line over the scene's `output`.
 RenderSettings settings_for(const Scene& scene, const Options& options);
 

@@ -29,4 +29,15 @@ Ray CameraModel::ray(double x, double y) const {
   return {glm::vec3(position_), glm::vec3(glm::normalize(forward_ + sx * right_ + sy * up_))};
 }
 
+std::optional<glm::dvec2> CameraModel::project(const glm::dvec3& point) const {
+  const glm::dvec3 d = point - position_;
+  double sx = glm::dot(d, right_), sy = glm::dot(d, up_);
+  if (projection_ == Projection::Perspective) {
+    const double depth = glm::dot(d, forward_);
+    if (depth <= 0) return std::nullopt;
+    sx /= depth, sy /= depth;
+  }
+  return glm::dvec2((sx + aspect_ * half_height_) / x_scale_, (sy - half_height_) / y_scale_);
+}
+
 }  // namespace quatray

@@ -5,6 +5,8 @@
 // Image coordinates: pixel (0, 0) is the top-left; pixel (i, j) covers
 // [i, i+1) x [j, j+1); +x is right, +y is down.
 
+#include <optional>
+
 #include "scene/scene.hpp"
 
 namespace quatray {
@@ -22,6 +24,9 @@ class CameraModel {
 
   /// The ray through image-plane point (x, y) in pixel units.
   Ray ray(double x, double y) const;
+  /// Where a world point appears in the image, in pixel units (the inverse of `ray`);
+  /// nothing for a point behind a perspective camera.
+  std::optional<glm::dvec2> project(const glm::dvec3& point) const;
   /// The camera's true up (unit, orthogonal to the view direction).
   const glm::dvec3& up() const { return up_; }
 

@@ -58,10 +58,7 @@ void read_top_level(Context& cx) {
     } else if (key == "check") {
       loading::read_check(cx);
     } else if (key == "labels") {
-      cx.diag.error(
-          loc, in_quotes("labels") +
-                   " is part of the format but not implemented in this version of quatray yet");
-      cx.in.skip();
+      loading::read_labels(cx);
     } else {
       cx.in.unknown_key(key, loc, "the scene", keys);
     }
@@ -131,6 +128,26 @@ void resolve_names(Context& cx) {
   }
 }
 
+void resolve_anchors(Context& cx) {
+  std::unordered_map<std::string, int> by_name;
+  for (std::size_t i = 0; i < cx.scene.nodes.size(); ++i)
+    by_name.emplace(cx.scene.nodes[i].name, static_cast<int>(i));
+  for (std::size_t i = 0; i < cx.scene.labels.size(); ++i) {
+    Label& label = cx.scene.labels[i];
+    if (label.anchor.empty()) continue;
+    const auto found = by_name.find(label.anchor);
+    if (found != by_name.end()) {
+      label.anchor_node = found->second;
+      continue;
+    }
+    const std::string guess = closest_match(label.anchor, names_of(cx.scene.nodes));
+    cx.diag.error(label.anchor_loc,
+                  "unknown node " + in_quotes(label.anchor) + " as " + in_quotes("anchor") +
+                      " of labels[" + std::to_string(i) + "]" +
+                      (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
+  }
+}
+
 Scene fresh_scene(const std::string& path) {
   Scene scene;
   scene.source_path = path;
@@ -154,7 +171,10 @@ Scene load_scene_text(std::string text, const std::string& path) {
   const std::string folder = std::filesystem::path(path).parent_path().string();
   Context cx{events, in, diag, scene, folder.empty() ? "." : folder, {}};
   read_top_level(cx);
-  if (!events.failed()) resolve_names(cx);
+  if (!events.failed()) {
+    resolve_names(cx);
+    resolve_anchors(cx);
+  }
   if (!diag.empty()) throw SceneError{diag.formatted()};
   return scene;
 }

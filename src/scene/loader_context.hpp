@@ -41,6 +41,7 @@ void read_ambient(Context& cx);
 void read_lights(Context& cx);
 void read_animation(Context& cx);
 void read_check(Context& cx);
+void read_labels(Context& cx);
 void read_materials(Context& cx);
 void read_shapes(Context& cx);
 void add_builtin_shapes(Scene& scene);

@@ -153,6 +153,22 @@ struct CheckSettings {
   std::optional<double> fail, fail_percent, hard_fail, warn, warn_percent;
 };
 
+enum class LabelAlign { Left, Center, Right };
+
+/// Text drawn over the image (spec: Labels). `text` is Pango markup.
+struct Label {
+  std::string text;
+  glm::dvec2 at{0.0};      ///< pixels from the image's top-left (when not anchored)
+  std::string anchor;      ///< a node name: the text sits at its projected origin
+  int anchor_node = -1;    ///< resolved `anchor`
+  glm::dvec2 offset{0.0};  ///< extension: pixels added to the anchor or `at` point
+  double size = 24.0;      ///< em size in pixels
+  Color color{1.0};
+  std::string font;  ///< extension: a font family; empty: DejaVu Sans
+  LabelAlign align = LabelAlign::Left;  ///< extension: which point of the box's top edge sits there
+  SourceLoc loc, text_loc, anchor_loc, font_loc;
+};
+
 struct Scene {
   std::string source_path;               ///< the scene file as named on the command line
   std::vector<std::string> input_files;  ///< every file the scene reads (itself, meshes, CSVs)
@@ -169,6 +185,7 @@ struct Scene {
   std::vector<NodeMotion> motions;
   std::vector<InstanceSet> instance_sets;
   AnimationSettings animation;
+  std::vector<Label> labels;
   CheckSettings check;
 };
 

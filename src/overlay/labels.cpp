@@ -1,0 +1,231 @@
+#include "overlay/labels.hpp"
+
+#include <pango/pangocairo.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <memory>
+
+#include "render/camera.hpp"
+#include "scene/diagnostics.hpp"
+#include "scene/pose.hpp"
+#include "scene/value_reader.hpp"
+
+namespace quatray {
+
+namespace {
+
+constexpr const char* kDefaultFont = "DejaVu Sans";
+
+template <typename T, void (*Free)(T*)>
+struct Deleter {
+  void operator()(T* p) const { Free(p); }
+};
+using Surface = std::unique_ptr<cairo_surface_t, Deleter<cairo_surface_t, cairo_surface_destroy>>;
+using Cairo = std::unique_ptr<cairo_t, Deleter<cairo_t, cairo_destroy>>;
+using FontDescription = std::unique_ptr<PangoFontDescription,
+                                        Deleter<PangoFontDescription, pango_font_description_free>>;
+void unref(PangoLayout* p) {
+  g_object_unref(p);
+}
+using Layout = std::unique_ptr<PangoLayout, Deleter<PangoLayout, unref>>;
+
+std::string lowercase(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+/// The font families fontconfig knows on this machine.
+std::vector<std::string> installed_families() {
+  PangoFontFamily** families = nullptr;
+  int count = 0;
+  pango_font_map_list_families(pango_cairo_font_map_get_default(), &families, &count);
+  std::vector<std::string> names;
+  for (int i = 0; i < count; ++i) names.emplace_back(pango_font_family_get_name(families[i]));
+  g_free(families);
+  return names;
+}
+
+/// GLib's message without its "Error on line 1 char 16: " (counted in the markup
+/// Pango wraps the text in, not in the scene file).
+std::string markup_problem(const GError* error) {
+  std::string message = error ? error->message : "unknown error";
+  const std::size_t colon = message.find(": ");
+  if (message.rfind("Error on line ", 0) == 0 && colon != std::string::npos)
+    message.erase(0, colon + 2);
+  return message;
+}
+
+std::string family_of(const Label& label) {
+  return label.font.empty() ? kDefaultFont : label.font;
+}
+
+/// A Pango layout of the label's text on `cr`, with hinting off so that text lands
+/// where its metrics say at any size (and the same way at every position).
+Layout make_layout(cairo_t* cr, const Label& label) {
+  Layout layout(pango_cairo_create_layout(cr));
+  cairo_font_options_t* options = cairo_font_options_create();
+  cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
+  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
+  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
+  pango_cairo_context_set_font_options(pango_layout_get_context(layout.get()), options);
+  cairo_font_options_destroy(options);
+  FontDescription font(pango_font_description_new());
+  pango_font_description_set_family(font.get(), family_of(label).c_str());
+  pango_font_description_set_absolute_size(font.get(), label.size * PANGO_SCALE);
+  pango_layout_set_font_description(layout.get(), font.get());
+  pango_layout_set_markup(layout.get(), label.text.c_str(), -1);
+  return layout;
+}
+
+/// The logical size of the label's text, in pixels.
+glm::dvec2 text_size(const Label& label) {
+  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1));
+  Cairo cr(cairo_create(surface.get()));
+  const Layout layout = make_layout(cr.get(), label);
+  PangoRectangle logical;
+  pango_layout_get_extents(layout.get(), nullptr, &logical);
+  return {logical.width / double(PANGO_SCALE), logical.height / double(PANGO_SCALE)};
+}
+
+float linear_from_srgb(float v) {
+  v = std::clamp(v, 0.0f, 1.0f);
+  return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+}
+
+float srgb_from_linear(float v) {
+  v = std::clamp(v, 0.0f, 1.0f);
+  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+}
+
+/// Text of coverage c over a premultiplied linear pixel, blended in sRGB.
+void blend(glm::vec4& pixel, const glm::vec3& text_srgb, float c) {
+  const float alpha = c + pixel.a * (1.0f - c);
+  if (alpha <= 0.0f) return;
+  for (int k = 0; k < 3; ++k) {
+    const float under = pixel.a > 0.0f ? srgb_from_linear(pixel[k] / pixel.a) : 0.0f;
+    const float over = (text_srgb[k] * c + under * pixel.a * (1.0f - c)) / alpha;
+    pixel[k] = linear_from_srgb(over) * alpha;
+  }
+  pixel.a = alpha;
+}
+
+void draw_label(const Label& label, const LabelBox& box, Image& image) {
+  Surface probe(cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1));
+  Cairo probe_cr(cairo_create(probe.get()));
+  PangoRectangle ink, logical;
+  pango_layout_get_extents(make_layout(probe_cr.get(), label).get(), &ink, &logical);
+  // Where the layout's origin goes so that its logical box's corner is at the box's.
+  const double origin_x = box.x - logical.x / double(PANGO_SCALE);
+  const double origin_y = box.y - logical.y / double(PANGO_SCALE);
+  // The coverage mask spans the logical and the ink box (italics overhang), with a
+  // pixel to spare, at whole pixels; the fractions of a pixel move the text within it.
+  const double left = std::min(box.x, origin_x + ink.x / double(PANGO_SCALE));
+  const double top = std::min(box.y, origin_y + ink.y / double(PANGO_SCALE));
+  const double right =
+      std::max(box.x + box.width, origin_x + (ink.x + ink.width) / double(PANGO_SCALE));
+  const double bottom =
+      std::max(box.y + box.height, origin_y + (ink.y + ink.height) / double(PANGO_SCALE));
+  const int x0 = static_cast<int>(std::floor(left)) - 1;
+  const int y0 = static_cast<int>(std::floor(top)) - 1;
+  const int w = static_cast<int>(std::ceil(right)) + 1 - x0;
+  const int h = static_cast<int>(std::ceil(bottom)) + 1 - y0;
+  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_A8, w, h));
+  Cairo cr(cairo_create(surface.get()));
+  const Layout layout = make_layout(cr.get(), label);
+  cairo_move_to(cr.get(), origin_x - x0, origin_y - y0);
+  cairo_set_source_rgba(cr.get(), 1, 1, 1, 1);
+  pango_cairo_show_layout(cr.get(), layout.get());
+  cairo_surface_flush(surface.get());
+  const unsigned char* mask = cairo_image_surface_get_data(surface.get());
+  const int stride = cairo_image_surface_get_stride(surface.get());
+  const glm::vec3 color(srgb_from_linear(static_cast<float>(label.color.r)),
+                        srgb_from_linear(static_cast<float>(label.color.g)),
+                        srgb_from_linear(static_cast<float>(label.color.b)));
+  for (int j = std::max(0, -y0); j < h && y0 + j < image.height; ++j)
+    for (int i = std::max(0, -x0); i < w && x0 + i < image.width; ++i)
+      if (const unsigned char c = mask[j * stride + i])
+        blend(image.at(x0 + i, y0 + j), color, c / 255.0f);
+}
+
+}  // namespace
+
+void check_labels(const Scene& scene) {
+  if (scene.labels.empty()) return;
+  Diagnostics diag(scene.source_path);
+  const std::vector<std::string> families = installed_families();
+  std::vector<std::string> known;
+  for (const auto& f : families) known.push_back(lowercase(f));
+  for (std::size_t i = 0; i < scene.labels.size(); ++i) {
+    const Label& label = scene.labels[i];
+    const std::string where = "labels[" + std::to_string(i) + "]";
+    GError* error = nullptr;
+    if (!pango_parse_markup(label.text.c_str(), -1, 0, nullptr, nullptr, nullptr, &error)) {
+      diag.error(label.text_loc, "bad markup in " + in_quotes("text") + " of " + where + ": " +
+                                     markup_problem(error));
+      g_clear_error(&error);
+    }
+    const std::string family = family_of(label);
+    if (std::find(known.begin(), known.end(), lowercase(family)) != known.end()) continue;
+    if (families.empty()) {
+      diag.error(label.loc, "no fonts are installed to draw " + where +
+                                " (on Debian: apt-get install fonts-dejavu-core)");
+    } else if (label.font.empty()) {
+      diag.error(label.loc, where + " uses the font " + in_quotes(kDefaultFont) +
+                                ", which is not installed (on Debian: apt-get install "
+                                "fonts-dejavu-core), or name an installed one with font:");
+    } else {
+      const std::string guess = closest_match(label.font, families);
+      diag.error(label.font_loc,
+                 "font " + in_quotes(label.font) + " of " + where + " is not installed" +
+                     (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
+    }
+  }
+  if (!diag.empty()) throw SceneError{diag.formatted()};
+}
+
+std::vector<LabelBox> place_labels(const Scene& scene, double time, int width, int height) {
+  std::vector<LabelBox> boxes;
+  if (scene.labels.empty()) return boxes;
+  const bool anchored = std::any_of(scene.labels.begin(), scene.labels.end(),
+                                    [](const Label& l) { return l.anchor_node >= 0; });
+  const std::vector<PosedNode> posed = anchored ? pose(scene, time) : std::vector<PosedNode>{};
+  const CameraModel camera(scene.camera, width, height);
+  // Positions and sizes are pixels of the image the scene's `output` describes; an
+  // image made at another size (--width, check) gets them scaled to match.
+  const glm::dvec2 scale(double(width) / scene.output.width, double(height) / scene.output.height);
+  for (const Label& label : scene.labels) {
+    Label scaled = label;
+    scaled.size = label.size * scale.y;
+    LabelBox box;
+    glm::dvec2 point = label.at * scale;
+    box.visible = true;
+    if (label.anchor_node >= 0) {
+      const auto projected =
+          camera.project(glm::dvec3(posed[label.anchor_node].world_from_local[3]));
+      box.visible = projected.has_value();
+      if (projected) point = *projected;
+    }
+    const glm::dvec2 size = text_size(scaled);
+    point += label.offset * scale;
+    if (label.align == LabelAlign::Center) point.x -= size.x / 2;
+    if (label.align == LabelAlign::Right) point.x -= size.x;
+    box.x = point.x, box.y = point.y, box.width = size.x, box.height = size.y;
+    box.size = scaled.size;
+    boxes.push_back(box);
+  }
+  return boxes;
+}
+
+void draw_labels(const Scene& scene, double time, Image& image) {
+  const std::vector<LabelBox> boxes = place_labels(scene, time, image.width, image.height);
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    if (!boxes[i].visible) continue;
+    Label scaled = scene.labels[i];
+    scaled.size = boxes[i].size;
+    draw_label(scaled, boxes[i], image);
+  }
+}
+
+}  // namespace quatray

@@ -1,0 +1,34 @@
+#pragma once
+// Labels: text drawn over a rendered image with Pango and Cairo (Unicode, and the
+// markup <i>, <b>, <sub>, <sup>, ...), placed at a pixel or at a node's projected
+// origin. A stage of its own between rendering and image output; it changes pixels,
+// never files.
+
+#include <string>
+#include <vector>
+
+#include "render/image.hpp"
+#include "scene/scene.hpp"
+
+namespace quatray {
+
+/// Checks every label's markup and font before anything renders; throws SceneError
+/// (FILE:LINE:COL: error: ...) naming the label, like any other scene error.
+void check_labels(const Scene& scene);
+
+/// A label's box on the image: the text's logical rectangle, in pixels.
+struct LabelBox {
+  double x = 0, y = 0, width = 0, height = 0;
+  double size = 0;       ///< the em size drawn, in pixels (scaled with the image)
+  bool visible = false;  ///< false: the anchor is behind the camera
+};
+
+/// Where each of the scene's labels lands at moment `time` in a width x height image.
+std::vector<LabelBox> place_labels(const Scene& scene, double time, int width, int height);
+
+/// Draws the scene's labels at moment `time` over `image`: blended over the
+/// sRGB-encoded pixels as a drawing program would, so text looks as its font intends;
+/// alpha becomes text over image (a transparent background gets opaque text).
+void draw_labels(const Scene& scene, double time, Image& image);
+
+}  // namespace quatray

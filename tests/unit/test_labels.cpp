@@ -1,0 +1,181 @@
+// Labels: the keys and their errors, Pango markup and fonts checked before rendering,
+// text drawn where it was placed (and nowhere else), anchors at projected origins.
+#include <cmath>
+
+#include "loader_support.hpp"
+#include "overlay/labels.hpp"
+#include "render/camera.hpp"
+
+using namespace quatray;
+using test::errors_of;
+
+namespace {
+
+const std::string kScene =
+    "output: {width: 320, height: 180}\n"
+    "camera: {position: [0, 0, 10], look_at: [0, 0, 0], fov: 40}\n"
+    "nodes:\n"
+    "  - {name: centre, translate: [0, 0, 0]}\n"
+    "  - {name: right, translate: [2, 1, 0]}\n"
+    "  - {name: behind, translate: [0, 0, 20]}\n";
+
+Scene with_labels(const std::string& labels) {
+  return test::load(kScene + "labels:\n" + labels);
+}
+
+std::string check_error(const Scene& scene) {
+  try {
+    check_labels(scene);
+  } catch (const SceneError& e) {
+    REQUIRE_FALSE(e.messages.empty());
+    return e.messages.front();
+  }
+  return "";
+}
+
+Image flat(int width, int height, glm::vec4 value) {
+  return Image{width, height, std::vector<glm::vec4>(std::size_t(width) * height, value)};
+}
+
+bool inside(const LabelBox& b, int x, int y, double margin) {
+  return x + 1 > b.x - margin && x < b.x + b.width + margin && y + 1 > b.y - margin &&
+         y < b.y + b.height + margin;
+}
+
+}  // namespace
+
+TEST_CASE("Label keys are read as the spec writes them", "[labels]") {
+  const Scene s = with_labels(
+      "  - {text: \"<i>q</i><sub>2</sub>\", at: [12, 34.5], size: 30, color: [1, 0, 0]}\n"
+      "  - {text: moon, anchor: right, offset: [0, -20], align: center, font: DejaVu Serif}\n");
+  REQUIRE(s.labels.size() == 2);
+  CHECK(s.labels[0].text == "<i>q</i><sub>2</sub>");
+  CHECK(s.labels[0].at == glm::dvec2(12, 34.5));
+  CHECK(s.labels[0].size == 30);
+  CHECK(s.labels[0].color == Color(1, 0, 0));
+  CHECK(s.labels[0].anchor_node == -1);
+  CHECK(s.labels[1].anchor_node == test::index_named(s, "right"));
+  CHECK(s.labels[1].offset == glm::dvec2(0, -20));
+  CHECK(s.labels[1].align == LabelAlign::Center);
+  CHECK(s.labels[1].font == "DejaVu Serif");
+  CHECK(s.labels[1].size == 24);               // the default em size
+  CHECK(s.labels[1].color == Color(1, 1, 1));  // default: white
+}
+
+TEST_CASE("Bad labels are errors at the key", "[labels][errors]") {
+  const auto first = [](const std::string& labels) {
+    const auto errors = errors_of(kScene + "labels:\n" + labels);
+    REQUIRE_FALSE(errors.empty());
+    return errors.front();
+  };
+  CHECK(first("  - {at: [1, 2]}\n") == "test.yaml:8:5: error: labels[0] has no \"text\"");
+  CHECK(first("  - {text: hi}\n") ==
+        "test.yaml:8:5: error: labels[0] needs \"at\" (a pixel position) or \"anchor\" (a node "
+        "name)");
+  CHECK(first("  - {text: hi, at: [1, 2], anchor: centre}\n") ==
+        "test.yaml:8:16: error: labels[0] has both \"at\" and \"anchor\" (give one)");
+  CHECK(first("  - {text: hi, anchor: centr}\n") ==
+        "test.yaml:8:24: error: unknown node \"centr\" as \"anchor\" of labels[0] (did you mean "
+        "\"centre\"?)");
+  CHECK(first("  - {text: hi, at: [1, 2], size: 0}\n") ==
+        "test.yaml:8:34: error: \"size\" in labels[0] must be greater than 0, got 0");
+  CHECK(first("  - {text: hi, at: [1]}\n") ==
+        "test.yaml:8:20: error: \"at\" in labels[0] must be a list of 2 numbers, got 1");
+  CHECK(first("  - {text: hi, at: [1, 2], colour: [1, 1, 1]}\n") ==
+        "test.yaml:8:28: error: unknown key \"colour\" in labels[0] (did you mean \"color\"?)");
+}
+
+TEST_CASE("Markup and fonts are checked before rendering, with the label's position",
+          "[labels][errors]") {
+  CHECK(check_error(with_labels("  - {text: \"<i>q</i><sub>2</sub> ≠ φ\", at: [0, 0]}\n")) == "");
+  CHECK(check_error(with_labels("  - {text: \"<i>q</b>\", at: [0, 0]}\n"))
+            .rfind("test.yaml:8:12: error: bad markup in \"text\" of labels[0]: Element", 0) == 0);
+  CHECK(check_error(with_labels("  - {text: q, at: [0, 0], font: DejaVu Sanz}\n")) ==
+        "test.yaml:8:33: error: font \"DejaVu Sanz\" of labels[0] is not installed (did you mean "
+        "\"DejaVu Sans\"?)");
+}
+
+TEST_CASE("Projecting a point inverts the camera ray through it", "[labels][camera]") {
+  for (Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+    Camera c;
+    c.position = {3, 2, 9}, c.look_at = {0, 0.5, 0}, c.projection = projection;
+    const CameraModel camera(c, 640, 360);
+    for (const glm::dvec2 pixel : {glm::dvec2(0, 0), glm::dvec2(320, 180), glm::dvec2(611.5, 17)}) {
+      const Ray ray = camera.ray(pixel.x, pixel.y);
+      const auto back = camera.project(glm::dvec3(ray.origin) + 7.0 * glm::dvec3(ray.direction));
+      REQUIRE(back);
+      CHECK(back->x == Approx(pixel.x).margin(1e-3));
+      CHECK(back->y == Approx(pixel.y).margin(1e-3));
+    }
+  }
+  Camera c;
+  const CameraModel camera(c, 640, 360);
+  CHECK_FALSE(camera.project({0, 0, 11}));  // behind the camera at z = 10
+}
+
+TEST_CASE("Anchored labels sit at their node's projected origin", "[labels]") {
+  const Scene s = with_labels(
+      "  - {text: a, anchor: centre}\n"
+      "  - {text: b, anchor: centre, align: center, offset: [0, -10]}\n"
+      "  - {text: c, anchor: behind}\n"
+      "  - {text: d, at: [10, 20]}\n");
+  const auto boxes = place_labels(s, 0, 320, 180);
+  REQUIRE(boxes.size() == 4);
+  CHECK(boxes[0].visible);
+  CHECK(boxes[0].x == Approx(160));
+  CHECK(boxes[0].y == Approx(90));
+  CHECK(boxes[1].x + boxes[1].width / 2 == Approx(160));
+  CHECK(boxes[1].y == Approx(80));
+  CHECK_FALSE(boxes[2].visible);
+  CHECK(boxes[3].x == 10);
+  CHECK(boxes[3].y == 20);
+  CHECK(boxes[3].height == Approx(24 * 1.17).epsilon(0.1));  // a line of a 24 px font
+
+  SECTION("and scale with an image made at another size than the scene's") {
+    const auto twice = place_labels(s, 0, 640, 360);
+    CHECK(twice[3].x == 20);
+    CHECK(twice[3].y == 40);
+    CHECK(twice[3].size == 48);
+    CHECK(twice[3].height == Approx(2 * boxes[3].height).epsilon(0.02));
+  }
+}
+
+TEST_CASE("Label text is drawn inside its box and nowhere else", "[labels]") {
+  const Scene s = with_labels(
+      "  - {text: \"<i>q</i><sub>2</sub><i>q</i><sub>1</sub> ≠ <i>q</i><sub>1</sub><i>q</i>"
+      "<sub>2</sub>\", at: [10, 10], size: 28}\n"
+      "  - {text: \"<b>V</b><sup>⊥</sup> θ = 2φ\", anchor: right, color: [1, 0.5, 0]}\n");
+  const glm::vec4 background(0.1f, 0.2f, 0.3f, 1.0f);
+  Image image = flat(320, 180, background);
+  draw_labels(s, 0, image);
+  const auto boxes = place_labels(s, 0, 320, 180);
+  int changed[2] = {0, 0};
+  glm::vec4 brightest(0.0f);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const glm::vec4& p = image.at(x, y);
+      if (p == background) continue;
+      const bool in0 = inside(boxes[0], x, y, 4), in1 = inside(boxes[1], x, y, 4);
+      INFO("pixel " << x << ", " << y);
+      REQUIRE((in0 || in1));  // a text pixel outside every box (4 px for italic overhang)
+      ++changed[in0 ? 0 : 1];
+      if (in1) brightest = glm::max(brightest, p);
+    }
+  CHECK(changed[0] > 200);
+  CHECK(changed[1] > 100);
+  // Fully covered pixels take the label's colour exactly; alpha stays 1.
+  CHECK(brightest.r == Approx(1.0f).margin(1e-3));
+  CHECK(brightest.g == Approx(0.5f).margin(1e-3));
+  CHECK(brightest.b <= background.b + 1e-4f);  // coverage only mixes the two
+  CHECK(brightest.a == 1.0f);
+}
+
+TEST_CASE("Labels are opaque over a transparent background", "[labels]") {
+  const Scene s = with_labels("  - {text: \"██\", at: [10, 10], size: 40}\n");
+  Image image = flat(320, 180, glm::vec4(0.0f));
+  draw_labels(s, 0, image);
+  const glm::vec4 p = image.at(20, 30);  // inside the full blocks
+  CHECK(p.a == 1.0f);
+  CHECK(p.r == Approx(1.0f));
+  CHECK(image.at(300, 170) == glm::vec4(0.0f));
+}
