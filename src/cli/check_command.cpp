@@ -70,7 +70,7 @@ std::vector<Moment> moments_of(const Scene& scene, const Options& o) {
     frames = {0, count / 2, count - 1};
     frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
   }
-  if (frames.empty()) return {{scene.name, scene.name, 0.0}};
+  if (frames.empty()) return {{scene.name, scene.name, scene.output.time}};
   std::vector<Moment> moments;
   for (int f : frames) {
     char base[256];

@@ -102,7 +102,7 @@ double fps_for(const Scene& scene, const Options& o) {
 double time_for(const Scene& scene, const Options& o) {
   if (o.time) return *o.time;
   if (o.frame) return *o.frame / fps_for(scene, o);
-  return 0.0;
+  return scene.output.time;
 }
 
 void pose_instances(InstancedScene& instances, const Scene& scene, double t, double fps) {

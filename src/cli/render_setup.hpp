@@ -46,7 +46,7 @@ void check_not_an_input(const Scene& scene, const std::string& output);
 /// The frames per second an animation or --frame uses: --fps, else the scene's.
 double fps_for(const Scene& scene, const Options& options);
 
-/// The moment --time or --frame asks for (0 by default).
+/// The moment --time or --frame asks for (by default the scene's output.time, 0 unless set).
 double time_for(const Scene& scene, const Options& options);
 
 /// Moves the instances to the moment t; with a camera shutter, over the interval

@@ -59,18 +59,20 @@ std::vector<double> times_of(const std::vector<RotationKey>& keys) {
 }
 
 /// Keys made to agree in sign with their predecessor, so each segment is the short arc.
-std::vector<Quat> hemisphere_aligned(const std::vector<RotationKey>& keys) {
+/// (Or, with shorter_arc false, the keys as written.)
+std::vector<Quat> hemisphere_aligned(const std::vector<RotationKey>& keys, bool shorter_arc) {
   std::vector<Quat> q;
   for (const auto& k : keys)
-    q.push_back(!q.empty() && glm::dot(q.back(), k.rotation) < 0 ? -k.rotation : k.rotation);
+    q.push_back(shorter_arc && !q.empty() && glm::dot(q.back(), k.rotation) < 0 ? -k.rotation
+                                                                                : k.rotation);
   return q;
 }
 
 /// Squad between keys i and i+1 (Shoemake), with inner control points chosen from a
 /// shared angular velocity at each key, so the angular velocity is continuous in time
 /// even when the keys are unevenly spaced.
-Quat squad(const std::vector<RotationKey>& keys, std::size_t i, double u) {
-  const std::vector<Quat> q = hemisphere_aligned(keys);
+Quat squad(const std::vector<RotationKey>& keys, std::size_t i, double u, bool shorter_arc) {
+  const std::vector<Quat> q = hemisphere_aligned(keys, shorter_arc);
   auto velocity = [&](std::size_t k) -> Vec3 {  // in q_k's frame, per second (log units)
     if (k == 0 || k + 1 >= q.size()) return Vec3(0.0);
     const Quat inv = glm::inverse(q[k]);
@@ -111,7 +113,7 @@ RotationSample from_quat(const Quat& q) {
 }  // namespace
 
 RotationSample sample_rotation(const std::vector<RotationKey>& keys, double t, Interpolation method,
-                               Ease ease) {
+                               Ease ease, bool shorter_arc) {
   const KeySpan span = key_span(times_of(keys), t, ease);
   const std::size_t i = span.index;
   if (i + 1 >= keys.size() || span.u == 0) return from_quat(keys[i].rotation);
@@ -119,11 +121,14 @@ RotationSample sample_rotation(const std::vector<RotationKey>& keys, double t, I
   const RotationKey& b = keys[i + 1];
   switch (method) {
     case Interpolation::Slerp:
-      return from_quat(slerp_shorter(a.rotation, b.rotation, span.u));
+      return from_quat(shorter_arc ? slerp_shorter(a.rotation, b.rotation, span.u)
+                                   : glm::mix(a.rotation, b.rotation, span.u));  // oriented
     case Interpolation::Nlerp:
-      return from_quat(nlerp_shorter(a.rotation, b.rotation, span.u));
+      return from_quat(shorter_arc
+                           ? nlerp_shorter(a.rotation, b.rotation, span.u)
+                           : glm::normalize(a.rotation * (1 - span.u) + b.rotation * span.u));
     case Interpolation::Squad:
-      return from_quat(squad(keys, i, span.u));
+      return from_quat(squad(keys, i, span.u, shorter_arc));
     case Interpolation::Step:
       return from_quat(a.rotation);
     case Interpolation::Euler: {

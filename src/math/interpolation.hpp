@@ -53,8 +53,10 @@ Quat exp_pure(const Vec3& v);
 Vec3 euler_xyz_from_quat(const Quat& q);
 
 /// The rotation at time t. Keys must be non-empty with strictly increasing times.
+/// With shorter_arc false, slerp, nlerp and squad follow the keys' quaternions as
+/// written: from q towards −q' (the same orientation as q') they turn the long way.
 RotationSample sample_rotation(const std::vector<RotationKey>& keys, double t, Interpolation method,
-                               Ease ease);
+                               Ease ease, bool shorter_arc = true);
 /// A translation or scale at time t (linear between keys, eased).
 Vec3 sample_vector(const std::vector<VectorKey>& keys, double t, Ease ease);
 

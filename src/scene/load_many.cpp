@@ -50,7 +50,8 @@ std::optional<InstanceSet> read_scatter(Context& cx, const std::string& where) {
   const SourceLoc at = cx.in.loc();
   bool has_count = false, has_within = false;
   const std::size_t errors_before = cx.diag.size();
-  const std::vector<std::string> keys = {"count", "seed", "within", "orientation", "scale", "spin"};
+  const std::vector<std::string> keys = {"count", "seed", "within",     "orientation",
+                                         "scale", "spin", "euler_order"};
   const bool ok = cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
     const std::string what = in_quotes(key) + " in " + where;
     if (key == "count") {
@@ -70,8 +71,13 @@ std::optional<InstanceSet> read_scatter(Context& cx, const std::string& where) {
       if (auto box = read_box(cx, what))
         spec.low = box->first, spec.high = box->second, has_within = true;
     } else if (key == "orientation") {
-      if (auto v = cx.in.keyword(what, {"uniform", "fixed"}))
-        spec.uniform_orientation = *v == "uniform";
+      if (auto v = cx.in.keyword(what, {"uniform", "fixed", "euler"}))
+        spec.orientation = *v == "uniform" ? ScatterSpec::Orientation::Uniform
+                           : *v == "fixed" ? ScatterSpec::Orientation::Fixed
+                                           : ScatterSpec::Orientation::Euler;
+    } else if (key == "euler_order") {
+      if (auto v = cx.in.keyword(what, {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"}))
+        spec.euler_order = *euler_order_from_name(*v);
     } else if (key == "scale") {
       read_scale_range(cx, spec, what);
     } else if (key == "spin") {

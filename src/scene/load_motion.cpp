@@ -131,8 +131,10 @@ std::optional<int> read_motion(Context& cx, const std::string& where) {
     } else if (key == "ease") {
       if (auto w = cx.in.keyword(what, {"linear", "smooth"}))
         motion.ease = *w == "smooth" ? Ease::Smooth : Ease::Linear;
+    } else if (key == "shorter_arc") {
+      if (auto v = cx.in.boolean(what)) motion.shorter_arc = *v;
     } else {
-      cx.in.unknown_key(key, loc, where, {"spin", "keys", "interpolation", "ease"});
+      cx.in.unknown_key(key, loc, where, {"spin", "keys", "interpolation", "ease", "shorter_arc"});
     }
   });
   if (!ok || cx.diag.size() != errors_before) return std::nullopt;

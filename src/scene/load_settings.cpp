@@ -12,7 +12,7 @@ constexpr int kMaxImageSide = 32768;
 void read_output(Context& cx) {
   OutputSettings& o = cx.scene.output;
   const std::vector<std::string> keys = {"width", "height", "samples", "max_depth",
-                                         "file",  "frames", "alpha"};
+                                         "file",  "frames", "alpha",   "time"};
   cx.in.mapping("output", [&](const std::string& key, SourceLoc loc) {
     const std::string what = in_quotes(key) + " in output";
     if (key == "width") {
@@ -29,6 +29,8 @@ void read_output(Context& cx) {
       if (auto v = cx.in.string(what)) o.frames = *v;
     } else if (key == "alpha") {
       if (auto v = cx.in.boolean(what)) o.alpha = *v;
+    } else if (key == "time") {
+      if (auto v = cx.in.non_negative(what)) o.time = *v;
     } else {
       cx.in.unknown_key(key, loc, "output", keys);
     }

@@ -11,7 +11,8 @@ PosedNode local_pose(const Scene& scene, const Node& node, double time) {
   if (node.motion < 0) return p;
   const NodeMotion& m = scene.motions[node.motion];
   if (!m.rotation_keys.empty()) {
-    const RotationSample r = sample_rotation(m.rotation_keys, time, m.interpolation, m.ease);
+    const RotationSample r =
+        sample_rotation(m.rotation_keys, time, m.interpolation, m.ease, m.shorter_arc);
     p.local_rotation = r.rotation;
     p.local_matrix = r.matrix;
   }

@@ -10,6 +10,20 @@ Quat shoemake_quaternion(double u1, double u2, double u3) {
   return quat_wxyz(a * std::sin(t2), a * std::cos(t2), b * std::sin(t3), b * std::cos(t3));
 }
 
+namespace {
+Quat orientation(const ScatterSpec& spec, double u1, double u2, double u3) {
+  switch (spec.orientation) {
+    case ScatterSpec::Orientation::Uniform:
+      return shoemake_quaternion(u1, u2, u3);
+    case ScatterSpec::Orientation::Euler:
+      return quat_from_euler(2 * kPi * Vec3(u1, u2, u3), spec.euler_order);
+    case ScatterSpec::Orientation::Fixed:
+      break;
+  }
+  return Quat(1, 0, 0, 0);
+}
+}  // namespace
+
 InstanceSet scatter_instances(const ScatterSpec& spec) {
   InstanceSet set;
   const auto n = static_cast<std::size_t>(spec.count);
@@ -31,8 +45,7 @@ InstanceSet scatter_instances(const ScatterSpec& spec) {
     const double us = rng.uniform();
     const double uz = rng.uniform(), uphi = rng.uniform();
     set.positions.emplace_back(p);
-    set.rotations.push_back(spec.uniform_orientation ? glm::quat(shoemake_quaternion(u1, u2, u3))
-                                                     : glm::quat(1, 0, 0, 0));
+    set.rotations.push_back(glm::quat(orientation(spec, u1, u2, u3)));
     if (scaled)
       set.scales.push_back(
           static_cast<float>(spec.scale_min + us * (spec.scale_max - spec.scale_min)));

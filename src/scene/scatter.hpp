@@ -30,7 +30,11 @@ struct ScatterSpec {
   long long count = 0;
   uint64_t seed = 0;
   Vec3 low{0.0}, high{0.0};  ///< the box `within`, in the node's frame
-  bool uniform_orientation = true;
+  enum class Orientation { Uniform, Fixed, Euler } orientation = Orientation::Uniform;
+  /// Orientation::Euler (an extension, for teaching): angles about X, Y, Z uniform in
+  /// [0°, 360°) from the same three draws, turned in this order. Not uniform over the
+  /// rotations: it crowds the orientations near gimbal lock.
+  EulerOrder euler_order = EulerOrder::XYZ;
   double scale_min = 1, scale_max = 1;
   std::optional<double> spin_degrees_per_second;
 };

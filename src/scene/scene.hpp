@@ -31,6 +31,7 @@ struct OutputSettings {
   std::string file;    ///< still path; empty: out/<scene name>.png
   std::string frames;  ///< sequence pattern; empty: out/<scene name>/frame_####.png
   bool alpha = false;  ///< background pixels get alpha 0
+  double time = 0.0;   ///< extension: the moment a still shows without --time or --frame
 };
 
 struct Background {
@@ -113,6 +114,7 @@ struct NodeMotion {
   std::vector<VectorKey> scale_keys;
   Interpolation interpolation = Interpolation::Slerp;
   Ease ease = Ease::Linear;
+  bool shorter_arc = true;  ///< extension: false interpolates the keys' quaternions as written
 };
 
 /// Many copies of one node's shape (from `scatter` or `instances`), kept compact so a
@@ -164,7 +166,7 @@ struct Label {
   glm::dvec2 offset{0.0};  ///< extension: pixels added to the anchor or `at` point
   double size = 24.0;      ///< em size in pixels
   Color color{1.0};
-  std::string font;  ///< extension: a font family; empty: DejaVu Sans
+  std::string font;                     ///< extension: a font family; empty: DejaVu Sans
   LabelAlign align = LabelAlign::Left;  ///< extension: which point of the box's top edge sits there
   SourceLoc loc, text_loc, anchor_loc, font_loc;
 };

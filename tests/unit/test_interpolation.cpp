@@ -159,3 +159,18 @@ TEST_CASE("smooth ease starts and stops at rest and keeps the midpoint", "[inter
   CHECK(sample_vector(keys, -1, Ease::Linear).x == 0);
   CHECK(sample_vector(keys, 5, Ease::Linear).x == 4);
 }
+
+TEST_CASE("shorter_arc false follows the keys' quaternions as written: towards -q the long way",
+          "[interp]") {
+  const Quat q = quat_from_axis_angle({0, 1, 0}, kPi / 2);  // 90° about y
+  const auto keys = keys_of({{0.0, Quat(1, 0, 0, 0)}, {1.0, -q}});
+  for (Interpolation m : {Interpolation::Slerp, Interpolation::Nlerp, Interpolation::Squad}) {
+    INFO("method " << int(m));
+    const Quat short_way = sample_rotation(keys, 0.5, m, Ease::Linear, true).rotation;
+    const Quat long_way = sample_rotation(keys, 0.5, m, Ease::Linear, false).rotation;
+    // Both end where q does; halfway, one has turned 45° about +y, the other 135° about −y.
+    CHECK(same_rotation(sample_rotation(keys, 1.0, m, Ease::Linear, false).rotation, q, 1e-12));
+    CHECK(same_rotation(short_way, quat_from_axis_angle({0, 1, 0}, kPi / 4), 1e-9));
+    CHECK(same_rotation(long_way, quat_from_axis_angle({0, -1, 0}, 3 * kPi / 4), 1e-9));
+  }
+}

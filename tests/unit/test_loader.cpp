@@ -226,3 +226,16 @@ TEST_CASE("Mesh files resolve against the scene's folder", "[loader][mesh]") {
   const Scene s = load_scene(path);
   CHECK(s.shapes[s.nodes[0].shape].file == dir.file("tri.obj"));
 }
+
+TEST_CASE("Extensions for lecture scenes: output.time, shorter_arc, euler_order", "[loader]") {
+  const Scene s = test::load(
+      "output: {time: 1.5}\ncamera: {}\nnodes:\n"
+      "  - {name: a, animate: {keys: [{time: 0, rotate: {axis: [0, 1, 0], angle: 0}}], "
+      "shorter_arc: false}}\n"
+      "  - {name: b, shape: arrow, scatter: {count: 2, within: [[0, 0, 0], [0, 0, 0]], "
+      "orientation: euler, euler_order: YXZ}}\n");
+  CHECK(s.output.time == 1.5);
+  CHECK_FALSE(s.motions.at(0).shorter_arc);
+  CHECK(s.instance_sets.at(0).size() == 2);
+  CHECK(s.instance_sets[0].positions[1] == glm::vec3(0.0f));  // an empty box is one point
+}

@@ -57,7 +57,8 @@ TEST_CASE("All nine numbers are drawn whatever the options: positions never chan
   ScatterSpec a;
   a.count = 50, a.seed = 9, a.low = Vec3(-1), a.high = Vec3(1);
   ScatterSpec b = a;
-  b.uniform_orientation = false, b.scale_min = 0.5, b.scale_max = 2, b.spin_degrees_per_second = 30;
+  b.orientation = ScatterSpec::Orientation::Fixed, b.scale_min = 0.5, b.scale_max = 2,
+  b.spin_degrees_per_second = 30;
   const InstanceSet sa = scatter_instances(a), sb = scatter_instances(b);
   for (int k = 0; k < 50; ++k) REQUIRE(sa.positions[k] == sb.positions[k]);
   CHECK(sb.rotations[7] == glm::quat(1, 0, 0, 0));  // fixed: the node's own orientation
@@ -90,6 +91,25 @@ TEST_CASE("Scattered orientations are uniform over all rotations", "[many][scatt
   }
   CHECK(ks < 1.63 / std::sqrt(n));  // the 1 % critical value
   for (const auto& q : set.rotations) REQUIRE(glm::length(q) == Approx(1).margin(1e-6));
+}
+
+TEST_CASE("orientation: euler draws naive Euler angles, which crowd the poles",
+          "[many][scatter][property]") {
+  ScatterSpec spec;
+  spec.count = 40000, spec.seed = 5;
+  spec.orientation = ScatterSpec::Orientation::Euler, spec.euler_order = EulerOrder::YXZ;
+  const InstanceSet set = scatter_instances(spec);
+  // The same three draws as Shoemake's, as angles: copy 0 checked against them.
+  SplitMix64 rng(5);
+  for (int i = 0; i < 3; ++i) rng.uniform();
+  const double a = rng.uniform(), b = rng.uniform(), c = rng.uniform();
+  CHECK(test::same_rotation(Quat(set.rotations[0]),
+                            quat_from_euler(2 * kPi * Vec3(a, b, c), EulerOrder::YXZ), 1e-6));
+  // An arrow along +y, turned first about y, then x, then z, ends at z = sin(angle x):
+  // uniform angles put twice the uniform share within 0.2 of the poles z = ±1.
+  int polar = 0;
+  for (const glm::quat& q : set.rotations) polar += std::abs((q * glm::vec3(0, 1, 0)).z) > 0.8f;
+  CHECK(polar / double(set.size()) == Approx(0.41).margin(0.02));  // uniform would give 0.2
 }
 
 TEST_CASE("Scatter copies are named <node>[k], posed in the node's frame, and render",
