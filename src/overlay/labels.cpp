@@ -76,6 +76,10 @@ Layout make_layout(cairo_t* cr, const Label& label) {
   pango_font_description_set_absolute_size(font.get(), label.size * PANGO_SCALE);
   pango_layout_set_font_description(layout.get(), font.get());
   pango_layout_set_markup(layout.get(), label.text.c_str(), -1);
+  // Lines of a several-line label line up the way the label does.
+  pango_layout_set_alignment(layout.get(), label.align == LabelAlign::Center  ? PANGO_ALIGN_CENTER
+                                           : label.align == LabelAlign::Right ? PANGO_ALIGN_RIGHT
+                                                                              : PANGO_ALIGN_LEFT);
   return layout;
 }
 

@@ -1,0 +1,105 @@
+# Lecture: the complex plane, the case quaternions generalise.
+#
+# Multiplying by the unit complex number e^(iφ) = cos φ + i sin φ turns every point
+# of the plane by φ about 0: z ↦ e^(iφ) z. Here the plane is the xy plane (real
+# axis right, imaginary axis up) and φ = 50°: the arrow z, the letter F and the grid
+# square they stand on all turn together, rigidly, about the normal k.
+#
+# Quaternions do the same in space: for a vector v in the plane perpendicular to a
+# unit axis k, the sandwich with q = e^(kφ/2) gives q v q⁻¹ = e^(kφ) v, the complex
+# multiplication again. The rotations below are written as that quaternion:
+# q = cos 25° + k sin 25° = [0.9063078, 0, 0, 0.4226183].
+#
+# Still:     quatray render scenes/lectures/complex-plane.yaml
+# Animation: quatray animate scenes/lectures/complex-plane.yaml --gif out/complex-plane.gif
+#            (φ grows by 45° a second)
+format: 1
+
+output: {width: 960, height: 540, samples: 16}
+animation: {duration: 8, fps: 12}
+check: {frames: [0, 20, 60]}
+
+camera: {position: [0.9, 0.6, 10], look_at: [0.9, 0.6, 0], projection: orthographic, height: 7.6}
+background: {top: [0.97, 0.97, 0.99], bottom: [0.88, 0.9, 0.93]}
+ambient: 0.35
+lights:
+  - {type: directional, direction: [-0.3, -0.5, -1], intensity: 0.7}
+
+materials:
+  plane: {color: [0.96, 0.96, 0.97], color2: [0.89, 0.9, 0.93], pattern: checker, scale: 1}
+  axis: {color: [0.2, 0.2, 0.24]}
+  circle: {color: [0.45, 0.47, 0.52]}
+  z: {color: [0.85, 0.2, 0.15], specular: 0.3}
+  turned: {color: [0.12, 0.35, 0.85], specular: 0.3}
+  ghost: {color: [0.8, 0.8, 0.82]}
+  letter: {color: [0.95, 0.6, 0.1], specular: 0.3}
+  arc: {color: [0.12, 0.35, 0.85]}
+
+shapes:
+  grid: {type: box, size: [7.6, 7.6, 0.02]}
+  axis: {type: arrow, length: 3.3, radius: 0.02}
+  unit_circle: {type: torus, major: 2.4, minor: 0.012}   # |z| = 1 (one unit = 2.4)
+  z: {type: arrow, length: 2.4, radius: 0.045}
+  bar: {type: box, size: [1, 1, 0.06]}
+  bead: {type: sphere, radius: 0.04}
+
+nodes:
+  - {name: grid, shape: grid, material: plane, translate: [0, 0, -0.08]}
+  - {name: real_axis, shape: axis, material: axis, translate: [-3.3, 0, 0], rotate: {axis: [0, 0, 1], angle: -90}, scale: [1, 2, 1],
+     children: [{name: real_tip, translate: [0, 3.3, 0]}]}
+  - {name: imaginary_axis, shape: axis, material: axis, translate: [0, -3.3, 0], scale: [1, 2, 1],
+     children: [{name: imaginary_tip, translate: [0, 3.3, 0]}]}
+  - {name: circle, shape: unit_circle, material: circle, rotate: {axis: [1, 0, 0], angle: 90}}
+
+  # z = e^(i 20°) and an F, before the turn (pale) ...
+  - name: before
+    material: ghost
+    children: &figure
+      - {name: z_arrow, shape: z, material: z, rotate: {axis: [0, 0, 1], angle: -70}, children: [{name: z_tip, translate: [0, 2.4, 0]}]}
+      - name: letter_F
+        translate: [-2.0, -0.3, 0]
+        material: letter
+        children:
+          - {shape: bar, translate: [0, 0, 0], scale: [0.22, 1.3, 1]}       # the stem
+          - {shape: bar, translate: [0.35, 0.54, 0], scale: [0.7, 0.22, 1]} # the top arm
+          - {shape: bar, translate: [0.25, 0.05, 0], scale: [0.5, 0.2, 1]}  # the middle arm
+
+  # ... and after multiplying by e^(iφ), φ = 50°: the quaternion e^(kφ/2).
+  - name: after
+    rotate: {quaternion: [0.9063078, 0, 0, 0.4226183]}
+    animate: {spin: {axis: [0, 0, 1], speed: 45}}
+    translate: [0, 0, 0.02]
+    children:
+      - {name: turned_z, shape: z, material: turned, rotate: {axis: [0, 0, 1], angle: -70}, children: [{name: turned_tip, translate: [0, 2.4, 0]}]}
+      - name: turned_F
+        translate: [-2.0, -0.3, 0]
+        material: turned
+        children:
+          - {shape: bar, translate: [0, 0, 0], scale: [0.22, 1.3, 1]}
+          - {shape: bar, translate: [0.35, 0.54, 0], scale: [0.7, 0.22, 1]}
+          - {shape: bar, translate: [0.25, 0.05, 0], scale: [0.5, 0.2, 1]}
+
+  # The arc z's tip sweeps: 20° to 70°.
+  - name: arc
+    material: arc
+    children:
+      - {rotate: {axis: [0, 0, 1], angle: 25}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: 30}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: 35}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: 40}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: 45}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: 50}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: 55}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: 60}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: 65}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+  - {name: arc_label_at, rotate: {axis: [0, 0, 1], angle: 45}, children: [{name: arc_mid, translate: [2.4, 0, 0]}]}
+
+labels:
+  - {text: "Multiplying by <i>e</i><sup><i>iφ</i></sup> turns the plane by φ", at: [24, 16], size: 30, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: "φ = 50°:  <i>z</i> ↦ <i>e</i><sup><i>iφ</i></sup><i>z</i>", at: [24, 62], size: 22, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: "In space, for <i>v</i> ⟂ <b>k</b>:\n<i>q v q</i><sup>−1</sup> = <i>e</i><sup><b>k</b>φ</sup><i>v</i>,  <i>q</i> = <i>e</i><sup><b>k</b>φ/2</sup>\nthe same turn, as a quaternion", at: [936, 410], align: right, size: 20, color: [0.02, 0.02, 0.03], font: DejaVu Serif}
+  - {text: "Re", anchor: real_tip, offset: [-14, 8], size: 20, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: "Im", anchor: imaginary_tip, offset: [10, -4], size: 20, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: "<i>z</i>", anchor: z_tip, offset: [10, -12], size: 24, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
+  - {text: "<i>e</i><sup><i>iφ</i></sup><i>z</i>", anchor: turned_tip, offset: [-30, -36], size: 24, color: [0.01, 0.06, 0.4], font: DejaVu Serif}
+  - {text: "φ", anchor: arc_mid, offset: [8, -8], size: 22, color: [0.01, 0.06, 0.4], font: DejaVu Serif}

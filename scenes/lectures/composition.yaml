@@ -1,0 +1,80 @@
+# Lecture: rotations do not commute.
+#
+#   A = 90° about x,  B = 90° about y   (both about the fixed world axes)
+#   "A, then B" is the product q_B q_A;  "B, then A" is q_A q_B.
+#
+# The same object starts in the middle (its own axes: red x, green y, blue z) and is
+# turned by A then B on the left, by B then A on the right. The two end poses differ,
+# so q_B q_A ≠ q_A q_B. In the animation each turn takes a second: the slerp from
+# q_A to q_B q_A is q_B^t q_A, exactly "B applied a fraction t at a time".
+#
+# Still (the end poses, t = 2.5 s): quatray render scenes/lectures/composition.yaml
+# Animation: quatray animate scenes/lectures/composition.yaml --gif out/composition.gif
+format: 1
+
+output: {width: 960, height: 540, samples: 16, time: 2.5}
+animation: {duration: 3, fps: 12}
+check: {frames: [6, 18, 30]}
+
+camera: {position: [0, 2.8, 13], look_at: [0, -0.1, 0], fov: 29}
+background: {top: [0.97, 0.97, 0.99], bottom: [0.83, 0.86, 0.9]}
+ambient: 0.2
+lights:
+  - {type: directional, direction: [-1, -2.5, -2], intensity: 0.9}
+  - {type: point, position: [0, 5, 9], intensity: 20, shadows: false}
+
+materials:
+  floor: {color: [0.9, 0.9, 0.92], color2: [0.8, 0.82, 0.86], pattern: checker, scale: 1}
+  body: {color: [0.95, 0.93, 0.88], color2: [0.85, 0.3, 0.2], pattern: checker, scale: 1.5, specular: 0.3}
+  start: {color: [0.8, 0.8, 0.8], color2: [0.45, 0.45, 0.5], pattern: checker, scale: 1.5}
+
+shapes:
+  body: {type: box, size: [1.2, 1.6, 0.8]}
+  frame: {type: axes, length: 1.35, radius: 0.045}
+
+nodes:
+  - {name: floor, shape: plane, translate: [0, -1.7, 0], scale: 2, material: floor}
+
+  - name: start
+    translate: [0, 0, 0]
+    children: &object
+      - {shape: body, material: body}
+      - {shape: frame}
+
+  - name: a_then_b                # q_B q_A: A about x first, then B about y
+    translate: [-3.4, 0, 0]
+    rotate: [{axis: [1, 0, 0], angle: 90}, {axis: [0, 1, 0], angle: 90}]
+    animate:
+      keys:
+        - {time: 0, rotate: {quaternion: [1, 0, 0, 0]}}
+        - {time: 1, rotate: {axis: [1, 0, 0], angle: 90}}
+        - {time: 2, rotate: [{axis: [1, 0, 0], angle: 90}, {axis: [0, 1, 0], angle: 90}]}
+      ease: smooth
+    children: *object
+
+  - name: b_then_a                # q_A q_B: B about y first, then A about x
+    translate: [3.4, 0, 0]
+    rotate: [{axis: [0, 1, 0], angle: 90}, {axis: [1, 0, 0], angle: 90}]
+    animate:
+      keys:
+        - {time: 0, rotate: {quaternion: [1, 0, 0, 0]}}
+        - {time: 1, rotate: {axis: [0, 1, 0], angle: 90}}
+        - {time: 2, rotate: [{axis: [0, 1, 0], angle: 90}, {axis: [1, 0, 0], angle: 90}]}
+      ease: smooth
+    children: *object
+
+  # Anchors for the captions, under each object.
+  - {name: left_caption, translate: [-3.4, -1.7, 1.2]}
+  - {name: middle_caption, translate: [0, -1.7, 1.2]}
+  - {name: right_caption, translate: [3.4, -1.7, 1.2]}
+
+labels:
+  - {text: "<i>q</i><sub>B</sub><i>q</i><sub>A</sub> ≠ <i>q</i><sub>A</sub><i>q</i><sub>B</sub>",
+     at: [480, 16], align: center, size: 40, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: "<i>A</i> = 90° about <i>x</i>,   <i>B</i> = 90° about <i>y</i>   (world axes)",
+     at: [480, 70], align: center, size: 20, color: [0.03, 0.03, 0.04], font: DejaVu Serif}
+  - {text: "<i>A</i>, then <i>B</i>:  <i>q</i><sub>B</sub><i>q</i><sub>A</sub>", anchor: left_caption,
+     align: center, offset: [0, 8], size: 24, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: "start", anchor: middle_caption, align: center, offset: [0, 8], size: 22, color: [0.05, 0.05, 0.06]}
+  - {text: "<i>B</i>, then <i>A</i>:  <i>q</i><sub>A</sub><i>q</i><sub>B</sub>", anchor: right_caption,
+     align: center, offset: [0, 8], size: 24, color: [0, 0, 0], font: DejaVu Serif}

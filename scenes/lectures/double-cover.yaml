@@ -1,0 +1,126 @@
+# Lecture: the double cover. q and −q are the same rotation, but not the same path.
+#
+# q = cos 45° + k sin 45° = [0.707, 0, 0, 0.707] turns by 90° about z; so does
+# −q = [−0.707, 0, 0, −0.707] (= cos 135° − k sin 135°: 270° about −z). Unit
+# quaternions cover each rotation twice.
+#
+# Both dials are keyed from no rotation to −q. Interpolating the quaternions as
+# written (right, shorter_arc: false) goes from 1 towards −q: the long way, 270°
+# clockwise. The shorter-arc rule (left, quatray's default for slerp, nlerp and
+# squad) notices that q is nearer to 1 than −q (dot product > 0) and goes there
+# instead: 90° counter-clockwise. They end in the same orientation.
+# The beads mark each path; the small dials on the far left are q and −q at rest.
+#
+# Still (t = 1.5 s, half-way): quatray render scenes/lectures/double-cover.yaml
+# Animation: quatray animate scenes/lectures/double-cover.yaml --gif out/double-cover.gif
+format: 1
+
+output: {width: 960, height: 540, samples: 16, time: 1.5}
+animation: {duration: 3.5, fps: 12}
+check: {frames: [0, 18, 41]}
+
+camera: {position: [0, 0, 10], look_at: [0, 0, 0], projection: orthographic, height: 8}
+background: {top: [0.97, 0.97, 0.99], bottom: [0.85, 0.88, 0.92]}
+ambient: 0.3
+lights:
+  - {type: directional, direction: [-0.4, -0.6, -1], intensity: 0.8, shadows: false}
+
+materials:
+  face: {color: [0.95, 0.95, 0.93], specular: 0.2}
+  rim: {color: [0.3, 0.32, 0.36], specular: 0.4}
+  pointer: {color: [0.15, 0.15, 0.2], specular: 0.4}
+  start: {color: [0.6, 0.6, 0.62]}
+  short: {color: [0.15, 0.65, 0.25]}
+  long: {color: [0.85, 0.2, 0.15]}
+
+shapes:
+  face: {type: cylinder, radius: 1.3, height: 0.06}
+  rim: {type: torus, major: 1.3, minor: 0.04}
+  pointer: {type: arrow, length: 1.15, radius: 0.06}
+  bead: {type: sphere, radius: 0.07}
+  mark: {type: sphere, radius: 0.1}
+
+nodes:
+  # A dial: a face towards the camera (+z), a rim, and a pointer along +x that the
+  # rotation turns about z.
+  - name: at_rest_q
+    translate: [-4.9, 1.55, 0]
+    scale: 0.55
+    rotate: {quaternion: [0.7071068, 0, 0, 0.7071068]}     # q
+    children: &pointer [{shape: pointer, material: pointer, rotate: {axis: [0, 0, 1], angle: -90}, translate: [0, 0, 0.08]}]
+  - name: at_rest_minus_q
+    translate: [-4.9, -1.45, 0]
+    scale: 0.55
+    rotate: {quaternion: [-0.7071068, 0, 0, -0.7071068]}   # −q: the same pointer
+    children: *pointer
+  - {name: face_q, shape: face, material: face, translate: [-4.9, 1.55, -0.05], scale: 0.55, rotate: {axis: [1, 0, 0], angle: 90}}
+  - {name: face_minus_q, shape: face, material: face, translate: [-4.9, -1.45, -0.05], scale: 0.55, rotate: {axis: [1, 0, 0], angle: 90}}
+
+  - name: short_dial
+    translate: [-1.3, -0.25, 0]
+    children:
+      - {shape: face, material: face, translate: [0, 0, -0.05], rotate: {axis: [1, 0, 0], angle: 90}}
+      - {shape: rim, material: rim, rotate: {axis: [1, 0, 0], angle: 90}}
+      - name: short_turn
+        animate:
+          keys:
+            - {time: 0, rotate: {quaternion: [1, 0, 0, 0]}}
+            - {time: 3, rotate: {quaternion: [-0.7071068, 0, 0, -0.7071068]}}   # −q
+          ease: smooth                         # shorter_arc: true, the default
+        children: *pointer
+      - name: short_path                       # 0° to 90°, counter-clockwise
+        material: short
+        children:
+          - {rotate: {axis: [0, 0, 1], angle: 15}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: 30}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: 45}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: 60}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: 75}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+      - {name: short_start, shape: mark, material: start, translate: [1.5, 0, 0]}        # where both start (0°)
+      - {name: short_end, shape: mark, material: pointer, translate: [0, 1.5, 0]}        # where both end (90°)
+      - {name: short_caption, translate: [0, -1.75, 0]}
+
+  - name: long_dial
+    translate: [3.9, -0.25, 0]
+    children:
+      - {shape: face, material: face, translate: [0, 0, -0.05], rotate: {axis: [1, 0, 0], angle: 90}}
+      - {shape: rim, material: rim, rotate: {axis: [1, 0, 0], angle: 90}}
+      - name: long_turn
+        animate:
+          keys:
+            - {time: 0, rotate: {quaternion: [1, 0, 0, 0]}}
+            - {time: 3, rotate: {quaternion: [-0.7071068, 0, 0, -0.7071068]}}   # −q
+          ease: smooth
+          shorter_arc: false                   # interpolate 1 → −q as written
+        children: *pointer
+      - name: long_path                        # 0° to −270°, clockwise
+        material: long
+        children:
+          - {rotate: {axis: [0, 0, 1], angle: -15}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: -30}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: -45}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: -60}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: -75}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: -90}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: -105}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: -120}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: -135}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: -150}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: -165}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: -180}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: -195}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: -210}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: -225}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: -240}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: -255}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+      - {name: long_start, shape: mark, material: start, translate: [1.5, 0, 0]}        # where both start (0°)
+      - {name: long_end, shape: mark, material: pointer, translate: [0, 1.5, 0]}        # where both end (90°)
+      - {name: long_caption, translate: [0, -1.75, 0]}
+
+labels:
+  - {text: "<i>q</i> and −<i>q</i>: one rotation, two quaternions, two paths", at: [480, 14], align: center, size: 30, color: [0, 0, 0]}
+  - {text: "<i>q</i> = [0.707, 0, 0, 0.707]", at: [145, 108], align: center, size: 15, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: "−<i>q</i> = [−0.707, 0, 0, −0.707]", at: [145, 292], align: center, size: 15, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: "same\norientation", at: [145, 226], align: center, size: 14, color: [0.1, 0.1, 0.12]}
+  - {text: "1 → −<i>q</i>, shorter arc (via <i>q</i>)\n90° counter-clockwise", anchor: short_caption, align: center, size: 19, color: [0, 0.12, 0.02]}
+  - {text: "1 → −<i>q</i> as written\n270° clockwise, the long way", anchor: long_caption, align: center, size: 19, color: [0.3, 0.02, 0.01]}

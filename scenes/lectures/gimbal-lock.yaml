@@ -1,0 +1,110 @@
+# Lecture: gimbal lock. Euler angles are three nested rings; quaternions are not.
+#
+# Left: a gimbal. The outer ring turns about the world's y (yaw), the middle ring
+# about the outer ring's x (pitch), the inner ring about the middle ring's z (roll);
+# the object inside turns with the inner ring: R = R_y(yaw) R_x(pitch) R_z(roll).
+# Its three angles are interpolated one by one from (0°, 0°, 0°) to (90°, 90°, 90°).
+# As the middle ring reaches 90° it lies in the outer ring's plane and the roll axis
+# lines up with the yaw axis: one degree of freedom is gone. (90°, 90°, 90°) is then
+# just 90° about x, the same as (0°, 90°, 0°), since R_x(90°) R_z(b) = R_y(−b) R_x(90°).
+#
+# Right: the same object slerped between the same two orientations, identity and
+# 90° about x: one steady turn about one axis, no rings, no lock.
+#
+# Still (the locked end, t = 3 s): quatray render scenes/lectures/gimbal-lock.yaml
+# Animation: quatray animate scenes/lectures/gimbal-lock.yaml --gif out/gimbal-lock.gif
+format: 1
+
+output: {width: 960, height: 540, samples: 16, time: 3}
+animation: {duration: 4, fps: 12}
+check: {frames: [0, 18, 36]}
+
+camera: {position: [4.5, 4.4, 12], look_at: [0.1, 1.9, 0], fov: 36}
+background: {top: [0.97, 0.97, 0.99], bottom: [0.83, 0.86, 0.9]}
+ambient: 0.18
+lights:
+  - {type: directional, direction: [-1, -2, -1.5], intensity: 0.9}
+  - {type: point, position: [2, 7, 7], intensity: 30, shadows: false}
+
+materials:
+  floor: {color: [0.9, 0.9, 0.92], color2: [0.8, 0.82, 0.86], pattern: checker, scale: 1}
+  yaw: {color: [0.85, 0.25, 0.2], specular: 0.5, shininess: 64}
+  pitch: {color: [0.95, 0.75, 0.2], specular: 0.5, shininess: 64}
+  roll: {color: [0.2, 0.55, 0.9], specular: 0.5, shininess: 64}
+  steel: {color: [0.6, 0.62, 0.66], specular: 0.8, shininess: 128}
+  body: {color: [0.95, 0.95, 0.95], specular: 0.5, shininess: 64}
+
+shapes:
+  ring_outer: {type: torus, major: 2.0, minor: 0.07}
+  ring_middle: {type: torus, major: 1.7, minor: 0.07}
+  ring_inner: {type: torus, major: 1.4, minor: 0.07}
+  pin: {type: cylinder, radius: 0.05, height: 0.34}
+  stand: {type: cylinder, radius: 0.06, height: 1}
+  frame: {type: axes, length: 1.05, radius: 0.05}
+  wing: {type: box, size: [1.5, 0.06, 0.35]}
+
+nodes:
+  - {name: floor, shape: plane, material: floor, scale: 2}
+
+  - name: gimbal
+    translate: [-2.9, 2.5, 0]
+    children:
+      - {name: stand, shape: stand, material: steel, translate: [0, -1.25, 0], scale: [1, 0.5, 1]}
+      - name: yaw                     # outer ring, in the xy plane: turns about y
+        material: yaw
+        animate:
+          keys:
+            - {time: 0, rotate: {axis: [0, 1, 0], angle: 0}}
+            - {time: 3, rotate: {axis: [0, 1, 0], angle: 90}}
+          ease: smooth
+        children:
+          - {shape: ring_outer, rotate: {axis: [1, 0, 0], angle: 90}}
+          - {shape: pin, material: steel, translate: [0, 2.0, 0]}
+          - {shape: pin, material: steel, translate: [0, -2.0, 0]}
+          - name: pitch               # middle ring, in the xz plane: turns about x
+            material: pitch
+            animate:
+              keys:
+                - {time: 0, rotate: {axis: [1, 0, 0], angle: 0}}
+                - {time: 3, rotate: {axis: [1, 0, 0], angle: 90}}
+              ease: smooth
+            children:
+              - {shape: ring_middle}
+              - {shape: pin, material: steel, translate: [1.85, 0, 0], rotate: {axis: [0, 0, 1], angle: 90}}
+              - {shape: pin, material: steel, translate: [-1.85, 0, 0], rotate: {axis: [0, 0, 1], angle: 90}}
+              - name: roll            # inner ring, in the yz plane: turns about z
+                material: roll
+                animate:
+                  keys:
+                    - {time: 0, rotate: {axis: [0, 0, 1], angle: 0}}
+                    - {time: 3, rotate: {axis: [0, 0, 1], angle: 90}}
+                  ease: smooth
+                children:
+                  - {shape: ring_inner, rotate: {axis: [0, 0, 1], angle: 90}}
+                  - {shape: pin, material: steel, translate: [0, 0, 1.55], rotate: {axis: [1, 0, 0], angle: 90}}
+                  - {shape: pin, material: steel, translate: [0, 0, -1.55], rotate: {axis: [1, 0, 0], angle: 90}}
+                  - {name: euler_object, material: body, children: [{shape: frame}, {shape: wing}]}
+
+  # The same object, slerped: identity to 90° about x, the orientation the gimbal ends in.
+  - name: slerped
+    translate: [3.3, 2.5, 0]
+    animate:
+      keys:
+        - {time: 0, rotate: {quaternion: [1, 0, 0, 0]}}
+        - {time: 3, rotate: {axis: [1, 0, 0], angle: 90}}
+      ease: smooth
+    children: [{material: body, children: [{shape: frame}, {shape: wing}]}]
+  - {name: slerp_stand, shape: stand, material: steel, translate: [3.3, 0.75, 0], scale: [1, 1.5, 1]}
+
+  - {name: left_caption, translate: [-2.9, 0, 2.2]}
+  - {name: right_caption, translate: [3.3, 0, 0.9]}
+
+labels:
+  - {text: "Gimbal lock: at pitch 90° the yaw and roll axes line up", at: [480, 14], align: center,
+     size: 32, color: [0, 0, 0]}
+  - {text: "(90°, 90°, 90°) is the same orientation as (0°, 90°, 0°):  <i>R</i><sub><i>x</i></sub>(90°) <i>R</i><sub><i>z</i></sub>(<i>b</i>) = <i>R</i><sub><i>y</i></sub>(−<i>b</i>) <i>R</i><sub><i>x</i></sub>(90°)",
+     at: [480, 60], align: center, size: 19, color: [0.03, 0.03, 0.04], font: DejaVu Serif}
+  - {text: "Euler angles lerped\n(yaw, pitch, roll): (0°, 0°, 0°) → (90°, 90°, 90°)", anchor: left_caption,
+     align: center, size: 18, color: [0, 0, 0]}
+  - {text: "slerp between the same two orientations\none turn of 90° about <i>x</i>", anchor: right_caption,
+     align: center, size: 18, color: [0, 0, 0]}

@@ -1,0 +1,135 @@
+# Lecture: hierarchies. Each part turns relative to its parent; the world pose of
+# a part is the product of the poses above it, parent first.
+#
+# Left, an arm that waves: a skeleton keeps per bone a quaternion and a translation
+# (its offset along the parent bone), exactly as here. The hand's world rotation is
+#   q_hand = q_shoulder q_elbow q_wrist
+# so bending the elbow carries the wrist and hand, but not the shoulder.
+#
+# Right, a planet and its moon: the planet sits on an arm that spins about the sun
+# (an orbit is a spinning parent with a translated child); the moon's orbit is a
+# child of the planet, so it goes round the planet while the planet goes round the sun.
+#
+# Still:     quatray render scenes/lectures/hierarchy.yaml
+# Animation: quatray animate scenes/lectures/hierarchy.yaml --gif out/hierarchy.gif
+format: 1
+
+output: {width: 960, height: 540, samples: 16, time: 0.5}
+animation: {duration: 6, fps: 12}
+check: {frames: [0, 9, 40]}
+
+camera: {position: [1.2, 6.5, 11.5], look_at: [1.0, 2.3, 0], fov: 38}
+background: {top: [0.97, 0.97, 0.99], bottom: [0.83, 0.86, 0.9]}
+ambient: 0.15
+lights:
+  - {type: directional, direction: [-1, -2, -1.2], intensity: 0.85, shadows: false}
+  - {type: point, position: [-3, 7, 7], intensity: 30, shadows: false}
+
+materials:
+  floor: {color: [0.9, 0.9, 0.92], color2: [0.8, 0.82, 0.86], pattern: checker, scale: 1}
+  joint: {color: [0.2, 0.2, 0.22], specular: 0.8, shininess: 96}
+  upper: {color: [0.85, 0.3, 0.2], specular: 0.3}
+  lower: {color: [0.95, 0.7, 0.2], specular: 0.3}
+  hand: {color: [0.25, 0.55, 0.9], specular: 0.3}
+  sun: {color: [1.0, 0.75, 0.2], emission: [0.55, 0.35, 0.05]}
+  planet: {color: [0.2, 0.45, 0.85], color2: [0.3, 0.7, 0.35], pattern: checker, scale: 3, specular: 0.3}
+  moon: {color: [0.75, 0.75, 0.72], specular: 0.2}
+  orbit: {color: [0.5, 0.52, 0.56]}
+
+shapes:
+  bone: {type: cylinder, radius: 0.16, height: 1.0}
+  ball: {type: sphere, radius: 0.25}
+  pedestal: {type: cylinder, radius: 0.7, height: 0.3}
+  finger: {type: cylinder, radius: 0.05, height: 0.4}
+  planet_orbit: {type: torus, major: 2.3, minor: 0.012}
+  moon_orbit: {type: torus, major: 0.75, minor: 0.01}
+
+nodes:
+  - {name: floor, shape: plane, material: floor, scale: 2}
+
+  - name: base
+    shape: pedestal
+    material: joint
+    translate: [-2.6, 0.15, 0]
+    children:
+      - name: shoulder                  # raised sideways, swinging a little
+        translate: [0, 0.15, 0]
+        animate:
+          keys:
+            - {time: 0, rotate: {quaternion: [0.8870, 0, 0, -0.4617]}}    # 55° about −z
+            - {time: 1.5, rotate: {quaternion: [0.84415, -0.08944, 0.14885, -0.50722]}}   # 62° about −z, then 20° about y
+            - {time: 3, rotate: {quaternion: [0.8870, 0, 0, -0.4617]}}
+            - {time: 4.5, rotate: {quaternion: [0.84415, -0.08944, 0.14885, -0.50722]}}   # 62° about −z, then 20° about y
+            - {time: 6, rotate: {quaternion: [0.8870, 0, 0, -0.4617]}}
+          ease: smooth
+        children:
+          - {name: shoulder_ball, shape: ball, material: joint}
+          - {name: upper_arm, shape: bone, material: upper, translate: [0, 1.0, 0], scale: [1, 2, 1]}
+          - name: elbow                 # bone offset 2 along the upper arm; bends and straightens
+            translate: [0, 2.0, 0]
+            animate:
+              keys:
+                - {time: 0, rotate: {axis: [0, 0, 1], angle: 60}}
+                - {time: 1.5, rotate: {axis: [0, 0, 1], angle: 95}}
+                - {time: 3, rotate: {axis: [0, 0, 1], angle: 60}}
+                - {time: 4.5, rotate: {axis: [0, 0, 1], angle: 95}}
+                - {time: 6, rotate: {axis: [0, 0, 1], angle: 60}}
+              ease: smooth
+            children:
+              - {name: elbow_ball, shape: ball, material: joint}
+              - {name: forearm, shape: bone, material: lower, translate: [0, 0.8, 0], scale: [0.85, 1.6, 0.85]}
+              - name: wrist             # waves: ±35° about the forearm's z, twice a second
+                translate: [0, 1.6, 0]
+                animate:
+                  keys:
+                    - {time: 0, rotate: {axis: [0, 0, 1], angle: 35}}
+                    - {time: 0.5, rotate: {axis: [0, 0, 1], angle: -35}}
+                    - {time: 1, rotate: {axis: [0, 0, 1], angle: 35}}
+                    - {time: 1.5, rotate: {axis: [0, 0, 1], angle: -35}}
+                    - {time: 2, rotate: {axis: [0, 0, 1], angle: 35}}
+                    - {time: 2.5, rotate: {axis: [0, 0, 1], angle: -35}}
+                    - {time: 3, rotate: {axis: [0, 0, 1], angle: 35}}
+                    - {time: 3.5, rotate: {axis: [0, 0, 1], angle: -35}}
+                    - {time: 4, rotate: {axis: [0, 0, 1], angle: 35}}
+                    - {time: 4.5, rotate: {axis: [0, 0, 1], angle: -35}}
+                    - {time: 5, rotate: {axis: [0, 0, 1], angle: 35}}
+                    - {time: 5.5, rotate: {axis: [0, 0, 1], angle: -35}}
+                    - {time: 6, rotate: {axis: [0, 0, 1], angle: 35}}
+                  ease: smooth
+                children:
+                  - {name: wrist_ball, shape: ball, material: joint, scale: 0.8}
+                  - {name: palm, shape: box, material: hand, translate: [0, 0.45, 0], scale: [0.6, 0.7, 0.2]}
+                  - {shape: finger, material: hand, translate: [-0.22, 0.95, 0]}
+                  - {shape: finger, material: hand, translate: [-0.07, 1.0, 0]}
+                  - {shape: finger, material: hand, translate: [0.08, 0.98, 0]}
+                  - {shape: finger, material: hand, translate: [0.22, 0.92, 0]}
+                  - {name: hand_tip, translate: [0, 1.2, 0]}
+
+  - name: solar_system
+    translate: [3.4, 2.6, -0.8]
+    scale: 1.2
+    children:
+      - {name: sun, shape: sphere, material: sun, scale: 0.55}
+      - {name: planet_path, shape: planet_orbit, material: orbit}
+      - name: planet_arm                # the orbit: a spinning parent ...
+        animate: {spin: {axis: [0, 1, 0], speed: 60}}
+        children:
+          - name: planet                # ... with a translated child, itself spinning
+            translate: [2.3, 0, 0]
+            children:
+              - {name: planet_ball, shape: sphere, material: planet, scale: 0.32, animate: {spin: {axis: [0, 1, 0], speed: 180}}}
+              - {name: moon_path, shape: moon_orbit, material: orbit}
+              - name: moon_arm          # the moon's orbit, a child of the planet
+                animate: {spin: {axis: [0, 1, 0], speed: 240}}
+                children: [{name: moon, shape: sphere, material: moon, translate: [0.75, 0, 0], scale: 0.1}]
+
+labels:
+  - {text: "World pose = parent's world pose · local pose", at: [480, 14], align: center, size: 30, color: [0, 0, 0]}
+  - {text: "<i>q</i><sub>hand</sub> = <i>q</i><sub>shoulder</sub> <i>q</i><sub>elbow</sub> <i>q</i><sub>wrist</sub>",
+     at: [40, 68], size: 24, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: "moon = sun · planet's orbit · planet · moon's orbit", at: [940, 74], align: right, size: 18, color: [0.03, 0.03, 0.04]}
+  - {text: "shoulder", anchor: shoulder, offset: [-100, -10], size: 18, color: [0.02, 0.02, 0.02]}
+  - {text: "elbow", anchor: elbow, offset: [14, -6], size: 18, color: [0.02, 0.02, 0.02]}
+  - {text: "wrist", anchor: wrist, offset: [14, -6], size: 18, color: [0.02, 0.02, 0.02]}
+  - {text: "sun", anchor: sun, offset: [0, -66], align: center, size: 18, color: [0.02, 0.02, 0.02]}
+  - {text: "planet", anchor: planet, offset: [0, 24], align: center, size: 16, color: [0.02, 0.02, 0.02]}

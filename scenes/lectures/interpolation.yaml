@@ -1,0 +1,88 @@
+# Lecture: one object, the same three keys, five ways to interpolate between them.
+#
+# Keys: at 0 s no rotation, at 2 s euler [150, 0, 90], at 4 s euler [90, 90, 0].
+# - slerp:  the shorter great arc between the quaternions, at constant angular speed.
+# - squad:  Shoemake's spline: no jolt in angular velocity as it passes a key.
+# - nlerp:  lerp the quaternions, then normalise: slerp's path, faster in the middle.
+# - euler:  lerp the three written angles: another path altogether.
+# - matrix: lerp the nine matrix entries: not a rotation in between, the object
+#           shrinks and shears (at 0.7 s it is visibly flattened).
+#
+# Still (t = 0.7 s, a third of the way to the second key):
+#   quatray render scenes/lectures/interpolation.yaml
+# Animation: quatray animate scenes/lectures/interpolation.yaml --gif out/interpolation.gif
+format: 1
+
+output: {width: 960, height: 540, samples: 16, time: 0.7}
+animation: {duration: 4.5, fps: 12}
+check: {frames: [8, 24, 40]}
+
+camera: {position: [0, 2.6, 13.5], look_at: [0, -0.35, 0], fov: 36}
+background: {top: [0.97, 0.97, 0.99], bottom: [0.83, 0.86, 0.9]}
+ambient: 0.2
+lights:
+  - {type: directional, direction: [-0.6, -1, -1.2], intensity: 0.9}
+  - {type: point, position: [0, 4, 9], intensity: 16, shadows: false}
+
+materials:
+  slerp: {color: [0.85, 0.2, 0.15], color2: [0.95, 0.95, 0.95], pattern: checker, scale: 2, specular: 0.3}
+  squad: {color: [0.95, 0.55, 0.1], color2: [0.95, 0.95, 0.95], pattern: checker, scale: 2, specular: 0.3}
+  nlerp: {color: [0.9, 0.8, 0.15], color2: [0.95, 0.95, 0.95], pattern: checker, scale: 2, specular: 0.3}
+  euler: {color: [0.2, 0.65, 0.25], color2: [0.95, 0.95, 0.95], pattern: checker, scale: 2, specular: 0.3}
+  matrix: {color: [0.2, 0.4, 0.85], color2: [0.95, 0.95, 0.95], pattern: checker, scale: 2, specular: 0.3}
+  floor: {color: [0.9, 0.9, 0.92], color2: [0.8, 0.82, 0.86], pattern: checker, scale: 0.5}
+
+shapes:
+  body: {type: box, size: [1.0, 1.6, 0.5]}
+  frame: {type: axes, length: 1.1, radius: 0.04}
+  floor: {type: plane, size: [40, 30]}
+
+nodes:
+  - {name: floor, shape: floor, material: floor, translate: [0, -1.8, 0]}
+
+  - name: slerp
+    translate: [-6, 0, 0]
+    material: slerp
+    animate:
+      interpolation: slerp
+      keys: &keys
+        - {time: 0, rotate: {euler: [0, 0, 0]}}
+        - {time: 2, rotate: {euler: [150, 0, 90]}}
+        - {time: 4, rotate: {euler: [90, 90, 0]}}
+    children: &object [{shape: body}, {shape: frame}]
+  - name: squad
+    translate: [-3, 0, 0]
+    material: squad
+    animate: {interpolation: squad, keys: *keys}
+    children: *object
+  - name: nlerp
+    translate: [0, 0, 0]
+    material: nlerp
+    animate: {interpolation: nlerp, keys: *keys}
+    children: *object
+  - name: euler
+    translate: [3, 0, 0]
+    material: euler
+    animate: {interpolation: euler, keys: *keys}
+    children: *object
+  - name: matrix
+    translate: [6, 0, 0]
+    material: matrix
+    animate: {interpolation: matrix, keys: *keys}
+    children: *object
+
+  - {name: slerp_caption, translate: [-6, -1.8, 1.6]}
+  - {name: squad_caption, translate: [-3, -1.8, 1.6]}
+  - {name: nlerp_caption, translate: [0, -1.8, 1.6]}
+  - {name: euler_caption, translate: [3, -1.8, 1.6]}
+  - {name: matrix_caption, translate: [6, -1.8, 1.6]}
+
+labels:
+  - {text: "One object, the same keys, five interpolations", at: [480, 16], align: center, size: 32, color: [0, 0, 0]}
+  - {text: "keys: 0 s none,  2 s euler [150°, 0°, 90°],  4 s euler [90°, 90°, 0°]", at: [480, 60],
+     align: center, size: 19, color: [0.03, 0.03, 0.04]}
+  - {text: "<b>slerp</b>\nshortest arc,\nconstant speed", anchor: slerp_caption, align: center, size: 17, color: [0, 0, 0]}
+  - {text: "<b>squad</b>\nsmooth through\nthe keys", anchor: squad_caption, align: center, size: 17, color: [0, 0, 0]}
+  - {text: "<b>nlerp</b>\nslerp's path,\nuneven speed", anchor: nlerp_caption, align: center, size: 17, color: [0, 0, 0]}
+  - {text: "<b>euler</b>\nangles lerped:\nanother path", anchor: euler_caption, align: center, size: 17, color: [0, 0, 0]}
+  - {text: "<b>matrix</b>\nentries lerped:\nit shrinks!", anchor: matrix_caption, align: center, size: 17, color: [0, 0, 0]}

@@ -1,0 +1,121 @@
+# Lecture: the sandwich product turns a vector by TWICE the quaternion's angle.
+#
+#   q = e^(U φ) = cos φ + U sin φ        (U a unit vector, the axis)
+#   V' = q V q⁻¹ = e^(U φ) V e^(−U φ)
+#
+# Split V into its part along U and its part across U: V = V∥ + V⊥. The sandwich
+# leaves V∥ alone and turns V⊥ about U by 2φ, so with φ = 45° the vector V turns by
+# 90°. The grey arrow is where V would be if it turned by φ only.
+#
+# Still:     quatray render scenes/lectures/sandwich.yaml
+# Animation: quatray animate scenes/lectures/sandwich.yaml --gif out/sandwich.gif
+#            (φ grows at 45°/s: the grey arrow turns at φ, V' at 2φ, twice as fast)
+#
+# To edit: change V (the arrow "V" and its parts), or φ in the quaternion of "turned"
+# and the angle of "half_turn" (keep it φ), or the spins (keep V' at twice the grey).
+format: 1
+
+output: {width: 960, height: 540, samples: 16}
+animation: {duration: 8, fps: 12}
+check: {frames: [0, 12, 30]}
+
+camera: {position: [3.3, 3.6, 5.4], look_at: [0.25, 1.35, -0.6], fov: 36}
+background: {top: [0.97, 0.97, 0.99], bottom: [0.83, 0.86, 0.9]}
+ambient: 0.25
+lights:
+  - {type: directional, direction: [-0.6, -2, -1.2], intensity: 0.8, shadows: false}
+  - {type: point, position: [3, 6, 4], intensity: 14, shadows: false}
+
+materials:
+  floor: {color: [0.92, 0.92, 0.92], color2: [0.84, 0.85, 0.88], pattern: checker, scale: 2}
+  axis: {color: [0.15, 0.15, 0.2], specular: 0.3}
+  vector: {color: [0.85, 0.18, 0.12], specular: 0.4}
+  image: {color: [0.12, 0.32, 0.85], specular: 0.4}
+  parallel: {color: [0.15, 0.6, 0.25], specular: 0.4}
+  perpendicular: {color: [0.95, 0.6, 0.08], specular: 0.4}
+  ghost: {color: [0.45, 0.45, 0.48]}
+  circle: {color: [0.55, 0.55, 0.6]}
+  arc: {color: [0.12, 0.32, 0.85]}
+
+shapes:
+  floor: {type: plane, size: 9}
+  axis_u: {type: arrow, length: 2.5, radius: 0.025}
+  v: {type: arrow, length: 2.0, radius: 0.045}        # |V| = |(1.6, 1.2, 0)| = 2
+  v_par: {type: arrow, length: 1.2, radius: 0.06}     # V∥ = (0, 1.2, 0)
+  v_perp: {type: arrow, length: 1.6, radius: 0.035}   # V⊥ = (1.6, 0, 0), drawn from V∥'s tip
+  ghost: {type: arrow, length: 2.0, radius: 0.028}
+  tip_circle: {type: torus, major: 1.6, minor: 0.008}  # the circle V's tip runs on, about U
+  bead: {type: sphere, radius: 0.035}
+
+nodes:
+  - {name: floor, shape: floor, material: floor}
+
+  # U, the unit axis (drawn 2.5 long): straight up.
+  - {name: U, shape: axis_u, material: axis, children: [{name: U_tip, translate: [0, 2.5, 0]}]}
+
+  # V = (1.6, 1.2, 0): the arrow (along +Y) tipped 53.13° about −Z points along it.
+  - name: V
+    shape: v
+    material: vector
+    rotate: {axis: [0, 0, -1], angle: 53.130102}
+    children: [{name: V_tip, translate: [0, 2, 0]}]
+  - {name: V_parallel, shape: v_par, material: parallel, children: [{name: V_par_mid, translate: [0, 0.6, 0]}]}
+  - name: V_perpendicular
+    shape: v_perp
+    material: perpendicular
+    translate: [0, 1.2, 0]
+    rotate: {axis: [0, 0, -1], angle: 90}
+    children: [{name: V_perp_mid, translate: [0, 0.8, 0]}]
+
+  - {name: circle, shape: tip_circle, material: circle, translate: [0, 1.2, 0]}
+
+  # The image V' = q V q⁻¹: the same arrows under q = cos φ + U sin φ, φ = 45°,
+  # i.e. q = [cos 45°, 0, sin 45°, 0]. It turns them by 2φ = 90° about U.
+  - name: turned
+    rotate: {quaternion: [0.7071068, 0, 0.7071068, 0]}
+    animate: {spin: {axis: [0, 1, 0], speed: 90}}      # dφ/dt = 45°/s, so 2φ grows at 90°/s
+    children:
+      - name: V_image
+        shape: v
+        material: image
+        rotate: {axis: [0, 0, -1], angle: 53.130102}
+        children: [{name: V_image_tip, translate: [0, 2, 0]}]
+      - name: V_image_perpendicular
+        shape: v_perp
+        material: perpendicular
+        translate: [0, 1.2, 0]
+        rotate: {axis: [0, 0, -1], angle: 90}
+
+  # Where V would be if it turned by φ: the half-way mark.
+  - name: half_turn
+    rotate: {axis: [0, 1, 0], angle: 45}
+    animate: {spin: {axis: [0, 1, 0], speed: 45}}
+    children:
+      - {name: V_ghost, shape: ghost, material: ghost, rotate: {axis: [0, 0, -1], angle: 53.130102},
+         children: [{name: ghost_tip, translate: [0, 2, 0]}]}
+
+  # The arc V's tip sweeps from V to V' (0° to 90° about U), a bead every 11.25°.
+  - name: arc
+    translate: [0, 1.2, 0]
+    material: arc
+    children:
+      - {rotate: {axis: [0, 1, 0], angle: 11.25}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+      - {rotate: {axis: [0, 1, 0], angle: 22.5}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+      - {rotate: {axis: [0, 1, 0], angle: 33.75}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+      - {name: arc_middle, rotate: {axis: [0, 1, 0], angle: 45}, children: [{name: arc_mid_bead, shape: bead, translate: [1.6, 0, 0]}]}
+      - {rotate: {axis: [0, 1, 0], angle: 56.25}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+      - {rotate: {axis: [0, 1, 0], angle: 67.5}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+      - {rotate: {axis: [0, 1, 0], angle: 78.75}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+
+labels:
+  - {text: "<b>V</b>′ = <i>e</i><sup><b>U</b>φ</sup> <b>V</b> <i>e</i><sup>−<b>U</b>φ</sup> turns <b>V</b> about <b>U</b> by 2φ, not φ",
+     at: [24, 18], size: 30, color: [0.05, 0.05, 0.08], font: DejaVu Serif}
+  - {text: "φ = 45°:  <i>q</i> = cos φ + <b>U</b> sin φ = [0.707, 0, 0.707, 0]  turns <b>V</b> by 90°.   <b>V</b> = <b>V</b><sub>∥</sub> + <b>V</b><sub>⊥</sub>: only <b>V</b><sub>⊥</sub> turns",
+     at: [24, 62], size: 19, color: [0.03, 0.03, 0.04], font: DejaVu Serif}
+  - {text: "<b>U</b>", anchor: U_tip, offset: [10, -14], size: 26, color: [0.0, 0.0, 0.0], font: DejaVu Serif}
+  - {text: "<b>V</b>", anchor: V_tip, offset: [10, -26], size: 26, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
+  - {text: "<b>V</b>′", anchor: V_image_tip, offset: [-8, -40], size: 26, color: [0.01, 0.05, 0.4], font: DejaVu Serif}
+  - {text: "<b>V</b><sub>∥</sub>", anchor: V_par_mid, offset: [-46, -10], size: 24, color: [0.01, 0.18, 0.03], font: DejaVu Serif}
+  - {text: "<b>V</b><sub>⊥</sub>", anchor: V_perp_mid, offset: [-34, 6], size: 24, color: [0.45, 0.17, 0.0], font: DejaVu Serif}
+  - {text: "turned by φ", anchor: ghost_tip, offset: [6, -30], size: 17, color: [0.12, 0.12, 0.14]}
+  - {text: "2φ = 90°", anchor: arc_mid_bead, offset: [16, 2], size: 20, color: [0.01, 0.05, 0.4], font: DejaVu Serif}
