@@ -37,6 +37,17 @@ foreach(scene IN LISTS shipped_scenes)
   set_tests_properties(golden.${name} PROPERTIES LABELS golden)
 endforeach()
 
+# The lecture scenes (scenes/lectures) have theirs in tests/golden/lectures: some
+# share a name with a scene above.
+file(GLOB lecture_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/lectures/*.yaml)
+foreach(scene IN LISTS lecture_scenes)
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME golden.lectures.${name}
+           COMMAND quatray check ${scene} --golden ${PROJECT_SOURCE_DIR}/tests/golden/lectures
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/check-lectures/${name})
+  set_tests_properties(golden.lectures.${name} PROPERTIES LABELS golden)
+endforeach()
+
 # The same goldens through Embree's other code paths (this machine picks AVX-512 by
 # default; a user's may not): catches packet bugs that only narrower paths show, and
 # keeps the measured ISA differences inside the thresholds.
@@ -46,6 +57,11 @@ foreach(isa avx2 sse4.2)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/check-${isa}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(golden.isa.${isa} PROPERTIES LABELS golden)
+  add_test(NAME golden.lectures.isa.${isa}
+           COMMAND quatray check --isa ${isa} ${lecture_scenes}
+                   --golden ${PROJECT_SOURCE_DIR}/tests/golden/lectures
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/check-lectures-${isa})
+  set_tests_properties(golden.lectures.isa.${isa} PROPERTIES LABELS golden)
 endforeach()
 
 # The unit tests once more through Embree's SSE4.2 path (packets, motion blur, CLI).

@@ -12,12 +12,12 @@
 #
 # Still:     quatray render scenes/lectures/complex-plane.yaml
 # Animation: quatray animate scenes/lectures/complex-plane.yaml --gif out/complex-plane.gif
-#            (φ grows by 45° a second)
+#            (φ grows from 0 to 50° in 2.5 s)
 format: 1
 
-output: {width: 960, height: 540, samples: 16}
-animation: {duration: 8, fps: 12}
-check: {frames: [0, 20, 60]}
+output: {width: 960, height: 540, samples: 16, time: 3.5}
+animation: {duration: 3.5, fps: 12}
+check: {width: 480, frames: [10, 20, 41]}
 
 camera: {position: [0.9, 0.6, 10], look_at: [0.9, 0.6, 0], projection: orthographic, height: 7.6}
 background: {top: [0.97, 0.97, 0.99], bottom: [0.88, 0.9, 0.93]}
@@ -66,8 +66,11 @@ nodes:
 
   # ... and after multiplying by e^(iφ), φ = 50°: the quaternion e^(kφ/2).
   - name: after
-    rotate: {quaternion: [0.9063078, 0, 0, 0.4226183]}
-    animate: {spin: {axis: [0, 0, 1], speed: 45}}
+    animate:
+      keys:
+        - {time: 0, rotate: {quaternion: [1, 0, 0, 0]}}
+        - {time: 2.5, rotate: {quaternion: [0.9063078, 0, 0, 0.4226183]}}
+      ease: smooth
     translate: [0, 0, 0.02]
     children:
       - {name: turned_z, shape: z, material: turned, rotate: {axis: [0, 0, 1], angle: -70}, children: [{name: turned_tip, translate: [0, 2.4, 0]}]}

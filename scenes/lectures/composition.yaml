@@ -14,7 +14,7 @@ format: 1
 
 output: {width: 960, height: 540, samples: 16, time: 2.5}
 animation: {duration: 3, fps: 12}
-check: {frames: [6, 18, 30]}
+check: {width: 480, frames: [6, 18, 30]}
 
 camera: {position: [0, 2.8, 13], look_at: [0, -0.1, 0], fov: 29}
 background: {top: [0.97, 0.97, 0.99], bottom: [0.83, 0.86, 0.9]}

@@ -17,7 +17,7 @@ format: 1
 
 output: {width: 960, height: 540, samples: 16, time: 1.5}
 animation: {duration: 3.5, fps: 12}
-check: {frames: [0, 18, 41]}
+check: {width: 480, frames: [0, 18, 41]}
 
 camera: {position: [0, 0, 10], look_at: [0, 0, 0], projection: orthographic, height: 8}
 background: {top: [0.97, 0.97, 0.99], bottom: [0.85, 0.88, 0.92]}

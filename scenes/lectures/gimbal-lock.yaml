@@ -17,7 +17,7 @@ format: 1
 
 output: {width: 960, height: 540, samples: 16, time: 3}
 animation: {duration: 4, fps: 12}
-check: {frames: [0, 18, 36]}
+check: {width: 480, frames: [0, 18, 36]}
 
 camera: {position: [4.5, 4.4, 12], look_at: [0.1, 1.9, 0], fov: 36}
 background: {top: [0.97, 0.97, 0.99], bottom: [0.83, 0.86, 0.9]}

@@ -16,7 +16,7 @@ format: 1
 
 output: {width: 960, height: 540, samples: 16, time: 0.5}
 animation: {duration: 6, fps: 12}
-check: {frames: [0, 9, 40]}
+check: {width: 480, frames: [0, 9, 40]}
 
 camera: {position: [1.2, 6.5, 11.5], look_at: [1.0, 2.3, 0], fov: 38}
 background: {top: [0.97, 0.97, 0.99], bottom: [0.83, 0.86, 0.9]}

@@ -15,7 +15,7 @@ format: 1
 
 output: {width: 960, height: 540, samples: 16, time: 0.7}
 animation: {duration: 4.5, fps: 12}
-check: {frames: [8, 24, 40]}
+check: {width: 480, frames: [8, 24, 40]}
 
 camera: {position: [0, 2.6, 13.5], look_at: [0, -0.35, 0], fov: 36}
 background: {top: [0.97, 0.97, 0.99], bottom: [0.83, 0.86, 0.9]}

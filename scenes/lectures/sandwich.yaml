@@ -9,15 +9,15 @@
 #
 # Still:     quatray render scenes/lectures/sandwich.yaml
 # Animation: quatray animate scenes/lectures/sandwich.yaml --gif out/sandwich.gif
-#            (φ grows at 45°/s: the grey arrow turns at φ, V' at 2φ, twice as fast)
+#            (φ grows from 0 to 45° in 3 s: the grey arrow turns by φ, V' by 2φ)
 #
-# To edit: change V (the arrow "V" and its parts), or φ in the quaternion of "turned"
-# and the angle of "half_turn" (keep it φ), or the spins (keep V' at twice the grey).
+# To edit: change V (the arrow "V" and its parts), or φ in the quaternion keys of
+# "turned" and in the angle keys of "half_turn" (keep the two the same φ).
 format: 1
 
-output: {width: 960, height: 540, samples: 16}
-animation: {duration: 8, fps: 12}
-check: {frames: [0, 12, 30]}
+output: {width: 960, height: 540, samples: 16, time: 4}
+animation: {duration: 4.5, fps: 12}
+check: {width: 480, frames: [12, 24, 48]}
 
 camera: {position: [3.3, 3.6, 5.4], look_at: [0.25, 1.35, -0.6], fov: 36}
 background: {top: [0.97, 0.97, 0.99], bottom: [0.83, 0.86, 0.9]}
@@ -72,8 +72,11 @@ nodes:
   # The image V' = q V q⁻¹: the same arrows under q = cos φ + U sin φ, φ = 45°,
   # i.e. q = [cos 45°, 0, sin 45°, 0]. It turns them by 2φ = 90° about U.
   - name: turned
-    rotate: {quaternion: [0.7071068, 0, 0.7071068, 0]}
-    animate: {spin: {axis: [0, 1, 0], speed: 90}}      # dφ/dt = 45°/s, so 2φ grows at 90°/s
+    animate:
+      keys:                                            # slerp from 1 to q: cos φt + U sin φt
+        - {time: 0, rotate: {quaternion: [1, 0, 0, 0]}}
+        - {time: 3, rotate: {quaternion: [0.7071068, 0, 0.7071068, 0]}}
+      ease: smooth
     children:
       - name: V_image
         shape: v
@@ -88,8 +91,11 @@ nodes:
 
   # Where V would be if it turned by φ: the half-way mark.
   - name: half_turn
-    rotate: {axis: [0, 1, 0], angle: 45}
-    animate: {spin: {axis: [0, 1, 0], speed: 45}}
+    animate:
+      keys:
+        - {time: 0, rotate: {axis: [0, 1, 0], angle: 0}}
+        - {time: 3, rotate: {axis: [0, 1, 0], angle: 45}}
+      ease: smooth
     children:
       - {name: V_ghost, shape: ghost, material: ghost, rotate: {axis: [0, 0, -1], angle: 53.130102},
          children: [{name: ghost_tip, translate: [0, 2, 0]}]}

@@ -17,6 +17,7 @@
 format: 1
 
 output: {width: 960, height: 540, samples: 16}
+check: {width: 480}
 
 camera: {position: [0, 10.5, 4.2], look_at: [0, 0, 0.25], fov: 30}
 background: {top: [0.97, 0.97, 0.99], bottom: [0.83, 0.86, 0.9]}

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 #include "accel/instances.hpp"
 #include "cli/commands.hpp"
@@ -121,6 +122,7 @@ int animate(const Options& o) {
   FrameWriter writer(base.width, base.height, base.alpha, gif_settings(plan));
   Progress progress("animate", /*quiet_lines=*/true);
   Timings t;
+  std::set<std::string> warned;  // each label warning once, not once a frame
   const int total = static_cast<int>(plan.frames.size());
   for (int n = 0; n < total; ++n) {
     const int f = plan.frames[n];
@@ -141,7 +143,11 @@ int animate(const Options& o) {
     Image image = render(scene, instances, s, stats, [&](int done, int tiles) {
       progress.update(n * tiles + done, total * tiles);
     });
-    if (!o.no_labels) draw_labels(scene, f / plan.fps, image);
+    if (!o.no_labels) {
+      for (const std::string& w : label_warnings(scene, f / plan.fps, image.width, image.height))
+        if (warned.insert(w).second) progress.warn(w + " (from frame " + std::to_string(f) + ")");
+      draw_labels(scene, f / plan.fps, image);
+    }
     t.trace += stats.seconds;
     t.rays += stats.rays;
     ++t.rendered;

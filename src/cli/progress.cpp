@@ -41,6 +41,11 @@ void Progress::note(const std::string& line) {
   if (!terminal_) std::fprintf(stderr, "%s\n", line.c_str());
 }
 
+void Progress::warn(const std::string& line) {
+  if (terminal_ && drawn_) std::fprintf(stderr, "\r\033[K");
+  std::fprintf(stderr, "%s\n", line.c_str());
+}
+
 void Progress::finish() {
   if (terminal_ && drawn_) std::fprintf(stderr, "\r\033[K");
 }

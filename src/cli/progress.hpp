@@ -17,6 +17,9 @@ class Progress {
   /// A line of its own for logs: printed when stderr is not a terminal (where the
   /// bar says enough).
   void note(const std::string& line);
+  /// A line that must show whatever stderr is (a warning): on a terminal the bar is
+  /// cleared first and drawn again at the next update.
+  void warn(const std::string& line);
   /// Clears the bar (terminal) before the summary line.
   void finish();
   bool terminal() const { return terminal_; }

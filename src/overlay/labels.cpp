@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "render/camera.hpp"
@@ -220,6 +221,26 @@ std::vector<LabelBox> place_labels(const Scene& scene, double time, int width, i
     boxes.push_back(box);
   }
   return boxes;
+}
+
+std::vector<std::string> label_warnings(const Scene& scene, double time, int width, int height) {
+  std::vector<std::string> warnings;
+  const std::vector<LabelBox> boxes = place_labels(scene, time, width, height);
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const LabelBox& b = boxes[i];
+    const Label& label = scene.labels[i];
+    std::string problem;
+    if (!b.visible)
+      problem = "its anchor " + in_quotes(label.anchor) + " is behind the camera";
+    else if (b.x >= width || b.y >= height || b.x + b.width <= 0 || b.y + b.height <= 0)
+      problem = "it lies outside the image";
+    if (problem.empty()) continue;
+    char at[64];
+    std::snprintf(at, sizeof at, ":%d:%d: warning: ", label.loc.line, label.loc.column);
+    warnings.push_back(scene.source_path + at + "labels[" + std::to_string(i) +
+                       "] is not drawn: " + problem);
+  }
+  return warnings;
 }
 
 void draw_labels(const Scene& scene, double time, Image& image) {

@@ -26,6 +26,11 @@ struct LabelBox {
 /// Where each of the scene's labels lands at moment `time` in a width x height image.
 std::vector<LabelBox> place_labels(const Scene& scene, double time, int width, int height);
 
+/// Labels that would not show at moment `time` in a width x height image (behind
+/// the camera, or wholly outside the image), one line each, compiler style:
+/// "FILE:LINE:COL: warning: labels[2] ...".
+std::vector<std::string> label_warnings(const Scene& scene, double time, int width, int height);
+
 /// Draws the scene's labels at moment `time` over `image`: blended over the
 /// sRGB-encoded pixels as a drawing program would, so text looks as its font intends;
 /// alpha becomes text over image (a transparent background gets opaque text).

@@ -1,10 +1,14 @@
 // Labels: the keys and their errors, Pango markup and fonts checked before rendering,
 // text drawn where it was placed (and nowhere else), anchors at projected origins.
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 
+#include "accel/instances.hpp"
 #include "loader_support.hpp"
 #include "overlay/labels.hpp"
 #include "render/camera.hpp"
+#include "render/renderer.hpp"
 
 using namespace quatray;
 using test::errors_of;
@@ -178,4 +182,59 @@ TEST_CASE("Labels are opaque over a transparent background", "[labels]") {
   CHECK(p.a == 1.0f);
   CHECK(p.r == Approx(1.0f));
   CHECK(image.at(300, 170) == glm::vec4(0.0f));
+}
+
+TEST_CASE("Labels that would not show are warned about, with their position", "[labels]") {
+  const Scene s = with_labels(
+      "  - {text: a, anchor: behind}\n"
+      "  - {text: b, at: [400, 10]}\n"
+      "  - {text: c, at: [300, 10]}\n");
+  const auto warnings = label_warnings(s, 0, 320, 180);
+  REQUIRE(warnings.size() == 2);
+  CHECK(warnings[0] ==
+        "test.yaml:8:5: warning: labels[0] is not drawn: its anchor \"behind\" is behind the camera");
+  CHECK(warnings[1] == "test.yaml:9:5: warning: labels[1] is not drawn: it lies outside the image");
+}
+
+TEST_CASE("Every lecture scene's labels show where they were placed, and nothing else changes",
+          "[labels][lectures]") {
+  const std::string folder = std::string(QUATRAY_SOURCE_DIR) + "/scenes/lectures";
+  std::vector<std::string> scenes;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.path().extension() == ".yaml") scenes.push_back(entry.path().string());
+  std::sort(scenes.begin(), scenes.end());
+  REQUIRE(scenes.size() >= 8);
+  for (const std::string& path : scenes) {
+    INFO(path);
+    const Scene scene = load_scene(path);
+    REQUIRE_NOTHROW(check_labels(scene));
+    REQUIRE_FALSE(scene.labels.empty());
+    const int width = 480, height = 270;  // half the lectures' size: labels scale along
+    CHECK(label_warnings(scene, scene.output.time, width, height).empty());
+    Device device;
+    InstancedScene instances(device, scene, pose(scene, scene.output.time), scene.output.time);
+    RenderSettings settings;
+    settings.width = width, settings.height = height, settings.samples = 1;
+    RenderStats stats;
+    const Image plain = render(scene, instances, settings, stats);
+    Image labelled = plain;
+    draw_labels(scene, scene.output.time, labelled);
+    const auto boxes = place_labels(scene, scene.output.time, width, height);
+    std::vector<int> changed(boxes.size(), 0);
+    int stray = 0;
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x) {
+        if (labelled.at(x, y) == plain.at(x, y)) continue;
+        bool placed = false;
+        for (std::size_t i = 0; i < boxes.size(); ++i)
+          if (inside(boxes[i], x, y, 3)) ++changed[i], placed = true;
+        stray += !placed;
+      }
+    CHECK(stray == 0);
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      INFO("labels[" << i << "]: " << scene.labels[i].text);
+      // Text shows: at least a twentieth of its box differs from the render beneath.
+      CHECK(changed[i] >= boxes[i].width * boxes[i].height / 20);
+    }
+  }
 }
