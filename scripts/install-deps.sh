@@ -5,7 +5,7 @@ packages=(
   build-essential cmake pkg-config
   libembree-dev libopenimageio-dev libglm-dev libtbb-dev libyaml-dev
   libtinyobjloader-dev libcli11-dev catch2
-  libpango1.0-dev libcairo2-dev fonts-dejavu-core
+  libpango1.0-dev libcairo2-dev fonts-dejavu-core libgif-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -25,9 +25,9 @@ target_link_libraries(quatray_render PUBLIC quatray_accel TBB::tbb)
 add_library(quatray_overlay STATIC overlay/labels.cpp)
 target_link_libraries(quatray_overlay PUBLIC quatray_render PRIVATE PkgConfig::PANGOCAIRO)
 
-add_library(quatray_image STATIC image/image_file.cpp image/gif_writer.cpp image/frame_writer.cpp
-  image/compare.cpp)
-target_link_libraries(quatray_image PUBLIC quatray_render OpenImageIO::OpenImageIO)
+add_library(quatray_image STATIC image/image_file.cpp image/palette.cpp image/gif_writer.cpp
+  image/frame_writer.cpp image/compare.cpp)
+target_link_libraries(quatray_image PUBLIC quatray_render OpenImageIO::OpenImageIO PRIVATE GIF::GIF)
 
 add_library(quatray_cli STATIC cli/options.cpp cli/render_setup.cpp cli/frame_plan.cpp
   cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp cli/progress.cpp

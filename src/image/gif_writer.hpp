@@ -1,12 +1,17 @@
 #pragma once
-// Animated GIFs through OpenImageIO's GIF writer, frame by frame, looping forever.
+// Animated GIFs, frame by frame, looping forever, through giflib (Debian's libgif):
+// OpenImageIO 2.4's own GIF writer was measured to write corrupt LZW data now and
+// then (a 48-frame lecture animation had a frame that giflib and gifsicle reject).
+// Each frame gets its own palette (median cut); pixels that did not change since the
+// previous frame are left transparent, and only the box around the changed ones is
+// stored, which keeps animations of a moving part on a still background small.
 // Written under a temporary name and renamed when closed.
-
-#include <OpenImageIO/imageio.h>
 
 #include <memory>
 #include <string>
 #include <vector>
+
+struct GifFileType;
 
 namespace quatray {
 
@@ -24,12 +29,15 @@ class GifWriter {
   void close();
 
  private:
-  OIIO::ImageSpec spec() const;
+  void begin();
+  [[noreturn]] void fail(int giflib_error);
 
   std::string path_, temporary_;
-  int width_, height_, frame_count_, written_ = 0;
-  int fps_numerator_, fps_denominator_;
-  std::unique_ptr<OIIO::ImageOutput> out_;
+  int width_, height_;
+  double fps_;
+  int written_ = 0;
+  GifFileType* gif_ = nullptr;
+  std::vector<unsigned char> previous_;  ///< the last frame appended
 };
 
 }  // namespace quatray

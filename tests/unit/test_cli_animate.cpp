@@ -1,5 +1,6 @@
 // quatray animate as a user and a render farm meet it.
 #include <OpenImageIO/imageio.h>
+#include <gif_lib.h>
 
 #include "cli_support.hpp"
 
@@ -28,7 +29,86 @@ std::vector<std::string> files_in(const std::string& folder) {
   return names;
 }
 
+/// The frames of a GIF as a viewer shows them: giflib decodes, and each frame is
+/// drawn over the one before (its transparent pixels keep what was there).
+std::vector<std::vector<unsigned char>> gif_frames(const std::string& path, int* delay_sum) {
+  int error = 0;
+  GifFileType* gif = DGifOpenFileName(path.c_str(), &error);
+  REQUIRE(gif);
+  REQUIRE(DGifSlurp(gif) == GIF_OK);  // a corrupt LZW stream fails here
+  std::vector<unsigned char> canvas(std::size_t(gif->SWidth) * gif->SHeight * 3, 0);
+  std::vector<std::vector<unsigned char>> frames;
+  *delay_sum = 0;
+  for (int f = 0; f < gif->ImageCount; ++f) {
+    const SavedImage& image = gif->SavedImages[f];
+    GraphicsControlBlock control{};
+    DGifSavedExtensionToGCB(gif, f, &control);
+    *delay_sum += control.DelayTime;
+    const GifImageDesc& d = image.ImageDesc;
+    const ColorMapObject* map = d.ColorMap ? d.ColorMap : gif->SColorMap;
+    for (int y = 0; y < d.Height; ++y)
+      for (int x = 0; x < d.Width; ++x) {
+        const int index = image.RasterBits[y * d.Width + x];
+        if (index == control.TransparentColor) continue;
+        unsigned char* p = &canvas[3 * (std::size_t(y + d.Top) * gif->SWidth + x + d.Left)];
+        p[0] = map->Colors[index].Red, p[1] = map->Colors[index].Green;
+        p[2] = map->Colors[index].Blue;
+      }
+    frames.push_back(canvas);
+  }
+  DGifCloseFile(gif, &error);
+  return frames;
+}
+
+std::vector<unsigned char> png_pixels(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  REQUIRE(in);
+  std::vector<unsigned char> rgb(std::size_t(in->spec().width) * in->spec().height * 3);
+  REQUIRE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, rgb.data()));
+  return rgb;
+}
+
 }  // namespace
+
+TEST_CASE("animate: every GIF frame decodes to its PNG frame, up to the palette",
+          "[cli][animate][gif]") {
+  // Large and colourful enough that LZW tables fill and reset within a frame, with a
+  // still stretch at the end (frames that change nothing).
+  TempDir dir;
+  const std::string scene = dir.write(
+      "scene.yaml",
+      "animation: {duration: 1.5, fps: 12}\n"
+      "output: {width: 200, height: 120, samples: 2}\n"
+      "background: {top: [0.9, 0.5, 0.2], bottom: [0.1, 0.2, 0.8]}\n"
+      "camera: {position: [0, 1, 6]}\n"
+      "materials: {m: {color: [1, 1, 1], color2: [0.9, 0.1, 0.3], pattern: checker, scale: 3}}\n"
+      "nodes:\n"
+      "  - {name: s, shape: sphere, material: m, animate: {keys: [{time: 0, rotate: {euler: [0, "
+      "0, 0]}}, {time: 1, rotate: {euler: [40, 90, 0]}}]}}\n");
+  REQUIRE(
+      quatray_cli(
+          "animate " + scene + " -o " + dir.file("f/f_##.png") + " --gif " + dir.file("a.gif"), dir)
+          .status == 0);
+  int centiseconds = 0;
+  const auto frames = gif_frames(dir.file("a.gif"), &centiseconds);
+  REQUIRE(frames.size() == 18);
+  CHECK(centiseconds == 150);  // 8 or 9 cs a frame, adding up to 18 / 12 s
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "f/f_%02zu.png", f);
+    const auto png = png_pixels(dir.file(name));
+    REQUIRE(png.size() == frames[f].size());
+    double total = 0;
+    int worst = 0;
+    for (std::size_t i = 0; i < png.size(); ++i) {
+      const int d = std::abs(int(png[i]) - int(frames[f][i]));
+      total += d, worst = std::max(worst, d);
+    }
+    INFO("frame " << f << ": worst " << worst);
+    CHECK(total / png.size() < 2.0);  // palette rounding only, in 8-bit steps
+    CHECK(worst < 64);
+  }
+}
 
 TEST_CASE("animate: frames 0 .. round(d·fps) − 1 at t = i / fps, and nothing else in the folder",
           "[cli][animate]") {
