@@ -29,6 +29,8 @@ pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
 find_package(OpenImageIO REQUIRED)
 find_package(GIF REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(assimp REQUIRED)
 # Debian's OpenImageIO config lists /usr/include/opencv4 even when OpenCV is not
 # installed, which makes generation fail: drop entries that do not exist.
 foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)

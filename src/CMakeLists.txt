@@ -7,13 +7,16 @@ target_link_libraries(quatray_math PUBLIC glm::glm)
 add_library(quatray_scene STATIC
   scene/diagnostics.cpp scene/yaml_events.cpp scene/value_reader.cpp
   scene/load_settings.cpp scene/load_library.cpp scene/load_nodes.cpp scene/load_motion.cpp scene/load_many.cpp scene/load_labels.cpp
+  scene/gltf_document.cpp scene/load_import.cpp scene/model_scene.cpp
   scene/loader.cpp
   scene/scatter.cpp scene/instances_csv.cpp
   scene/pose.cpp)
-target_link_libraries(quatray_scene PUBLIC quatray_math PRIVATE PkgConfig::YAML)
+target_link_libraries(quatray_scene PUBLIC quatray_math TinyGLTF::TinyGLTF PRIVATE PkgConfig::YAML)
 
-add_library(quatray_geometry STATIC geometry/tessellate.cpp geometry/mesh_file.cpp)
-target_link_libraries(quatray_geometry PUBLIC quatray_scene PRIVATE tinyobjloader::tinyobjloader)
+add_library(quatray_geometry STATIC geometry/tessellate.cpp geometry/mesh_file.cpp
+  geometry/gltf_mesh.cpp geometry/assimp_mesh.cpp)
+target_link_libraries(quatray_geometry PUBLIC quatray_scene PRIVATE tinyobjloader::tinyobjloader
+  assimp::assimp)
 
 add_library(quatray_accel STATIC accel/device.cpp accel/prototypes.cpp accel/instances.cpp accel/motion.cpp)
 target_link_libraries(quatray_accel PUBLIC quatray_geometry embree)

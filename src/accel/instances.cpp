@@ -17,6 +17,12 @@ Prototype build_prototype(const Device& device, const Scene& scene, int shape_in
   try {
     return Prototype(device, build_shape(shape));
   } catch (const GeometryError& e) {
+    if (scene.quick_look) {  // no scene file of the user's to point into
+      std::string message = e.what();
+      const std::string file = shape.file + ": ";
+      if (message.rfind(file, 0) == 0) message.insert(file.size(), "error: ");
+      throw SceneError{{message}};
+    }
     const SourceLoc at = shape.file_loc.line ? shape.file_loc : shape.loc;
     throw SceneError{{scene.source_path + ":" + std::to_string(at.line) + ":" +
                       std::to_string(at.column) + ": error: " + e.what() + " (shape \"" +

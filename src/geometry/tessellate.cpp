@@ -2,6 +2,8 @@
 // (the chord error of the default torus is under 1e-3 of its major radius).
 #include <cmath>
 
+#include <filesystem>
+
 #include "geometry/shape_geometry.hpp"
 
 namespace quatray {
@@ -165,6 +167,24 @@ ShapeGeometry single(TriangleMesh mesh) {
 
 }  // namespace
 
+namespace {
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+ShapeGeometry mesh_from_file(const ShapeDesc& s) {
+  const std::string ext = lowercase_extension(s.file);
+  if (ext == ".gltf" || ext == ".glb") return load_gltf(s.file, s.gltf_mesh);
+  ShapeGeometry g;
+  g.parts.emplace_back();
+  g.parts.back().mesh =
+      ext == ".ply" || ext == ".stl" ? load_with_assimp(s.file) : load_obj(s.file);
+  return g;
+}
+}  // namespace
+
 ShapeGeometry build_shape(const ShapeDesc& s) {
   const int around = s.segments[0] > 0 ? s.segments[0] : kDefaultAround;
   switch (s.type) {
@@ -195,7 +215,7 @@ ShapeGeometry build_shape(const ShapeDesc& s) {
       return axes(or_default(s.length, 1.0), or_default(s.radius, 0.04),
                   s.segments[0] > 0 ? s.segments[0] : kDefaultArrowAround);
     case ShapeType::Mesh:
-      return single(load_obj(s.file));
+      return mesh_from_file(s);
   }
   throw GeometryError("unknown shape type");
 }

@@ -154,4 +154,48 @@ Vec3 sample_vector(const std::vector<VectorKey>& keys, double t, Ease ease) {
   return glm::mix(keys[span.index].value, keys[span.index + 1].value, span.u);
 }
 
+namespace {
+
+/// The raw sample of a track at t: glTF's clamping, STEP, LINEAR (component-wise, or
+/// slerp for rotations) and CUBICSPLINE (Hermite).
+glm::dvec4 sample_track(const SampledTrack& k, double t, bool rotation) {
+  const std::size_t n = k.times.size();
+  if (n == 0) return glm::dvec4(0.0);
+  if (n == 1 || t <= k.times.front()) return k.values.front();
+  if (t >= k.times.back()) return k.values.back();
+  const std::size_t i =
+      std::size_t(std::upper_bound(k.times.begin(), k.times.end(), t) - k.times.begin()) - 1;
+  const double dt = k.times[i + 1] - k.times[i];
+  const double u = (t - k.times[i]) / dt;
+  const glm::dvec4 &a = k.values[i], &b = k.values[i + 1];
+  switch (k.mode) {
+    case SampledTrack::Mode::Step:
+      return a;
+    case SampledTrack::Mode::Linear: {
+      if (!rotation) return glm::mix(a, b, u);
+      const Quat q = slerp_shorter(quat_wxyz(a.w, a.x, a.y, a.z), quat_wxyz(b.w, b.x, b.y, b.z), u);
+      return {q.x, q.y, q.z, q.w};
+    }
+    case SampledTrack::Mode::CubicSpline: {
+      const double u2 = u * u, u3 = u2 * u;
+      return (2 * u3 - 3 * u2 + 1) * a + (u3 - 2 * u2 + u) * dt * k.out_tangents[i] +
+             (-2 * u3 + 3 * u2) * b + (u3 - u2) * dt * k.in_tangents[i + 1];
+    }
+  }
+  return a;
+}
+
+}  // namespace
+
+glm::dvec3 sample_track_vector(const SampledTrack& track, double t) {
+  return glm::dvec3(sample_track(track, t, false));
+}
+
+Quat sample_track_rotation(const SampledTrack& track, double t) {
+  const glm::dvec4 v = sample_track(track, t, true);
+  const Quat q = quat_wxyz(v.w, v.x, v.y, v.z);
+  const double length = glm::length(q);
+  return length > 0 ? q / length : Quat(1, 0, 0, 0);
+}
+
 }  // namespace quatray

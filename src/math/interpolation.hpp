@@ -53,6 +53,21 @@ Quat exp_pure(const Vec3& v);
 Vec3 euler_xyz_from_quat(const Quat& q);
 
 /// The rotation at time t. Keys must be non-empty with strictly increasing times.
+/// One property animated by a glTF sampler, with glTF 2.0's semantics: before the
+/// first key the first value holds, after the last the last; STEP holds each key;
+/// LINEAR lerps vectors and slerps rotations (shorter arc); CUBICSPLINE is the cubic
+/// Hermite spline through the values, with each key's in- and out-tangents scaled by
+/// the length of the key interval, and rotations normalised afterwards.
+struct SampledTrack {
+  enum class Mode { Step, Linear, CubicSpline } mode = Mode::Linear;
+  std::vector<double> times;            ///< seconds, increasing
+  std::vector<glm::dvec4> values;       ///< xyz (w unused), or a quaternion as (x, y, z, w)
+  std::vector<glm::dvec4> in_tangents;  ///< CubicSpline only, like values
+  std::vector<glm::dvec4> out_tangents;
+};
+glm::dvec3 sample_track_vector(const SampledTrack& track, double t);
+Quat sample_track_rotation(const SampledTrack& track, double t);
+
 /// With shorter_arc false, slerp, nlerp and squad follow the keys' quaternions as
 /// written: from q towards −q' (the same orientation as q') they turn the long way.
 RotationSample sample_rotation(const std::vector<RotationKey>& keys, double t, Interpolation method,

@@ -19,6 +19,12 @@ void Diagnostics::error_in(SourceLoc scene_loc, std::string file, SourceLoc loc,
   errors_.push_back({scene_loc, std::move(message), {}, {}, std::move(file), loc});
 }
 
+void Diagnostics::error_in_file(SourceLoc scene_loc, std::string file, std::string message,
+                                std::string note) {
+  errors_.push_back(
+      {scene_loc, std::move(message), scene_loc, std::move(note), std::move(file), SourceLoc{}});
+}
+
 void Diagnostics::relabel(std::size_t from, const std::string& token, const std::string& label) {
   for (std::size_t i = from; i < errors_.size(); ++i) {
     for (std::string* text : {&errors_[i].message, &errors_[i].note}) {
@@ -31,6 +37,7 @@ void Diagnostics::relabel(std::size_t from, const std::string& token, const std:
 namespace {
 std::string located(const std::string& file, SourceLoc loc, const char* kind,
                     const std::string& text) {
+  if (loc.line == 0) return file + ": " + kind + ": " + text;  // a file without lines to name
   return file + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.column) + ": " + kind +
          ": " + text;
 }

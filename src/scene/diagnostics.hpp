@@ -28,6 +28,9 @@ class Diagnostics {
   /// An error in another file the scene reads (e.g. an instances CSV), sorted as if
   /// at `scene_loc`.
   void error_in(SourceLoc scene_loc, std::string file, SourceLoc loc, std::string message);
+  /// An error in a file without line numbers here (a glTF file): "FILE: error: ...",
+  /// then a note at `scene_loc` saying where the scene reads it.
+  void error_in_file(SourceLoc scene_loc, std::string file, std::string message, std::string note);
 
   /// Replaces token by label in every message added since index `from` (messages about
   /// a node are written before the node's name is known).

@@ -264,10 +264,13 @@ void read_node_key(Context& cx, int index, const std::string& path, const std::s
       cx.scene.instance_sets.push_back(std::move(*set));
       cx.scene.nodes[index].instance_set = static_cast<int>(cx.scene.instance_sets.size() - 1);
     }
+  } else if (key == "import" || key == "animation") {
+    const SourceLoc at = cx.in.loc();
+    if (auto v = cx.in.string(what)) (key == "import" ? draft.import : draft.animation) = {*v, at};
   } else {
     cx.in.unknown_key(key, key_loc, where,
                       {"name", "shape", "material", "translate", "rotate", "scale", "animate",
-                       "children", "scatter", "instances"});
+                       "children", "scatter", "instances", "import", "animation"});
   }
 }
 
@@ -284,6 +287,14 @@ void read_node(Context& cx, int parent, const std::string& path) {
     read_node_key(cx, index, path, key, loc);
   });
   cx.diag.relabel(first_message, kNodeToken, in_quotes(cx.scene.nodes[index].name));
+  const NodeDraft draft = cx.node_drafts[index];  // a copy: importing adds drafts
+  if (!draft.import.name.empty())
+    expand_import(cx, index, draft.import, draft.animation);
+  else if (!draft.animation.name.empty())
+    cx.diag.error(draft.animation.loc, in_quotes("animation") + " in node " +
+                                           in_quotes(cx.scene.nodes[index].name) +
+                                           " chooses among the animations of an " +
+                                           in_quotes("import") + ", and the node has none");
 }
 
 }  // namespace

@@ -8,7 +8,9 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "scene/gltf_document.hpp"
 #include "scene/loader_context.hpp"
+#include "scene/model_scene.hpp"
 
 namespace quatray {
 
@@ -180,6 +182,13 @@ Scene load_scene_text(std::string text, const std::string& path) {
 }
 
 Scene load_scene(const std::string& path) {
+  if (gltf::is_gltf_path(path)) {
+    try {
+      return load_model_file(path);
+    } catch (const gltf::GltfError& e) {
+      throw SceneError{{e.what()}};
+    }
+  }
   std::ifstream file(path, std::ios::binary);
   std::error_code ec;
   if (!file || std::filesystem::is_directory(path, ec))

@@ -9,6 +9,7 @@ namespace quatray {
 
 /// Reads and checks a scene file. Throws SceneError (every message, in file order,
 /// as FILE:LINE:COL: error: ...) when the file cannot be read or has any problem.
+/// A glTF file (.gltf, .glb) instead of a scene gives a quick-look scene around it.
 Scene load_scene(const std::string& path);
 
 /// The same for text already in memory; `path` names it in messages and anchors

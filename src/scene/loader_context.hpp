@@ -20,6 +20,8 @@ struct NodeDraft {
   SourceLoc name_loc;
   bool named = false;
   SourceLoc many_loc;  ///< where scatter or instances was given
+  NameRef import;      ///< a glTF file whose nodes become children
+  NameRef animation;   ///< which of its animations (empty name: all)
 };
 
 struct Context {
@@ -57,6 +59,10 @@ std::optional<InstanceSet> read_instances(Context& cx, const std::string& where)
 
 /// A number as a message shows it (%g).
 std::string cx_number(double value);
+/// Expands a node's `import` (load_import.cpp): the glTF file's nodes, meshes and
+/// animations become the node's children, prototypes and motions.
+void expand_import(Context& cx, int owner, const NameRef& file, const NameRef& animation);
+
 /// A node's "animate" mapping; returns an index into scene.motions.
 std::optional<int> read_motion(Context& cx, const std::string& where);
 

@@ -25,6 +25,13 @@ PosedNode local_pose(const Scene& scene, const Node& node, double time) {
   if (!m.translation_keys.empty())
     p.local_translation = sample_vector(m.translation_keys, time, m.ease);
   if (!m.scale_keys.empty()) p.local_scale = sample_vector(m.scale_keys, time, m.ease);
+  if (m.sampled_rotation) {
+    p.local_rotation = sample_track_rotation(*m.sampled_rotation, time);
+    p.local_matrix = rotation_matrix(p.local_rotation);
+  }
+  if (m.sampled_translation)
+    p.local_translation = sample_track_vector(*m.sampled_translation, time);
+  if (m.sampled_scale) p.local_scale = sample_track_vector(*m.sampled_scale, time);
   return p;
 }
 

@@ -94,6 +94,7 @@ struct ShapeDesc {
   double length = 0.0;  ///< arrow, axes
   std::array<int, 2> segments{0, 0};  ///< tessellation [around, across]; 0 = default
   std::string file;                   ///< mesh: path resolved against the scene file's folder
+  int gltf_mesh = -1;  ///< a glTF file's meshes[gltf_mesh] (-1: all its meshes, in rest pose)
   SourceLoc loc;
   SourceLoc file_loc;  ///< where the mesh file was named
 };
@@ -115,6 +116,9 @@ struct NodeMotion {
   Interpolation interpolation = Interpolation::Slerp;
   Ease ease = Ease::Linear;
   bool shorter_arc = true;  ///< extension: false interpolates the keys' quaternions as written
+  /// From an imported glTF animation: each channel with its own sampler (and glTF's
+  /// semantics), replacing the node's static value.
+  std::optional<SampledTrack> sampled_translation, sampled_rotation, sampled_scale;
 };
 
 /// Many copies of one node's shape (from `scatter` or `instances`), kept compact so a
@@ -175,6 +179,7 @@ struct Scene {
   std::string source_path;               ///< the scene file as named on the command line
   std::vector<std::string> input_files;  ///< every file the scene reads (itself, meshes, CSVs)
   std::string name;                      ///< file name without folder and extension
+  bool quick_look = false;  ///< made up around a model file: its own lines are not the user's
   int format = 1;
   OutputSettings output;
   Background background;

@@ -1,0 +1,56 @@
+// PLY and STL meshes through Open Asset Import Library (Debian's libassimp-dev): a
+// well-kept reader of both formats (ASCII and binary PLY of any endianness, ASCII
+// and binary STL) that we need not write ourselves. OBJ stays with tinyobjloader and
+// glTF with tinygltf, whose data quatray reads directly.
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <cmath>
+
+#include "geometry/shape_geometry.hpp"
+
+namespace quatray {
+
+TriangleMesh load_with_assimp(const std::string& path) {
+  Assimp::Importer importer;
+  // Triangulate polygons; ValidateDataStructure rejects faces that index past the
+  // vertices (an invalid file), so nothing below reads out of bounds.
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_ValidateDataStructure);
+  if (!scene || !scene->mRootNode)
+    throw GeometryError("cannot read mesh " + path + ": " + importer.GetErrorString());
+  TriangleMesh mesh;
+  bool all_normals = true;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) all_normals &= scene->mMeshes[m]->HasNormals();
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* part = scene->mMeshes[m];
+    const auto base = static_cast<uint32_t>(mesh.positions.size());
+    for (unsigned v = 0; v < part->mNumVertices; ++v) {
+      const aiVector3D& p = part->mVertices[v];
+      mesh.positions.emplace_back(p.x, p.y, p.z);
+      if (all_normals) {
+        const aiVector3D& n = part->mNormals[v];
+        const glm::vec3 normal(n.x, n.y, n.z);
+        const float length = glm::length(normal);
+        mesh.normals.push_back(length > 0 && std::isfinite(length) ? normal / length
+                                                                   : glm::vec3(0, 1, 0));
+      }
+    }
+    for (unsigned f = 0; f < part->mNumFaces; ++f) {
+      const aiFace& face = part->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines have no surface
+      for (unsigned k = 0; k < 3; ++k)
+        if (face.mIndices[k] >= part->mNumVertices)
+          throw GeometryError("cannot read mesh " + path + ": a face refers to vertex " +
+                              std::to_string(face.mIndices[k]) + " of " +
+                              std::to_string(part->mNumVertices));
+      mesh.triangles.emplace_back(base + face.mIndices[0], base + face.mIndices[1],
+                                  base + face.mIndices[2]);
+    }
+  }
+  if (mesh.triangles.empty()) throw GeometryError("mesh " + path + " has no triangles");
+  return mesh;
+}
+
+}  // namespace quatray

@@ -1,0 +1,119 @@
+// Triangles of glTF meshes, through the checked accessors of scene/gltf_document.
+#include <tiny_gltf.h>
+
+#include <functional>
+
+#include "geometry/shape_geometry.hpp"
+#include "math/transform.hpp"
+#include "scene/gltf_document.hpp"
+
+namespace quatray {
+
+namespace {
+
+/// The triangles of one primitive (TRIANGLES, TRIANGLE_STRIP or TRIANGLE_FAN); other
+/// modes (points, lines) have no surface to trace and give nothing.
+std::vector<glm::uvec3> triangles_of(const tinygltf::Primitive& p, std::vector<uint32_t> idx) {
+  std::vector<glm::uvec3> out;
+  const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
+  if (mode == TINYGLTF_MODE_TRIANGLES) {
+    for (std::size_t i = 0; i + 2 < idx.size(); i += 3)
+      out.emplace_back(idx[i], idx[i + 1], idx[i + 2]);
+  } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+    for (std::size_t i = 0; i + 2 < idx.size(); ++i)
+      out.push_back(i % 2 ? glm::uvec3(idx[i + 1], idx[i], idx[i + 2])
+                          : glm::uvec3(idx[i], idx[i + 1], idx[i + 2]));
+  } else if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
+    for (std::size_t i = 1; i + 1 < idx.size(); ++i) out.emplace_back(idx[0], idx[i], idx[i + 1]);
+  }
+  return out;
+}
+
+ShapePart primitive_part(const gltf::Document& doc, int mesh, std::size_t prim,
+                         const Mat4& transform) {
+  const tinygltf::Model& m = doc.model();
+  const tinygltf::Primitive& p = m.meshes[mesh].primitives[prim];
+  const std::string where =
+      "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(prim) + "]";
+  const auto position = p.attributes.find("POSITION");
+  if (position == p.attributes.end()) doc.fail(where + " has no POSITION attribute");
+  const std::vector<float> xyz = doc.floats(position->second, 3, where + " POSITION");
+  const std::size_t vertices = xyz.size() / 3;
+  std::vector<uint32_t> idx;
+  if (p.indices >= 0) {
+    idx = doc.indices(p.indices, where + " indices");
+    for (uint32_t i : idx)
+      if (i >= vertices)
+        doc.fail(where + " indices: index " + std::to_string(i) + " is out of range (the " +
+                 "primitive has " + std::to_string(vertices) + " vertices)");
+  } else {
+    for (uint32_t i = 0; i < vertices; ++i) idx.push_back(i);
+  }
+  ShapePart part;
+  part.mesh.triangles = triangles_of(p, idx);
+  const Mat3 normal_matrix = glm::transpose(glm::inverse(Mat3(transform)));
+  for (std::size_t v = 0; v < vertices; ++v)
+    part.mesh.positions.emplace_back(
+        transform_point(transform, Vec3(xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2])));
+  const auto normal = p.attributes.find("NORMAL");
+  if (normal != p.attributes.end()) {
+    const std::vector<float> n = doc.floats(normal->second, 3, where + " NORMAL");
+    if (n.size() != xyz.size())
+      doc.fail(where + " has " + std::to_string(n.size() / 3) + " normals for " +
+               std::to_string(vertices) + " positions");
+    for (std::size_t v = 0; v < vertices; ++v) {
+      const glm::vec3 world(normal_matrix * Vec3(n[3 * v], n[3 * v + 1], n[3 * v + 2]));
+      const float length = glm::length(world);
+      part.mesh.normals.push_back(length > 0 ? world / length : glm::vec3(0, 1, 0));
+    }
+  }
+  if (p.material >= 0) {
+    if (std::size_t(p.material) >= m.materials.size())
+      doc.fail(where + " refers to materials[" + std::to_string(p.material) +
+               "], but the file has " + std::to_string(m.materials.size()) + " materials");
+    const std::vector<double>& c = m.materials[p.material].pbrMetallicRoughness.baseColorFactor;
+    if (c.size() >= 3) part.fixed_color = Color(c[0], c[1], c[2]);  // linear, as ours
+  }
+  return part;
+}
+
+void add_mesh(const gltf::Document& doc, int mesh, const Mat4& transform, ShapeGeometry& out) {
+  if (mesh < 0 || std::size_t(mesh) >= doc.model().meshes.size())
+    doc.fail("meshes[" + std::to_string(mesh) + "] does not exist (the file has " +
+             std::to_string(doc.model().meshes.size()) + " meshes)");
+  for (std::size_t p = 0; p < doc.model().meshes[mesh].primitives.size(); ++p) {
+    ShapePart part = primitive_part(doc, mesh, p, transform);
+    if (!part.mesh.triangles.empty()) out.parts.push_back(std::move(part));
+  }
+}
+
+}  // namespace
+
+ShapeGeometry load_gltf(const std::string& path, int mesh) {
+  try {
+    const gltf::Document doc(path);
+    ShapeGeometry geometry;
+    if (mesh >= 0) {
+      add_mesh(doc, mesh, Mat4(1.0), geometry);
+    } else {
+      // The whole file as one shape: every mesh of its scene where its node puts it.
+      const tinygltf::Model& m = doc.model();
+      std::function<void(int, const Mat4&, int)> walk = [&](int n, const Mat4& parent, int depth) {
+        if (n < 0 || std::size_t(n) >= m.nodes.size() || depth > 64)
+          doc.fail("nodes[" + std::to_string(n) + "] does not exist or nests too deep");
+        Trs trs;
+        doc.node_trs(n, trs.translation, trs.rotation, trs.scale);
+        const Mat4 world = parent * matrix_from_trs(trs);
+        if (m.nodes[n].mesh >= 0) add_mesh(doc, m.nodes[n].mesh, world, geometry);
+        for (int child : m.nodes[n].children) walk(child, world, depth + 1);
+      };
+      for (int root : doc.root_nodes()) walk(root, Mat4(1.0), 0);
+    }
+    if (geometry.parts.empty()) doc.fail("has no triangles to draw");
+    return geometry;
+  } catch (const gltf::GltfError& e) {
+    throw GeometryError(e.file + ": " + e.problem);
+  }
+}
+
+}  // namespace quatray

@@ -1,0 +1,66 @@
+#pragma once
+// Reading glTF 2.0 files (.gltf with external or embedded buffers, and .glb) through
+// tinygltf (Debian's libtinygltf-dev), and reading their accessors with every index,
+// offset and size checked, so that a bad file gives a message naming the element
+// ("accessors[3]: ...") instead of reading out of bounds.
+//
+// Used by the scene loader (import: nodes, animations, materials) and by the
+// geometry stage (mesh triangles).
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace tinygltf {
+class Model;
+}
+
+namespace quatray::gltf {
+
+/// A problem with a glTF file; what() is "FILE: error: PROBLEM".
+struct GltfError : std::runtime_error {
+  GltfError(std::string file_, std::string problem_)
+      : std::runtime_error(file_ + ": error: " + problem_),
+        file(std::move(file_)),
+        problem(std::move(problem_)) {}
+  std::string file, problem;
+};
+
+/// True for the extensions this module reads: .gltf and .glb (any case).
+bool is_gltf_path(const std::string& path);
+
+class Document {
+ public:
+  /// Parses the file and its buffers (images are not loaded). Throws GltfError.
+  explicit Document(std::string path);
+  ~Document();
+  Document(Document&&) noexcept;
+
+  const tinygltf::Model& model() const { return *model_; }
+  const std::string& path() const { return path_; }
+
+  /// An error about this file: "FILE: error: WHAT".
+  [[noreturn]] void fail(const std::string& what) const;
+
+  /// The values of a float accessor of `components` (1, 2, 3, 4 or 16) per element,
+  /// `what` naming its use in messages.
+  std::vector<float> floats(int accessor, int components, const std::string& what) const;
+  /// The values of an index accessor (unsigned byte, short or int scalars).
+  std::vector<uint32_t> indices(int accessor, const std::string& what) const;
+
+  /// The nodes of the scene the file shows (its default, else its first; a file without
+  /// scenes shows every node no other node has as a child), roots first.
+  std::vector<int> root_nodes() const;
+  /// A node's local transform as translation, rotation (w, x, y, z) and scale; a
+  /// matrix node is split into the three.
+  void node_trs(int node, glm::dvec3& translation, glm::dquat& rotation, glm::dvec3& scale) const;
+
+ private:
+  std::string path_;
+  std::unique_ptr<tinygltf::Model> model_;
+};
+
+}  // namespace quatray::gltf

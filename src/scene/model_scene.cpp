@@ -1,0 +1,134 @@
+// A quick look at a glTF model given instead of a scene (`quatray render model.glb`):
+// a scene that imports it, with a camera framing its bounds at rest, a light, a
+// floor under it, and its animations' length as the animation's duration.
+#include "scene/model_scene.hpp"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <limits>
+
+#include "math/transform.hpp"
+#include "scene/diagnostics.hpp"
+#include "scene/gltf_document.hpp"
+#include "scene/loader.hpp"
+
+namespace quatray {
+
+namespace {
+
+struct Bounds {
+  Vec3 low{std::numeric_limits<double>::infinity()};
+  Vec3 high{-std::numeric_limits<double>::infinity()};
+  void add(const Vec3& p) { low = glm::min(low, p), high = glm::max(high, p); }
+  bool empty() const { return !(low.x <= high.x); }
+};
+
+/// The rest-pose bounds of every mesh in the file's scene, from the POSITION
+/// accessors' min and max (which glTF requires) carried through the node transforms.
+Bounds rest_bounds(const gltf::Document& doc) {
+  const tinygltf::Model& m = doc.model();
+  Bounds b;
+  std::function<void(int, const Mat4&, int)> walk = [&](int n, const Mat4& parent, int depth) {
+    if (n < 0 || std::size_t(n) >= m.nodes.size() || depth > 64) return;
+    Trs trs;
+    doc.node_trs(n, trs.translation, trs.rotation, trs.scale);
+    const Mat4 world = parent * matrix_from_trs(trs);
+    const int mesh = m.nodes[n].mesh;
+    if (mesh >= 0 && std::size_t(mesh) < m.meshes.size())
+      for (const auto& p : m.meshes[mesh].primitives) {
+        const auto pos = p.attributes.find("POSITION");
+        if (pos == p.attributes.end() || pos->second < 0 ||
+            std::size_t(pos->second) >= m.accessors.size())
+          continue;
+        const auto& a = m.accessors[pos->second];
+        if (a.minValues.size() != 3 || a.maxValues.size() != 3) continue;
+        for (int corner = 0; corner < 8; ++corner)
+          b.add(transform_point(world, Vec3(corner & 1 ? a.maxValues[0] : a.minValues[0],
+                                            corner & 2 ? a.maxValues[1] : a.minValues[1],
+                                            corner & 4 ? a.maxValues[2] : a.minValues[2])));
+      }
+    for (int child : m.nodes[n].children) walk(child, world, depth + 1);
+  };
+  for (int root : doc.root_nodes()) walk(root, Mat4(1.0), 0);
+  return b;
+}
+
+/// The last key time of any animation: how long the quick look animates.
+double animation_length(const gltf::Document& doc) {
+  double end = 0;
+  for (const auto& animation : doc.model().animations)
+    for (const auto& sampler : animation.samplers) {
+      const auto& accessors = doc.model().accessors;
+      if (sampler.input >= 0 && std::size_t(sampler.input) < accessors.size() &&
+          accessors[sampler.input].maxValues.size() == 1)
+        end = std::max(end, accessors[sampler.input].maxValues[0]);
+    }
+  return end;
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string vec(const Vec3& v) {
+  char text[128];
+  std::snprintf(text, sizeof text, "[%.9g, %.9g, %.9g]", v.x, v.y, v.z);
+  return text;
+}
+
+}  // namespace
+
+Scene load_model_file(const std::string& path) {
+  const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
+  const gltf::Document doc(absolute);  // throws GltfError: reported by the caller
+  Bounds b = rest_bounds(doc);
+  if (b.empty()) b.add(Vec3(-1)), b.add(Vec3(1));
+  const Vec3 centre = 0.5 * (b.low + b.high);
+  const double radius = std::max(1e-6, 0.5 * glm::length(b.high - b.low));
+  const double fov = 35;
+  // glTF faces +Z with +Y up: look from the front, a little right and above.
+  const Vec3 direction = glm::normalize(Vec3(0.55, 0.45, 1.0));
+  const Vec3 eye = centre + direction * (radius / std::sin(glm::radians(fov / 2)));
+  const double length = animation_length(doc);
+  std::string text;
+  text += "output: {width: 960, height: 540, samples: 16}\n";
+  text += "camera: {position: " + vec(eye) + ", look_at: " + vec(centre) + ", fov: 35}\n";
+  text += "background: {top: [0.55, 0.65, 0.8], bottom: [0.93, 0.94, 0.96]}\n";
+  text += "ambient: 0.15\n";
+  text += "lights:\n  - {type: directional, direction: [-0.5, -1.5, -1], intensity: 0.85}\n";
+  text += "  - {type: directional, direction: [0.8, -0.4, 0.6], intensity: 0.3, shadows: false}\n";
+  if (length > 0) text += "animation: {duration: " + std::to_string(length) + ", fps: 30}\n";
+  text +=
+      "materials:\n  floor: {color: [0.8, 0.8, 0.82], color2: [0.7, 0.71, 0.74], pattern: "
+      "checker, scale: 1}\n";
+  text += "nodes:\n";
+  text += "  - {name: floor, shape: plane, material: floor, translate: " +
+          vec(Vec3(centre.x, b.low.y, centre.z)) + ", scale: " + std::to_string(radius) + "}\n";
+  text += "  - {name: " + quoted(std::filesystem::path(path).stem().string()) +
+          ", import: " + quoted(absolute) + "}\n";
+  try {
+    Scene scene = load_scene_text(text, path);
+    scene.name = std::filesystem::path(path).stem().string();
+    scene.quick_look = true;
+    return scene;
+  } catch (const SceneError& e) {
+    // The messages point into the made-up scene; keep only those about the file.
+    SceneError about_the_file;
+    for (const auto& line : e.messages)
+      if (line.find(": note: imported by") == std::string::npos)
+        about_the_file.messages.push_back(line);
+    throw about_the_file;
+  }
+}
+
+}  // namespace quatray
