@@ -62,6 +62,8 @@ class InstancedScene {
   const Prototype& prototype(int index) const { return prototypes_[index]; }
   std::size_t instance_count() const { return instances_.size(); }
   std::size_t moving_count() const { return moving_.size(); }
+  /// Prototypes built: one per shape that some node uses, however many nodes use it.
+  std::size_t prototype_count() const { return prototypes_.size(); }
   double prototype_seconds() const { return prototype_seconds_; }
   double top_level_seconds() const { return top_level_seconds_; }
   /// The transform of a stepped instance at a ray's time in [0, 1], as Embree

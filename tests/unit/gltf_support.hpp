@@ -1,0 +1,81 @@
+#pragma once
+// Writing small glTF files by hand for tests: binary data goes to a .bin file beside
+// the .gltf, each array of numbers becoming a buffer view and an accessor, so that a
+// test states nodes, meshes and animations as glTF JSON and knows every value.
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace quatray::test {
+
+class GltfBuilder {
+ public:
+  /// An accessor of floats ("SCALAR", "VEC3", "VEC4"); returns its index. min/max are
+  /// written for VEC3 (glTF requires them for POSITION).
+  int floats(const std::vector<float>& values, const std::string& type) {
+    const int components = type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : 4;
+    std::string bounds;
+    if (type == "VEC3" || type == "SCALAR") {
+      std::vector<float> low(components, 1e30f), high(components, -1e30f);
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        low[i % components] = std::min(low[i % components], values[i]);
+        high[i % components] = std::max(high[i % components], values[i]);
+      }
+      bounds = ", \"min\": " + list(low) + ", \"max\": " + list(high);
+    }
+    return add(values.data(), values.size() * 4, 5126, values.size() / components, type, bounds);
+  }
+  int indices(const std::vector<uint16_t>& values) {
+    return add(values.data(), values.size() * 2, 5123, values.size(), "SCALAR", "");
+  }
+
+  /// Writes NAME.gltf and NAME.bin into folder; `body` holds the JSON members after
+  /// "asset" (nodes, meshes, ...), without the buffers, views and accessors.
+  std::string write(const std::string& folder, const std::string& name, const std::string& body,
+                    std::size_t truncate_bin_to = std::string::npos) const {
+    std::ofstream(folder + "/" + name + ".bin", std::ios::binary)
+        .write(bin_.data(), std::streamsize(std::min(truncate_bin_to, bin_.size())));
+    std::ostringstream json;
+    json << "{\"asset\": {\"version\": \"2.0\"}, " << body;
+    if (!bin_.empty())
+      json << ", \"buffers\": [{\"uri\": \"" << name << ".bin\", \"byteLength\": " << bin_.size()
+           << "}], \"bufferViews\": [" << join(views_) << "], \"accessors\": [" << join(accessors_)
+           << "]";
+    json << "}";
+    const std::string path = folder + "/" + name + ".gltf";
+    std::ofstream(path) << json.str();
+    return path;
+  }
+
+ private:
+  int add(const void* data, std::size_t bytes, int component, std::size_t count,
+          const std::string& type, const std::string& bounds) {
+    while (bin_.size() % 4) bin_.push_back(0);
+    const std::size_t offset = bin_.size();
+    bin_.resize(offset + bytes);
+    std::memcpy(bin_.data() + offset, data, bytes);
+    views_.push_back("{\"buffer\": 0, \"byteOffset\": " + std::to_string(offset) +
+                     ", \"byteLength\": " + std::to_string(bytes) + "}");
+    accessors_.push_back("{\"bufferView\": " + std::to_string(views_.size() - 1) +
+                         ", \"componentType\": " + std::to_string(component) + ", \"count\": " +
+                         std::to_string(count) + ", \"type\": \"" + type + "\"" + bounds + "}");
+    return int(accessors_.size() - 1);
+  }
+  static std::string list(const std::vector<float>& v) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+    return s + "]";
+  }
+  static std::string join(const std::vector<std::string>& parts) {
+    std::string s;
+    for (std::size_t i = 0; i < parts.size(); ++i) s += (i ? ", " : "") + parts[i];
+    return s;
+  }
+
+  std::vector<char> bin_;
+  std::vector<std::string> views_, accessors_;
+};
+
+}  // namespace quatray::test
