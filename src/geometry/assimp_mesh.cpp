@@ -7,6 +7,7 @@
 
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <filesystem>
 
 #include "geometry/shape_geometry.hpp"
 
@@ -21,7 +22,10 @@ TriangleMesh load_with_assimp(const std::string& path) {
   if (!scene || !scene->mRootNode)
     throw GeometryError("cannot read mesh " + path + ": " + importer.GetErrorString());
   TriangleMesh mesh;
-  bool all_normals = true;
+  // STL stores one normal per face (often zero, from careless exporters): the face's own
+  // geometric normal is as good and always right. PLY's vertex normals shade smoothly.
+  const std::string ext = std::filesystem::path(path).extension().string();
+  bool all_normals = ext != ".stl" && ext != ".STL";
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) all_normals &= scene->mMeshes[m]->HasNormals();
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* part = scene->mMeshes[m];
@@ -33,8 +37,8 @@ TriangleMesh load_with_assimp(const std::string& path) {
         const aiVector3D& n = part->mNormals[v];
         const glm::vec3 normal(n.x, n.y, n.z);
         const float length = glm::length(normal);
-        mesh.normals.push_back(length > 0 && std::isfinite(length) ? normal / length
-                                                                   : glm::vec3(0, 1, 0));
+        if (!(length > 0) || !std::isfinite(length)) all_normals = false;  // unusable: drop all
+        mesh.normals.push_back(normal / length);
       }
     }
     for (unsigned f = 0; f < part->mNumFaces; ++f) {
@@ -50,6 +54,7 @@ TriangleMesh load_with_assimp(const std::string& path) {
     }
   }
   if (mesh.triangles.empty()) throw GeometryError("mesh " + path + " has no triangles");
+  if (!all_normals) mesh.normals.clear();
   return mesh;
 }
 

@@ -64,7 +64,11 @@ ShapePart primitive_part(const gltf::Document& doc, int mesh, std::size_t prim,
     for (std::size_t v = 0; v < vertices; ++v) {
       const glm::vec3 world(normal_matrix * Vec3(n[3 * v], n[3 * v + 1], n[3 * v + 2]));
       const float length = glm::length(world);
-      part.mesh.normals.push_back(length > 0 ? world / length : glm::vec3(0, 1, 0));
+      if (!(length > 0)) {  // a zero normal: shade the primitive with its face normals
+        part.mesh.normals.clear();
+        break;
+      }
+      part.mesh.normals.push_back(world / length);
     }
   }
   if (p.material >= 0) {

@@ -167,3 +167,61 @@ TEST_CASE("A broken OBJ file is a located scene error", "[shapes][mesh][errors]"
     CHECK(e.messages[0].find("(shape \"bad\")") != std::string::npos);
   }
 }
+
+TEST_CASE("PLY (with normals: smooth) and STL meshes load like OBJ", "[shapes][mesh]") {
+  test::TempDir dir;
+  // The same unit square as above, as ASCII PLY with vertex normals and as binary STL.
+  dir.write("square.ply",
+            "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+            "property float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
+            "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+            "-0.5 -0.5 0 0 0 1\n0.5 -0.5 0 0 0 1\n0.5 0.5 0 0 0 1\n-0.5 0.5 0 0 0 1\n"
+            "4 0 1 2 3\n");
+  {
+    std::ofstream stl(dir.file("square.stl"), std::ios::binary);
+    const char header[80] = "binary STL written by quatray's tests";
+    stl.write(header, 80);
+    const uint32_t count = 2;
+    stl.write(reinterpret_cast<const char*>(&count), 4);
+    const float tris[2][12] = {{0, 0, 1, -0.5f, -0.5f, 0, 0.5f, -0.5f, 0, 0.5f, 0.5f, 0},
+                               {0, 0, 1, -0.5f, -0.5f, 0, 0.5f, 0.5f, 0, -0.5f, 0.5f, 0}};
+    for (const auto& t : tris) {
+      stl.write(reinterpret_cast<const char*>(t), sizeof t);
+      const uint16_t attributes = 0;
+      stl.write(reinterpret_cast<const char*>(&attributes), 2);
+    }
+  }
+  for (const char* file : {"square.ply", "square.stl"}) {
+    INFO(file);
+    ShapeDesc shape;
+    shape.type = ShapeType::Mesh;
+    shape.file = dir.file(file);
+    const ShapeGeometry g = build_shape(shape);
+    REQUIRE(g.parts.size() == 1);
+    CHECK(g.parts[0].mesh.triangles.size() == 2);  // the PLY quad, triangulated
+    glm::vec3 low(1e9f), high(-1e9f);
+    for (const auto& p : g.parts[0].mesh.positions) low = glm::min(low, p), high = glm::max(high, p);
+    CHECK(low == glm::vec3(-0.5f, -0.5f, 0));
+    CHECK(high == glm::vec3(0.5f, 0.5f, 0));
+    if (std::string(file) == "square.ply") {
+      REQUIRE(g.parts[0].mesh.normals.size() == 4);  // the file's normals, for smooth shading
+      CHECK(g.parts[0].mesh.normals[2] == glm::vec3(0, 0, 1));
+    } else {
+      CHECK(g.parts[0].mesh.normals.empty());  // STL's face normals: the geometric ones
+    }
+  }
+  // A face past the vertices is an error naming the file, never a read out of bounds.
+  dir.write("bad.ply",
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+            "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+            "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n");
+  ShapeDesc bad;
+  bad.type = ShapeType::Mesh;
+  bad.file = dir.file("bad.ply");
+  try {
+    build_shape(bad);
+    FAIL("a face past the vertices loaded");
+  } catch (const GeometryError& e) {
+    CHECK(std::string(e.what()).find("bad.ply") != std::string::npos);
+  }
+}
