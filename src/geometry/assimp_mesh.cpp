@@ -15,10 +15,10 @@ namespace quatray {
 
 TriangleMesh load_with_assimp(const std::string& path) {
   Assimp::Importer importer;
-  // Triangulate polygons; ValidateDataStructure rejects faces that index past the
-  // vertices (an invalid file), so nothing below reads out of bounds.
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_ValidateDataStructure);
+  // Triangulate polygons. No ValidateDataStructure: it rejects a whole file for one
+  // empty part (an STL with an empty solid); faces are checked against the vertices
+  // below instead, so nothing reads out of bounds.
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
   if (!scene || !scene->mRootNode)
     throw GeometryError("cannot read mesh " + path + ": " + importer.GetErrorString());
   TriangleMesh mesh;
