@@ -14,6 +14,13 @@ endif()
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 
 option(QUATRAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(QUATRAY_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(QUATRAY_FUZZ)
+  # Coverage for libFuzzer in every object of ours, plus the sanitizers.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(QUATRAY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -30,7 +37,6 @@ pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
 find_package(OpenImageIO REQUIRED)
 find_package(GIF REQUIRED)
 find_package(TinyGLTF REQUIRED)
-find_package(assimp REQUIRED)
 # Debian's OpenImageIO config lists /usr/include/opencv4 even when OpenCV is not
 # installed, which makes generation fail: drop entries that do not exist.
 foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
@@ -54,3 +60,6 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 add_subdirectory(bench)
+if(QUATRAY_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -6,7 +6,7 @@ packages=(
   libembree-dev libopenimageio-dev libglm-dev libtbb-dev libyaml-dev
   libtinyobjloader-dev libcli11-dev catch2
   libpango1.0-dev libcairo2-dev fonts-dejavu-core libgif-dev
-  libtinygltf-dev libassimp-dev
+  libtinygltf-dev
 )
 missing=()
 for p in "${packages[@]}"; do

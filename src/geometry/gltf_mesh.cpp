@@ -113,7 +113,8 @@ ShapeGeometry load_gltf(const std::string& path, int mesh) {
       };
       for (int root : doc.root_nodes()) walk(root, Mat4(1.0), 0);
     }
-    if (geometry.parts.empty()) doc.fail("the file has no triangles to draw (only points or lines)");
+    if (geometry.parts.empty())
+      doc.fail("the file has no triangles to draw (only points or lines)");
     return geometry;
   } catch (const gltf::GltfError& e) {
     throw GeometryError(e.file + ": " + e.problem);

@@ -42,8 +42,11 @@ ShapeGeometry build_shape(const ShapeDesc& shape);
 
 /// Reads a Wavefront OBJ file into one triangle mesh (polygons are triangulated).
 TriangleMesh load_obj(const std::string& path);
-/// Reads a PLY or STL file into one triangle mesh (assimp_mesh.cpp).
-TriangleMesh load_with_assimp(const std::string& path);
+/// Reads a PLY file (ASCII or binary): vertices x, y, z (and nx, ny, nz when every
+/// vertex has a usable one), faces' vertex_indices as fans (ply_stl.cpp).
+TriangleMesh load_ply(const std::string& path);
+/// Reads an STL file (ASCII or binary); faces shade flat (ply_stl.cpp).
+TriangleMesh load_stl(const std::string& path);
 /// The triangles of a glTF file's meshes[mesh] in its own space, one part per primitive
 /// (coloured by its material's base colour); mesh -1: every mesh of the file's scene,
 /// placed where its nodes put it at rest (gltf_mesh.cpp).

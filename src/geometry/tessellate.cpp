@@ -179,8 +179,9 @@ ShapeGeometry mesh_from_file(const ShapeDesc& s) {
   if (ext == ".gltf" || ext == ".glb") return load_gltf(s.file, s.gltf_mesh);
   ShapeGeometry g;
   g.parts.emplace_back();
-  g.parts.back().mesh =
-      ext == ".ply" || ext == ".stl" ? load_with_assimp(s.file) : load_obj(s.file);
+  g.parts.back().mesh = ext == ".ply"   ? load_ply(s.file)
+                        : ext == ".stl" ? load_stl(s.file)
+                                        : load_obj(s.file);
   return g;
 }
 }  // namespace

@@ -200,7 +200,8 @@ TEST_CASE("PLY (with normals: smooth) and STL meshes load like OBJ", "[shapes][m
     REQUIRE(g.parts.size() == 1);
     CHECK(g.parts[0].mesh.triangles.size() == 2);  // the PLY quad, triangulated
     glm::vec3 low(1e9f), high(-1e9f);
-    for (const auto& p : g.parts[0].mesh.positions) low = glm::min(low, p), high = glm::max(high, p);
+    for (const auto& p : g.parts[0].mesh.positions)
+      low = glm::min(low, p), high = glm::max(high, p);
     CHECK(low == glm::vec3(-0.5f, -0.5f, 0));
     CHECK(high == glm::vec3(0.5f, 0.5f, 0));
     if (std::string(file) == "square.ply") {
@@ -224,4 +225,32 @@ TEST_CASE("PLY (with normals: smooth) and STL meshes load like OBJ", "[shapes][m
   } catch (const GeometryError& e) {
     CHECK(std::string(e.what()).find("bad.ply") != std::string::npos);
   }
+}
+
+TEST_CASE("Fuzz findings stay fixed: each kept input loads or fails cleanly",
+          "[shapes][mesh][fuzz]") {
+  // fuzz/regressions: inputs that once hung, aborted or leaked (see its README).
+  test::TempDir dir;
+  const std::string folder = std::string(QUATRAY_SOURCE_DIR) + "/fuzz/regressions";
+  int seen = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("mesh-", 0) != 0) continue;
+    INFO(name);
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::string bytes{std::istreambuf_iterator<char>(in), {}};
+    REQUIRE_FALSE(bytes.empty());
+    static const char* const kExtensions[] = {".obj", ".ply", ".stl"};
+    ShapeDesc shape;
+    shape.type = ShapeType::Mesh;
+    shape.file =
+        dir.write(name + kExtensions[static_cast<unsigned char>(bytes[0]) % 3], bytes.substr(1));
+    try {
+      build_shape(shape);
+    } catch (const GeometryError& e) {
+      CHECK(std::string(e.what()).find(shape.file) != std::string::npos);
+    }
+    ++seen;
+  }
+  CHECK(seen >= 3);
 }
