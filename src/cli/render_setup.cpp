@@ -12,6 +12,7 @@
 #include "overlay/labels.hpp"
 #include "scene/diagnostics.hpp"
 #include "scene/loader.hpp"
+#include "scene/machine.hpp"
 
 namespace quatray {
 
@@ -32,13 +33,6 @@ int exit_status_of(const std::function<int()>& command) {
     return kExitFailure;
   }
 }
-
-namespace {
-std::size_t physical_memory() {
-  return static_cast<std::size_t>(::sysconf(_SC_PHYS_PAGES)) *
-         static_cast<std::size_t>(::sysconf(_SC_PAGE_SIZE));
-}
-}  // namespace
 
 RenderSettings settings_for(const Scene& scene, const Options& o) {
   RenderSettings s;

@@ -1,6 +1,9 @@
 // Triangle meshes from files, through tinyobjloader (Debian's libtinyobjloader-dev).
 #include <tiny_obj_loader.h>
 
+#include <cmath>
+#include <fstream>
+#include <sstream>
 #include <unordered_map>
 
 #include "geometry/shape_geometry.hpp"
@@ -14,7 +17,29 @@ std::string first_line(const std::string& text) {
 }
 }  // namespace
 
+/// tinyobjloader reads "nan" and "inf" as 0 without a word: every number of the
+/// vertex lines must be a finite number first (named by line).
+void check_obj_numbers(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != 'n' && line[1] != 't'))
+      continue;
+    std::istringstream words(line);
+    std::string word;
+    words >> word;  // v, vn or vt
+    while (words >> word) {
+      char* end = nullptr;
+      const double value = std::strtod(word.c_str(), &end);
+      if (end != word.c_str() + word.size() || !std::isfinite(value))
+        throw GeometryError("cannot read mesh " + path + ": line " + std::to_string(number) +
+                            ": \"" + word.substr(0, 20) + "\" is not a finite number");
+    }
+  }
+}
+
 TriangleMesh load_obj(const std::string& path) {
+  check_obj_numbers(path);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
@@ -47,6 +72,9 @@ TriangleMesh load_obj(const std::string& path) {
     auto [it, inserted] = vertex_of.emplace(key, static_cast<uint32_t>(mesh.positions.size()));
     if (inserted) {
       const float* p = &attrib.vertices[3 * index.vertex_index];
+      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+        throw GeometryError("cannot read mesh " + path + ": vertex " +
+                            std::to_string(index.vertex_index + 1) + " is not finite");
       mesh.positions.emplace_back(p[0], p[1], p[2]);
       if (n >= 0) {
         const float* q = &attrib.normals[3 * n];

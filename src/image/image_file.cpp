@@ -1,9 +1,13 @@
 #include "image/image_file.hpp"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <vector>
 
@@ -61,6 +65,34 @@ std::string temporary_name(const fs::path& target) {
       .string();
 }
 
+/// Writes bytes to `file` checking every step, fsync included: with delayed
+/// allocation a full disk may only show at fsync or close.
+void write_bytes(const std::string& file, const std::vector<unsigned char>& bytes) {
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw ImageWriteError(std::strerror(errno));
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = n < 0 ? errno : ENOSPC;
+      ::close(fd);
+      throw ImageWriteError(std::strerror(error));
+    }
+    done += std::size_t(n);
+  }
+  if (::fsync(fd) != 0 && errno != EINVAL) {  // EINVAL: a file system without fsync
+    const int error = errno;
+    ::close(fd);
+    throw ImageWriteError(std::strerror(error));
+  }
+  if (::close(fd) != 0) throw ImageWriteError(std::strerror(errno));
+}
+
+/// OpenImageIO's writers do not all report a failed write (a PNG on a full disk was
+/// seen truncated to 0 bytes with every call returning true), so where the format
+/// allows, the file is encoded in memory and written by write_bytes; otherwise it is
+/// read back whole to prove it complete.
 void write_pixels(OIIO::ImageOutput& out, const Image& image, const std::string& file, bool alpha,
                   Encoding encoding) {
   const bool floating = is_float_format(out.format_name());
@@ -70,6 +102,13 @@ void write_pixels(OIIO::ImageOutput& out, const Image& image, const std::string&
   spec.attribute("oiio:ColorSpace", floating ? "Linear" : "sRGB");
   spec.attribute("Software", "quatray");
   if (!floating) spec.attribute("oiio:UnassociatedAlpha", 1);  // we unassociate ourselves
+  std::vector<unsigned char> encoded;
+  OIIO::Filesystem::IOVecOutput memory(encoded);
+  // In memory only where that was checked to give the same file: OpenImageIO 2.4's TIFF
+  // writer, for one, writes a broken file through an IOProxy.
+  const std::string format = out.format_name();
+  const bool in_memory = (format == "png" || format == "jpeg") && out.supports("ioproxy") &&
+                         out.set_ioproxy(&memory);
   if (!out.open(file, spec)) throw ImageWriteError(out.geterror());
   bool ok;
   if (floating) {
@@ -81,6 +120,11 @@ void write_pixels(OIIO::ImageOutput& out, const Image& image, const std::string&
   }
   ok = out.close() && ok;
   if (!ok) throw ImageWriteError(out.geterror());
+  if (in_memory) return write_bytes(file, encoded);
+  auto check = OIIO::ImageInput::open(file);
+  std::vector<float> back(std::size_t(image.width) * image.height * channels);
+  if (!check || !check->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, back.data()))
+    throw ImageWriteError("the file came out incomplete (is the disk full?)");
 }
 
 }  // namespace

@@ -1,16 +1,34 @@
 // Reading a node's "scatter" and "instances": many copies of its shape.
+#include <cstdio>
 #include <filesystem>
 
 #include "scene/instances_csv.hpp"
 #include "scene/loader_context.hpp"
+#include "scene/machine.hpp"
 #include "scene/scatter.hpp"
 
 namespace quatray::loading {
 
 namespace {
 
-/// More would not fit in memory anyway (Embree needs some 300 bytes an instance).
+/// The format's bound on a scatter's count.
 constexpr long long kMaxScatter = 50'000'000;
+/// What one instance costs in all, measured: a million scattered tori peak at 481 MiB
+/// (the copy's data, Embree's instance and its share of the top-level BVH).
+constexpr double kBytesPerInstance = 480;
+
+/// Empty, or why `count` instances could not fit in this machine's memory.
+std::string scatter_memory_problem(double count) {
+  const double needed = count * kBytesPerInstance;
+  const double spare = 0.75 * static_cast<double>(physical_memory());
+  if (needed <= spare) return "";
+  char text[160];
+  std::snprintf(text, sizeof text,
+                " needs about %.1f GiB for its instances, more than this machine can spare "
+                "(%.1f GiB)",
+                needed / 1073741824.0, physical_memory() / 1073741824.0);
+  return text;
+}
 
 std::optional<std::pair<Vec3, Vec3>> read_box(Context& cx, const std::string& what) {
   std::vector<Vec3> corners;
@@ -60,8 +78,10 @@ std::optional<InstanceSet> read_scatter(Context& cx, const std::string& where) {
         if (*v < 0 || *v != std::floor(*v))
           cx.diag.error(count_at, what + " must be a whole number of 0 or more");
         else if (*v > kMaxScatter)
-          cx.diag.error(count_at, what + " is " + cx_number(*v) + "; at most " +
-                                      cx_number(kMaxScatter) + " instances fit in memory");
+          cx.diag.error(count_at, what + " is " + cx_number(*v) + "; the format allows at most " +
+                                      cx_number(kMaxScatter));
+        else if (const std::string problem = scatter_memory_problem(*v); !problem.empty())
+          cx.diag.error(count_at, what + " of " + cx_number(*v) + problem);
         else
           spec.count = static_cast<long long>(*v), has_count = true;
       }

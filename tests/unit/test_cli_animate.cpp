@@ -270,3 +270,47 @@ TEST_CASE("animate: SIGINT stops cleanly, keeps finished frames, and a rerun fin
   CHECK(rerun.err.find(std::to_string(kept.size()) + " kept") != std::string::npos);
   CHECK(files_in(frames).size() == 60);
 }
+
+TEST_CASE("animate: a full disk stops with a clear error and leaves no truncated frame",
+          "[cli][animate][faults]") {
+  // A 256 KiB tmpfs, mounted in a private mount namespace (unshare -rm needs no root),
+  // else directly when root; the frames fill it after a few dozen. Whatever ends up on
+  // it is copied out before the namespace goes away.
+  TempDir dir;
+  const std::string scene = dir.write(
+      "noisy.yaml",
+      "animation: {duration: 10, fps: 20}\noutput: {width: 160, height: 120, samples: 2}\n"
+      "background: {top: [0.9, 0.4, 0.1], bottom: [0.1, 0.3, 0.9]}\n"
+      "camera: {position: [0, 1, 6]}\n"
+      "materials: {m: {color: [1, 1, 1], color2: [0, 0, 0], pattern: checker, scale: 6}}\n"
+      "nodes: [{shape: sphere, material: m, animate: {spin: {axis: [1, 1, 0], speed: 40}}}]\n");
+  const std::string mount = dir.file("disk"), kept = dir.file("kept");
+  fs::create_directories(mount), fs::create_directories(kept);
+  const std::string inside = "mount -t tmpfs -o size=256k tmpfs " + mount + " && \"" +
+                             std::string(QUATRAY_BINARY) + "\" animate " + scene + " -o " + mount +
+                             "/f_####.png >/dev/null 2>" + dir.file("err") + "; echo $? >" +
+                             dir.file("status") + "; cp -a " + mount + "/. " + kept + "/";
+  const std::string script = dir.write(
+      "full.sh", "unshare -rm sh -c '" + inside + "' 2>/dev/null || { [ \"$(id -u)\" = 0 ] && sh -c '" +
+                     inside + "; umount " + mount + "'; }\n");
+  std::system(("bash " + script).c_str());
+  if (!fs::exists(dir.file("status"))) {
+    WARN("no tmpfs could be mounted here (no user namespaces, not root): skipped");
+    return;
+  }
+  CHECK(std::stoi(slurp(dir.file("status"))) == 1);
+  const std::string err = slurp(dir.file("err"));
+  INFO(err);
+  CHECK(err.find("No space left on device") != std::string::npos);
+  const auto frames = files_in(kept);
+  CHECK(frames.size() >= 2);
+  CHECK(frames.size() < 200);  // it did stop
+  for (const auto& name : frames) {
+    INFO(name);
+    CHECK(name.find(".tmp") == std::string::npos);  // the failed frame's temporary is gone
+    auto in = OIIO::ImageInput::open(kept + "/" + name);
+    REQUIRE(in);
+    std::vector<unsigned char> pixels(160 * 120 * 3);
+    CHECK(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, pixels.data()));  // complete
+  }
+}
