@@ -191,8 +191,9 @@ TEST_CASE("Labels that would not show are warned about, with their position", "[
       "  - {text: c, at: [300, 10]}\n");
   const auto warnings = label_warnings(s, 0, 320, 180);
   REQUIRE(warnings.size() == 2);
-  CHECK(warnings[0] ==
-        "test.yaml:8:5: warning: labels[0] is not drawn: its anchor \"behind\" is behind the camera");
+  CHECK(
+      warnings[0] ==
+      "test.yaml:8:5: warning: labels[0] is not drawn: its anchor \"behind\" is behind the camera");
   CHECK(warnings[1] == "test.yaml:9:5: warning: labels[1] is not drawn: it lies outside the image");
 }
 

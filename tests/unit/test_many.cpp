@@ -195,8 +195,19 @@ TEST_CASE("Bad scatter and instances keys are located errors", "[many][errors]")
         "test.yaml:3:44: error: \"count\" in scatter in node \"a\" must be a whole number of 0 or "
         "more");
   CHECK(first("camera: {}\nnodes:\n  - {name: a, shape: box, scatter: {count: 1e12, within: [[0, "
-              "0, 0], [1, 1, 1]]}}\n")
-            .find("instances fit in memory") != std::string::npos);
+              "0, 0], [1, 1, 1]]}}\n") ==
+        "test.yaml:3:44: error: \"count\" in scatter in node \"a\" is 1e+12; the format allows "
+        "at most 5e+07");
+  // Within the format's bound but not this machine's memory (here made 1 GiB): refused
+  // before a single instance is made, with what it would need.
+  ::setenv("QUATRAY_MEMORY_BYTES", "1073741824", 1);
+  const std::string big = first(
+      "camera: {}\nnodes:\n  - {name: a, shape: box, scatter: {count: 10000000, within: [[0, "
+      "0, 0], [1, 1, 1]]}}\n");
+  ::unsetenv("QUATRAY_MEMORY_BYTES");
+  CHECK(big ==
+        "test.yaml:3:44: error: \"count\" in scatter in node \"a\" of 1e+07 needs about 4.5 GiB "
+        "for its instances, more than this machine can spare (1.0 GiB)");
   CHECK(first("camera: {}\nnodes:\n  - {name: a, shape: box, instances: {file: nope.csv}}\n")
             .find("instances file \"nope.csv\"") != std::string::npos);
   CHECK(first("camera: {}\nnodes:\n  - {name: a, shape: box, scatter: {count: 1, within: [[0, 0, "
