@@ -2,7 +2,7 @@
 # Installs everything quatray needs on Debian 12 (bookworm): compiler, CMake and libraries.
 set -euo pipefail
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config clang libclang-rt-14-dev
   libembree-dev libopenimageio-dev libglm-dev libtbb-dev libyaml-dev
   libtinyobjloader-dev libcli11-dev catch2
   libpango1.0-dev libcairo2-dev fonts-dejavu-core libgif-dev

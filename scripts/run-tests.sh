@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The whole test suite, as CI runs it (the README's second command):
+#   1. the release build and every CTest test (unit, golden, other Embree ISAs);
+#   2. the same tests built with AddressSanitizer + UndefinedBehaviorSanitizer (the
+#      `debug` preset): any report fails its test, so fails this script;
+#   3. a short bounded fuzz run of every fuzzer (fuzz/run.sh, QUATRAY_FUZZ_SECONDS
+#      each, default 20), replaying the kept findings first.
+# Stops at the first failure.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+step() { printf '\n=== %s\n' "$*"; }
+step "release build and tests"
+cmake --preset release && cmake --build --preset release -j"$jobs" && ctest --preset release -j"$jobs"
+step "the same tests under AddressSanitizer + UndefinedBehaviorSanitizer"
+cmake --preset debug && cmake --build --preset debug -j"$jobs" && ctest --preset debug -j"$jobs"
+step "fuzzing, ${QUATRAY_FUZZ_SECONDS:-20} s a fuzzer"
+fuzz/run.sh "${QUATRAY_FUZZ_SECONDS:-20}"
