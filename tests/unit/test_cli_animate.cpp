@@ -315,3 +315,29 @@ TEST_CASE("animate: a full disk stops with a clear error and leaves no truncated
     CHECK(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, pixels.data()));  // complete
   }
 }
+
+TEST_CASE("animate: SIGTERM stops like SIGINT, with exit status 143", "[cli][animate][signal]") {
+  TempDir dir;
+  const std::string scene = dir.write(
+      "long.yaml",
+      "animation: {duration: 10, fps: 6}\noutput: {width: 200, height: 150, samples: 16}\n"
+      "camera: {position: [0, 1, 6]}\n"
+      "nodes: [{shape: torus, animate: {spin: {axis: [1, 1, 0], speed: 30}}}]\n");
+  const std::string frames = dir.file("seq");
+  const std::string script = dir.write(
+      "run.sh",
+      "\"" + std::string(QUATRAY_BINARY) + "\" animate " + scene + " -o " + frames +
+          "/f_####.png 2>/dev/null &\npid=$!\nfor i in $(seq 1 2000); do [ -e " + frames +
+          "/f_0001.png ] && break; sleep 0.01; done\nkill -TERM $pid\nwait $pid\necho $? > " +
+          dir.file("status") + "\n");
+  REQUIRE(std::system(("bash " + script).c_str()) == 0);
+  CHECK(std::stoi(slurp(dir.file("status"))) == 143);
+  const auto kept = files_in(frames);
+  CHECK(kept.size() >= 2);
+  CHECK(kept.size() < 60);
+  for (const auto& name : kept) {
+    INFO(name);
+    CHECK(name.find(".tmp") == std::string::npos);
+    CHECK(OIIO::ImageInput::open(frames + "/" + name));
+  }
+}

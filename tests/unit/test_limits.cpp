@@ -7,6 +7,7 @@
 
 using namespace quatray;
 using test::quatray_cli;
+using test::Run;
 using test::TempDir;
 
 TEST_CASE("NaN and infinity are refused in every kind of numeric input", "[limits][errors]") {
