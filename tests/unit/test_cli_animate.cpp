@@ -235,40 +235,55 @@ TEST_CASE("animate: bad requests are clear errors that write nothing", "[cli][an
   CHECK_FALSE(fs::exists("out/spin"));
 }
 
-TEST_CASE("animate: SIGINT stops cleanly, keeps finished frames, and a rerun finishes the rest",
-          "[cli][animate][signal]") {
-  TempDir dir;
-  const std::string scene = dir.write(
-      "long.yaml",
-      "animation: {duration: 10, fps: 6}\noutput: {width: 200, height: 150, samples: 16}\n"
-      "camera: {position: [0, 1, 6]}\n"
-      "nodes: [{shape: torus, animate: {spin: {axis: [1, 1, 0], speed: 30}}}]\n");
+namespace {
+
+const char* kLongSpin =
+    "animation: {duration: 10, fps: 6}\noutput: {width: 200, height: 150, samples: 16}\n"
+    "camera: {position: [0, 1, 6]}\n"
+    "nodes: [{shape: torus, animate: {spin: {axis: [1, 1, 0], speed: 30}}}]\n";
+
+/// Starts `animate` on kLongSpin into dir/seq, sends `signal` once frame `after` exists,
+/// and returns the exit status; checks that every frame left is complete.
+int interrupt_animation(const TempDir& dir, const std::string& signal, int after) {
+  const std::string scene = dir.write("long.yaml", kLongSpin);
   const std::string frames = dir.file("seq");
-  const std::string script = dir.write("run.sh", "\"" + std::string(QUATRAY_BINARY) +
-                                                     "\" animate " + scene + " -o " + frames +
-                                                     "/f_####.png 2>/dev/null &\n"
-                                                     "pid=$!\n"
-                                                     "for i in $(seq 1 2000); do [ -e " +
-                                                     frames +
-                                                     "/f_0002.png ] && break; sleep 0.01; done\n"
-                                                     "kill -INT $pid\nwait $pid\necho $? > " +
-                                                     dir.file("status") + "\n");
+  char wait_for[32];
+  std::snprintf(wait_for, sizeof wait_for, "/f_%04d.png", after);
+  const std::string script = dir.write(
+      "run.sh", "\"" + std::string(QUATRAY_BINARY) + "\" animate " + scene + " -o " + frames +
+                    "/f_####.png 2>/dev/null &\npid=$!\nfor i in $(seq 1 2000); do [ -e " + frames +
+                    wait_for + " ] && break; sleep 0.01; done\nkill -" + signal +
+                    " $pid\nwait $pid\necho $? > " + dir.file("status") + "\n");
   REQUIRE(std::system(("bash " + script).c_str()) == 0);
-  CHECK(std::stoi(slurp(dir.file("status"))) == 130);
   const auto kept = files_in(frames);
-  CHECK(kept.size() >= 3);
+  CHECK(int(kept.size()) > after);
   CHECK(kept.size() < 60);
   for (const auto& name : kept) {
     INFO(name);
-    CHECK(name.find(".tmp") == std::string::npos);  // no temporary left behind
-    auto in = OIIO::ImageInput::open(frames + "/" + name);
-    CHECK(in);  // every frame that exists is complete
+    CHECK(name.find(".tmp") == std::string::npos);       // no temporary left behind
+    CHECK(OIIO::ImageInput::open(frames + "/" + name));  // every frame that exists is complete
   }
-  const Run rerun =
-      quatray_cli("animate " + scene + " --skip-existing -o " + frames + "/f_####.png", dir);
+  return std::stoi(slurp(dir.file("status")));
+}
+
+}  // namespace
+
+TEST_CASE("animate: SIGINT stops cleanly, keeps finished frames, and a rerun finishes the rest",
+          "[cli][animate][signal]") {
+  TempDir dir;
+  CHECK(interrupt_animation(dir, "INT", 2) == 130);
+  const std::size_t kept = files_in(dir.file("seq")).size();
+  const Run rerun = quatray_cli(
+      "animate " + dir.file("long.yaml") + " --skip-existing -o " + dir.file("seq/f_####.png"),
+      dir);
   CHECK(rerun.status == 0);
-  CHECK(rerun.err.find(std::to_string(kept.size()) + " kept") != std::string::npos);
-  CHECK(files_in(frames).size() == 60);
+  CHECK(rerun.err.find(std::to_string(kept) + " kept") != std::string::npos);
+  CHECK(files_in(dir.file("seq")).size() == 60);
+}
+
+TEST_CASE("animate: SIGTERM stops like SIGINT, with exit status 143", "[cli][animate][signal]") {
+  TempDir dir;
+  CHECK(interrupt_animation(dir, "TERM", 1) == 143);
 }
 
 TEST_CASE("animate: a full disk stops with a clear error and leaves no truncated frame",
@@ -313,31 +328,5 @@ TEST_CASE("animate: a full disk stops with a clear error and leaves no truncated
     REQUIRE(in);
     std::vector<unsigned char> pixels(160 * 120 * 3);
     CHECK(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, pixels.data()));  // complete
-  }
-}
-
-TEST_CASE("animate: SIGTERM stops like SIGINT, with exit status 143", "[cli][animate][signal]") {
-  TempDir dir;
-  const std::string scene = dir.write(
-      "long.yaml",
-      "animation: {duration: 10, fps: 6}\noutput: {width: 200, height: 150, samples: 16}\n"
-      "camera: {position: [0, 1, 6]}\n"
-      "nodes: [{shape: torus, animate: {spin: {axis: [1, 1, 0], speed: 30}}}]\n");
-  const std::string frames = dir.file("seq");
-  const std::string script = dir.write(
-      "run.sh",
-      "\"" + std::string(QUATRAY_BINARY) + "\" animate " + scene + " -o " + frames +
-          "/f_####.png 2>/dev/null &\npid=$!\nfor i in $(seq 1 2000); do [ -e " + frames +
-          "/f_0001.png ] && break; sleep 0.01; done\nkill -TERM $pid\nwait $pid\necho $? > " +
-          dir.file("status") + "\n");
-  REQUIRE(std::system(("bash " + script).c_str()) == 0);
-  CHECK(std::stoi(slurp(dir.file("status"))) == 143);
-  const auto kept = files_in(frames);
-  CHECK(kept.size() >= 2);
-  CHECK(kept.size() < 60);
-  for (const auto& name : kept) {
-    INFO(name);
-    CHECK(name.find(".tmp") == std::string::npos);
-    CHECK(OIIO::ImageInput::open(frames + "/" + name));
   }
 }
