@@ -10,9 +10,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   try {
-    const quatray::Scene scene =
-        quatray::load_scene_text(std::string(reinterpret_cast<const char*>(data), size),
-                                 "/nonexistent/fuzz.yaml");
+    const quatray::Scene scene = quatray::load_scene_text(
+        std::string(reinterpret_cast<const char*>(data), size), "/nonexistent/fuzz.yaml");
     if (scene.nodes.size() < 100000) {  // posing is linear; keep each run quick
       quatray::pose(scene, 0.0);
       quatray::pose(scene, 1.25);

@@ -107,8 +107,8 @@ void write_pixels(OIIO::ImageOutput& out, const Image& image, const std::string&
   // In memory only where that was checked to give the same file: OpenImageIO 2.4's TIFF
   // writer, for one, writes a broken file through an IOProxy.
   const std::string format = out.format_name();
-  const bool in_memory = (format == "png" || format == "jpeg") && out.supports("ioproxy") &&
-                         out.set_ioproxy(&memory);
+  const bool in_memory =
+      (format == "png" || format == "jpeg") && out.supports("ioproxy") && out.set_ioproxy(&memory);
   if (!out.open(file, spec)) throw ImageWriteError(out.geterror());
   bool ok;
   if (floating) {
