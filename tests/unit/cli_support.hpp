@@ -23,9 +23,12 @@ inline std::string slurp(const std::string& path) {
   return s.str();
 }
 
-inline Run quatray_cli(const std::string& args, const TempDir& dir) {
+/// Runs quatray with `args`; `environment` ("NAME=value ...") is set for it alone.
+inline Run quatray_cli(const std::string& args, const TempDir& dir,
+                       const std::string& environment = "") {
   const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
-  const std::string command = std::string(QUATRAY_BINARY) + " " + args + " >" + out + " 2>" + err;
+  const std::string command = (environment.empty() ? "" : "env " + environment + " ") +
+                              std::string(QUATRAY_BINARY) + " " + args + " >" + out + " 2>" + err;
   const int raw = std::system(command.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "accel/instances.hpp"
+#include "cli_support.hpp"
 #include "loader_support.hpp"
 #include "overlay/labels.hpp"
 #include "render/camera.hpp"
@@ -238,4 +239,22 @@ TEST_CASE("Every lecture scene's labels show where they were placed, and nothing
       CHECK(changed[i] >= boxes[i].width * boxes[i].height / 20);
     }
   }
+}
+
+TEST_CASE("Without the fonts a label needs, rendering stops with a clear error",
+          "[labels][errors]") {
+  // fontconfig with no font folders at all: what a machine without fonts-dejavu-core sees.
+  test::TempDir dir;
+  dir.write("fonts.conf",
+            "<?xml version=\"1.0\"?>\n<!DOCTYPE fontconfig SYSTEM \"fonts.dtd\">\n"
+            "<fontconfig><cachedir>" +
+                dir.file("cache") + "</cachedir></fontconfig>\n");
+  const std::string scene =
+      dir.write("s.yaml", "camera: {}\nnodes: []\nlabels: [{text: hi, at: [1, 1]}]\n");
+  const test::Run r = test::quatray_cli("render " + scene + " -o " + dir.file("o.png"), dir,
+                                        "FONTCONFIG_FILE=" + dir.file("fonts.conf"));
+  CHECK(r.status == 2);
+  CHECK(r.err.find(":3:10: error: labels[0]") != std::string::npos);
+  CHECK(r.err.find("apt-get install fonts-dejavu-core") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir.file("o.png")));
 }
