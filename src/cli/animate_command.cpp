@@ -143,11 +143,9 @@ int animate(const Options& o) {
     Image image = render(scene, instances, s, stats, [&](int done, int tiles) {
       progress.update(n * tiles + done, total * tiles);
     });
-    if (!o.no_labels) {
-      for (const std::string& w : label_warnings(scene, f / plan.fps, image.width, image.height))
+    if (!o.no_labels)
+      for (const std::string& w : draw_labels(scene, f / plan.fps, image))
         if (warned.insert(w).second) progress.warn(w + " (from frame " + std::to_string(f) + ")");
-      draw_labels(scene, f / plan.fps, image);
-    }
     t.trace += stats.seconds;
     t.rays += stats.rays;
     ++t.rendered;

@@ -120,11 +120,8 @@ Image render_moment(const Scene& scene, const RenderSettings& settings, double t
   InstancedScene instances(device, scene, pose(scene, t), t);
   if (scene.camera.shutter > 0) pose_instances(instances, scene, t, fps);
   Image image = render(scene, instances, settings, stats, progress);
-  if (!o.no_labels) {
-    for (const std::string& w : label_warnings(scene, t, image.width, image.height))
-      std::cerr << w << '\n';
-    draw_labels(scene, t, image);
-  }
+  if (!o.no_labels)
+    for (const std::string& w : draw_labels(scene, t, image)) std::cerr << w << '\n';
   return image;
 }
 

@@ -15,12 +15,6 @@ namespace quatray {
 
 namespace fs = std::filesystem;
 
-float srgb_from_linear(float c) {
-  if (!(c > 0.0f)) return 0.0f;
-  if (c >= 1.0f) return 1.0f;
-  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
-
 namespace {
 
 bool is_float_format(const std::string& format) {

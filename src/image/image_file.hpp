@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "render/image.hpp"
+#include "render/srgb.hpp"  // srgb_from_linear, which files encode with
 
 namespace quatray {
 
@@ -30,8 +31,5 @@ void write_image(const Image& image, const std::string& path, bool alpha,
 /// 8-bit values, `channels` (3 or 4) per pixel; with 4 the colour is unassociated.
 std::vector<unsigned char> encode_srgb8(const Image& image, int channels,
                                         Encoding encoding = Encoding::Srgb);
-
-/// The sRGB transfer function (IEC 61966-2-1) of a linear value in [0, 1].
-float srgb_from_linear(float linear);
 
 }  // namespace quatray

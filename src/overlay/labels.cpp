@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "render/camera.hpp"
+#include "render/srgb.hpp"
 #include "scene/diagnostics.hpp"
 #include "scene/pose.hpp"
 #include "scene/value_reader.hpp"
@@ -94,16 +95,6 @@ glm::dvec2 text_size(const Label& label) {
   return {logical.width / double(PANGO_SCALE), logical.height / double(PANGO_SCALE)};
 }
 
-float linear_from_srgb(float v) {
-  v = std::clamp(v, 0.0f, 1.0f);
-  return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-}
-
-float srgb_from_linear(float v) {
-  v = std::clamp(v, 0.0f, 1.0f);
-  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
-}
-
 /// Text of coverage c over a premultiplied linear pixel, blended in sRGB.
 void blend(glm::vec4& pixel, const glm::vec3& text_srgb, float c) {
   const float alpha = c + pixel.a * (1.0f - c);
@@ -117,10 +108,13 @@ void blend(glm::vec4& pixel, const glm::vec3& text_srgb, float c) {
 }
 
 void draw_label(const Label& label, const LabelBox& box, Image& image) {
+  // One layout: measured on a 1x1 surface first (the mask's size depends on it), then
+  // moved to the mask's context.
   Surface probe(cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1));
   Cairo probe_cr(cairo_create(probe.get()));
+  const Layout layout = make_layout(probe_cr.get(), label);
   PangoRectangle ink, logical;
-  pango_layout_get_extents(make_layout(probe_cr.get(), label).get(), &ink, &logical);
+  pango_layout_get_extents(layout.get(), &ink, &logical);
   // Where the layout's origin goes so that its logical box's corner is at the box's.
   const double origin_x = box.x - logical.x / double(PANGO_SCALE);
   const double origin_y = box.y - logical.y / double(PANGO_SCALE);
@@ -138,7 +132,7 @@ void draw_label(const Label& label, const LabelBox& box, Image& image) {
   const int h = static_cast<int>(std::ceil(bottom)) + 1 - y0;
   Surface surface(cairo_image_surface_create(CAIRO_FORMAT_A8, w, h));
   Cairo cr(cairo_create(surface.get()));
-  const Layout layout = make_layout(cr.get(), label);
+  pango_cairo_update_layout(cr.get(), layout.get());
   cairo_move_to(cr.get(), origin_x - x0, origin_y - y0);
   cairo_set_source_rgba(cr.get(), 1, 1, 1, 1);
   pango_cairo_show_layout(cr.get(), layout.get());
@@ -223,9 +217,10 @@ std::vector<LabelBox> place_labels(const Scene& scene, double time, int width, i
   return boxes;
 }
 
-std::vector<std::string> label_warnings(const Scene& scene, double time, int width, int height) {
+namespace {
+std::vector<std::string> warnings_for(const Scene& scene, const std::vector<LabelBox>& boxes,
+                                      int width, int height) {
   std::vector<std::string> warnings;
-  const std::vector<LabelBox> boxes = place_labels(scene, time, width, height);
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     const LabelBox& b = boxes[i];
     const Label& label = scene.labels[i];
@@ -242,8 +237,13 @@ std::vector<std::string> label_warnings(const Scene& scene, double time, int wid
   }
   return warnings;
 }
+}  // namespace
 
-void draw_labels(const Scene& scene, double time, Image& image) {
+std::vector<std::string> label_warnings(const Scene& scene, double time, int width, int height) {
+  return warnings_for(scene, place_labels(scene, time, width, height), width, height);
+}
+
+std::vector<std::string> draw_labels(const Scene& scene, double time, Image& image) {
   const std::vector<LabelBox> boxes = place_labels(scene, time, image.width, image.height);
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     if (!boxes[i].visible) continue;
@@ -251,6 +251,7 @@ void draw_labels(const Scene& scene, double time, Image& image) {
     scaled.size = boxes[i].size;
     draw_label(scaled, boxes[i], image);
   }
+  return warnings_for(scene, boxes, image.width, image.height);
 }
 
 }  // namespace quatray

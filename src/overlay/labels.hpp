@@ -34,6 +34,8 @@ std::vector<std::string> label_warnings(const Scene& scene, double time, int wid
 /// Draws the scene's labels at moment `time` over `image`: blended over the
 /// sRGB-encoded pixels as a drawing program would, so text looks as its font intends;
 /// alpha becomes text over image (a transparent background gets opaque text).
-void draw_labels(const Scene& scene, double time, Image& image);
+/// Returns the warnings (as label_warnings) for the labels it could not draw, from
+/// the same placement.
+std::vector<std::string> draw_labels(const Scene& scene, double time, Image& image);
 
 }  // namespace quatray
