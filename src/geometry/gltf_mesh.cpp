@@ -101,17 +101,10 @@ ShapeGeometry load_gltf(const std::string& path, int mesh) {
       add_mesh(doc, mesh, Mat4(1.0), geometry);
     } else {
       // The whole file as one shape: every mesh of its scene where its node puts it.
-      const tinygltf::Model& m = doc.model();
-      std::function<void(int, const Mat4&, int)> walk = [&](int n, const Mat4& parent, int depth) {
-        if (n < 0 || std::size_t(n) >= m.nodes.size() || depth > 64)
-          doc.fail("nodes[" + std::to_string(n) + "] does not exist or nests too deep");
-        Trs trs;
-        doc.node_trs(n, trs.translation, trs.rotation, trs.scale);
-        const Mat4 world = parent * matrix_from_trs(trs);
-        if (m.nodes[n].mesh >= 0) add_mesh(doc, m.nodes[n].mesh, world, geometry);
-        for (int child : m.nodes[n].children) walk(child, world, depth + 1);
-      };
-      for (int root : doc.root_nodes()) walk(root, Mat4(1.0), 0);
+      doc.for_each_node_at_rest([&](int n, const Mat4& world) {
+        const int mesh = doc.model().nodes[n].mesh;
+        if (mesh >= 0) add_mesh(doc, mesh, world, geometry);
+      });
     }
     if (geometry.parts.empty())
       doc.fail("the file has no triangles to draw (only points or lines)");

@@ -227,6 +227,27 @@ std::vector<int> Document::root_nodes() const {
   return roots;
 }
 
+void Document::for_each_node_at_rest(
+    const std::function<void(int, const glm::dmat4&)>& visit) const {
+  std::vector<bool> on_path(model_->nodes.size(), false);
+  std::function<void(int, const Mat4&, int)> walk = [&](int n, const Mat4& parent, int depth) {
+    const std::string name = "nodes[" + std::to_string(n) + "]";
+    if (n < 0 || std::size_t(n) >= model_->nodes.size())
+      fail("a node refers to " + name + ", but the file has " +
+           std::to_string(model_->nodes.size()) + " nodes");
+    if (on_path[n]) fail(name + " is its own ancestor");
+    if (depth > 64) fail(name + " is nested deeper than 64 levels");
+    on_path[n] = true;
+    Trs trs;
+    node_trs(n, trs.translation, trs.rotation, trs.scale);
+    const Mat4 world = parent * matrix_from_trs(trs);
+    visit(n, world);
+    for (int child : model_->nodes[n].children) walk(child, world, depth + 1);
+    on_path[n] = false;
+  };
+  for (int root : root_nodes()) walk(root, Mat4(1.0), 0);
+}
+
 void Document::node_trs(int index, glm::dvec3& translation, glm::dquat& rotation,
                         glm::dvec3& scale) const {
   const tinygltf::Node& n = model_->nodes[index];

@@ -7,6 +7,7 @@
 // Used by the scene loader (import: nodes, animations, materials) and by the
 // geometry stage (mesh triangles).
 
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -57,6 +58,9 @@ class Document {
   /// A node's local transform as translation, rotation (w, x, y, z) and scale; a
   /// matrix node is split into the three.
   void node_trs(int node, glm::dvec3& translation, glm::dquat& rotation, glm::dvec3& scale) const;
+  /// Calls visit(node, world_from_node) for every node of root_nodes()' trees at rest,
+  /// parents first. A node index out of range, a cycle, or nesting past 64 levels fails.
+  void for_each_node_at_rest(const std::function<void(int, const glm::dmat4&)>& visit) const;
 
  private:
   std::string path_;

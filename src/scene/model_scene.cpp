@@ -33,11 +33,7 @@ struct Bounds {
 Bounds rest_bounds(const gltf::Document& doc) {
   const tinygltf::Model& m = doc.model();
   Bounds b;
-  std::function<void(int, const Mat4&, int)> walk = [&](int n, const Mat4& parent, int depth) {
-    if (n < 0 || std::size_t(n) >= m.nodes.size() || depth > 64) return;
-    Trs trs;
-    doc.node_trs(n, trs.translation, trs.rotation, trs.scale);
-    const Mat4 world = parent * matrix_from_trs(trs);
+  doc.for_each_node_at_rest([&](int n, const Mat4& world) {
     const int mesh = m.nodes[n].mesh;
     if (mesh >= 0 && std::size_t(mesh) < m.meshes.size())
       for (const auto& p : m.meshes[mesh].primitives) {
@@ -52,9 +48,7 @@ Bounds rest_bounds(const gltf::Document& doc) {
                                             corner & 2 ? a.maxValues[1] : a.minValues[1],
                                             corner & 4 ? a.maxValues[2] : a.minValues[2])));
       }
-    for (int child : m.nodes[n].children) walk(child, world, depth + 1);
-  };
-  for (int root : doc.root_nodes()) walk(root, Mat4(1.0), 0);
+  });
   return b;
 }
 
