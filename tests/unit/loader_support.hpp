@@ -20,6 +20,13 @@ inline std::vector<std::string> errors_of(const std::string& yaml) {
   return {};
 }
 
+/// The first message a bad scene gives (the scene must fail to load).
+inline std::string first_error(const std::string& yaml) {
+  const auto errors = errors_of(yaml);
+  REQUIRE_FALSE(errors.empty());
+  return errors.front();
+}
+
 inline const Node& node_named(const Scene& s, const std::string& name) {
   for (const auto& n : s.nodes)
     if (n.name == name) return n;

@@ -103,11 +103,7 @@ nodes:
 }
 
 TEST_CASE("Bad animation input is a located error", "[animation][errors]") {
-  auto first = [](const std::string& yaml) {
-    const auto e = test::errors_of(yaml);
-    REQUIRE_FALSE(e.empty());
-    return e.front();
-  };
+  const auto first = test::first_error;
   CHECK(first("camera: {}\nnodes:\n  - name: a\n    animate:\n      keys:\n        - {time: 2, "
               "rotate: {axis: [0, 1, 0], angle: 0}}\n        - {time: 1, rotate: {axis: [0, 1, 0], "
               "angle: 9}}\n") ==

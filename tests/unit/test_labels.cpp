@@ -69,9 +69,7 @@ TEST_CASE("Label keys are read as the spec writes them", "[labels]") {
 
 TEST_CASE("Bad labels are errors at the key", "[labels][errors]") {
   const auto first = [](const std::string& labels) {
-    const auto errors = errors_of(kScene + "labels:\n" + labels);
-    REQUIRE_FALSE(errors.empty());
-    return errors.front();
+    return test::first_error(kScene + "labels:\n" + labels);
   };
   CHECK(first("  - {at: [1, 2]}\n") == "test.yaml:8:5: error: labels[0] has no \"text\"");
   CHECK(first("  - {text: hi}\n") ==

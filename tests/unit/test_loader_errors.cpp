@@ -5,14 +5,7 @@
 using namespace quatray;
 using test::errors_of;
 
-namespace {
-/// The first message for a scene, which must fail.
-std::string first_error(const std::string& yaml) {
-  const auto errors = errors_of(yaml);
-  REQUIRE_FALSE(errors.empty());
-  return errors.front();
-}
-}  // namespace
+using test::first_error;
 
 TEST_CASE("Unknown keys are errors with the closest known key suggested", "[errors]") {
   CHECK(first_error(

@@ -180,11 +180,7 @@ TEST_CASE("CSV errors name the file, line and column", "[many][csv][errors]") {
 }
 
 TEST_CASE("Bad scatter and instances keys are located errors", "[many][errors]") {
-  auto first = [](const std::string& yaml) {
-    const auto e = test::errors_of(yaml);
-    REQUIRE_FALSE(e.empty());
-    return e.front();
-  };
+  const auto first = test::first_error;
   CHECK(first("camera: {}\nnodes:\n  - {name: a, scatter: {count: 3, within: [[0, 0, 0], [1, 1, "
               "1]]}}\n") ==
         "test.yaml:3:15: error: node \"a\" has scatter or instances but no shape to copy");
