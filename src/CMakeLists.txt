@@ -29,10 +29,11 @@ add_library(quatray_overlay STATIC overlay/labels.cpp)
 target_link_libraries(quatray_overlay PUBLIC quatray_render PRIVATE PkgConfig::PANGOCAIRO)
 
 add_library(quatray_image STATIC image/image_file.cpp image/palette.cpp image/gif_writer.cpp
-  image/frame_writer.cpp image/compare.cpp)
+  image/frame_writer.cpp image/compare.cpp image/video_writer.cpp)
 target_link_libraries(quatray_image PUBLIC quatray_render OpenImageIO::OpenImageIO PRIVATE GIF::GIF)
 
-add_library(quatray_cli STATIC cli/options.cpp cli/render_setup.cpp cli/frame_plan.cpp
+add_library(quatray_cli STATIC cli/options.cpp cli/render_setup.cpp cli/frame_plan.cpp cli/animation_plan.cpp
+  cli/assemble_command.cpp
   cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp cli/progress.cpp
   cli/compare_command.cpp cli/check_command.cpp cli/interrupt.cpp)
 target_link_libraries(quatray_cli PUBLIC quatray_image quatray_overlay CLI11::CLI11)

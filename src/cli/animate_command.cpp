@@ -6,8 +6,8 @@
 #include <set>
 
 #include "accel/instances.hpp"
+#include "cli/animation_plan.hpp"
 #include "cli/commands.hpp"
-#include "cli/frame_plan.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/progress.hpp"
 #include "cli/render_setup.hpp"
@@ -25,63 +25,12 @@ double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-struct Plan {
-  double fps = 24;
-  int count = 0;                        ///< frames in the whole animation (0: unknown)
-  std::vector<int> frames;              ///< the ones this run renders
-  std::optional<FramePattern> pattern;  ///< none: only a GIF
-  std::string gif;
-};
-
-bool is_gif(const std::string& path) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  return ext == ".gif" || ext == ".GIF";
-}
-
-FrameRange whole_range(const Scene& scene, const Options& o, Plan& plan) {
-  const double duration = o.duration.value_or(scene.animation.duration);
-  if (duration > 0) plan.count = frame_count(duration, plan.fps);
-  if (!o.frames.empty()) {
-    auto range = parse_frame_range(o.frames);
-    if (!range)
-      throw UsageError{"--frames must be A-B or A (whole numbers, A <= B), got \"" + o.frames +
-                       "\""};
-    return *range;
-  }
-  if (plan.count == 0)
-    throw UsageError{
-        "the scene has no animation block with a duration: give --duration or --frames"};
-  return {0, plan.count - 1};
-}
-
-Plan plan_for(const Scene& scene, const Options& o) {
-  Plan plan;
-  plan.fps = fps_for(scene, o);
-  const FrameRange range = whole_range(scene, o, plan);
-  Shard shard;
-  if (!o.shard.empty()) {
-    auto s = parse_shard(o.shard);
-    if (!s) throw UsageError{"--shard must be I/N with 0 <= I < N, got \"" + o.shard + "\""};
-    shard = *s;
-  }
-  plan.frames = frames_to_render(range, shard);
-  std::string pattern = o.output;
-  if (pattern.empty()) pattern = scene.output.frames;
-  if (pattern.empty()) pattern = "out/" + scene.name + "/frame_####.png";
-  std::string error;
-  if (is_gif(pattern) && pattern.find('#') == std::string::npos &&
-      pattern.find('%') == std::string::npos) {
-    plan.gif = pattern;  // one animated GIF and no frame files
-  } else {
-    plan.pattern = FramePattern::parse(pattern, &error);
-    if (!plan.pattern) throw UsageError{error};
-    plan.gif = o.gif;
-  }
-  if (!plan.gif.empty() && shard.count > 1)
+/// A GIF needs every frame in order, which one shard of a farm does not have.
+void check_gif_and_shard(const AnimationPlan& plan) {
+  if (!plan.gif.empty() && plan.shard.count > 1)
     throw UsageError{
         "a GIF needs every frame, so it cannot come from one shard: render the shards, "
-        "then run animate --skip-existing --gif FILE"};
-  return plan;
+        "then run `quatray assemble` (or animate --skip-existing --gif FILE)"};
 }
 
 struct Timings {
@@ -90,7 +39,7 @@ struct Timings {
   int rendered = 0, skipped = 0;
 };
 
-void print_summary(const Plan& plan, const Timings& t, double writing, double total) {
+void print_summary(const AnimationPlan& plan, const Timings& t, double writing, double total) {
   const double rate = t.trace > 0 ? t.rays.total() / t.trace : 0;
   std::fprintf(stderr,
                "quatray: %zu frames (%d rendered, %d kept) in %.2f s, %.2f frames/s, %srays/s; "
@@ -100,7 +49,7 @@ void print_summary(const Plan& plan, const Timings& t, double writing, double to
                100 * t.trace / std::max(total, 1e-9), 100 * writing / std::max(total, 1e-9));
 }
 
-std::optional<GifSettings> gif_settings(const Plan& plan) {
+std::optional<GifSettings> gif_settings(const AnimationPlan& plan) {
   if (plan.gif.empty()) return std::nullopt;
   return GifSettings{plan.gif, plan.fps, static_cast<int>(plan.frames.size())};
 }
@@ -108,7 +57,8 @@ std::optional<GifSettings> gif_settings(const Plan& plan) {
 int animate(const Options& o) {
   const auto start = Clock::now();
   const Scene scene = load_scene_for_images(o.scene);
-  const Plan plan = plan_for(scene, o);
+  const AnimationPlan plan = plan_animation(scene, o);
+  check_gif_and_shard(plan);
   const RenderSettings base = settings_for(scene, o);
   if (plan.pattern)
     for (int f : plan.frames) check_not_an_input(scene, plan.pattern->path(f));

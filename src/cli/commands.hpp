@@ -10,6 +10,7 @@ namespace quatray {
 int run_render(const Options& options);
 int run_explain(const Options& options);
 int run_animate(const Options& options);
+int run_assemble(const Options& options);
 int run_compare(const Options& options);
 int run_check(const Options& options);
 

@@ -8,6 +8,8 @@ int main(int argc, char** argv) {
       return quatray::run_render(options);
     case quatray::Command::Animate:
       return quatray::run_animate(options);
+    case quatray::Command::Assemble:
+      return quatray::run_assemble(options);
     case quatray::Command::Compare:
       return quatray::run_compare(options);
     case quatray::Command::Check:

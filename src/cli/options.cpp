@@ -33,18 +33,43 @@ void add_image_options(CLI::App& command, Options& o) {
       ->check(CLI::IsMember({"sse2", "sse4.2", "avx", "avx2", "avx512"}));
 }
 
+void add_frame_options(CLI::App& command, Options& o) {
+  command.add_option("--frames", o.frames, "Frames: A-B (inclusive) or A");
+  command.add_option("--fps", o.fps, "Frames per second (default: the scene's)")
+      ->check(CLI::PositiveNumber);
+  command.add_option("--duration", o.duration, "Seconds to animate (default: the scene's)")
+      ->check(CLI::PositiveNumber);
+}
+
 void add_animate_options(CLI::App& animate, Options& o) {
   animate.add_option("-o,--output", o.output,
                      "Frame file pattern: #### or %04d becomes the frame number; a .gif name "
                      "without one makes one animated GIF (default: the scene's output.frames)");
-  animate.add_option("--frames", o.frames, "Frames to render: A-B (inclusive) or A");
-  animate.add_option("--fps", o.fps, "Frames per second (default: the scene's)")
-      ->check(CLI::PositiveNumber);
-  animate.add_option("--duration", o.duration, "Seconds to animate (default: the scene's)")
-      ->check(CLI::PositiveNumber);
+  add_frame_options(animate, o);
   animate.add_option("--shard", o.shard, "Render only frames f with f mod N = I, given as I/N");
   animate.add_flag("--skip-existing", o.skip_existing, "Keep frames whose file already exists");
   animate.add_option("--gif", o.gif, "Also assemble the frames into this looping GIF");
+}
+
+void add_assemble_options(CLI::App& assemble, Options& o) {
+  assemble.add_option("-o,--output", o.output,
+                      "Frame file pattern the frames were rendered to (default: the scene's "
+                      "output.frames)");
+  add_frame_options(assemble, o);
+  assemble.add_option("--gif", o.gif,
+                      "Looping GIF to make (default: <scene name>.gif beside the frames)");
+  assemble.add_option("--mp4", o.mp4,
+                      "H.264 MP4 to make through ffmpeg (default: <scene name>.mp4 beside the "
+                      "frames, when ffmpeg is installed and no --gif is given)");
+  assemble.add_flag("--check-only", o.check_only, "Only check that every frame is there and whole");
+  assemble
+      .add_option("--shards", o.shards,
+                  "The frames came from N shards: name the shard of each missing one")
+      ->check(CLI::PositiveNumber);
+  assemble.add_option("--width", o.width, "Image width the frames must have")
+      ->check(CLI::Range(1, 32768));
+  assemble.add_option("--height", o.height, "Image height the frames must have")
+      ->check(CLI::Range(1, 32768));
 }
 
 void add_threshold_options(CLI::App& command, Options& o) {
@@ -100,6 +125,11 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   add_scene_argument(*animate, o);
   add_animate_options(*animate, o);
   add_image_options(*animate, o);
+  CLI::App* assemble = app.add_subcommand(
+      "assemble",
+      "Check that every frame of an animation is there and whole, then make its GIF and MP4");
+  add_scene_argument(*assemble, o);
+  add_assemble_options(*assemble, o);
   CLI::App* explain = app.add_subcommand(
       "explain", "Print every node's local and world rotation (quaternion, axis-angle, matrix)");
   add_scene_argument(*explain, o);
@@ -125,11 +155,12 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
     app.exit(e);
     return kExitUsage;
   }
-  o.command = render->parsed()    ? Command::Render
-              : animate->parsed() ? Command::Animate
-              : compare->parsed() ? Command::Compare
-              : check->parsed()   ? Command::Check
-                                  : Command::Explain;
+  o.command = render->parsed()     ? Command::Render
+              : animate->parsed()  ? Command::Animate
+              : assemble->parsed() ? Command::Assemble
+              : compare->parsed()  ? Command::Compare
+              : check->parsed()    ? Command::Check
+                                   : Command::Explain;
   return std::nullopt;
 }
 

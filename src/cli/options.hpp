@@ -10,7 +10,7 @@ namespace quatray {
 
 enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitUsage = 2 };
 
-enum class Command { None, Render, Explain, Animate, Compare, Check };
+enum class Command { None, Render, Explain, Animate, Assemble, Compare, Check };
 
 struct Options {
   Command command = Command::None;
@@ -28,6 +28,10 @@ struct Options {
   std::string shard;  ///< "I/N"
   bool skip_existing = false;
   std::string gif;
+  // assemble
+  std::string mp4;
+  bool check_only = false;
+  std::optional<int> shards;  ///< name the shard of each missing frame
   // compare and check
   std::vector<std::string> inputs;  ///< compare: the two images; check: scenes
   std::optional<double> fail, fail_percent, hard_fail, warn, warn_percent;

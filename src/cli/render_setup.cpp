@@ -64,6 +64,10 @@ std::unique_ptr<tbb::global_control> thread_limit(const Options& o) {
 void check_writable(const std::string& path) {
   if (!OIIO::ImageOutput::create(path))
     throw ImageWriteError("cannot write " + path + ": " + OIIO::geterror());
+  check_folder_writable(path);
+}
+
+void check_folder_writable(const std::string& path) {
   namespace fs = std::filesystem;
   // The nearest existing ancestor must be a writable folder (the rest is created).
   fs::path folder = fs::absolute(path).parent_path();

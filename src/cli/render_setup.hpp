@@ -38,6 +38,8 @@ std::unique_ptr<tbb::global_control> thread_limit(const Options& options);
 
 /// Throws ImageWriteError, before any rendering, for a path no image could be written to.
 void check_writable(const std::string& path);
+/// The same for a file of any kind (not only images): its folder can be made and written.
+void check_folder_writable(const std::string& path);
 
 /// Throws UsageError when an output path is a file the scene reads (the scene file, a
 /// mesh, an instances CSV): a slip of -o must not destroy the input.

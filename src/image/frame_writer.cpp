@@ -10,21 +10,6 @@ namespace quatray {
 
 namespace {
 constexpr std::size_t kMaxQueued = 2;
-
-std::vector<unsigned char> read_rgb8(const std::string& path, int width, int height) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw ImageWriteError("cannot read " + path + " back for the GIF: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width != width || spec.height != height)
-    throw ImageWriteError("cannot add " + path + " to the GIF: it is " +
-                          std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                          ", the animation " + std::to_string(width) + "x" +
-                          std::to_string(height));
-  std::vector<unsigned char> rgb(static_cast<std::size_t>(width) * height * 3);
-  if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, rgb.data()))
-    throw ImageWriteError("cannot read " + path + " back for the GIF: " + in->geterror());
-  return rgb;
-}
 }  // namespace
 
 FrameWriter::FrameWriter(int width, int height, bool alpha, std::optional<GifSettings> gif)

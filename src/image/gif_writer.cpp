@@ -1,10 +1,13 @@
 #include "image/gif_writer.hpp"
 
+#include <fcntl.h>
 #include <gif_lib.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 
 #include "image/image_file.hpp"
@@ -51,9 +54,7 @@ GifWriter::GifWriter(std::string path, int width, int height, double fps, int /*
   const fs::path target(path_);
   std::error_code ec;
   if (!target.parent_path().empty()) fs::create_directories(target.parent_path(), ec);
-  temporary_ = (target.parent_path() /
-                ("." + target.stem().string() + ".tmp-" + std::to_string(::getpid()) + ".gif"))
-                   .string();
+  temporary_ = temporary_path_for(path_);
   begin();
 }
 
@@ -71,8 +72,15 @@ void GifWriter::fail(int giflib_error) {
 
 void GifWriter::begin() {
   int error = 0;
-  gif_ = EGifOpenFileName(temporary_.c_str(), false, &error);
-  if (!gif_) fail(error);
+  // Opened here rather than by EGifOpenFileName, which makes files only their owner can
+  // read: a GIF is for sharing (a farm's users, a web server), like the frames.
+  const int fd = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) throw ImageWriteError("cannot write " + path_ + ": " + std::strerror(errno));
+  gif_ = EGifOpenFileHandle(fd, &error);
+  if (!gif_) {
+    ::close(fd);
+    fail(error);
+  }
   EGifSetGifVersion(gif_, true);  // GIF89a: transparency, delays, looping
   if (EGifPutScreenDesc(gif_, width_, height_, 8, 0, nullptr) == GIF_ERROR) fail(gif_->Error);
   // Loop forever: the NETSCAPE2.0 application extension, loop count 0.

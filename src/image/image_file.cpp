@@ -52,13 +52,6 @@ std::vector<float> linear_float(const Image& image, int channels) {
   return values;
 }
 
-std::string temporary_name(const fs::path& target) {
-  // Same folder (so rename is atomic), hidden, and with the target's extension.
-  return (target.parent_path() / ("." + target.stem().string() + ".tmp-" +
-                                  std::to_string(::getpid()) + target.extension().string()))
-      .string();
-}
-
 /// Writes bytes to `file` checking every step, fsync included: with delayed
 /// allocation a full disk may only show at fsync or close.
 void write_bytes(const std::string& file, const std::vector<unsigned char>& bytes) {
@@ -123,6 +116,44 @@ void write_pixels(OIIO::ImageOutput& out, const Image& image, const std::string&
 
 }  // namespace
 
+std::string temporary_path_for(const std::string& path) {
+  const fs::path target(path);
+  return (target.parent_path() / ("." + target.stem().string() + ".tmp-" +
+                                  std::to_string(::getpid()) + target.extension().string()))
+      .string();
+}
+
+/// OpenImageIO stacks the messages of each layer (libpng's, then its own); the first
+/// says what is wrong.
+std::string first_line(const std::string& message) {
+  return message.substr(0, message.find('\n'));
+}
+
+std::optional<ImageSize> read_image_size(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) {
+    OIIO::geterror();  // clears the message, which the caller has no use for
+    return std::nullopt;
+  }
+  return ImageSize{in->spec().width, in->spec().height};
+}
+
+std::vector<unsigned char> read_rgb8(const std::string& path, int width, int height) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw ImageReadError("cannot read " + path + ": " + first_line(OIIO::geterror()));
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width != width || spec.height != height)
+    throw ImageReadError(path + " is " + std::to_string(spec.width) + "x" +
+                         std::to_string(spec.height) + ", the animation " + std::to_string(width) +
+                         "x" + std::to_string(height));
+  if (spec.nchannels < 3)
+    throw ImageReadError(path + " has " + std::to_string(spec.nchannels) + " channel(s), not RGB");
+  std::vector<unsigned char> rgb(static_cast<std::size_t>(width) * height * 3);
+  if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, rgb.data()))
+    throw ImageReadError("cannot read " + path + ": " + first_line(in->geterror()));
+  return rgb;
+}
+
 void write_image(const Image& image, const std::string& path, bool alpha, Encoding encoding) {
   const fs::path target(path);
   std::error_code ec;
@@ -134,7 +165,7 @@ void write_image(const Image& image, const std::string& path, bool alpha, Encodi
   }
   auto out = OIIO::ImageOutput::create(path);
   if (!out) throw ImageWriteError("cannot write " + path + ": " + OIIO::geterror());
-  const std::string tmp = temporary_name(target);
+  const std::string tmp = temporary_path_for(path);
   try {
     write_pixels(*out, image, tmp, alpha, encoding);
   } catch (const ImageWriteError& e) {

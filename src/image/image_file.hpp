@@ -4,6 +4,7 @@
 // A file is written under a temporary name beside the target and renamed, so a
 // failed or interrupted write never leaves a broken file at the target.
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,6 +18,25 @@ namespace quatray {
 struct ImageWriteError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// A frame file is missing, unreadable, or not the size of the animation.
+struct ImageReadError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// The hidden temporary name beside `target` that a writer fills before renaming it into
+/// place: same folder (so the rename is atomic), the process id, the target's extension.
+std::string temporary_path_for(const std::string& target);
+
+struct ImageSize {
+  int width = 0, height = 0;
+};
+/// The size an image file's header gives; nothing when it cannot be opened.
+std::optional<ImageSize> read_image_size(const std::string& path);
+
+/// Decodes a whole image file as 8-bit RGB (its first three channels), checking that it
+/// is width x height. Throws ImageReadError naming the file and what is wrong.
+std::vector<unsigned char> read_rgb8(const std::string& path, int width, int height);
 
 /// How 8-bit files store values: sRGB-encoded (renders) or as they are (diagrams such
 /// as difference images).
