@@ -16,6 +16,7 @@ add_executable(unit_tests
   unit/test_image_file.cpp
   unit/test_cli.cpp
   unit/test_cli_animate.cpp
+  unit/test_cli_assemble.cpp
   unit/test_compare.cpp
   unit/test_labels.cpp
   unit/test_gltf.cpp
@@ -69,3 +70,12 @@ endforeach()
 # The unit tests once more through Embree's SSE4.2 path (packets, motion blur, CLI).
 add_test(NAME unit_tests.isa.sse4.2 COMMAND unit_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(unit_tests.isa.sse4.2 PROPERTIES ENVIRONMENT "QUATRAY_EMBREE_CONFIG=isa=sse4.2")
+
+# The render farm on a real single-node Slurm cluster (root, slurm-wlm, munge, ffmpeg:
+# scripts/install-deps.sh --tests). Serial: its timing (a task cancelled mid-way)
+# should not compete with other tests for the two cores.
+add_test(NAME farm.slurm
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/slurm_farm_test.sh $<TARGET_FILE:quatray>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(farm.slurm PROPERTIES LABELS slurm RUN_SERIAL TRUE SKIP_RETURN_CODE 77
+  TIMEOUT 900)
