@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Installs everything quatray needs on Debian 12 (bookworm): compiler, CMake and libraries.
+#   --tests   also what the test suite runs beside quatray: Slurm and munge (the render
+#             farm's integration test starts a single-node cluster) and ffmpeg (MP4s)
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config clang libclang-rt-14-dev
@@ -8,6 +10,11 @@ packages=(
   libpango1.0-dev libcairo2-dev fonts-dejavu-core libgif-dev
   libtinygltf-dev
 )
+case ${1:-} in
+  --tests) packages+=(slurm-wlm munge ffmpeg) ;;
+  "") ;;
+  *) echo "usage: $0 [--tests]" >&2; exit 2 ;;
+esac
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # The whole test suite, as CI runs it (the README's second command):
-#   1. the release build and every CTest test (unit, golden, other Embree ISAs);
+#   1. the release build and every CTest test (unit, golden, other Embree ISAs, and
+#      the render farm on a single-node Slurm cluster: label slurm, needs root);
 #   2. the same tests built with AddressSanitizer + UndefinedBehaviorSanitizer (the
-#      `debug` preset): any report fails its test, so fails this script;
+#      `debug` preset): any report fails its test, so fails this script. All but the
+#      Slurm test, which would take 3.4 minutes more under the sanitizers: the quatray
+#      commands it runs (animate shards, assemble) are unit-tested here already;
 #   3. a short bounded fuzz run of every fuzzer (fuzz/run.sh, QUATRAY_FUZZ_SECONDS
 #      each, default 20), replaying the kept findings first.
 # Stops at the first failure.
@@ -13,6 +16,6 @@ step() { printf '\n=== %s\n' "$*"; }
 step "release build and tests"
 cmake --preset release && cmake --build --preset release -j"$jobs" && ctest --preset release -j"$jobs"
 step "the same tests under AddressSanitizer + UndefinedBehaviorSanitizer"
-cmake --preset debug && cmake --build --preset debug -j"$jobs" && ctest --preset debug -j"$jobs"
+cmake --preset debug && cmake --build --preset debug -j"$jobs" && ctest --preset debug -j"$jobs" -LE slurm
 step "fuzzing, ${QUATRAY_FUZZ_SECONDS:-20} s a fuzzer"
 fuzz/run.sh "${QUATRAY_FUZZ_SECONDS:-20}"

@@ -14,6 +14,10 @@ fi
 shards=$1
 scene=$2
 shift 2
+# quatray-farm --setup: loading modules and the like, on the node the job runs on.
+if [ -n "${QUATRAY_FARM_SETUP:-}" ]; then
+  eval "$QUATRAY_FARM_SETUP" || { echo "quatray-farm: setup failed: $QUATRAY_FARM_SETUP" >&2; exit 1; }
+fi
 quatray=${QUATRAY:-quatray}
 log() { echo "quatray-farm: $(date -u +%FT%TZ) assemble job ${SLURM_JOB_ID:-?}: $*"; }
 

@@ -28,8 +28,8 @@ free_port_after() {
 
 start_munge() {
   local dir=$1
-  mkdir -p -m 755 "$dir/run"
-  mkdir -p -m 700 "$dir/munge"
+  mkdir -p "$dir/run" && chmod 755 "$dir/run"
+  mkdir -p "$dir/munge" && chmod 700 "$dir/munge"
   # munged insists: key readable by its user only, socket folder open to all.
   head -c 1024 /dev/urandom >"$dir/munge/munge.key"
   chmod 400 "$dir/munge/munge.key"
@@ -45,6 +45,7 @@ write_slurm_conf() {
   slurmd_port=$(free_port_after $((ctld_port + 1)))
   cat >"$dir/slurm.conf" <<EOF
 # Written by quatray's contrib/slurm/local-cluster.sh; removed with its folder.
+# MinJobAge keeps finished jobs in scontrol's view for an hour (there is no accounting).
 ClusterName=quatray-local
 SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=$ctld_port
@@ -71,7 +72,9 @@ MpiDefault=none
 ReturnToService=2
 MinJobAge=3600
 KillWait=5
-SchedulerParameters=sched_interval=2
+# Start batch jobs as soon as a slot frees (the default may wait up to 3 s): an array
+# of 8 short tasks on 2 cores went from 6.5-8.0 s to 4.0 s.
+SchedulerParameters=batch_sched_delay=0
 NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$memory_mib State=UNKNOWN
 PartitionName=local Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
@@ -104,7 +107,7 @@ start() {
   start_munge "$dir"
   local host memory_mib
   host=$(hostname -s)
-  memory_mib=$(($(awk '/^MemTotal:/ {print $2}' /proc/meminfo) / 1024 * 9 / 10))
+  memory_mib=$(($(awk '/^MemTotal:/ {print $2}' /proc/meminfo) * 9 / 10 / 1024))
   write_slurm_conf "$dir" "$host" "$(nproc)" "$memory_mib"
   slurmctld -f "$dir/slurm.conf" -i
   slurmd -f "$dir/slurm.conf"
