@@ -33,4 +33,16 @@ inline Run quatray_cli(const std::string& args, const TempDir& dir,
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }
 
+/// A bar spinning 90° a second about z, at 4 fps, 24x16 pixels: the animation the
+/// CLI tests render (4 frames a second of `seconds`).
+inline std::string spinner_scene(int seconds) {
+  return "animation: {duration: " + std::to_string(seconds) +
+         ", fps: 4}\n"
+         "output: {width: 24, height: 16, samples: 2}\n"
+         "camera: {position: [0, 0, 6]}\n"
+         "nodes:\n"
+         "  - {name: bar, shape: box, scale: [2, 0.3, 0.3], animate: {spin: {axis: [0, 0, 1], "
+         "speed: 90}}}\n";
+}
+
 }  // namespace quatray::test

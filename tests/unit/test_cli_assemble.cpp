@@ -13,13 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kSpinner =
-    "animation: {duration: 2, fps: 4}\n"
-    "output: {width: 24, height: 16, samples: 2}\n"
-    "camera: {position: [0, 0, 6]}\n"
-    "nodes:\n"
-    "  - {name: bar, shape: box, scale: [2, 0.3, 0.3], animate: {spin: {axis: [0, 0, 1], speed: "
-    "90}}}\n";
+const std::string kSpinner = quatray::test::spinner_scene(2);
 
 int gif_frame_count(const std::string& path) {
   int error = 0;
