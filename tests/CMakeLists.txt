@@ -21,7 +21,7 @@ add_executable(unit_tests
   unit/test_labels.cpp
   unit/test_gltf.cpp
   unit/test_limits.cpp)
-target_link_libraries(unit_tests PRIVATE quatray_cli Catch2::Catch2 GIF::GIF)
+target_link_libraries(unit_tests PRIVATE quatray_cli Catch2::Catch2 GIF::GIF OpenImageIO::OpenImageIO)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_compile_definitions(unit_tests PRIVATE
   QUATRAY_BINARY="$<TARGET_FILE:quatray>"

@@ -1,6 +1,5 @@
 #include "cli/render_setup.hpp"
 
-#include <OpenImageIO/imageio.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,6 +8,8 @@
 
 #include "cli/interrupt.hpp"
 #include "image/image_file.hpp"
+#include "image/oiio_module.hpp"
+#include "image/png_file.hpp"
 #include "overlay/labels.hpp"
 #include "scene/diagnostics.hpp"
 #include "scene/loader.hpp"
@@ -62,8 +63,10 @@ std::unique_ptr<tbb::global_control> thread_limit(const Options& o) {
 }
 
 void check_writable(const std::string& path) {
-  if (!OIIO::ImageOutput::create(path))
-    throw ImageWriteError("cannot write " + path + ": " + OIIO::geterror());
+  if (!is_png_name(path)) {
+    const std::string problem = oiio::api().write_format(path).problem;
+    if (!problem.empty()) throw ImageWriteError("cannot write " + path + ": " + problem);
+  }
   check_folder_writable(path);
 }
 

@@ -1,7 +1,5 @@
 #include "image/frame_writer.hpp"
 
-#include <OpenImageIO/imageio.h>
-
 #include <chrono>
 
 #include "image/image_file.hpp"

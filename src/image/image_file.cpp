@@ -1,7 +1,5 @@
 #include "image/image_file.hpp"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -11,17 +9,12 @@
 #include <filesystem>
 #include <vector>
 
+#include "image/oiio_module.hpp"
+#include "image/png_file.hpp"
+
 namespace quatray {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-bool is_float_format(const std::string& format) {
-  return format == "openexr" || format == "hdr" || format == "fits";
-}
-
-}  // namespace
 
 std::vector<unsigned char> encode_srgb8(const Image& image, int channels, Encoding encoding) {
   auto encode = [encoding](float v) {
@@ -76,42 +69,28 @@ void write_bytes(const std::string& file, const std::vector<unsigned char>& byte
   if (::close(fd) != 0) throw ImageWriteError(std::strerror(errno));
 }
 
-/// OpenImageIO's writers do not all report a failed write (a PNG on a full disk was
-/// seen truncated to 0 bytes with every call returning true), so where the format
-/// allows, the file is encoded in memory and written by write_bytes; otherwise it is
-/// read back whole to prove it complete.
-void write_pixels(OIIO::ImageOutput& out, const Image& image, const std::string& file, bool alpha,
+/// PNG in the program (encoded in memory, so a full disk shows as a failed write);
+/// any other format through the OpenImageIO module.
+void write_pixels(const Image& image, const std::string& path, const std::string& file, bool alpha,
                   Encoding encoding) {
-  const bool floating = is_float_format(out.format_name());
-  const int channels = alpha && out.supports("alpha") ? 4 : 3;
-  OIIO::ImageSpec spec(image.width, image.height, channels,
-                       floating ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:ColorSpace", floating ? "Linear" : "sRGB");
-  spec.attribute("Software", "quatray");
-  if (!floating) spec.attribute("oiio:UnassociatedAlpha", 1);  // we unassociate ourselves
-  std::vector<unsigned char> encoded;
-  OIIO::Filesystem::IOVecOutput memory(encoded);
-  // In memory only where that was checked to give the same file: OpenImageIO 2.4's TIFF
-  // writer, for one, writes a broken file through an IOProxy.
-  const std::string format = out.format_name();
-  const bool in_memory =
-      (format == "png" || format == "jpeg") && out.supports("ioproxy") && out.set_ioproxy(&memory);
-  if (!out.open(file, spec)) throw ImageWriteError(out.geterror());
-  bool ok;
-  if (floating) {
+  if (is_png_name(path)) {
+    const int channels = alpha ? 4 : 3;
+    return write_bytes(file, encode_png(image.width, image.height, channels,
+                                        encode_srgb8(image, channels, encoding)));
+  }
+  const oiio::Api& codecs = oiio::api();
+  const oiio::WriteFormat format = codecs.write_format(path);
+  if (!format.problem.empty()) throw ImageWriteError(format.problem);
+  const int channels = alpha && format.alpha ? 4 : 3;
+  std::string problem;
+  if (format.floating) {
     const auto values = linear_float(image, channels);
-    ok = out.write_image(OIIO::TypeDesc::FLOAT, values.data());
+    problem = codecs.write(path, file, image.width, image.height, channels, nullptr, values.data());
   } else {
     const auto bytes = encode_srgb8(image, channels, encoding);
-    ok = out.write_image(OIIO::TypeDesc::UINT8, bytes.data());
+    problem = codecs.write(path, file, image.width, image.height, channels, bytes.data(), nullptr);
   }
-  ok = out.close() && ok;
-  if (!ok) throw ImageWriteError(out.geterror());
-  if (in_memory) return write_bytes(file, encoded);
-  auto check = OIIO::ImageInput::open(file);
-  std::vector<float> back(std::size_t(image.width) * image.height * channels);
-  if (!check || !check->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, back.data()))
-    throw ImageWriteError("the file came out incomplete (is the disk full?)");
+  if (!problem.empty()) throw ImageWriteError(problem);
 }
 
 }  // namespace
@@ -123,34 +102,34 @@ std::string temporary_path_for(const std::string& path) {
       .string();
 }
 
-/// OpenImageIO stacks the messages of each layer (libpng's, then its own); the first
-/// says what is wrong.
-std::string first_line(const std::string& message) {
-  return message.substr(0, message.find('\n'));
-}
-
 std::optional<ImageSize> read_image_size(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) {
-    OIIO::geterror();  // clears the message, which the caller has no use for
-    return std::nullopt;
-  }
-  return ImageSize{in->spec().width, in->spec().height};
+  std::string problem;
+  if (is_png_name(path))
+    if (auto size = png_size(path, &problem)) return size;
+  if (!problem.empty()) return std::nullopt;
+  ImageSize size;
+  int channels = 0;
+  if (!oiio::api().read_rgb8(path, &size, &channels, nullptr).empty()) return std::nullopt;
+  return size;
 }
 
 std::vector<unsigned char> read_rgb8(const std::string& path, int width, int height) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw ImageReadError("cannot read " + path + ": " + first_line(OIIO::geterror()));
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width != width || spec.height != height)
-    throw ImageReadError(path + " is " + std::to_string(spec.width) + "x" +
-                         std::to_string(spec.height) + ", the animation " + std::to_string(width) +
+  std::string problem;
+  if (is_png_name(path)) {
+    if (png_size(path, &problem)) return read_png_rgb8(path, {width, height});
+    if (!problem.empty()) throw ImageReadError("cannot read " + path + ": " + problem);
+  }
+  ImageSize size;
+  int channels = 0;
+  std::vector<unsigned char> rgb;
+  problem = oiio::api().read_rgb8(path, &size, &channels, &rgb);
+  if (!problem.empty()) throw ImageReadError("cannot read " + path + ": " + problem);
+  if (size.width != width || size.height != height)
+    throw ImageReadError(path + " is " + std::to_string(size.width) + "x" +
+                         std::to_string(size.height) + ", the animation " + std::to_string(width) +
                          "x" + std::to_string(height));
-  if (spec.nchannels < 3)
-    throw ImageReadError(path + " has " + std::to_string(spec.nchannels) + " channel(s), not RGB");
-  std::vector<unsigned char> rgb(static_cast<std::size_t>(width) * height * 3);
-  if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, rgb.data()))
-    throw ImageReadError("cannot read " + path + ": " + first_line(in->geterror()));
+  if (channels < 3)
+    throw ImageReadError(path + " has " + std::to_string(channels) + " channel(s), not RGB");
   return rgb;
 }
 
@@ -163,11 +142,9 @@ void write_image(const Image& image, const std::string& path, bool alpha, Encodi
       throw ImageWriteError("cannot create folder " + target.parent_path().string() + ": " +
                             ec.message());
   }
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw ImageWriteError("cannot write " + path + ": " + OIIO::geterror());
   const std::string tmp = temporary_path_for(path);
   try {
-    write_pixels(*out, image, tmp, alpha, encoding);
+    write_pixels(image, path, tmp, alpha, encoding);
   } catch (const ImageWriteError& e) {
     fs::remove(tmp, ec);
     throw ImageWriteError("cannot write " + path + ": " + e.what());

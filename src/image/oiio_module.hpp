@@ -1,0 +1,52 @@
+#pragma once
+// OpenImageIO, loaded only when a command needs it. Linked into the program, it made
+// every run pay 0.2-0.27 s and 120 MiB before main() (measured: an empty program
+// linked with it alone), for its 230 libraries (OpenCV, GDAL, ffmpeg, ...) and their
+// symbol lookups. PNG, the format of renders, frames and goldens, goes through libpng
+// in the program itself (image/png_file); other formats, and image comparison, come
+// from this module (libquatray_oiio.so, built beside the quatray program).
+
+#include <string>
+#include <vector>
+
+#include "image/compare.hpp"
+#include "image/image_file.hpp"
+#include "render/image.hpp"
+
+namespace quatray::oiio {
+
+constexpr int kAbiVersion = 1;
+
+/// What OpenImageIO's writer for a file name can do; `problem` says why there is none.
+struct WriteFormat {
+  std::string problem;
+  bool floating = false;  ///< linear half floats (EXR, HDR, FITS), else 8-bit sRGB
+  bool alpha = false;
+};
+
+/// The module's functions. Errors come back as text (empty: none), never as exceptions,
+/// so nothing is thrown across the library boundary.
+struct Api {
+  int abi_version;
+  WriteFormat (*write_format)(const std::string& path);
+  /// Writes `file` in the format `path` names: 8-bit `bytes` or linear `floats`
+  /// (width · height · channels values), checking that what was written reads back.
+  std::string (*write)(const std::string& path, const std::string& file, int width, int height,
+                       int channels, const unsigned char* bytes, const float* floats);
+  /// The file's size and channel count, and with `rgb` its first three channels as 8-bit.
+  std::string (*read_rgb8)(const std::string& path, ImageSize* size, int* channels,
+                           std::vector<unsigned char>* rgb);
+  Comparison (*compare)(const std::string& a, const std::string& b, const CompareThresholds& t);
+  /// |a − b| scaled so the largest difference is white (at most × max_gain), as RGB.
+  std::string (*difference)(const std::string& a, const std::string& b, double max_gain,
+                            Image* out);
+};
+
+/// The module's functions, loading it on first use. Throws ImageWriteError saying where it
+/// looked when it cannot be loaded. Looks in $QUATRAY_OIIO_MODULE, beside the program,
+/// in ../lib/quatray from the program, then where the build put it.
+const Api& api();
+
+}  // namespace quatray::oiio
+
+extern "C" const quatray::oiio::Api* quatray_oiio_api();
