@@ -32,18 +32,28 @@ add_library(quatray_image STATIC image/image_file.cpp image/png_file.cpp image/p
   image/gif_writer.cpp image/frame_writer.cpp image/compare.cpp image/video_writer.cpp
   image/oiio_loader.cpp)
 target_link_libraries(quatray_image PUBLIC quatray_render PRIVATE GIF::GIF PNG::PNG ${CMAKE_DL_LIBS})
-target_compile_definitions(quatray_image PRIVATE
-  QUATRAY_OIIO_MODULE_PATH="$<TARGET_FILE:quatray_oiio>")
 
 # OpenImageIO in a module of its own, loaded only by the commands that need it (formats
 # other than PNG, image comparison): linked into the program it cost every run 0.25 s
 # and 120 MiB (image/oiio_module.hpp). Built beside the quatray program, where it is found.
-add_library(quatray_oiio MODULE image/oiio_module.cpp)
+if(QUATRAY_SANITIZE OR QUATRAY_FUZZ)
+  # Under the sanitizers it is linked in instead: GCC 12's LeakSanitizer crashes at exit
+  # in a process that dlopen()ed libraries with thread-local storage (while it walks the
+  # thread's DTV, which glibc resized), so a dlopen()ed OpenImageIO fails every test.
+  add_library(quatray_oiio STATIC image/oiio_module.cpp)
+  target_link_libraries(quatray_oiio PUBLIC OpenImageIO::OpenImageIO glm::glm)
+  target_link_libraries(quatray_image PRIVATE quatray_oiio)
+  target_compile_definitions(quatray_image PRIVATE QUATRAY_OIIO_LINKED)
+else()
+  add_library(quatray_oiio MODULE image/oiio_module.cpp)
+  target_link_libraries(quatray_oiio PRIVATE OpenImageIO::OpenImageIO glm::glm)
+  set_target_properties(quatray_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+  add_dependencies(quatray_image quatray_oiio)
+  target_compile_definitions(quatray_image PRIVATE
+    QUATRAY_OIIO_MODULE_PATH="$<TARGET_FILE:quatray_oiio>")
+endif()
 target_include_directories(quatray_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(quatray_oiio PRIVATE OpenImageIO::OpenImageIO glm::glm)
-set_target_properties(quatray_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
-add_dependencies(quatray_image quatray_oiio)
 
 add_library(quatray_cli STATIC cli/options.cpp cli/render_setup.cpp cli/frame_plan.cpp cli/animation_plan.cpp
   cli/assemble_command.cpp

@@ -11,6 +11,11 @@
 
 namespace quatray::oiio {
 
+#ifdef QUATRAY_OIIO_LINKED
+const Api& api() {
+  return *quatray_oiio_api();
+}  // the sanitizer builds (src/CMakeLists.txt)
+#else
 namespace {
 
 constexpr const char* kModuleName = "libquatray_oiio.so";
@@ -73,5 +78,6 @@ const Api& api() {
                           " (or set QUATRAY_OIIO_MODULE to its path)");
   return *loaded;
 }
+#endif
 
 }  // namespace quatray::oiio
