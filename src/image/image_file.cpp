@@ -1,6 +1,8 @@
 #include "image/image_file.hpp"
 
 #include <fcntl.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -16,27 +18,22 @@ namespace quatray {
 
 namespace fs = std::filesystem;
 
-std::vector<unsigned char> encode_srgb8(const Image& image, int channels, Encoding encoding) {
+namespace {
+
+/// One pixel's 8-bit values; with 4 channels the colour is unassociated (the colour of
+/// the covered part, as PNG and TIFF readers expect).
+void encode_pixel(const glm::vec4& p, int channels, Encoding encoding, unsigned char* out) {
   auto encode = [encoding](float v) {
     return encoding == Encoding::Srgb ? srgb_from_linear(v) : std::min(1.0f, std::max(0.0f, v));
   };
-  std::vector<unsigned char> bytes(image.pixels.size() * channels);
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-    const glm::vec4& p = image.pixels[i];
-    // Unassociate: the colour of the covered part, as PNG and TIFF readers expect.
-    const float inv_alpha = p.a > 0.0f ? 1.0f / p.a : 0.0f;
-    for (int c = 0; c < 3; ++c) {
-      const float v = channels == 4 ? p[c] * inv_alpha : p[c];
-      bytes[i * channels + c] = static_cast<unsigned char>(std::lround(255.0f * encode(v)));
-    }
-    if (channels == 4)
-      bytes[i * channels + 3] =
-          static_cast<unsigned char>(std::lround(255.0f * std::min(1.0f, std::max(0.0f, p.a))));
+  const float inv_alpha = p.a > 0.0f ? 1.0f / p.a : 0.0f;
+  for (int c = 0; c < 3; ++c) {
+    const float v = channels == 4 ? p[c] * inv_alpha : p[c];
+    out[c] = static_cast<unsigned char>(std::lround(255.0f * encode(v)));
   }
-  return bytes;
+  if (channels == 4)
+    out[3] = static_cast<unsigned char>(std::lround(255.0f * std::min(1.0f, std::max(0.0f, p.a))));
 }
-
-namespace {
 
 std::vector<float> linear_float(const Image& image, int channels) {
   std::vector<float> values(image.pixels.size() * channels);
@@ -44,6 +41,21 @@ std::vector<float> linear_float(const Image& image, int channels) {
     for (int c = 0; c < channels; ++c) values[i * channels + c] = image.pixels[i][c];
   return values;
 }
+
+}  // namespace
+
+std::vector<unsigned char> encode_srgb8(const Image& image, int channels, Encoding encoding) {
+  std::vector<unsigned char> bytes(image.pixels.size() * channels);
+  // In parallel: with a pow() per value, this was a tenth of a still's time after tracing.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, image.pixels.size(), 16384),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i != range.end(); ++i)
+                        encode_pixel(image.pixels[i], channels, encoding, &bytes[i * channels]);
+                    });
+  return bytes;
+}
+
+namespace {
 
 /// Writes bytes to `file` checking every step, fsync included: with delayed
 /// allocation a full disk may only show at fsync or close.

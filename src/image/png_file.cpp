@@ -34,6 +34,10 @@ std::vector<unsigned char> encode_png(int width, int height, int channels,
   png.image.width = static_cast<png_uint_32>(width);
   png.image.height = static_cast<png_uint_32>(height);
   png.image.format = channels == 4 ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB;
+  // Speed over size: without it libpng spent 0.17 s on a 1280x720 frame, more than
+  // tracing it at 1 spp; with it 0.08 s, and the benchmark's 4-spp frame even came out
+  // smaller (852 kB instead of 1 003 kB, same pixels).
+  png.image.flags |= PNG_IMAGE_FLAG_FAST;
   png_alloc_size_t size = 0;
   if (!png_image_write_get_memory_size(png.image, size, 0, values.data(), 0, nullptr))
     throw ImageWriteError(png.image.message);
