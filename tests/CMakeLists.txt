@@ -23,6 +23,9 @@ add_executable(unit_tests
   unit/test_limits.cpp)
 target_link_libraries(unit_tests PRIVATE quatray_cli Catch2::Catch2 GIF::GIF OpenImageIO::OpenImageIO)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+if(QUATRAY_SANITIZE OR QUATRAY_FUZZ)
+  target_compile_definitions(unit_tests PRIVATE QUATRAY_OIIO_LINKED)
+endif()
 target_compile_definitions(unit_tests PRIVATE
   QUATRAY_BINARY="$<TARGET_FILE:quatray>"
   QUATRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -192,3 +192,24 @@ TEST_CASE("An output that is one of the scene's own files is refused", "[cli][er
   CHECK(r.err.find("a file the scene reads") != std::string::npos);
   CHECK(quatray::test::slurp(dir.file("tri.obj")).rfind("v 0 0 0", 0) == 0);
 }
+
+TEST_CASE("PNG needs no OpenImageIO; other formats load its module or say why not",
+          "[cli][image]") {
+  quatray::test::TempDir dir;
+  const std::string scene = dir.write("scene.yaml", kGoodScene);
+  const std::string broken_module = "QUATRAY_OIIO_MODULE=" + scene;  // not a library
+  const Run png = quatray_cli("render " + scene + " -o " + dir.file("a.png"), dir, broken_module);
+  CHECK(png.status == 0);
+  CHECK(std::filesystem::exists(dir.file("a.png")));
+#ifndef QUATRAY_OIIO_LINKED  // the sanitizer builds link OpenImageIO in (src/CMakeLists.txt)
+  const Run exr = quatray_cli("render " + scene + " -o " + dir.file("a.exr"), dir, broken_module);
+  CHECK(exr.status == 1);
+  CHECK(exr.err.find("this needs OpenImageIO, which quatray loads from libquatray_oiio.so") !=
+        std::string::npos);
+  CHECK(exr.err.find("invalid ELF header") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir.file("a.exr")));
+#endif
+  const Run found = quatray_cli("render " + scene + " -o " + dir.file("b.exr"), dir);
+  CHECK(found.status == 0);
+  CHECK(std::filesystem::exists(dir.file("b.exr")));
+}
