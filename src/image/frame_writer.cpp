@@ -82,7 +82,7 @@ void FrameWriter::run() {
     }
     const auto start = std::chrono::steady_clock::now();
     try {
-      handle(job);
+      arena_.execute([&] { handle(job); });
     } catch (...) {
       std::lock_guard<std::mutex> lock(mutex_);
       error_ = std::current_exception();

@@ -12,6 +12,8 @@
 #include <string>
 #include <thread>
 
+#include <tbb/task_arena.h>
+
 #include "image/gif_writer.hpp"
 #include "render/image.hpp"
 
@@ -58,6 +60,10 @@ class FrameWriter {
   bool closing_ = false;
   std::exception_ptr error_;
   double busy_ = 0;
+  /// Encoding runs in an arena of its own with one slot, so its parallel loops stay on
+  /// this thread: they must overlap the renderer, not take its threads (with --threads 1,
+  /// a parallel encode made the renderer wait for it).
+  tbb::task_arena arena_{1};
   std::thread thread_;
 };
 
