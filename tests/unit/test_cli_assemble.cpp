@@ -1,5 +1,4 @@
 // quatray assemble: the step after a render farm's shards, as its users meet it.
-#include <OpenImageIO/imageio.h>
 #include <gif_lib.h>
 
 #include "cli_support.hpp"
@@ -78,7 +77,7 @@ TEST_CASE("assemble: by default a GIF and an MP4 named after the scene, beside t
     CHECK(r.err.find("ffmpeg is not installed, so no MP4") != std::string::npos);
     return;
   }
-  // ffprobe counts the frames it decodes: all 8, at 4 fps, padded to even sides.
+  // ffprobe counts the frames it decodes: all 8, at 4 fps, at the frames' size.
   const std::string probe =
       "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
       "stream=nb_read_frames,r_frame_rate,width,height,codec_name -of csv=p=0 " +
