@@ -11,7 +11,7 @@ endif()
 
 # Pixels must not depend on how the project was configured: no -march=native,
 # no -ffast-math, and no contraction of a*b+c into FMA (GCC contracts by default).
-add_compile_options(-Wall -Wextra -ffp-contract=off)
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-math-errno)
 
 option(QUATRAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(QUATRAY_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
