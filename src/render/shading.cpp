@@ -107,7 +107,7 @@ bool Tracer::intersect(const Ray& ray, Hit& hit) const {
   return true;
 }
 
-void Tracer::resolve(const Ray& ray, const EmbreeHit& h, Hit& hit) const {
+void Tracer::resolve_frame(const Ray& ray, const EmbreeHit& h, Hit& hit, RawNormals& raw) const {
   const InstanceInfo& inst = instances_.instance(h.inst);
   const Prototype& proto = instances_.prototype(inst.prototype);
   // A moving, blurred instance is where it was at the ray's time.
@@ -129,15 +129,36 @@ void Tracer::resolve(const Ray& ray, const EmbreeHit& h, Hit& hit) const {
   const glm::vec3 &a = world_from_local[0], &b = world_from_local[1], &c = world_from_local[2];
   const glm::mat3 cofactor(glm::cross(b, c), glm::cross(c, a), glm::cross(a, b));
   hit.cofactor = cofactor;
-  hit.geometric_normal = glm::normalize(cofactor * h.ng);
-  if (glm::dot(hit.geometric_normal, ray.direction) > 0)
+  raw.geometric = cofactor * h.ng;
+  raw.smooth = !hit.part->normals.empty();
+  raw.shading = raw.smooth ? cofactor * proto.shading_normal(h.geom, h.prim, h.u, h.v, h.ng)
+                           : glm::vec3(1.0f);
+}
+
+void Tracer::orient_normals(Hit& hit, const RawNormals& raw, float inverse_geometric,
+                            float inverse_shading) {
+  hit.geometric_normal = raw.geometric * inverse_geometric;
+  if (glm::dot(hit.geometric_normal, hit.ray->direction) > 0)
     hit.geometric_normal = -hit.geometric_normal;
-  if (hit.part->normals.empty()) {  // flat: the shading normal is the geometric one
+  if (!raw.smooth) {  // flat: the shading normal is the geometric one
     hit.normal = hit.geometric_normal;
     return;
   }
-  hit.normal = glm::normalize(cofactor * proto.shading_normal(h.geom, h.prim, h.u, h.v, h.ng));
+  hit.normal = raw.shading * inverse_shading;
   if (glm::dot(hit.normal, hit.geometric_normal) < 0) hit.normal = -hit.normal;
+}
+
+namespace {
+/// glm::normalize's factor, 1 / sqrt(v · v), computed the same way.
+float inverse_length(const glm::vec3& v) {
+  return 1.0f / std::sqrt(glm::dot(v, v));
+}
+}  // namespace
+
+void Tracer::resolve(const Ray& ray, const EmbreeHit& h, Hit& hit) const {
+  RawNormals raw;
+  resolve_frame(ray, h, hit, raw);
+  orient_normals(hit, raw, inverse_length(raw.geometric), inverse_length(raw.shading));
 }
 
 void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
@@ -171,21 +192,32 @@ void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
   rtcIntersect16(mask, instances_.scene(), &context, &packet);
   Hit hits[16];
   bool hit_valid[16];
+  RawNormals raw[16];
   for (int k = 0; k < 16; ++k) {
     hit_valid[k] = valid[k] && packet.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
     if (valid[k]) ++counts.camera;
     if (valid[k] && !hit_valid[k]) results[k] = {gradient(image_v[k]), false};
-    if (!hit_valid[k]) continue;
-    resolve(rays[k],
-            {packet.ray.tfar[k],
-             packet.hit.u[k],
-             packet.hit.v[k],
-             {packet.hit.Ng_x[k], packet.hit.Ng_y[k], packet.hit.Ng_z[k]},
-             packet.hit.geomID[k],
-             packet.hit.primID[k],
-             packet.hit.instID[0][k]},
-            hits[k]);
+    if (!hit_valid[k]) {
+      raw[k] = {glm::vec3(1.0f), glm::vec3(1.0f), false};  // finite, for the loop below
+      continue;
+    }
+    resolve_frame(rays[k],
+                  {packet.ray.tfar[k],
+                   packet.hit.u[k],
+                   packet.hit.v[k],
+                   {packet.hit.Ng_x[k], packet.hit.Ng_y[k], packet.hit.Ng_z[k]},
+                   packet.hit.geomID[k],
+                   packet.hit.primID[k],
+                   packet.hit.instID[0][k]},
+                  hits[k], raw[k]);
   }
+  float inverse_geometric[16], inverse_shading[16];
+  for (int k = 0; k < 16; ++k) {
+    inverse_geometric[k] = inverse_length(raw[k].geometric);
+    inverse_shading[k] = inverse_length(raw[k].shading);
+  }
+  for (int k = 0; k < 16; ++k)
+    if (hit_valid[k]) orient_normals(hits[k], raw[k], inverse_geometric[k], inverse_shading[k]);
   if (lights_.size() > kMaxPacketLights) {
     for (int k = 0; k < 16; ++k)
       if (hit_valid[k]) results[k] = {shade(rays[k], hits[k], 0, counts, Presampled{}), true};

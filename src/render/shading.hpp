@@ -64,6 +64,19 @@ class Tracer {
     unsigned geom, prim, inst;
   };
   void resolve(const Ray& ray, const EmbreeHit& embree_hit, Hit& hit) const;
+  /// A hit's world-space normals before normalising (the shading one only for smooth
+  /// parts): a packet normalises all its lanes in one loop, so that their independent
+  /// square roots and divisions overlap instead of each waiting on the one before.
+  struct RawNormals {
+    glm::vec3 geometric, shading;
+    bool smooth;
+  };
+  /// Everything of `hit` but its normals, which come back in `raw`.
+  void resolve_frame(const Ray& ray, const EmbreeHit& embree_hit, Hit& hit, RawNormals& raw) const;
+  /// Scales the normals by their inverse lengths (as glm::normalize does) and orients
+  /// them: the geometric one towards the ray, the shading one to the geometric one's side.
+  static void orient_normals(Hit& hit, const RawNormals& raw, float inverse_geometric,
+                             float inverse_shading);
   glm::vec3 gradient(double image_v) const;
   TraceResult trace(const Ray& ray, int depth, RayCounts& counts) const;
   bool intersect(const Ray& ray, Hit& hit) const;
