@@ -11,6 +11,7 @@ endif()
 
 # Pixels must not depend on how the project was configured: no -march=native,
 # no -ffast-math, and no contraction of a*b+c into FMA (GCC contracts by default).
+# -fno-math-errno changes no value: sqrt just stops branching to libm to set errno.
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-math-errno)
 
 option(QUATRAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

@@ -18,6 +18,8 @@ shards=$1
 scene=$2
 shift 2
 # quatray-farm --setup: loading modules and the like, on the node the job runs on.
+# (Written out in each job script: Slurm runs a copy from its spool folder, where no
+# file kept beside the script can be found.)
 if [ -n "${QUATRAY_FARM_SETUP:-}" ]; then
   eval "$QUATRAY_FARM_SETUP" || { echo "quatray-farm: setup failed: $QUATRAY_FARM_SETUP" >&2; exit 1; }
 fi

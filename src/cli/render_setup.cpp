@@ -8,8 +8,6 @@
 
 #include "cli/interrupt.hpp"
 #include "image/image_file.hpp"
-#include "image/oiio_module.hpp"
-#include "image/png_file.hpp"
 #include "overlay/labels.hpp"
 #include "scene/diagnostics.hpp"
 #include "scene/loader.hpp"
@@ -63,10 +61,8 @@ std::unique_ptr<tbb::global_control> thread_limit(const Options& o) {
 }
 
 void check_writable(const std::string& path) {
-  if (!is_png_name(path)) {
-    const std::string problem = oiio::api().write_format(path).problem;
-    if (!problem.empty()) throw ImageWriteError("cannot write " + path + ": " + problem);
-  }
+  const std::string problem = image_format_problem(path);
+  if (!problem.empty()) throw ImageWriteError("cannot write " + path + ": " + problem);
   check_folder_writable(path);
 }
 

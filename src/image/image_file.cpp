@@ -95,14 +95,30 @@ void write_pixels(const Image& image, const std::string& path, const std::string
   if (!format.problem.empty()) throw ImageWriteError(format.problem);
   const int channels = alpha && format.alpha ? 4 : 3;
   std::string problem;
+  std::vector<unsigned char> encoded;
   if (format.floating) {
     const auto values = linear_float(image, channels);
-    problem = codecs.write(path, file, image.width, image.height, channels, nullptr, values.data());
+    problem = codecs.write(path, file, image.width, image.height, channels, nullptr, values.data(),
+                           &encoded);
   } else {
     const auto bytes = encode_srgb8(image, channels, encoding);
-    problem = codecs.write(path, file, image.width, image.height, channels, bytes.data(), nullptr);
+    problem = codecs.write(path, file, image.width, image.height, channels, bytes.data(), nullptr,
+                           &encoded);
   }
   if (!problem.empty()) throw ImageWriteError(problem);
+  if (!encoded.empty()) write_bytes(file, encoded);
+}
+
+/// The whole file as 8-bit RGB: PNG through libpng, the rest (16-bit PNG included)
+/// through the OpenImageIO module. Throws ImageReadError.
+Rgb8Image decode_rgb8(const std::string& path) {
+  if (is_png_name(path))
+    if (auto decoded = read_png_rgb8(path)) return std::move(*decoded);
+  Rgb8Image decoded;
+  const std::string problem =
+      oiio::api().read_rgb8(path, &decoded.size, &decoded.channels, &decoded.rgb);
+  if (!problem.empty()) throw ImageReadError("cannot read " + path + ": " + problem);
+  return decoded;
 }
 
 }  // namespace
@@ -126,23 +142,20 @@ std::optional<ImageSize> read_image_size(const std::string& path) {
 }
 
 std::vector<unsigned char> read_rgb8(const std::string& path, int width, int height) {
-  std::string problem;
-  if (is_png_name(path)) {
-    if (png_size(path, &problem)) return read_png_rgb8(path, {width, height});
-    if (!problem.empty()) throw ImageReadError("cannot read " + path + ": " + problem);
-  }
-  ImageSize size;
-  int channels = 0;
-  std::vector<unsigned char> rgb;
-  problem = oiio::api().read_rgb8(path, &size, &channels, &rgb);
-  if (!problem.empty()) throw ImageReadError("cannot read " + path + ": " + problem);
+  Rgb8Image decoded = decode_rgb8(path);
+  const ImageSize size = decoded.size;
   if (size.width != width || size.height != height)
     throw ImageReadError(path + " is " + std::to_string(size.width) + "x" +
                          std::to_string(size.height) + ", the animation " + std::to_string(width) +
                          "x" + std::to_string(height));
-  if (channels < 3)
-    throw ImageReadError(path + " has " + std::to_string(channels) + " channel(s), not RGB");
-  return rgb;
+  if (decoded.channels < 3)
+    throw ImageReadError(path + " has " + std::to_string(decoded.channels) +
+                         " channel(s), not RGB");
+  return std::move(decoded.rgb);
+}
+
+std::string image_format_problem(const std::string& path) {
+  return is_png_name(path) ? "" : oiio::api().write_format(path).problem;
 }
 
 void write_image(const Image& image, const std::string& path, bool alpha, Encoding encoding) {

@@ -1,6 +1,7 @@
 #pragma once
-// The image output stage: rendered images to files through OpenImageIO, format by
-// extension. 8-bit formats get sRGB-encoded values; EXR keeps linear half floats.
+// The image output stage: rendered images to files, format by extension: PNG through
+// libpng (image/png_file), the rest through OpenImageIO (image/oiio_module, loaded on
+// demand). 8-bit formats get sRGB-encoded values; EXR keeps linear half floats.
 // A file is written under a temporary name beside the target and renamed, so a
 // failed or interrupted write never leaves a broken file at the target.
 
@@ -31,6 +32,16 @@ std::string temporary_path_for(const std::string& target);
 struct ImageSize {
   int width = 0, height = 0;
 };
+/// Decoded 8-bit RGB values and what the file had.
+struct Rgb8Image {
+  ImageSize size;
+  int channels = 0;  ///< in the file (fewer than 3: `rgb` is empty)
+  std::vector<unsigned char> rgb;
+};
+
+/// Why no image file can be written under this name (its format), or empty.
+std::string image_format_problem(const std::string& path);
+
 /// The size an image file's header gives; nothing when it cannot be opened.
 std::optional<ImageSize> read_image_size(const std::string& path);
 

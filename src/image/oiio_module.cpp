@@ -5,12 +5,7 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 
 namespace quatray::oiio {
 
@@ -38,37 +33,15 @@ WriteFormat write_format(const std::string& path) {
   return f;
 }
 
-/// Writes bytes to `file` checking every step, fsync included: with delayed
-/// allocation a full disk may only show at fsync or close.
-std::string write_bytes(const std::string& file, const std::vector<unsigned char>& bytes) {
-  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return std::strerror(errno);
-  for (std::size_t done = 0; done < bytes.size();) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int error = n < 0 ? errno : ENOSPC;
-      ::close(fd);
-      return std::strerror(error);
-    }
-    done += std::size_t(n);
-  }
-  if (::fsync(fd) != 0 && errno != EINVAL) {  // EINVAL: a file system without fsync
-    const int error = errno;
-    ::close(fd);
-    return std::strerror(error);
-  }
-  if (::close(fd) != 0) return std::strerror(errno);
-  return "";
-}
-
 /// OpenImageIO's writers do not all report a failed write (a PNG on a full disk was
 /// seen truncated to 0 bytes with every call returning true), so JPEG is encoded in
-/// memory and written by write_bytes; other formats are read back whole to prove them
-/// complete. (OpenImageIO 2.4's TIFF writer, for one, writes a broken file through an
-/// IOProxy, so in memory only where that was checked to give the same file.)
+/// memory for the caller to write with every step checked; other formats are read back
+/// whole to prove them complete. (OpenImageIO 2.4's TIFF writer, for one, writes a
+/// broken file through an IOProxy, so in memory only where that was checked to give the
+/// same file.)
 std::string write(const std::string& path, const std::string& file, int width, int height,
-                  int channels, const unsigned char* bytes, const float* floats) {
+                  int channels, const unsigned char* bytes, const float* floats,
+                  std::vector<unsigned char>* encoded) {
   auto out = OIIO::ImageOutput::create(path);
   if (!out) return first_line(OIIO::geterror());
   OIIO::ImageSpec spec(width, height, channels,
@@ -76,8 +49,8 @@ std::string write(const std::string& path, const std::string& file, int width, i
   spec.attribute("oiio:ColorSpace", floats ? "Linear" : "sRGB");
   spec.attribute("Software", "quatray");
   if (!floats) spec.attribute("oiio:UnassociatedAlpha", 1);  // unassociated by the caller
-  std::vector<unsigned char> encoded;
-  OIIO::Filesystem::IOVecOutput memory(encoded);
+  encoded->clear();
+  OIIO::Filesystem::IOVecOutput memory(*encoded);
   const bool in_memory = std::string(out->format_name()) == "jpeg" && out->supports("ioproxy") &&
                          out->set_ioproxy(&memory);
   if (!out->open(file, spec)) return first_line(out->geterror());
@@ -85,7 +58,7 @@ std::string write(const std::string& path, const std::string& file, int width, i
                    : out->write_image(OIIO::TypeDesc::UINT8, bytes);
   ok = out->close() && ok;
   if (!ok) return first_line(out->geterror());
-  if (in_memory) return write_bytes(file, encoded);
+  if (in_memory) return "";
   auto check = OIIO::ImageInput::open(file);
   std::vector<float> back(std::size_t(width) * height * channels);
   if (!check || !check->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, back.data()))

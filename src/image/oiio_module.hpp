@@ -15,7 +15,7 @@
 
 namespace quatray::oiio {
 
-constexpr int kAbiVersion = 1;
+constexpr int kAbiVersion = 2;
 
 /// What OpenImageIO's writer for a file name can do; `problem` says why there is none.
 struct WriteFormat {
@@ -29,10 +29,13 @@ struct WriteFormat {
 struct Api {
   int abi_version;
   WriteFormat (*write_format)(const std::string& path);
-  /// Writes `file` in the format `path` names: 8-bit `bytes` or linear `floats`
-  /// (width · height · channels values), checking that what was written reads back.
+  /// The format `path` names, from 8-bit `bytes` or linear `floats` (width · height ·
+  /// channels values): either encoded into `encoded`, for the caller to write to `file`
+  /// (formats checked to encode in memory), or written to `file` and read back whole
+  /// (`encoded` left empty).
   std::string (*write)(const std::string& path, const std::string& file, int width, int height,
-                       int channels, const unsigned char* bytes, const float* floats);
+                       int channels, const unsigned char* bytes, const float* floats,
+                       std::vector<unsigned char>* encoded);
   /// The file's size and channel count, and with `rgb` its first three channels as 8-bit.
   std::string (*read_rgb8)(const std::string& path, ImageSize* size, int* channels,
                            std::vector<unsigned char>* rgb);

@@ -58,26 +58,23 @@ std::optional<ImageSize> png_size(const std::string& path, std::string* problem)
   return ImageSize{static_cast<int>(png.image.width), static_cast<int>(png.image.height)};
 }
 
-std::vector<unsigned char> read_png_rgb8(const std::string& path, ImageSize size) {
+std::optional<Rgb8Image> read_png_rgb8(const std::string& path) {
   PngImage png;
   if (!png_image_begin_read_from_file(&png.image, path.c_str()))
     throw ImageReadError("cannot read " + path + ": " + png.image.message);
+  if (png.image.format & PNG_FORMAT_FLAG_LINEAR) return std::nullopt;  // 16-bit samples
+  Rgb8Image decoded{{static_cast<int>(png.image.width), static_cast<int>(png.image.height)}, 3, {}};
   png.image.format = PNG_FORMAT_RGBA;
   std::vector<unsigned char> rgba(PNG_IMAGE_SIZE(png.image));
-  if (static_cast<int>(png.image.width) != size.width ||
-      static_cast<int>(png.image.height) != size.height)
-    throw ImageReadError(path + " is " + std::to_string(png.image.width) + "x" +
-                         std::to_string(png.image.height) + ", the animation " +
-                         std::to_string(size.width) + "x" + std::to_string(size.height));
   if (!png_image_finish_read(&png.image, nullptr, rgba.data(), 0, nullptr))
     throw ImageReadError("cannot read " + path + ": " + png.image.message);
-  std::vector<unsigned char> rgb(rgba.size() / 4 * 3);
+  decoded.rgb.resize(rgba.size() / 4 * 3);
   for (std::size_t i = 0, n = rgba.size() / 4; i < n; ++i) {
     const unsigned alpha = rgba[4 * i + 3];
     for (int c = 0; c < 3; ++c)
-      rgb[3 * i + c] = static_cast<unsigned char>((rgba[4 * i + c] * alpha + 127) / 255);
+      decoded.rgb[3 * i + c] = static_cast<unsigned char>((rgba[4 * i + c] * alpha + 127) / 255);
   }
-  return rgb;
+  return decoded;
 }
 
 }  // namespace quatray

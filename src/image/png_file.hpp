@@ -23,7 +23,8 @@ std::vector<unsigned char> encode_png(int width, int height, int channels,
 std::optional<ImageSize> png_size(const std::string& path, std::string* problem);
 
 /// Decodes an 8-bit PNG as RGB; alpha, if any, is applied (as over black), which is what
-/// OpenImageIO's reader gave. Throws ImageReadError.
-std::vector<unsigned char> read_png_rgb8(const std::string& path, ImageSize size);
+/// OpenImageIO's reader gave. Nothing for 16-bit samples (as png_size); throws
+/// ImageReadError for a file libpng cannot read.
+std::optional<Rgb8Image> read_png_rgb8(const std::string& path);
 
 }  // namespace quatray
