@@ -1,5 +1,7 @@
 #include "cli/interrupt.hpp"
 
+#include <unistd.h>
+
 #include <csignal>
 
 namespace quatray {
@@ -8,7 +10,16 @@ namespace {
 std::atomic<bool> raised{false};
 volatile std::sig_atomic_t which = 0;
 
+/// A second signal ends the process at once: the first one's clean stop waits for the
+/// tile in hand, and a user (or a scheduler's KillWait) pressing again means now.
 extern "C" void on_signal(int signal) {
+  if (raised.load()) {
+    static const char message[] = "quatray: interrupted again: stopping at once\n";
+    (void)!write(STDERR_FILENO, message, sizeof message - 1);
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+    return;
+  }
   which = signal;
   raised.store(true);
 }

@@ -255,6 +255,9 @@ void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
       shadow.mask[k] = ~0u, shadow.id[k] = 0, shadow.flags[k] = 0;
     }
     if (!any) continue;
+    // Not RTC_INTERSECT_CONTEXT_FLAG_COHERENT, though these rays are: with it, Embree
+    // 3.13.5's AVX-512 code never returns from the first shadow packet (nor with quad
+    // prototypes, flag or not); AVX2 and SSE4.2 finish. Seen on a torus over a floor.
     RTCIntersectContext shadow_context;
     rtcInitIntersectContext(&shadow_context);
     rtcOccluded16(shadow_mask, instances_.scene(), &shadow_context, &shadow);

@@ -213,3 +213,25 @@ TEST_CASE("PNG needs no OpenImageIO; other formats load its module or say why no
   CHECK(found.status == 0);
   CHECK(std::filesystem::exists(dir.file("b.exr")));
 }
+
+TEST_CASE("A second SIGTERM ends a render at once; the first waits for the tile in hand",
+          "[cli][signal]") {
+  // One 32x32 tile per thread at 16 384 samples: seconds of work that the first signal
+  // cannot cut short (the renderer looks at it between tiles).
+  quatray::test::TempDir dir;
+  const std::string scene = dir.write("slow.yaml",
+                                      "output: {width: 64, height: 32, samples: 16384}\n"
+                                      "camera: {position: [0, 0, 6]}\n"
+                                      "nodes:\n  - {name: ball, shape: sphere}\n");
+  const std::string script =
+      dir.write("run.sh", "\"" + std::string(QUATRAY_BINARY) + "\" render " + scene + " -o " +
+                              dir.file("slow.png") + " --threads 2 2>" + dir.file("err.txt") +
+                              " &\npid=$!\nsleep 0.5\nkill -TERM $pid\nsleep 0.2\nkill -TERM $pid\n"
+                              "wait $pid\necho $? > " +
+                              dir.file("status") + "\n");
+  REQUIRE(std::system(("bash " + script).c_str()) == 0);
+  CHECK(quatray::test::slurp(dir.file("status")) == "143\n");
+  CHECK(quatray::test::slurp(dir.file("err.txt")).find("interrupted again: stopping at once") !=
+        std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir.file("slow.png")));
+}
