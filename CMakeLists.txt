@@ -12,7 +12,9 @@ endif()
 # Pixels must not depend on how the project was configured: no -march=native,
 # no -ffast-math, and no contraction of a*b+c into FMA (GCC contracts by default).
 # -fno-math-errno changes no value: sqrt just stops branching to libm to set errno.
-add_compile_options(-Wall -Wextra -ffp-contract=off -fno-math-errno)
+# -fno-trapping-math changes none either (nothing here reads floating-point exception
+# flags): it lets GCC turn a lane loop's `c ? x : y` into a select and vectorise it.
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-math-errno -fno-trapping-math)
 
 option(QUATRAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(QUATRAY_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)

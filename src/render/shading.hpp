@@ -57,59 +57,45 @@ class Tracer {
     Pattern pattern;
   };
 
-  /// What Embree reports of a hit, from a single ray or a packet lane.
-  struct EmbreeHit {
-    float t, u, v;
-    glm::vec3 ng;  ///< object space, unnormalised
-    unsigned geom, prim, inst;
+  /// Shading works on up to this many hits at once, one array per quantity (loops over
+  /// lanes then do 4 to 16 hits an instruction); a single ray is a batch of one.
+  static constexpr int kLanes = 16;
+  struct Lanes3 {
+    float x[kLanes], y[kLanes], z[kLanes];
+    glm::vec3 operator[](int i) const { return {x[i], y[i], z[i]}; }
+    void set(int i, const glm::vec3& v) { x[i] = v.x, y[i] = v.y, z[i] = v.z; }
   };
-  void resolve(const Ray& ray, const EmbreeHit& embree_hit, Hit& hit) const;
-  /// A hit's world-space normals before normalising (the shading one only for smooth
-  /// parts): a packet normalises all its lanes in one loop, so that their independent
-  /// square roots and divisions overlap instead of each waiting on the one before.
-  struct RawNormals {
-    glm::vec3 geometric, shading;
-    bool smooth;
+  struct HitLanes;
+  struct SurfaceLanes;
+  /// Where one light is seen from each hit, whether it lights the surface at all, and
+  /// whether its shadow ray was blocked.
+  struct LightLanes {
+    Lanes3 to_light;
+    float distance[kLanes], falloff[kLanes], lambert[kLanes];
+    int lit[kLanes], blocked[kLanes];  ///< 0 or 1: ints keep lane loops in one width
   };
-  /// Everything of `hit` but its normals, which come back in `raw`.
-  void resolve_frame(const Ray& ray, const EmbreeHit& embree_hit, Hit& hit, RawNormals& raw) const;
-  /// Scales the normals by their inverse lengths (as glm::normalize does) and orients
-  /// them: the geometric one towards the ray, the shading one to the geometric one's side.
-  static void orient_normals(Hit& hit, const RawNormals& raw, float inverse_geometric,
-                             float inverse_shading);
+
+  /// Colours of the hits (emission, ambient, lights with shadows, reflections).
+  void shade(const HitLanes& hits, int depth, RayCounts& counts, glm::vec3 (&colors)[kLanes]) const;
+  /// Points, unit normals facing the rays (the shading one on the geometric one's
+  /// side), frames, materials and shadow-ray origins of the hits.
+  void resolve(const HitLanes& hits, SurfaceLanes& s) const;
+  /// The per-instance reads of `resolve`: frames, materials and object-space normals.
+  void gather_frames(const HitLanes& hits, SurfaceLanes& s, Lanes3& raw_shading) const;
+  void find_albedo(const HitLanes& hits, SurfaceLanes& s) const;
+  static glm::vec3 local_point(const HitLanes& hits, const SurfaceLanes& s, int i);
+  static void sample_light(const ShadingLight& light, const SurfaceLanes& s, int count,
+                           LightLanes& ls);
+  void find_blocked(const HitLanes& hits, const SurfaceLanes& s, LightLanes& ls,
+                    RayCounts& counts) const;
+  /// Blinn-Phong: the light's diffuse and specular parts added to `color`.
+  static void add_light(const ShadingLight& light, const HitLanes& hits, const SurfaceLanes& s,
+                        const LightLanes& ls, Lanes3& color);
+  /// Mirrors: traces the reflected rays (to max_depth) and mixes in what they see.
+  void add_reflections(const HitLanes& hits, const SurfaceLanes& s, int depth, RayCounts& counts,
+                       Lanes3& color) const;
   glm::vec3 gradient(double image_v) const;
-  TraceResult trace(const Ray& ray, int depth, RayCounts& counts) const;
-  bool intersect(const Ray& ray, Hit& hit) const;
-  bool occluded(const Ray& ray, float distance) const;
-  /// Where a light is seen from a hit, and whether it lights the surface at all.
-  /// No default values: a packet keeps 16 x kMaxPacketLights of them and fills only
-  /// those it uses (sample_light sets every field).
-  struct LightSample {
-    glm::vec3 to_light;
-    float distance;
-    float falloff;
-    float lambert;
-    bool lit;
-  };
-  /// What a packet already worked out per light for one hit: where the light is and
-  /// whether its shadow ray was occluded (null: shading works it out itself).
-  struct Presampled {
-    const LightSample* lights = nullptr;
-    const bool* blocked = nullptr;
-    const glm::vec3* shadow_origin = nullptr;
-  };
-  glm::vec3 shade(const Ray& ray, const Hit& hit, int depth, RayCounts& counts,
-                  const Presampled& given) const;
-  glm::vec3 surface_color(const ShadingMaterial& m, const Hit& hit) const;
   glm::vec3 background_along(const glm::vec3& direction) const;
-  glm::vec3 shade_lights(const Ray& ray, const Hit& hit, const ShadingMaterial& m,
-                         const glm::vec3& albedo, const glm::vec3& shadow_origin, RayCounts& counts,
-                         const Presampled& given) const;
-  /// Written in place: returning it by value and copying it into a packet's array
-  /// stalled on store forwarding.
-  void sample_light(const ShadingLight& light, const Hit& hit, LightSample& sample) const;
-  /// Shadow rays of a camera packet are traced as packets for up to this many lights.
-  static constexpr std::size_t kMaxPacketLights = 8;
 
   const Scene& scene_;
   const InstancedScene& instances_;
