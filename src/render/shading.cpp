@@ -69,7 +69,6 @@ struct Tracer::HitLanes {
     time[i] = ray.time, t[i] = distance, u[i] = hit_u, v[i] = hit_v;
     geom[i] = geom_id, prim[i] = prim_id, inst[i] = inst_id;
   }
-  Ray ray(int i) const { return {origin[i], direction[i], time[i]}; }
 };
 
 /// The hits' surfaces in world space, and what shading needs of their materials.
@@ -125,9 +124,7 @@ void Tracer::resolve(const HitLanes& hits, SurfaceLanes& s) const {
   Lanes3 raw_shading;
   gather_frames(hits, s, raw_shading);
   for (int i = 0; i < hits.count; ++i) {
-    const glm::vec3 a(s.frame[0].x[i], s.frame[0].y[i], s.frame[0].z[i]);
-    const glm::vec3 b(s.frame[1].x[i], s.frame[1].y[i], s.frame[1].z[i]);
-    const glm::vec3 c(s.frame[2].x[i], s.frame[2].y[i], s.frame[2].z[i]);
+    const glm::vec3 a = s.frame[0][i], b = s.frame[1][i], c = s.frame[2][i];
     // Normals go to world space by the inverse transpose, so non-uniform scales shade
     // right; the cofactor matrix is that up to a factor, which normalising removes.
     const glm::mat3 cofactor(glm::cross(b, c), glm::cross(c, a), glm::cross(a, b));
