@@ -216,17 +216,24 @@ TEST_CASE("PNG needs no OpenImageIO; other formats load its module or say why no
 
 TEST_CASE("A second SIGTERM ends a render at once; the first waits for the tile in hand",
           "[cli][signal]") {
-  // One 32x32 tile per thread at 16 384 samples: seconds of work that the first signal
-  // cannot cut short (the renderer looks at it between tiles).
+  // Four 32x32 tiles at 65 536 samples: seconds of work each, which the first signal
+  // cannot cut short (the renderer looks at it between tiles). The signals go only
+  // once quatray has used 3 s of CPU, well past loading (under 1 s even with the
+  // sanitizers), so that a tile is surely in hand.
   quatray::test::TempDir dir;
   const std::string scene = dir.write("slow.yaml",
-                                      "output: {width: 64, height: 32, samples: 16384}\n"
+                                      "output: {width: 128, height: 32, samples: 65536}\n"
                                       "camera: {position: [0, 0, 6]}\n"
                                       "nodes:\n  - {name: ball, shape: sphere}\n");
   const std::string script =
       dir.write("run.sh", "\"" + std::string(QUATRAY_BINARY) + "\" render " + scene + " -o " +
                               dir.file("slow.png") + " --threads 2 2>" + dir.file("err.txt") +
-                              " &\npid=$!\nsleep 0.5\nkill -TERM $pid\nsleep 0.2\nkill -TERM $pid\n"
+                              " &\npid=$!\nticks=$(getconf CLK_TCK)\n"
+                              "for i in $(seq 1 6000); do\n"
+                              "  read -r -a stat < /proc/$pid/stat || break\n"
+                              "  [ $(( (stat[13] + stat[14]) / ticks )) -ge 3 ] && break\n"
+                              "  sleep 0.01\ndone\n"
+                              "kill -TERM $pid\nsleep 0.05\nkill -TERM $pid\n"
                               "wait $pid\necho $? > " +
                               dir.file("status") + "\n");
   REQUIRE(std::system(("bash " + script).c_str()) == 0);
