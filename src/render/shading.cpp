@@ -35,6 +35,16 @@ void park_lane(Packet& ray, int k) {
   ray.mask[k] = 0, ray.id[k] = 0, ray.flags[k] = 0;
 }
 
+/// An active packet lane: a ray from `origin` along `direction` up to `tfar`.
+template <typename Packet>
+void aim_lane(Packet& ray, int k, const glm::vec3& origin, const glm::vec3& direction, float tfar,
+              float time) {
+  ray.org_x[k] = origin.x, ray.org_y[k] = origin.y, ray.org_z[k] = origin.z;
+  ray.dir_x[k] = direction.x, ray.dir_y[k] = direction.y, ray.dir_z[k] = direction.z;
+  ray.tnear[k] = 0.0f, ray.tfar[k] = tfar, ray.time[k] = time;
+  ray.mask[k] = ~0u, ray.id[k] = 0, ray.flags[k] = 0;
+}
+
 RTCRayHit embree_ray(const Ray& ray, float tfar) {
   RTCRayHit rh{};
   rh.ray.org_x = ray.origin.x, rh.ray.org_y = ray.origin.y, rh.ray.org_z = ray.origin.z;
@@ -45,6 +55,15 @@ RTCRayHit embree_ray(const Ray& ray, float tfar) {
   rh.ray.mask = ~0u;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
+/// The nearest hit of a single ray (geomID RTC_INVALID_GEOMETRY_ID: none).
+RTCRayHit intersect_one(RTCScene scene, const Ray& ray) {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh = embree_ray(ray, std::numeric_limits<float>::infinity());
+  rtcIntersect1(scene, &context, &rh);
   return rh;
 }
 
@@ -69,6 +88,10 @@ struct Tracer::HitLanes {
     time[i] = ray.time, t[i] = distance, u[i] = hit_u, v[i] = hit_v;
     geom[i] = geom_id, prim[i] = prim_id, inst[i] = inst_id;
   }
+  void add(int result_slot, const Ray& ray, const RTCRayHit& rh) {
+    add(result_slot, ray, rh.ray.tfar, rh.hit.u, rh.hit.v, {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z},
+        rh.hit.geomID, rh.hit.primID, rh.hit.instID[0]);
+  }
 };
 
 /// The hits' surfaces in world space, and what shading needs of their materials.
@@ -78,6 +101,8 @@ struct Tracer::SurfaceLanes {
   Lanes3 cofactor[3];  ///< of the linear part, by columns: its inverse is cofactorᵀ / det
   Lanes3 shadow_origin, albedo, emission;
   const ShadingMaterial* material[kLanes];
+  const PrototypePart* part[kLanes];
+  /// The material's numbers again, lane by lane, for the loops that vectorise.
   float diffuse[kLanes], specular[kLanes], shininess[kLanes], reflect[kLanes];
 };
 
@@ -116,6 +141,7 @@ void Tracer::gather_frames(const HitLanes& hits, SurfaceLanes& s, Lanes3& raw_sh
     // A flat part's shading normal is its geometric one: resolving Ng twice gives
     // the geometric normal bit for bit, and the loop there has no branch.
     const glm::vec3 ng = hits.local_normal[i];
+    s.part[i] = &proto.part(hits.geom[i]);
     raw_shading.set(i, proto.shading_normal(hits.geom[i], hits.prim[i], hits.u[i], hits.v[i], ng));
   }
 }
@@ -148,8 +174,7 @@ void Tracer::resolve(const HitLanes& hits, SurfaceLanes& s) const {
 void Tracer::find_albedo(const HitLanes& hits, SurfaceLanes& s) const {
   for (int i = 0; i < hits.count; ++i) {
     const ShadingMaterial& m = *s.material[i];
-    const PrototypePart& part =
-        instances_.prototype(instances_.instance(hits.inst[i]).prototype).part(hits.geom[i]);
+    const PrototypePart& part = *s.part[i];
     glm::vec3 albedo = m.color;
     if (part.fixed_color) {
       albedo = glm::vec3(*part.fixed_color);
@@ -200,12 +225,12 @@ void Tracer::sample_light(const ShadingLight& light, const SurfaceLanes& s, int 
     const float lambert = glm::dot(s.normal[i], to_light);
     ls.lambert[i] = lambert;
     ls.lit[i] = (lambert > 0.0f) & (glm::dot(s.geometric_normal[i], to_light) > 0.0f);
+    ls.blocked[i] = 0;  // until find_blocked says otherwise
   }
 }
 
 void Tracer::find_blocked(const HitLanes& hits, const SurfaceLanes& s, LightLanes& ls,
                           RayCounts& counts) const {
-  for (int i = 0; i < hits.count; ++i) ls.blocked[i] = false;
   for (int i = 0; i < hits.count; ++i) counts.shadow += ls.lit[i];
   if (!hits.packet_shadows) {
     for (int i = 0; i < hits.count; ++i) {
@@ -228,12 +253,7 @@ void Tracer::find_blocked(const HitLanes& hits, const SurfaceLanes& s, LightLane
     if (k >= hits.count || !ls.lit[k]) continue;
     mask[k] = -1;
     any = true;
-    shadow.org_x[k] = s.shadow_origin.x[k], shadow.org_y[k] = s.shadow_origin.y[k],
-    shadow.org_z[k] = s.shadow_origin.z[k];
-    shadow.dir_x[k] = ls.to_light.x[k], shadow.dir_y[k] = ls.to_light.y[k],
-    shadow.dir_z[k] = ls.to_light.z[k];
-    shadow.tnear[k] = 0.0f, shadow.tfar[k] = ls.distance[k], shadow.time[k] = hits.time[k];
-    shadow.mask[k] = ~0u, shadow.id[k] = 0, shadow.flags[k] = 0;
+    aim_lane(shadow, k, s.shadow_origin[k], ls.to_light[k], ls.distance[k], hits.time[k]);
   }
   if (!any) return;
   // Not RTC_INTERSECT_CONTEXT_FLAG_COHERENT, though these rays are: with it, Embree
@@ -281,14 +301,8 @@ void Tracer::add_reflections(const HitLanes& hits, const SurfaceLanes& s, int de
     if (depth >= max_depth_) continue;
     ++counts.reflection;
     const Ray ray{s.shadow_origin[i], mirrored, hits.time[i]};
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    RTCRayHit rh = embree_ray(ray, std::numeric_limits<float>::infinity());
-    rtcIntersect1(instances_.scene(), &context, &rh);
-    if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID)
-      mirrored_hits.add(i, ray, rh.ray.tfar, rh.hit.u, rh.hit.v,
-                        {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, rh.hit.geomID, rh.hit.primID,
-                        rh.hit.instID[0]);
+    const RTCRayHit rh = intersect_one(instances_.scene(), ray);
+    if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) mirrored_hits.add(i, ray, rh);
   }
   if (mirrored_hits.count > 0) {
     glm::vec3 shaded[kLanes];
@@ -310,11 +324,7 @@ void Tracer::shade(const HitLanes& hits, int depth, RayCounts& counts,
   for (const ShadingLight& light : lights_) {
     LightLanes ls;
     sample_light(light, s, hits.count, ls);
-    if (light.shadows) {
-      find_blocked(hits, s, ls, counts);
-    } else {
-      for (int i = 0; i < hits.count; ++i) ls.blocked[i] = false;
-    }
+    if (light.shadows) find_blocked(hits, s, ls, counts);
     add_light(light, hits, s, ls, lit);
   }
   Lanes3 color;
@@ -335,14 +345,10 @@ glm::vec3 Tracer::gradient(double image_v) const {
 
 TraceResult Tracer::trace_camera(const Ray& ray, double image_v, RayCounts& counts) const {
   ++counts.camera;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRayHit rh = embree_ray(ray, std::numeric_limits<float>::infinity());
-  rtcIntersect1(instances_.scene(), &context, &rh);
+  const RTCRayHit rh = intersect_one(instances_.scene(), ray);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {gradient(image_v), false};
   HitLanes hits;
-  hits.add(0, ray, rh.ray.tfar, rh.hit.u, rh.hit.v, {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z},
-           rh.hit.geomID, rh.hit.primID, rh.hit.instID[0]);
+  hits.add(0, ray, rh);
   glm::vec3 color[kLanes];
   shade(hits, 0, counts, color);
   return {color[0], true};
@@ -364,17 +370,8 @@ void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
       park_lane(packet.ray, k);
       continue;
     }
-    const Ray& r = rays[k];
-    packet.ray.org_x[k] = r.origin.x, packet.ray.org_y[k] = r.origin.y,
-    packet.ray.org_z[k] = r.origin.z;
-    packet.ray.dir_x[k] = r.direction.x, packet.ray.dir_y[k] = r.direction.y,
-    packet.ray.dir_z[k] = r.direction.z;
-    packet.ray.tnear[k] = 0.0f;
-    packet.ray.tfar[k] = std::numeric_limits<float>::infinity();
-    packet.ray.time[k] = r.time;
-    packet.ray.mask[k] = ~0u;
-    packet.ray.id[k] = 0;
-    packet.ray.flags[k] = 0;
+    aim_lane(packet.ray, k, rays[k].origin, rays[k].direction,
+             std::numeric_limits<float>::infinity(), rays[k].time);
   }
   rtcIntersect16(mask, instances_.scene(), &context, &packet);
   HitLanes hits;
