@@ -3,14 +3,22 @@
 // from these events, without a document tree, so memory stays flat for large scenes.
 // Anchors and aliases are supported by recording an anchored value's events and
 // replaying them where an alias names it.
+//
+// libyaml is most of a large scene's loading time, so for a large text it runs on a
+// thread of its own, a few thousand events ahead of the loader (a pipeline of two
+// stages). The loader sees exactly what a single-threaded parse would give it: the
+// same events, and each parse error reported when the loader reaches the event that
+// follows it.
 
-#include <cstdio>
+#include <condition_variable>
+#include <cstddef>
 #include <deque>
-#include <map>
+#include <exception>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
-
-#include <yaml.h>
 
 #include "scene/diagnostics.hpp"
 
@@ -25,10 +33,26 @@ struct YamlEvent {
   SourceLoc loc;        ///< 1-based
 };
 
+/// Events parsed in one go, with the errors met on the way.
+struct YamlBatch {
+  struct Error {
+    std::size_t before;  ///< reported when the reader reaches events[before]
+    SourceLoc loc;
+    std::string message;
+    bool stops;  ///< the parser read no further (failed() from then on)
+  };
+  std::vector<YamlEvent> events;  ///< the last batch ends with End
+  std::vector<Error> errors;
+  bool last = false;
+};
+
 class YamlEvents {
  public:
+  /// Texts of this many bytes or more are parsed on a second thread.
+  static constexpr std::size_t kThreadedFrom = 1 << 20;
+
   /// Reads YAML (or JSON) text; syntax errors go to diag, after which only End follows.
-  YamlEvents(std::string text, Diagnostics& diag);
+  YamlEvents(std::string text, Diagnostics& diag, std::size_t threaded_from = kThreadedFrom);
   ~YamlEvents();
   YamlEvents(const YamlEvents&) = delete;
   YamlEvents& operator=(const YamlEvents&) = delete;
@@ -38,29 +62,30 @@ class YamlEvents {
   /// True once a syntax error was reported (the rest of the file was not read).
   bool failed() const { return failed_; }
 
- private:
-  void fill();
-  bool parse_one(yaml_event_t& raw);
-  void produce(YamlEvent event);
-  void start_recording(const std::string& anchor);
+  class Parser;
 
-  struct Recording {
-    std::string anchor;
-    std::vector<YamlEvent> events;
-    int depth = 0;
-  };
+ private:
+  const YamlEvent& front();
+  void fill();
+  void produce_ahead();
+  YamlBatch take_queued();
 
   std::string text_;
   Diagnostics& diag_;
-  yaml_parser_t parser_{};
-  bool finished_ = false;
+  std::unique_ptr<Parser> parser_;
   bool failed_ = false;
-  int depth_ = 0;
-  static constexpr int kMaxNesting = 256;
-  bool document_seen_ = false;
-  std::deque<YamlEvent> ready_;
-  std::vector<Recording> recordings_;
-  std::map<std::string, std::vector<YamlEvent>> anchors_;
+  YamlBatch batch_;
+  std::size_t cursor_ = 0;
+  std::size_t next_error_ = 0;
+  const YamlEvent end_{};
+
+  // The second thread's queue of parsed batches (empty when parsing in this thread).
+  std::thread ahead_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<YamlBatch> queued_;
+  std::exception_ptr ahead_failure_;
+  bool stop_ = false;
 };
 
 }  // namespace quatray
