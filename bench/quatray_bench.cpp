@@ -4,7 +4,8 @@
 //
 //   quatray_bench                    N = 1, 1 000, 100 000, 1 000 000 (scatter)
 //   quatray_bench 1000 100000        chosen N
-//   quatray_bench --load N           a file of N nodes written node by node: load time, memory
+//   quatray_bench --load N           a file of N nodes written node by node: load time, memory,
+//                                    and libyaml alone reading the same file
 //   quatray_bench --animate N F      F frames of N spinning tori through `quatray animate`
 //   quatray_bench --scene N FILE     write the scene of N tori (scatter) as YAML
 //   quatray_bench --instances N DIR  the same instances as CSV, with a quatray scene using it and
@@ -20,9 +21,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <yaml.h>
 
 #include "bare_loop.hpp"
 #include "bench_scene.hpp"
@@ -74,6 +78,30 @@ int run_one(long count) {
   return 0;
 }
 
+/// What loading cannot beat: libyaml reading the file's events and nothing else
+/// (best of five), the floor the 0.21 s refers to.
+double libyaml_alone(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  double best = 1e30;
+  for (int run = 0; run < 5; ++run) {
+    const auto t = Clock::now();
+    yaml_parser_t parser;
+    yaml_parser_initialize(&parser);
+    yaml_parser_set_input_string(&parser, reinterpret_cast<const unsigned char*>(text.data()),
+                                 text.size());
+    for (bool more = true; more;) {
+      yaml_event_t event;
+      if (!yaml_parser_parse(&parser, &event)) break;
+      more = event.type != YAML_STREAM_END_EVENT;
+      yaml_event_delete(&event);
+    }
+    yaml_parser_delete(&parser);
+    best = std::min(best, since(t));
+  }
+  return best;
+}
+
 int run_load(long count) {
   const std::string path =
       quatray::bench::temporary_file("nodes", quatray::bench::node_scene(count));
@@ -89,12 +117,13 @@ int run_load(long count) {
     nodes = scene.nodes.size();
     if (run == 0) after_first = peak_mib();
   }
+  const double events_only = libyaml_alone(path);
   std::filesystem::remove(path);
   std::sort(times.begin(), times.end());
   std::printf(
       "load: %ld nodes, %.1f MB file: best %.3f s, median %.3f s of 5; peak %.1f MiB (%.1f MiB "
-      "before loading)\n",
-      count, bytes / 1e6, times.front(), times[2], after_first, before);
+      "before loading); libyaml alone reads its events in %.3f s (best of 5)\n",
+      count, bytes / 1e6, times.front(), times[2], after_first, before, events_only);
   return nodes == static_cast<std::size_t>(count + 1) ? 0 : 1;
 }
 

@@ -1,41 +1,49 @@
 #include "scene/yaml_events.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <map>
+#include <system_error>
 
-#include <yaml.h>
+#include <tbb/global_control.h>
+
+#include "scene/yaml_chunks.hpp"
 
 namespace quatray {
 
 namespace {
-SourceLoc loc_of(const yaml_mark_t& mark) {
-  return {static_cast<int>(mark.line) + 1, static_cast<int>(mark.column) + 1};
-}
 bool is_container_start(YamlEventKind k) {
   return k == YamlEventKind::MappingStart || k == YamlEventKind::SequenceStart;
 }
 bool is_container_end(YamlEventKind k) {
   return k == YamlEventKind::MappingEnd || k == YamlEventKind::SequenceEnd;
 }
-std::string anchor_of(const yaml_char_t* a) {
-  return a ? std::string(reinterpret_cast<const char*>(a)) : std::string();
-}
 
 constexpr std::size_t kBatchEvents = 2048;
 constexpr std::size_t kBatchesAhead = 4;  // bounds the memory the second thread may fill
+
+unsigned threads_allowed(unsigned asked) {
+  if (asked > 0) return asked;
+  return static_cast<unsigned>(
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+}
 }  // namespace
 
-// libyaml's parser and what replaying aliases needs; it never touches the
+// libyaml's events turned into ours, with aliases replayed. It never touches the
 // diagnostics, so that it can run on another thread: errors travel in the batch.
+// The events come from one parse of the whole text, or (yaml_chunks.hpp) from a parse
+// of the text around its longest block sequence with that sequence's items spliced in
+// from chunks parsed on other threads.
 class YamlEvents::Parser {
  public:
-  explicit Parser(const std::string& text) {
-    yaml_parser_initialize(&parser_);
-    yaml_parser_set_input_string(&parser_, reinterpret_cast<const unsigned char*>(text.data()),
-                                 text.size());
+  /// workers: threads for chunks (0: one parse of the whole text).
+  Parser(const std::string& text, std::size_t items_per_chunk, unsigned workers)
+      : text_(text), libyaml_(std::make_unique<LibyamlParser>(text.data(), text.size())) {
+    if (items_per_chunk > 0 && workers > 0) split(items_per_chunk, workers);
   }
-  ~Parser() { yaml_parser_delete(&parser_); }
-  Parser(const Parser&) = delete;
-  Parser& operator=(const Parser&) = delete;
+
+  bool in_chunks() const { return in_chunks_; }
+  bool fell_back() const { return fell_back_; }
 
   YamlBatch next_batch() {
     YamlBatch batch;
@@ -47,9 +55,8 @@ class YamlEvents::Parser {
         batch.last = true;
         break;
       }
-      yaml_event_t raw;
-      if (!parse_one(raw)) continue;
-      yaml_event_delete(&raw);
+      RawEvent raw;
+      if (next_raw(raw)) accept(raw);
     }
     batch_ = nullptr;
     return batch;
@@ -61,26 +68,96 @@ class YamlEvents::Parser {
     std::vector<YamlEvent> events;
     int depth = 0;
   };
+  enum class Phase { Whole, BeforeRegion, InRegion, AfterRegion };
+
+  void split(std::size_t items_per_chunk, unsigned workers) {
+    region_ = find_item_region(text_, items_per_chunk);
+    if (!region_) return;
+    placeholder_text_ = with_placeholder(text_, *region_);
+    if (!placeholder_is_item(placeholder_text_, *region_)) return region_.reset();
+    try {
+      chunks_ = std::make_unique<ChunkParsers>(text_, *region_, workers);
+    } catch (const std::system_error&) {  // no threads to be had: one parse, then
+      return region_.reset();
+    }
+    libyaml_ = std::make_unique<LibyamlParser>(placeholder_text_.data(), placeholder_text_.size());
+    phase_ = Phase::BeforeRegion;
+    in_chunks_ = true;
+  }
+
+  // The next event as one parse of the whole text gives it; false after a syntax error.
+  bool next_raw(RawEvent& raw) {
+    while (phase_ == Phase::InRegion) {
+      if (chunk_cursor_ < chunk_.size()) {
+        raw = std::move(chunk_[chunk_cursor_++]);
+        ++delivered_;
+        return true;
+      }
+      if (next_chunk_ == region_->chunk_begins.size()) {
+        phase_ = Phase::AfterRegion;
+        break;
+      }
+      std::optional<std::vector<RawEvent>> events = chunks_->take(next_chunk_++);
+      if (!events) return parse_whole_text_again() && next_raw(raw);
+      chunk_ = std::move(*events);
+      chunk_cursor_ = 0;
+    }
+    if (!next_from_libyaml(raw)) return false;
+    if (phase_ == Phase::BeforeRegion && is_placeholder(raw, *region_)) {
+      phase_ = Phase::InRegion;
+      return next_raw(raw);
+    }
+    ++delivered_;
+    return true;
+  }
+
+  bool next_from_libyaml(RawEvent& raw) {
+    yaml_parser_t& parser = libyaml_->parser;
+    yaml_event_t e;
+    if (!yaml_parser_parse(&parser, &e)) {
+      const std::string context = parser.context ? std::string(parser.context) + ": " : "";
+      error(in_whole_text(parser.problem_mark),
+            "YAML syntax: " + context + (parser.problem ? parser.problem : "unknown problem"),
+            true);
+      return false;
+    }
+    raw = raw_event_of(e);
+    raw.loc = in_whole_text(e.start_mark);
+    yaml_event_delete(&e);
+    return true;
+  }
+
+  // A mark of the text being parsed, as a place in the whole text: past the
+  // placeholder's line, the region's other lines come first.
+  SourceLoc in_whole_text(const yaml_mark_t& mark) const {
+    SourceLoc loc{static_cast<int>(mark.line) + 1, static_cast<int>(mark.column) + 1};
+    if (phase_ != Phase::Whole && loc.line > region_->first_line) loc.line += region_->lines - 1;
+    return loc;
+  }
+
+  // A chunk did not parse on its own: one parse of the whole text, past the events
+  // already given, finds out why (or that it was only unusual) and goes on from there.
+  bool parse_whole_text_again() {
+    fell_back_ = true;
+    chunks_.reset();
+    libyaml_ = std::make_unique<LibyamlParser>(text_.data(), text_.size());
+    phase_ = Phase::Whole;
+    RawEvent skipped;
+    for (std::size_t i = 0; i < delivered_; ++i)
+      if (!next_from_libyaml(skipped)) return false;
+    return true;
+  }
 
   void error(SourceLoc loc, std::string message, bool stops) {
     batch_->errors.push_back({batch_->events.size(), loc, std::move(message), stops});
     if (stops) finished_ = true;
   }
 
-  // Turns one libyaml event into ours; returns false when nothing is left to delete.
-  bool parse_one(yaml_event_t& raw) {
-    if (!yaml_parser_parse(&parser_, &raw)) {
-      const std::string context = parser_.context ? std::string(parser_.context) + ": " : "";
-      error(loc_of(parser_.problem_mark),
-            "YAML syntax: " + context + (parser_.problem ? parser_.problem : "unknown problem"),
-            true);
-      return false;
-    }
-    const SourceLoc loc = loc_of(raw.start_mark);
+  void accept(RawEvent& raw) {
     switch (raw.type) {
       case YAML_DOCUMENT_START_EVENT:
         if (document_seen_) {
-          error(loc, "a scene file holds one YAML document; this is a second one", false);
+          error(raw.loc, "a scene file holds one YAML document; this is a second one", false);
           finished_ = true;
         }
         document_seen_ = true;
@@ -90,45 +167,40 @@ class YamlEvents::Parser {
         break;
       case YAML_MAPPING_START_EVENT:
       case YAML_SEQUENCE_START_EVENT:
-        container_start(raw, loc);
+        container_start(raw);
         break;
       case YAML_MAPPING_END_EVENT:
         --depth_;
-        produce({YamlEventKind::MappingEnd, {}, false, loc});
+        produce({YamlEventKind::MappingEnd, {}, false, raw.loc});
         break;
       case YAML_SEQUENCE_END_EVENT:
         --depth_;
-        produce({YamlEventKind::SequenceEnd, {}, false, loc});
+        produce({YamlEventKind::SequenceEnd, {}, false, raw.loc});
         break;
-      case YAML_SCALAR_EVENT: {
-        const std::string anchor = anchor_of(raw.data.scalar.anchor);
-        if (!anchor.empty()) start_recording(anchor);
-        produce({YamlEventKind::Scalar,
-                 std::string(reinterpret_cast<const char*>(raw.data.scalar.value),
-                             raw.data.scalar.length),
-                 raw.data.scalar.style != YAML_PLAIN_SCALAR_STYLE, loc});
+      case YAML_SCALAR_EVENT:
+        if (!raw.anchor.empty()) start_recording(raw.anchor);
+        produce({YamlEventKind::Scalar, std::move(raw.value), raw.quoted, raw.loc});
         break;
-      }
       case YAML_ALIAS_EVENT:
-        replay(anchor_of(raw.data.alias.anchor), loc);
+        replay(raw.value, raw.loc);
         break;
       default:
         break;
     }
-    return true;
   }
 
-  void container_start(const yaml_event_t& raw, SourceLoc loc) {
+  void container_start(const RawEvent& raw) {
     if (++depth_ > kMaxNesting) {
       // The loader reads nested values recursively: a bound keeps the stack safe.
-      error(loc, "values nested deeper than " + std::to_string(kMaxNesting) + " levels", true);
+      error(raw.loc, "values nested deeper than " + std::to_string(kMaxNesting) + " levels", true);
       return;
     }
-    const bool mapping = raw.type == YAML_MAPPING_START_EVENT;
-    const std::string anchor =
-        anchor_of(mapping ? raw.data.mapping_start.anchor : raw.data.sequence_start.anchor);
-    if (!anchor.empty()) start_recording(anchor);
-    produce({mapping ? YamlEventKind::MappingStart : YamlEventKind::SequenceStart, {}, false, loc});
+    if (!raw.anchor.empty()) start_recording(raw.anchor);
+    produce({raw.type == YAML_MAPPING_START_EVENT ? YamlEventKind::MappingStart
+                                                  : YamlEventKind::SequenceStart,
+             {},
+             false,
+             raw.loc});
   }
 
   void replay(const std::string& name, SourceLoc loc) {
@@ -158,7 +230,17 @@ class YamlEvents::Parser {
 
   void start_recording(const std::string& anchor) { recordings_.push_back({anchor, {}, 0}); }
 
-  yaml_parser_t parser_{};
+  const std::string& text_;
+  std::optional<ItemRegion> region_;
+  std::string placeholder_text_;
+  std::unique_ptr<LibyamlParser> libyaml_;  ///< over text_ or placeholder_text_
+  Phase phase_ = Phase::Whole;
+  std::unique_ptr<ChunkParsers> chunks_;
+  std::vector<RawEvent> chunk_;
+  std::size_t chunk_cursor_ = 0, next_chunk_ = 0;
+  std::size_t delivered_ = 0;  ///< events given so far, as one parse of the whole text counts
+  bool in_chunks_ = false;     ///< decided before any thread starts
+  std::atomic<bool> fell_back_{false};
   YamlBatch* batch_ = nullptr;
   bool finished_ = false;
   int depth_ = 0;
@@ -168,9 +250,18 @@ class YamlEvents::Parser {
   std::map<std::string, std::vector<YamlEvent>> anchors_;
 };
 
-YamlEvents::YamlEvents(std::string text, Diagnostics& diag, std::size_t threaded_from)
-    : text_(std::move(text)), diag_(diag), parser_(std::make_unique<Parser>(text_)) {
-  if (text_.size() >= threaded_from) ahead_ = std::thread([this] { produce_ahead(); });
+YamlEvents::YamlEvents(std::string text, Diagnostics& diag, YamlThreads threads)
+    : text_(std::move(text)), diag_(diag) {
+  const unsigned limit = threads_allowed(threads.count);
+  const bool ahead = text_.size() >= threads.from_bytes && limit > 1;
+  // The reader and the thread ahead of it share a core with the chunks' workers.
+  const unsigned workers = ahead ? std::min(4u, limit) : 0;
+  parser_ = std::make_unique<Parser>(text_, threads.items_per_chunk, workers);
+  try {
+    if (ahead) ahead_ = std::thread([this] { produce_ahead(); });
+  } catch (const std::system_error&) {
+    // No thread to be had: the reader parses as it reads.
+  }
 }
 
 YamlEvents::~YamlEvents() {
@@ -181,6 +272,14 @@ YamlEvents::~YamlEvents() {
   }
   changed_.notify_all();
   ahead_.join();
+}
+
+bool YamlEvents::chunked() const {
+  return parser_->in_chunks();
+}
+
+bool YamlEvents::chunks_fell_back() const {
+  return parser_->fell_back();
 }
 
 const YamlEvent& YamlEvents::peek() {

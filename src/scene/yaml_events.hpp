@@ -6,7 +6,8 @@
 //
 // libyaml is most of a large scene's loading time, so for a large text it runs on a
 // thread of its own, a few thousand events ahead of the loader (a pipeline of two
-// stages). The loader sees exactly what a single-threaded parse would give it: the
+// stages), and the text's longest block sequence is parsed in chunks on further
+// threads. The loader sees exactly what a single-threaded parse would give it: the
 // same events, and each parse error reported when the loader reaches the event that
 // follows it.
 
@@ -46,13 +47,22 @@ struct YamlBatch {
   bool last = false;
 };
 
+/// Which texts are parsed on several threads, and how.
+struct YamlThreads {
+  /// Texts of this many bytes or more are parsed on a second thread, and their longest
+  /// block sequence in chunks of this many items on further threads (yaml_chunks.hpp).
+  static constexpr std::size_t kFromBytes = 1 << 20;
+  static constexpr std::size_t kItemsPerChunk = 256;
+
+  std::size_t from_bytes = kFromBytes;
+  std::size_t items_per_chunk = kItemsPerChunk;  ///< 0: never in chunks
+  unsigned count = 0;  ///< at most; 0: TBB's limit (quatray --threads), 1: none
+};
+
 class YamlEvents {
  public:
-  /// Texts of this many bytes or more are parsed on a second thread.
-  static constexpr std::size_t kThreadedFrom = 1 << 20;
-
   /// Reads YAML (or JSON) text; syntax errors go to diag, after which only End follows.
-  YamlEvents(std::string text, Diagnostics& diag, std::size_t threaded_from = kThreadedFrom);
+  YamlEvents(std::string text, Diagnostics& diag, YamlThreads threads = {});
   ~YamlEvents();
   YamlEvents(const YamlEvents&) = delete;
   YamlEvents& operator=(const YamlEvents&) = delete;
@@ -61,6 +71,10 @@ class YamlEvents {
   YamlEvent next();
   /// True once a syntax error was reported (the rest of the file was not read).
   bool failed() const { return failed_; }
+  /// How the text is parsed (for tests): its longest sequence in chunks, and whether a
+  /// chunk that did not parse on its own sent the rest to one parse of the whole text.
+  bool chunked() const;
+  bool chunks_fell_back() const;
 
   class Parser;
 

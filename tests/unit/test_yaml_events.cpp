@@ -2,6 +2,8 @@
 // exactly what parsing in its own thread gives, errors included, at the same moments.
 #include <algorithm>
 #include <cstdint>
+#include <iterator>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -14,9 +16,15 @@ namespace {
 
 // Everything the loader can observe, event by event: the event, whether it failed,
 // and how many errors had been reported when the event was first seen.
-std::vector<std::string> observed(const std::string& text, std::size_t threaded_from) {
+struct Route {
+  bool chunked = false, fell_back = false;
+};
+
+std::vector<std::string> observed(const std::string& text, std::size_t threaded_from,
+                                  std::size_t items_per_chunk = YamlThreads::kItemsPerChunk,
+                                  Route* route = nullptr) {
   Diagnostics diag("t.yaml");
-  YamlEvents events(text, diag, threaded_from);
+  YamlEvents events(text, diag, {threaded_from, items_per_chunk, 2});
   std::vector<std::string> seen;
   int peeks_that_differ = 0;
   for (;;) {
@@ -33,6 +41,7 @@ std::vector<std::string> observed(const std::string& text, std::size_t threaded_
   for (const std::string& message : diag.formatted()) seen.push_back(message);
   CHECK(peeks_that_differ == 0);
   CHECK(events.next().kind == YamlEventKind::End);  // End stays
+  if (route) *route = {events.chunked(), events.chunks_fell_back()};
   return seen;
 }
 
@@ -44,7 +53,101 @@ std::string many_items(int count, const std::string& last_line) {
   return text + "  - *b\n" + last_line;
 }
 
+/// Where the two event lists first differ, for a message (empty if they do not).
+std::string first_difference(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  std::size_t same = 0;
+  while (same < a.size() && same < b.size() && a[same] == b[same]) ++same;
+  if (same == a.size() && same == b.size()) return "";
+  return "event " + std::to_string(same) + ": " + (same < a.size() ? a[same] : "(none)") + " | " +
+         (same < b.size() ? b[same] : "(none)");
+}
+
+// Pieces of scenes that a cut at item lines could misread if it were not careful:
+// quoted and block scalars and flow collections over several lines (with "- " lines
+// inside), comments, blank lines, anchors and aliases across chunks, tags, CRLF, tabs,
+// and errors of every kind.
+const char* const kItems[] = {
+    "  - {name: a, v: [1, 2]}\n",
+    "  - name: b\n    v: 3\n",
+    "  - &a1 {x: 1}\n",
+    "  - *a1\n",
+    "  - {y: *a2}\n",
+    "  - &a2 [1, 2]\n",
+    "  - \"multi\n  - line quoted\"\n",
+    "  - 'single\n\n  - quoted'\n",
+    "  - |\n    literal\n  - not an item?\n",
+    "  - |\n    literal\n    - text\n",
+    "  - >\n    folded\n\n    - text\n",
+    "  - x: |+\n      keep\n\n",
+    "  - [1,\n  - 2]\n",
+    "  - [1,\n    2]\n",
+    "  - {a: 1\n",
+    "  # a comment at the items' depth\n",
+    "    # a deeper comment\n",
+    "\n",
+    "   \n",
+    "  - !!str tagged\n",
+    "  - !e!x local tag\n",
+    "  - - nested\n    - seq\n",
+    "  - a\r\n",
+    "  - b\r\n    c: d\r\n",
+    "  - \t tab\n",
+    "  - key: value\n   bad: indent\n",
+    "  - ? complex\n    : value\n",
+    "  - \"escaped \\\" quote\"\n",
+    "  - plain\n    continued\n",
+    "  - 'it''s'\n",
+    "  - x\n---\n",
+    "  -\n",
+    "  - a: *undefined\n",
+    "  - \"open\n",
+    "  - \xE2\x86\x92 arrow\n",
+    "  - [[[[1]]]]\n",
+    "- at column 0\n",
+    "  - {a: [1, {b: 2}], c: \"d\"}\n",
+};
+const char* const kHeads[] = {
+    "nodes:\n",  "camera: {}\nnodes:\n",
+    "a: |\n",    "a: \"\n",
+    "a: [\n",    "%TAG !e! tag:example.com,2000:\n---\nnodes:\n",
+    "x: &top\n", "nodes: !!seq\n",
+    "- top\n",   "list:\n  - first\n",
+    "",
+};
+const char* const kTails[] = {
+    "", "tail: 1\n", "tail: *a1\n", "  bad: 1\n", "x: [\n", "tail: 1", "...\n", "t: *top\n",
+};
+
+std::string random_text(std::mt19937& random) {
+  std::string text = kHeads[random() % std::size(kHeads)];
+  const int items = static_cast<int>(random() % 14);
+  for (int k = 0; k < items; ++k) {
+    // Mostly plain items, as in real scenes, so that many texts get cut.
+    text += random() % 3 ? kItems[random() % 2] : kItems[random() % std::size(kItems)];
+  }
+  return text + kTails[random() % std::size(kTails)];
+}
+
 }  // namespace
+
+TEST_CASE("Cutting the longest sequence into chunks gives the same events and errors", "[yaml]") {
+  std::mt19937 random(20261214);
+  int chunked = 0, fell_back = 0;
+  for (int n = 0; n < 1500; ++n) {
+    const std::string text = random_text(random);
+    const auto whole = observed(text, SIZE_MAX, 0);
+    for (std::size_t per_chunk : {1, 2, 3}) {
+      Route route;
+      const auto cut = observed(text, 0, per_chunk, &route);
+      chunked += route.chunked, fell_back += route.fell_back;
+      INFO("text " << n << " in chunks of " << per_chunk << ":\n" << text);
+      REQUIRE(first_difference(whole, cut) == "");
+    }
+  }
+  // The comparison means something only if many texts were cut, and some fell back.
+  CHECK(chunked > 1200);
+  CHECK(fell_back > 400);
+}
 
 TEST_CASE("Parsing on a second thread gives the same events and errors, at the same moments",
           "[yaml]") {
@@ -87,7 +190,7 @@ TEST_CASE("Parsing on a second thread gives the same events and errors, at the s
 TEST_CASE("A reader that stops early does not wait for the parsing thread", "[yaml]") {
   Diagnostics diag("t.yaml");
   {
-    YamlEvents events(many_items(50000, ""), diag, 0);
+    YamlEvents events(many_items(50000, ""), diag, {0, YamlThreads::kItemsPerChunk, 2});
     for (int i = 0; i < 10; ++i) events.next();
   }  // the destructor stops the thread, which would otherwise block on a full queue
   CHECK(diag.empty());
@@ -103,7 +206,7 @@ TEST_CASE("A scene large enough to be parsed on a second thread reports errors b
             (k == 9000 ? ", sclae: 2" : "") + "}\n";
   }
   text += "lights: [{type: point, position: [0, 1}]\n";
-  REQUIRE(text.size() >= YamlEvents::kThreadedFrom);
+  REQUIRE(text.size() >= YamlThreads::kFromBytes);
   const auto errors = test::errors_of(text);
   REQUIRE(errors.size() == 3);
   CHECK(errors[0] ==
