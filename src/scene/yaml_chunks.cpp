@@ -48,12 +48,13 @@ bool continues(const Run& run, const Line& line) {
          (line.blank || line.indent > run.indent || (line.indent == run.indent && line.item));
 }
 
-/// Where the first token after the run is, if no comment comes first (libyaml would
-/// skip it, and the mark with it: not worth following).
+/// Where the first token after the run is, if no comment or byte order mark comes
+/// first (libyaml would skip them, and the mark with them: not worth following).
 std::optional<SourceLoc> token_after(const std::string& text, const Run& run) {
   std::size_t i = run.end;
   while (i < text.size() && text[i] == ' ') ++i;
   if (i < text.size() && text[i] == '#') return std::nullopt;
+  if (text.compare(run.end, 3, "\xEF\xBB\xBF") == 0) return std::nullopt;  // skipped there too
   return SourceLoc{run.first_line + run.lines, static_cast<int>(i - run.end) + 1};
 }
 

@@ -115,7 +115,19 @@ const char* const kHeads[] = {
     "",
 };
 const char* const kTails[] = {
-    "", "tail: 1\n", "tail: *a1\n", "  bad: 1\n", "x: [\n", "tail: 1", "...\n", "t: *top\n",
+    "",
+    "tail: 1\n",
+    "tail: *a1\n",
+    "  bad: 1\n",
+    "x: [\n",
+    "tail: 1",
+    "...\n",
+    "t: *top\n",
+    "# end\n",
+    "  - last",
+    "\xEF\xBB\xBFt: 1\n",
+    "\tt: 1\n",
+    "  -\n  - after\n",
 };
 
 std::string random_text(std::mt19937& random) {
