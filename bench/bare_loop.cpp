@@ -54,8 +54,8 @@ void shadow_rays(const Scene& scene, const InstancedScene& instances, const glm:
   }
 }
 
-RTCRayHit camera_ray(const CameraModel& camera, const RenderSettings& s, int x, int y, int i) {
-  const glm::dvec2 o = sample_offset(x, y, i, s.samples);
+RTCRayHit camera_ray(const CameraModel& camera, const SamplePattern& pattern, int x, int y, int i) {
+  const glm::dvec2 o = pattern.offset(x, y, i);
   const Ray ray = camera.ray(x + o.x, y + o.y);
   RTCRayHit rh{};
   rh.ray.org_x = ray.origin.x, rh.ray.org_y = ray.origin.y, rh.ray.org_z = ray.origin.z;
@@ -68,6 +68,7 @@ RTCRayHit camera_ray(const CameraModel& camera, const RenderSettings& s, int x, 
 double single(const Scene& scene, const InstancedScene& instances, const CameraModel& camera,
               const RenderSettings& s, Counts& c) {
   RTCScene top = instances.scene();
+  const SamplePattern pattern(s.samples);  // as quatray's renderer has it
   const auto start = Clock::now();
   tbb::parallel_for(tbb::blocked_range2d<int>(0, s.height, 32, 0, s.width, 32), [&](const auto& r) {
     RTCIntersectContext context;
@@ -76,7 +77,7 @@ double single(const Scene& scene, const InstancedScene& instances, const CameraM
     for (int y = r.rows().begin(); y < r.rows().end(); ++y)
       for (int x = r.cols().begin(); x < r.cols().end(); ++x)
         for (int i = 0; i < s.samples; ++i) {
-          RTCRayHit rh = camera_ray(camera, s, x, y, i);
+          RTCRayHit rh = camera_ray(camera, pattern, x, y, i);
           rtcIntersect1(top, &context, &rh);
           ++tally.camera;
           if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
@@ -95,6 +96,7 @@ double single(const Scene& scene, const InstancedScene& instances, const CameraM
 double packets(const Scene& scene, const InstancedScene& instances, const CameraModel& camera,
                const RenderSettings& s, Counts& c) {
   RTCScene top = instances.scene();
+  const SamplePattern pattern(s.samples);  // as quatray's renderer has it
   const auto start = Clock::now();
   tbb::parallel_for(tbb::blocked_range2d<int>(0, s.height, 32, 0, s.width, 32), [&](const auto& r) {
     RTCIntersectContext context;
@@ -110,7 +112,7 @@ double packets(const Scene& scene, const InstancedScene& instances, const Camera
             const int x = x0 + k % 4, y = y0 + k / 4;
             valid[k] = x < r.cols().end() && y < r.rows().end() ? -1 : 0;
             const RTCRayHit one =
-                camera_ray(camera, s, std::min(x, s.width - 1), std::min(y, s.height - 1), i);
+                camera_ray(camera, pattern, std::min(x, s.width - 1), std::min(y, s.height - 1), i);
             packet.ray.org_x[k] = one.ray.org_x, packet.ray.org_y[k] = one.ray.org_y,
             packet.ray.org_z[k] = one.ray.org_z;
             packet.ray.dir_x[k] = one.ray.dir_x, packet.ray.dir_y[k] = one.ray.dir_y,

@@ -23,12 +23,20 @@ struct Tile {
   int x0, y0, x1, y1;
 };
 
+/// What every block of a frame is rendered with.
+struct Frame {
+  const Tracer& tracer;
+  const CameraModel& camera;
+  const SamplePattern& pattern;
+  const RenderSettings& settings;
+  bool blurred, packets;
+};
+
 /// The 4x4 pixel blocks of a tile: every sample index is traced for the 16 pixels at
 /// once as one packet, then accumulated per pixel in sample order (so the sum, and
 /// the image, do not depend on how tiles are scheduled).
-void render_block(const Tracer& tracer, const CameraModel& camera, const RenderSettings& s,
-                  bool blurred, bool packets, int x0, int y0, int x1, int y1, Image& image,
-                  RayCounts& counts) {
+void render_block(const Frame& f, int x0, int y0, int x1, int y1, Image& image, RayCounts& counts) {
+  const RenderSettings& s = f.settings;
   Ray rays[16];
   bool valid[16];
   double image_v[16];
@@ -41,17 +49,17 @@ void render_block(const Tracer& tracer, const CameraModel& camera, const RenderS
       const int x = x0 + k % 4, y = y0 + k / 4;
       valid[k] = x < x1 && y < y1;
       if (!valid[k]) continue;
-      const glm::dvec2 offset = sample_offset(x, y, i, s.samples);
+      const glm::dvec2 offset = f.pattern.offset(x, y, i);
       const double px = x + offset.x, py = y + offset.y;
-      rays[k] = camera.ray(px, py);
-      if (blurred) rays[k].time = static_cast<float>(sample_time(x, y, i, s.samples, s.frame));
+      rays[k] = f.camera.ray(px, py);
+      if (f.blurred) rays[k].time = static_cast<float>(f.pattern.time(x, y, i, s.frame));
       image_v[k] = py * inverse_height;
     }
-    if (packets) {
-      tracer.trace_camera_packet(rays, valid, image_v, results, counts);
+    if (f.packets) {
+      f.tracer.trace_camera_packet(rays, valid, image_v, results, counts);
     } else {
       for (int k = 0; k < 16; ++k)
-        if (valid[k]) results[k] = tracer.trace_camera(rays[k], image_v[k], counts);
+        if (valid[k]) results[k] = f.tracer.trace_camera(rays[k], image_v[k], counts);
     }
     for (int k = 0; k < 16; ++k) {
       if (!valid[k]) continue;
@@ -97,8 +105,13 @@ Image render(const Scene& scene, const InstancedScene& instances, const RenderSe
     for (int x = 0; x < s.width; x += kTileSize)
       tiles.push_back({x, y, std::min(x + kTileSize, s.width), std::min(y + kTileSize, s.height)});
 
-  const bool blurred = instances.time_steps() > 1;
-  const bool packets = instances.instance_count() <= kPacketInstanceLimit;
+  const SamplePattern pattern(s.samples);
+  const Frame frame{tracer,
+                    camera,
+                    pattern,
+                    s,
+                    instances.time_steps() > 1,
+                    instances.instance_count() <= kPacketInstanceLimit};
   std::mutex merge;
   std::atomic<int> done{0};
   RayCounts total;
@@ -110,8 +123,7 @@ Image render(const Scene& scene, const InstancedScene& instances, const RenderSe
                         const Tile& tile = tiles[t];
                         for (int y = tile.y0; y < tile.y1; y += 4)
                           for (int x = tile.x0; x < tile.x1; x += 4)
-                            render_block(tracer, camera, s, blurred, packets, x, y, tile.x1,
-                                         tile.y1, image, counts);
+                            render_block(frame, x, y, tile.x1, tile.y1, image, counts);
                         std::lock_guard<std::mutex> lock(merge);
                         total += counts;
                         ++done;

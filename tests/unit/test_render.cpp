@@ -1,6 +1,7 @@
 // Renders whose content follows from the scene by reasoning: directions, patterns,
 // normals under scale, shadows, reflection, alpha, and determinism.
 #include <cstring>
+#include <random>
 
 #include "render/sampler.hpp"
 #include "render_support.hpp"
@@ -197,6 +198,89 @@ TEST_CASE("Samples: one at the pixel centre, else stratified in 2D and in each a
     CHECK(sample_offset(10, 20, 1, count) == sample_offset(10, 20, 1, count));
     CHECK(sample_offset(10, 20, 1, count) != sample_offset(11, 20, 1, count));
   }
+}
+
+namespace {
+
+// Kensler's listings as first written here, with plain division: the reference the
+// precomputed SamplePattern must equal bit for bit.
+uint32_t reference_permute(uint32_t i, uint32_t l, uint32_t p) {
+  uint32_t w = l - 1;
+  w |= w >> 1, w |= w >> 2, w |= w >> 4, w |= w >> 8, w |= w >> 16;
+  do {
+    i ^= p, i *= 0xe170893du, i ^= p >> 16, i ^= (i & w) >> 4, i ^= p >> 8;
+    i *= 0x0929eb3fu, i ^= p >> 23, i ^= (i & w) >> 1, i *= 1u | p >> 27;
+    i *= 0x6935fa69u, i ^= (i & w) >> 11, i *= 0x74dcb303u, i ^= (i & w) >> 2;
+    i *= 0x9e501cc3u, i ^= (i & w) >> 2, i *= 0xc860a3dfu, i &= w, i ^= i >> 5;
+  } while (i >= l);
+  return (i + p) % l;
+}
+double reference_hash(uint32_t i, uint32_t p) {
+  i ^= p, i ^= i >> 17, i ^= i >> 10, i *= 0xb36534e5u, i ^= i >> 12, i ^= i >> 21;
+  i *= 0x93fc4795u, i ^= 0xdf6e307fu, i ^= i >> 17, i *= 1u | p >> 18;
+  return i * (1.0 / 4294967296.0);
+}
+uint32_t reference_pixel(int x, int y, uint32_t frame) {
+  uint32_t h = static_cast<uint32_t>(x) * 0x8da6b343u ^ static_cast<uint32_t>(y) * 0xd8163841u ^
+               frame * 0xcb1ab31fu;
+  h ^= h >> 16, h *= 0x7feb352du, h ^= h >> 15;
+  return h;
+}
+glm::dvec2 reference_offset(int x, int y, int index, int count) {
+  if (count <= 1) return {0.5, 0.5};
+  const uint32_t p = reference_pixel(x, y, 0), total = static_cast<uint32_t>(count);
+  const uint32_t m = static_cast<uint32_t>(std::sqrt(static_cast<double>(count)));
+  const uint32_t n = (total + m - 1) / m;
+  const uint32_t s = reference_permute(static_cast<uint32_t>(index), total, p * 0x51633e2du);
+  const uint32_t sx = reference_permute(s % m, m, p * 0x68bc21ebu);
+  const uint32_t sy = reference_permute(s / m, n, p * 0x02e5be93u);
+  const double jx = reference_hash(s, p * 0x967a889bu), jy = reference_hash(s, p * 0x368cc8b7u);
+  return {(sx + (sy + jx) / n) / m, (s + jy) / total};
+}
+double reference_time(int x, int y, int index, int count, uint32_t frame) {
+  if (count <= 1) return 0.5;
+  const uint32_t p = reference_pixel(x, y, frame + 0x9e3779b9u), n = static_cast<uint32_t>(count);
+  const uint32_t stratum = reference_permute(static_cast<uint32_t>(index), n, p * 0x2e5be93u);
+  return (stratum + reference_hash(static_cast<uint32_t>(index), p * 0x68bc21ebu)) / n;
+}
+
+}  // namespace
+
+TEST_CASE("Division by a fixed divisor is exact for every dividend", "[render][sampler]") {
+  std::mt19937 random(7);
+  std::vector<uint32_t> divisors = {1,     2,           3,           4,           5,          7,
+                                    9,     16,          17,          100,         641,        65535,
+                                    65536, 0x7fffffffu, 0x80000000u, 0xfffffffeu, 0xffffffffu};
+  for (int k = 0; k < 200; ++k)
+    divisors.push_back(random() | 1u), divisors.push_back(random() % 5000 + 1);
+  std::vector<uint32_t> dividends = {0,           1,           2,           3,
+                                     0x7fffffffu, 0x80000000u, 0xfffffffeu, 0xffffffffu};
+  for (int k = 0; k < 2000; ++k) dividends.push_back(random());
+  int wrong = 0;
+  for (uint32_t d : divisors) {
+    const FixedDivisor fixed(d);
+    for (uint32_t a : dividends) wrong += fixed.quotient(a) != a / d || fixed.remainder(a) != a % d;
+    for (uint32_t a = 0; a < 3 * d && a < 100000; ++a)
+      wrong += fixed.quotient(a) != a / d || fixed.remainder(a) != a % d;
+  }
+  CHECK(wrong == 0);
+}
+
+TEST_CASE("Precomputed sample patterns equal Kensler's formulas with plain division",
+          "[render][sampler]") {
+  int wrong = 0, compared = 0;
+  for (int count = 1; count <= 100; ++count) {
+    const SamplePattern pattern(count);
+    for (int y : {0, 1, 7, 719, 4095, 32767})
+      for (int x : {0, 3, 1279, 32767})
+        for (int i = 0; i < count; ++i, ++compared) {
+          wrong += pattern.offset(x, y, i) != reference_offset(x, y, i, count);
+          wrong += pattern.time(x, y, i, 12) != reference_time(x, y, i, count, 12);
+          wrong += sample_offset(x, y, i, count) != reference_offset(x, y, i, count);
+        }
+  }
+  CHECK(compared == 24 * 5050);
+  CHECK(wrong == 0);
 }
 
 TEST_CASE("A matrix-interpolated pose that collapses flat renders as nothing, not a crash",
