@@ -21,14 +21,6 @@ CameraModel::CameraModel(const Camera& camera, int width, int height)
   y_scale_ = -2.0 * half_height_ / height_;
 }
 
-Ray CameraModel::ray(double x, double y) const {
-  const double sx = x * x_scale_ - aspect_ * half_height_;
-  const double sy = y * y_scale_ + half_height_;
-  if (projection_ == Projection::Orthographic)
-    return {glm::vec3(position_ + sx * right_ + sy * up_), glm::vec3(forward_)};
-  return {glm::vec3(position_), glm::vec3(glm::normalize(forward_ + sx * right_ + sy * up_))};
-}
-
 std::optional<glm::dvec2> CameraModel::project(const glm::dvec3& point) const {
   const glm::dvec3 d = point - position_;
   double sx = glm::dot(d, right_), sy = glm::dot(d, up_);

@@ -7,6 +7,8 @@
 
 #include <optional>
 
+#include <glm/geometric.hpp>
+
 #include "scene/scene.hpp"
 
 namespace quatray {
@@ -22,8 +24,15 @@ class CameraModel {
  public:
   CameraModel(const Camera& camera, int width, int height);
 
-  /// The ray through image-plane point (x, y) in pixel units.
-  Ray ray(double x, double y) const;
+  /// The ray through image-plane point (x, y) in pixel units (inline: renderers call
+  /// it in loops over a packet's lanes).
+  Ray ray(double x, double y) const {
+    const double sx = x * x_scale_ - aspect_ * half_height_;
+    const double sy = y * y_scale_ + half_height_;
+    if (projection_ == Projection::Orthographic)
+      return {glm::vec3(position_ + sx * right_ + sy * up_), glm::vec3(forward_)};
+    return {glm::vec3(position_), glm::vec3(glm::normalize(forward_ + sx * right_ + sy * up_))};
+  }
   /// Where a world point appears in the image, in pixel units (the inverse of `ray`);
   /// nothing for a point behind a perspective camera.
   std::optional<glm::dvec2> project(const glm::dvec3& point) const;
