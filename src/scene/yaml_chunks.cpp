@@ -1,6 +1,8 @@
 #include "scene/yaml_chunks.hpp"
 
+#include <cstdint>
 #include <cstring>
+#include <utility>
 
 namespace quatray {
 
@@ -10,14 +12,50 @@ std::string text_of(const yaml_char_t* s) {
   return s ? std::string(reinterpret_cast<const char*>(s)) : std::string();
 }
 
-/// libyaml also breaks lines at a lone CR, NEL, LS and PS, and reads UTF-16: with any
-/// of those, lines counted at '\n' could differ from its count.
-bool lines_are_plain(const std::string& text) {
+/// One character of UTF-8 text at p (before end): its code point and length, or
+/// length 0 if it is not well formed (cut short, overlong, a surrogate, too large).
+std::pair<uint32_t, int> decode(const unsigned char* p, const unsigned char* end) {
+  const unsigned c = *p;
+  const int length = c < 0x80             ? 1
+                     : (c & 0xE0) == 0xC0 ? 2
+                     : (c & 0xF0) == 0xE0 ? 3
+                     : (c & 0xF8) == 0xF0 ? 4
+                                          : 0;
+  if (length == 0 || end - p < length) return {0, 0};
+  uint32_t value = length == 1 ? c : c & (0x7Fu >> length);
+  for (int i = 1; i < length; ++i) {
+    if ((p[i] & 0xC0) != 0x80) return {0, 0};
+    value = value << 6 | (p[i] & 0x3F);
+  }
+  const uint32_t smallest[] = {0, 0, 0x80, 0x800, 0x10000};
+  if (value < smallest[length] || (value >= 0xD800 && value <= 0xDFFF) || value > 0x10FFFF)
+    return {0, 0};
+  return {value, length};
+}
+
+/// True if libyaml reads every character of the text without complaint and breaks
+/// lines only at '\n' (alone or after '\r'). Its reader checks characters a whole
+/// buffer (16 KB) ahead of the parse, so a bad one there fails a parse of the whole
+/// text earlier than it would a chunk's; and it also breaks lines at a lone CR, NEL,
+/// LS and PS, and reads UTF-16, where lines counted here would differ from its count.
+/// Stricter than libyaml is safe: such a text is parsed in one go.
+bool reads_plainly(const std::string& text) {
   if (text.rfind("\xFE\xFF", 0) == 0 || text.rfind("\xFF\xFE", 0) == 0) return false;
-  for (const char* unusual : {"\xC2\x85", "\xE2\x80\xA8", "\xE2\x80\xA9"})
-    if (text.find(unusual) != std::string::npos) return false;
-  for (std::size_t cr = text.find('\r'); cr != std::string::npos; cr = text.find('\r', cr + 1))
-    if (cr + 1 == text.size() || text[cr + 1] != '\n') return false;
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  const unsigned char* end = p + text.size();
+  while (p < end) {
+    if (*p >= 0x20 && *p < 0x7F) {  // the common case first
+      ++p;
+      continue;
+    }
+    if (*p == '\r' && (p + 1 == end || p[1] != '\n')) return false;
+    const auto [value, length] = decode(p, end);
+    const bool allowed = value == 0x09 || value == 0x0A || value == 0x0D ||
+                         (value >= 0xA0 && value <= 0xD7FF && value != 0x2028 && value != 0x2029) ||
+                         (value >= 0xE000 && value <= 0xFFFD) || value >= 0x10000;
+    if (length == 0 || !allowed) return false;
+    p += length;
+  }
   return true;
 }
 
@@ -48,21 +86,18 @@ bool continues(const Run& run, const Line& line) {
          (line.blank || line.indent > run.indent || (line.indent == run.indent && line.item));
 }
 
-/// Where the first token after the run is, if no comment or byte order mark comes
-/// first (libyaml would skip them, and the mark with them: not worth following).
-std::optional<SourceLoc> token_after(const std::string& text, const Run& run) {
-  std::size_t i = run.end;
-  while (i < text.size() && text[i] == ' ') ++i;
-  if (i < text.size() && text[i] == '#') return std::nullopt;
-  if (text.compare(run.end, 3, "\xEF\xBB\xBF") == 0) return std::nullopt;  // skipped there too
-  return SourceLoc{run.first_line + run.lines, static_cast<int>(i - run.end) + 1};
-}
-
+/// The run's items in chunks of items_per_chunk, but for the last ones (at least one
+/// item), which stay in the text around the region: so that an item line follows
+/// every chunk. What libyaml makes of the text after a block sequence can depend on
+/// tokens further on (a key it must see the ':' of), so a chunk must not end there.
 ItemRegion cut(const Run& run, std::size_t items_per_chunk) {
   ItemRegion region;
-  region.begin = run.begin, region.end = run.end;
-  region.first_line = run.first_line, region.lines = run.lines, region.indent = run.indent;
-  for (std::size_t k = 0; k < run.items.size(); k += items_per_chunk) {
+  const std::size_t chunks = (run.items.size() - 1) / items_per_chunk;
+  const std::size_t kept = chunks * items_per_chunk;  // the first item left outside
+  region.begin = run.begin, region.end = run.items[kept];
+  region.first_line = run.first_line, region.lines = run.item_lines[kept] - run.first_line;
+  region.indent = run.indent;
+  for (std::size_t k = 0; k < kept; k += items_per_chunk) {
     region.chunk_begins.push_back(run.items[k]);
     region.chunk_first_lines.push_back(run.item_lines[k]);
   }
@@ -103,7 +138,7 @@ RawEvent raw_event_of(const yaml_event_t& e, int line_offset) {
 }
 
 std::optional<ItemRegion> find_item_region(const std::string& text, std::size_t items_per_chunk) {
-  if (items_per_chunk == 0 || !lines_are_plain(text)) return std::nullopt;
+  if (items_per_chunk == 0 || !reads_plainly(text)) return std::nullopt;
   Run best, run;
   auto close = [&] {
     if (run.items.size() > best.items.size()) best = run;
@@ -124,13 +159,9 @@ std::optional<ItemRegion> find_item_region(const std::string& text, std::size_t 
     begin = line.next;
   }
   close();  // a last line without '\n' is never part of a run
-  if (best.items.size() < 2 * items_per_chunk || 2 * (best.end - best.begin) < text.size())
+  if (best.items.size() <= 2 * items_per_chunk || 2 * (best.end - best.begin) < text.size())
     return std::nullopt;
-  const std::optional<SourceLoc> after = token_after(text, best);
-  if (!after) return std::nullopt;
-  ItemRegion region = cut(best, items_per_chunk);
-  region.after = *after;
-  return region;
+  return cut(best, items_per_chunk);
 }
 
 std::string with_placeholder(const std::string& text, const ItemRegion& region) {
@@ -164,11 +195,11 @@ std::optional<std::vector<RawEvent>> parse_chunk(const std::string& text, const 
                                                  std::size_t i) {
   const std::size_t begin = region.chunk_begins[i];
   LibyamlParser libyaml(text.data() + begin, region.chunk_end(i) - begin);
-  const bool last = i + 1 == region.chunk_begins.size();
-  const SourceLoc end_of_chunk{
-      last ? region.first_line + region.lines : region.chunk_first_lines[i + 1], 1};
-  const SourceLoc next_token =
-      last ? region.after : SourceLoc{end_of_chunk.line, region.indent + 1};
+  // An item line follows every chunk (see cut): the whole text's parse marks what the
+  // chunk's end closes at that item's "-".
+  const int next_line = i + 1 < region.chunk_begins.size() ? region.chunk_first_lines[i + 1]
+                                                           : region.first_line + region.lines;
+  const SourceLoc end_of_chunk{next_line, 1}, next_token{next_line, region.indent + 1};
   std::vector<RawEvent> events;
   events.reserve((region.chunk_end(i) - begin) / 5);  // about one event per 6 bytes here
   int depth = 0;                                      // 1 inside the root sequence

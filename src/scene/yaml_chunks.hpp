@@ -4,8 +4,9 @@
 // A generated scene is mostly one block sequence written item by item ("nodes:" and
 // 100 000 lines "  - {...}"). libyaml reads it at about 40 MB/s, one thread. Here that
 // sequence's lines are cut into chunks at item lines, and each chunk is parsed on its
-// own as a document whose root is that sequence. Why the events are the same as one
-// parse of the whole text gives:
+// own as a document whose root is that sequence; the sequence's last items stay in the
+// text around it, so that an item line follows every chunk. Why the events are the
+// same as one parse of the whole text gives:
 //  - the region holds only lines indented at least as deep as its items, and its lines
 //    at the items' depth all start "- ", so no line in it can close anything opened
 //    before it, and every "- " at that depth continues the same sequence;
@@ -14,13 +15,16 @@
 //    scalar where it must be (a block scalar, a quoted one or a flow collection open
 //    before the region would swallow it);
 //  - a chunk that parses without error ends with nothing open that a following item
-//    line would not close too (an open flow collection or quoted scalar is an error at
-//    the end of a chunk), so the next chunk's first line is an item as well;
+//    line would not close too (an open flow collection or quoted scalar, or a key
+//    still waiting for its ':', is an error at the end of a chunk), so the next
+//    chunk's first line is an item as well;
 //  - what a chunk's end closes, libyaml marks at the chunk's end; the whole text's
-//    parse marks it at the next token, the next item's "-" or the first token after
-//    the region, so those marks are moved there.
-// Any doubt (an unusual line break, UTF-16, a chunk that does not parse) falls back to
-// one parse of the whole text, which reports errors exactly; see yaml_events.cpp.
+//    parse marks it at the next item's "-", so those marks are moved there;
+//  - libyaml's reader checks characters a buffer (16 KB) ahead of the parse, so a
+//    text with a character it refuses anywhere is never cut.
+// Any doubt (an unusual line break or character, UTF-16, a chunk that does not parse)
+// falls back to one parse of the whole text, which reports errors exactly; see
+// yaml_events.cpp.
 
 #include <condition_variable>
 #include <cstddef>
@@ -66,17 +70,14 @@ struct ItemRegion {
   int indent = 0;                         ///< column of the items' "-", 0-based
   std::vector<std::size_t> chunk_begins;  ///< bytes; chunk i ends where i + 1 begins
   std::vector<int> chunk_first_lines;
-  /// Where the whole text's first token after the region is (or its end): what a parse
-  /// of the whole text marks the events that the region's end closes with.
-  SourceLoc after;
   std::size_t chunk_end(std::size_t i) const {
     return i + 1 < chunk_begins.size() ? chunk_begins[i + 1] : end;
   }
 };
 
 /// The text's longest run of item lines, if it is worth cutting (at least two chunks of
-/// `items_per_chunk` items and half the text) and nothing about the text's line breaks
-/// or encoding makes counting lines here differ from libyaml's count.
+/// `items_per_chunk` items and one more item, and half the text) and libyaml reads the
+/// text's characters and line breaks as plainly as the cut counts them.
 std::optional<ItemRegion> find_item_region(const std::string& text, std::size_t items_per_chunk);
 
 /// The text with the region replaced by the single line "<indent>- 0".

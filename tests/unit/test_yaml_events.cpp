@@ -65,6 +65,7 @@ std::string first_difference(const std::vector<std::string>& a, const std::vecto
 // Pieces of scenes that a cut at item lines could misread if it were not careful:
 // quoted and block scalars and flow collections over several lines (with "- " lines
 // inside), comments, blank lines, anchors and aliases across chunks, tags, CRLF, tabs,
+// characters libyaml's reader refuses (it checks them a buffer ahead of the parse),
 // and errors of every kind.
 const char* const kItems[] = {
     "  - {name: a, v: [1, 2]}\n",
@@ -105,6 +106,9 @@ const char* const kItems[] = {
     "  - [[[[1]]]]\n",
     "- at column 0\n",
     "  - {a: [1, {b: 2}], c: \"d\"}\n",
+    "  - control \x01 character\n",
+    "  - cut \xC3 short\n",
+    "    deeper \x7F delete\n",
 };
 const char* const kHeads[] = {
     "nodes:\n",  "camera: {}\nnodes:\n",
@@ -128,6 +132,9 @@ const char* const kTails[] = {
     "\xEF\xBB\xBFt: 1\n",
     "\tt: 1\n",
     "  -\n  - after\n",
+    "t: \x02\n",
+    "no colon\n  - g\n",
+    "k\n",
 };
 
 std::string random_text(std::mt19937& random) {
@@ -157,8 +164,8 @@ TEST_CASE("Cutting the longest sequence into chunks gives the same events and er
     }
   }
   // The comparison means something only if many texts were cut, and some fell back.
-  CHECK(chunked > 1200);
-  CHECK(fell_back > 400);
+  CHECK(chunked > 900);
+  CHECK(fell_back > 350);
 }
 
 TEST_CASE("Parsing on a second thread gives the same events and errors, at the same moments",
