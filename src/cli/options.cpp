@@ -25,7 +25,8 @@ void add_image_options(CLI::App& command, Options& o) {
   command.add_option("--height", o.height, "Image height in pixels")->check(CLI::Range(1, 32768));
   command.add_option("--samples", o.samples, "Samples per pixel")->check(CLI::Range(1, 65536));
   command.add_option("--max-depth", o.max_depth, "Reflection bounces")->check(CLI::Range(0, 64));
-  command.add_option("--threads", o.threads, "Worker threads (default: all cores)")
+  command
+      .add_option("--threads", o.threads, "Threads for loading and rendering (default: all cores)")
       ->check(CLI::Range(1, 1024));
   command.add_flag("--alpha,!--no-alpha", o.alpha, "Background pixels transparent (alpha 0)");
   command.add_flag("--no-labels", o.no_labels, "Leave the scene's labels off the image");
@@ -102,7 +103,8 @@ void add_check_options(CLI::App& check, Options& o) {
   check.add_option("--width", o.width, "Test image width")->check(CLI::Range(1, 32768));
   check.add_option("--height", o.height, "Test image height")->check(CLI::Range(1, 32768));
   check.add_option("--samples", o.samples, "Test samples per pixel")->check(CLI::Range(1, 65536));
-  check.add_option("--threads", o.threads, "Worker threads (default: all cores)")
+  check
+      .add_option("--threads", o.threads, "Threads for loading and rendering (default: all cores)")
       ->check(CLI::Range(1, 1024));
   check.add_option("--isa", o.isa, "Force Embree's code path (sse2, sse4.2, avx, avx2, avx512)")
       ->check(CLI::IsMember({"sse2", "sse4.2", "avx", "avx2", "avx512"}));
