@@ -76,9 +76,9 @@ class YamlEvents {
   bool chunked() const;
   bool chunks_fell_back() const;
 
+ private:
   class Parser;
 
- private:
   const YamlEvent& front();
   void fill();
   void produce_ahead();
