@@ -7,3 +7,5 @@ foreach(target fuzz_scene fuzz_gltf fuzz_mesh fuzz_yaml)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# The YAML event trace fuzz_yaml compares is the unit tests' (tests/unit/yaml_trace.hpp).
+target_include_directories(fuzz_yaml PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)

@@ -131,12 +131,4 @@ double SamplePattern::time(int x, int y, int index, uint32_t frame) const {
   return all_.divide(stratum + hashed_unit(static_cast<uint32_t>(index), p * 0x68bc21ebu));
 }
 
-glm::dvec2 sample_offset(int x, int y, int index, int count) {
-  return SamplePattern(count).offset(x, y, index);
-}
-
-double sample_time(int x, int y, int index, int count, uint32_t frame) {
-  return SamplePattern(count).time(x, y, index, frame);
-}
-
 }  // namespace quatray

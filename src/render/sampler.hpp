@@ -32,11 +32,16 @@ class FixedDivisor {
 };
 
 /// The sample positions and moments of one sample count, with what they divide by
-/// worked out once; the same numbers as sample_offset and sample_time below.
+/// worked out once (a renderer makes one per frame).
 class SamplePattern {
  public:
   explicit SamplePattern(int count);
+  /// The offset in [0, 1)² of sample `index` in pixel (x, y): the pixel centre when
+  /// count is 1, else Kensler's correlated multi-jittered pattern (stratified in 2D
+  /// and in each axis, for any count).
   glm::dvec2 offset(int x, int y, int index) const;
+  /// The moment in [0, 1) of the shutter interval for that sample in `frame`:
+  /// stratified over the samples of a pixel and decorrelated from its position.
   double time(int x, int y, int index, uint32_t frame) const;
 
  private:
@@ -57,14 +62,5 @@ class SamplePattern {
   int count_;
   Range all_, columns_, rows_;  ///< count, m = floor(√count), n = ceil(count / m)
 };
-
-/// The offset in [0, 1)² of sample `index` of `count` in pixel (x, y): the pixel
-/// centre when count is 1, else Kensler's correlated multi-jittered pattern
-/// (stratified in 2D and in each axis, for any count).
-glm::dvec2 sample_offset(int x, int y, int index, int count);
-
-/// The moment in [0, 1) of the shutter interval for that sample in `frame`:
-/// stratified over the samples of a pixel and decorrelated from its position.
-double sample_time(int x, int y, int index, int count, uint32_t frame);
 
 }  // namespace quatray

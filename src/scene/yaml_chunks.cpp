@@ -111,11 +111,14 @@ LibyamlParser::LibyamlParser(const char* data, std::size_t size) {
   yaml_parser_set_input_string(&parser, reinterpret_cast<const unsigned char*>(data), size);
 }
 
+SourceLoc loc_of(const yaml_mark_t& mark, int line_offset) {
+  return {static_cast<int>(mark.line) + 1 + line_offset, static_cast<int>(mark.column) + 1};
+}
+
 RawEvent raw_event_of(const yaml_event_t& e, int line_offset) {
   RawEvent raw;
   raw.type = e.type;
-  raw.loc = {static_cast<int>(e.start_mark.line) + 1 + line_offset,
-             static_cast<int>(e.start_mark.column) + 1};
+  raw.loc = loc_of(e.start_mark, line_offset);
   switch (e.type) {
     case YAML_SCALAR_EVENT:
       raw.value.assign(reinterpret_cast<const char*>(e.data.scalar.value), e.data.scalar.length);
@@ -201,7 +204,7 @@ std::optional<std::vector<RawEvent>> parse_chunk(const std::string& text, const 
                                                            : region.first_line + region.lines;
   const SourceLoc end_of_chunk{next_line, 1}, next_token{next_line, region.indent + 1};
   std::vector<RawEvent> events;
-  events.reserve((region.chunk_end(i) - begin) / 5);  // about one event per 6 bytes here
+  events.reserve((region.chunk_end(i) - begin) / 5);  // node lines: an event per 6-7 bytes
   int depth = 0;                                      // 1 inside the root sequence
   bool root_seen = false, ok = false;
   for (;;) {

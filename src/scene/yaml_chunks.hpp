@@ -59,6 +59,10 @@ struct LibyamlParser {
   LibyamlParser& operator=(const LibyamlParser&) = delete;
 };
 
+/// A libyaml mark (0-based) as a place in the whole text, its line moved down by
+/// `line_offset`.
+SourceLoc loc_of(const yaml_mark_t& mark, int line_offset = 0);
+
 /// The event as a RawEvent, its line moved down by `line_offset`.
 RawEvent raw_event_of(const yaml_event_t& event, int line_offset = 0);
 

@@ -42,7 +42,8 @@ class YamlEvents::Parser {
     if (items_per_chunk > 0 && workers > 0) split(items_per_chunk, workers);
   }
 
-  bool in_chunks() const { return in_chunks_; }
+  // region_ is set before any thread starts and never changed after.
+  bool in_chunks() const { return region_.has_value(); }
   bool fell_back() const { return fell_back_; }
 
   YamlBatch next_batch() {
@@ -82,7 +83,6 @@ class YamlEvents::Parser {
     }
     libyaml_ = std::make_unique<LibyamlParser>(placeholder_text_.data(), placeholder_text_.size());
     phase_ = Phase::BeforeRegion;
-    in_chunks_ = true;
   }
 
   // The next event as one parse of the whole text gives it; false after a syntax error.
@@ -116,23 +116,22 @@ class YamlEvents::Parser {
     yaml_event_t e;
     if (!yaml_parser_parse(&parser, &e)) {
       const std::string context = parser.context ? std::string(parser.context) + ": " : "";
-      error(in_whole_text(parser.problem_mark),
+      const yaml_mark_t& mark = parser.problem_mark;
+      error(loc_of(mark, lines_before(mark)),
             "YAML syntax: " + context + (parser.problem ? parser.problem : "unknown problem"),
             true);
       return false;
     }
-    raw = raw_event_of(e);
-    raw.loc = in_whole_text(e.start_mark);
+    raw = raw_event_of(e, lines_before(e.start_mark));
     yaml_event_delete(&e);
     return true;
   }
 
-  // A mark of the text being parsed, as a place in the whole text: past the
-  // placeholder's line, the region's other lines come first.
-  SourceLoc in_whole_text(const yaml_mark_t& mark) const {
-    SourceLoc loc{static_cast<int>(mark.line) + 1, static_cast<int>(mark.column) + 1};
-    if (phase_ != Phase::Whole && loc.line > region_->first_line) loc.line += region_->lines - 1;
-    return loc;
+  // How many lines of the whole text the text being parsed leaves out before a mark:
+  // past the placeholder's line, the region's other lines.
+  int lines_before(const yaml_mark_t& mark) const {
+    if (phase_ == Phase::Whole) return 0;
+    return static_cast<int>(mark.line) + 1 > region_->first_line ? region_->lines - 1 : 0;
   }
 
   // A chunk did not parse on its own: one parse of the whole text, past the events
@@ -239,7 +238,6 @@ class YamlEvents::Parser {
   std::vector<RawEvent> chunk_;
   std::size_t chunk_cursor_ = 0, next_chunk_ = 0;
   std::size_t delivered_ = 0;  ///< events given so far, as one parse of the whole text counts
-  bool in_chunks_ = false;     ///< decided before any thread starts
   std::atomic<bool> fell_back_{false};
   YamlBatch* batch_ = nullptr;
   bool finished_ = false;

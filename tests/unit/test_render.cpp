@@ -180,12 +180,13 @@ nodes:
 
 TEST_CASE("Samples: one at the pixel centre, else stratified in 2D and in each axis",
           "[render][sampler]") {
-  CHECK(sample_offset(3, 7, 0, 1) == glm::dvec2(0.5, 0.5));
+  CHECK(SamplePattern(1).offset(3, 7, 0) == glm::dvec2(0.5, 0.5));
   for (int count : {4, 5, 16, 17}) {
+    const SamplePattern pattern(count);
     const int m = static_cast<int>(std::sqrt(count)), n = (count + m - 1) / m;
     std::vector<int> column(m), row(count);
     for (int i = 0; i < count; ++i) {
-      const glm::dvec2 o = sample_offset(10, 20, i, count);
+      const glm::dvec2 o = pattern.offset(10, 20, i);
       REQUIRE(o.x >= 0);
       REQUIRE(o.x < 1);
       REQUIRE(o.y >= 0);
@@ -195,8 +196,8 @@ TEST_CASE("Samples: one at the pixel centre, else stratified in 2D and in each a
     }
     for (int c : row) CHECK(c == 1);  // one sample in each of `count` horizontal strata
     for (int c : column) CHECK(c <= n);
-    CHECK(sample_offset(10, 20, 1, count) == sample_offset(10, 20, 1, count));
-    CHECK(sample_offset(10, 20, 1, count) != sample_offset(11, 20, 1, count));
+    CHECK(pattern.offset(10, 20, 1) == SamplePattern(count).offset(10, 20, 1));
+    CHECK(pattern.offset(10, 20, 1) != pattern.offset(11, 20, 1));
   }
 }
 
@@ -276,10 +277,9 @@ TEST_CASE("Precomputed sample patterns equal Kensler's formulas with plain divis
         for (int i = 0; i < count; ++i, ++compared) {
           wrong += pattern.offset(x, y, i) != reference_offset(x, y, i, count);
           wrong += pattern.time(x, y, i, 12) != reference_time(x, y, i, count, 12);
-          wrong += sample_offset(x, y, i, count) != reference_offset(x, y, i, count);
         }
   }
-  CHECK(compared == 24 * 5050);
+  CHECK(compared == 24 * 5050);  // every sample of every count
   CHECK(wrong == 0);
 }
 

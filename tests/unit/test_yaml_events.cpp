@@ -9,40 +9,18 @@
 
 #include "loader_support.hpp"
 #include "scene/yaml_events.hpp"
+#include "yaml_trace.hpp"
 
 using namespace quatray;
 
 namespace {
 
-// Everything the loader can observe, event by event: the event, whether it failed,
-// and how many errors had been reported when the event was first seen.
-struct Route {
-  bool chunked = false, fell_back = false;
-};
-
-std::vector<std::string> observed(const std::string& text, std::size_t threaded_from,
-                                  std::size_t items_per_chunk = YamlThreads::kItemsPerChunk,
-                                  Route* route = nullptr) {
-  Diagnostics diag("t.yaml");
-  YamlEvents events(text, diag, {threaded_from, items_per_chunk, 2});
-  std::vector<std::string> seen;
-  int peeks_that_differ = 0;
-  for (;;) {
-    const std::string peeked = events.peek().value;
-    const std::size_t errors = diag.size();
-    const YamlEvent e = events.next();
-    peeks_that_differ += e.value != peeked;
-    seen.push_back(std::to_string(static_cast<int>(e.kind)) + " " + e.value + " " +
-                   (e.quoted ? "q" : "p") + " " + std::to_string(e.loc.line) + ":" +
-                   std::to_string(e.loc.column) + " errors " + std::to_string(errors) +
-                   (events.failed() ? " failed" : ""));
-    if (e.kind == YamlEventKind::End) break;
-  }
-  for (const std::string& message : diag.formatted()) seen.push_back(message);
-  CHECK(peeks_that_differ == 0);
-  CHECK(events.next().kind == YamlEventKind::End);  // End stays
-  if (route) *route = {events.chunked(), events.chunks_fell_back()};
-  return seen;
+// The trace of a text (yaml_trace.hpp), checked to keep the stream's own rules.
+test::YamlTrace traced(const std::string& text, std::size_t threaded_from,
+                       std::size_t items_per_chunk = YamlThreads::kItemsPerChunk) {
+  test::YamlTrace trace = test::yaml_trace(text, {threaded_from, items_per_chunk, 2});
+  CHECK(trace.faults == 0);
+  return trace;
 }
 
 std::string many_items(int count, const std::string& last_line) {
@@ -51,15 +29,6 @@ std::string many_items(int count, const std::string& last_line) {
     text += "  - {name: \"t" + std::to_string(k) + "\", translate: [" + std::to_string(k) +
             ", 1.5, -2], rotate: {quaternion: [1, 0, 0, 0]}}\n";
   return text + "  - *b\n" + last_line;
-}
-
-/// Where the two event lists first differ, for a message (empty if they do not).
-std::string first_difference(const std::vector<std::string>& a, const std::vector<std::string>& b) {
-  std::size_t same = 0;
-  while (same < a.size() && same < b.size() && a[same] == b[same]) ++same;
-  if (same == a.size() && same == b.size()) return "";
-  return "event " + std::to_string(same) + ": " + (same < a.size() ? a[same] : "(none)") + " | " +
-         (same < b.size() ? b[same] : "(none)");
 }
 
 // Pieces of scenes that a cut at item lines could misread if it were not careful:
@@ -154,13 +123,12 @@ TEST_CASE("Cutting the longest sequence into chunks gives the same events and er
   int chunked = 0, fell_back = 0;
   for (int n = 0; n < 1500; ++n) {
     const std::string text = random_text(random);
-    const auto whole = observed(text, SIZE_MAX, 0);
+    const auto whole = traced(text, SIZE_MAX, 0);
     for (std::size_t per_chunk : {1, 2, 3}) {
-      Route route;
-      const auto cut = observed(text, 0, per_chunk, &route);
-      chunked += route.chunked, fell_back += route.fell_back;
+      const auto cut = traced(text, 0, per_chunk);
+      chunked += cut.chunked, fell_back += cut.fell_back;
       INFO("text " << n << " in chunks of " << per_chunk << ":\n" << text);
-      REQUIRE(first_difference(whole, cut) == "");
+      REQUIRE(test::first_difference(whole, cut) == "");
     }
   }
   // The comparison means something only if many texts were cut, and some fell back.
@@ -185,23 +153,17 @@ TEST_CASE("Parsing on a second thread gives the same events and errors, at the s
   };
   for (const std::string& text : texts) {
     INFO("text of " << text.size() << " bytes, starting " << text.substr(0, 40));
-    const auto here = observed(text, SIZE_MAX);
-    const auto ahead = observed(text, 0);
-    std::size_t same = 0;
-    while (same < here.size() && same < ahead.size() && here[same] == ahead[same]) ++same;
-    INFO("first difference at " << same << ": " << (same < here.size() ? here[same] : "") << " | "
-                                << (same < ahead.size() ? ahead[same] : ""));
-    CHECK((same == here.size() && same == ahead.size()));
+    CHECK(test::first_difference(traced(text, SIZE_MAX), traced(text, 0)) == "");
   }
   // An error is reported when the reader reaches the event after it, not before.
-  const auto alias = observed("a: *nothing\nb: 2\n", 0);
+  const auto alias = traced("a: *nothing\nb: 2\n", 0).lines;
   CHECK(alias[1] == "4 a p 1:1 errors 0");
   CHECK(alias[2] == "4  p 1:4 errors 1");
-  const auto late = observed(many_items(20000, "tail: {x: *missing}\n"), 0);
+  const auto late = traced(many_items(20000, "tail: {x: *missing}\n"), 0).lines;
   const auto at = std::find(late.begin(), late.end(), "4  p 20004:11 errors 1");
   REQUIRE(at != late.end());
   CHECK(*(at - 1) == "4 x p 20004:8 errors 0");
-  const auto syntax = observed("a: [1, 2\nb: 3\n", 0);
+  const auto syntax = traced("a: [1, 2\nb: 3\n", 0).lines;
   CHECK(syntax.back().find("t.yaml:2:2: error: YAML syntax") == 0);
   CHECK(syntax[syntax.size() - 2].find("failed") != std::string::npos);
 }
