@@ -35,9 +35,10 @@ struct Frame {
 /// The 4x4 pixel blocks of a tile: every sample index is traced for the 16 pixels at
 /// once as one packet, then accumulated per pixel in sample order (so the sum, and
 /// the image, do not depend on how tiles are scheduled).
-void render_block(const Frame& f, int x0, int y0, int x1, int y1, Image& image, RayCounts& counts) {
+QUATRAY_WIDE_LANES void render_block(const Frame& f, int x0, int y0, int x1, int y1, Image& image,
+                                     RayCounts& counts) {
   const RenderSettings& s = f.settings;
-  Ray rays[16];
+  Ray rays[16] = {};  // lanes outside the image stay defined: the packet reads every lane
   bool valid[16];
   double image_v[16];
   TraceResult results[16];

@@ -246,15 +246,25 @@ void Tracer::find_blocked(const HitLanes& hits, const SurfaceLanes& s, LightLane
   }
   alignas(64) RTCRay16 shadow;
   alignas(64) int mask[kLanes];
-  bool any = false;
-  for (int k = 0; k < kLanes; ++k) {
-    mask[k] = 0;
-    park_lane(shadow, k);
-    if (k >= hits.count || !ls.lit[k]) continue;
-    mask[k] = -1;
-    any = true;
-    aim_lane(shadow, k, s.shadow_origin[k], ls.to_light[k], ls.distance[k], hits.time[k]);
+  // Field by field with selects, so that each field is written in whole vectors.
+  int any = 0;
+  for (int k = 0; k < hits.count; ++k) {
+    const bool on = ls.lit[k];
+    any |= ls.lit[k];
+    mask[k] = on ? -1 : 0;
+    shadow.org_x[k] = on ? s.shadow_origin.x[k] : 0.0f;
+    shadow.org_y[k] = on ? s.shadow_origin.y[k] : 0.0f;
+    shadow.org_z[k] = on ? s.shadow_origin.z[k] : 0.0f;
+    shadow.dir_x[k] = on ? ls.to_light.x[k] : 0.0f;
+    shadow.dir_y[k] = on ? ls.to_light.y[k] : 0.0f;
+    shadow.dir_z[k] = on ? ls.to_light.z[k] : 1.0f;
+    shadow.tnear[k] = on ? 0.0f : 1.0f;
+    shadow.tfar[k] = on ? ls.distance[k] : 0.0f;
+    shadow.time[k] = on ? hits.time[k] : 0.0f;
+    shadow.mask[k] = on ? ~0u : 0u;
+    shadow.id[k] = 0, shadow.flags[k] = 0;
   }
+  for (int k = hits.count; k < kLanes; ++k) mask[k] = 0, park_lane(shadow, k);
   if (!any) return;
   // Not RTC_INTERSECT_CONTEXT_FLAG_COHERENT, though these rays are: with it, Embree
   // 3.13.5's AVX-512 code never returns from the first shadow packet (nor with quad
@@ -276,7 +286,12 @@ void Tracer::add_light(const ShadingLight& light, const HitLanes& hits, const Su
     const glm::vec3 c = color[i] + s.diffuse[i] * ls.lambert[i] * s.albedo[i] * radiance[i];
     color.set(i, open[i] ? c : color[i]);
   }
-  // Blinn-Phong highlights: the cosines in one loop, std::pow alone in the next.
+  // Blinn-Phong highlights: the cosines in one loop, std::pow alone in the next. The
+  // compiler calls std::pow for every lane and selects after (it has no side effects),
+  // so lanes without highlights are skipped here, where most materials have none.
+  int shiny = 0;
+  for (int i = 0; i < hits.count; ++i) shiny |= open[i] & (s.specular[i] > 0);
+  if (!shiny) return;
   float highlight[kLanes];
   for (int i = 0; i < hits.count; ++i) {
     const glm::vec3 half = glm::normalize(ls.to_light[i] - hits.direction[i]);
@@ -357,21 +372,36 @@ TraceResult Tracer::trace_camera(const Ray& ray, double image_v, RayCounts& coun
 void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
                                  const double (&image_v)[16], TraceResult (&results)[16],
                                  RayCounts& counts) const {
+  trace_packet(rays, valid, image_v, results, counts);
+}
+
+void Tracer::trace_packet(const Ray (&rays)[16], const bool (&valid)[16],
+                          const double (&image_v)[16], TraceResult (&results)[16],
+                          RayCounts& counts) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring pixels, one sample each
   alignas(64) RTCRayHit16 packet;
   alignas(64) int mask[16];
+  // Field by field with selects (see find_blocked); lanes not valid are parked.
+  RTCRay16& ray = packet.ray;
   for (int k = 0; k < 16; ++k) {
-    mask[k] = valid[k] ? -1 : 0;
+    const bool on = valid[k];
+    const Ray& r = rays[k];
+    mask[k] = on ? -1 : 0;
+    ray.org_x[k] = on ? r.origin.x : 0.0f;
+    ray.org_y[k] = on ? r.origin.y : 0.0f;
+    ray.org_z[k] = on ? r.origin.z : 0.0f;
+    ray.dir_x[k] = on ? r.direction.x : 0.0f;
+    ray.dir_y[k] = on ? r.direction.y : 0.0f;
+    ray.dir_z[k] = on ? r.direction.z : 1.0f;
+    ray.tnear[k] = on ? 0.0f : 1.0f;
+    ray.tfar[k] = on ? std::numeric_limits<float>::infinity() : 0.0f;
+    ray.time[k] = on ? r.time : 0.0f;
+    ray.mask[k] = on ? ~0u : 0u;
+    ray.id[k] = 0, ray.flags[k] = 0;
     packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
     packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-    if (!valid[k]) {
-      park_lane(packet.ray, k);
-      continue;
-    }
-    aim_lane(packet.ray, k, rays[k].origin, rays[k].direction,
-             std::numeric_limits<float>::infinity(), rays[k].time);
   }
   rtcIntersect16(mask, instances_.scene(), &context, &packet);
   HitLanes hits;
@@ -390,7 +420,12 @@ void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
   if (hits.count == 0) return;
   glm::vec3 color[kLanes];
   shade(hits, 0, counts, color);
-  for (int i = 0; i < hits.count; ++i) results[hits.slot[i]] = {color[i], true};
+  // Field by field: a whole-struct copy went through the stack and stalled on
+  // store forwarding (seen in perf).
+  for (int i = 0; i < hits.count; ++i) {
+    TraceResult& r = results[hits.slot[i]];
+    r.color = color[i], r.hit = true;
+  }
 }
 
 }  // namespace quatray

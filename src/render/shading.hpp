@@ -7,6 +7,7 @@
 
 #include "accel/instances.hpp"
 #include "render/camera.hpp"
+#include "render/wide_lanes.hpp"
 
 namespace quatray {
 
@@ -43,6 +44,11 @@ class Tracer {
 
  private:
   struct Hit;
+  /// trace_camera_packet's work, in wide and baseline copies (see wide_lanes.hpp; a
+  /// function called from other files cannot have them).
+  QUATRAY_WIDE_LANES void trace_packet(const Ray (&rays)[16], const bool (&valid)[16],
+                                       const double (&image_v)[16], TraceResult (&results)[16],
+                                       RayCounts& counts) const;
   /// Lights and materials in the float form shading uses, converted once.
   struct ShadingLight {
     bool directional;
@@ -76,24 +82,27 @@ class Tracer {
   };
 
   /// Colours of the hits (emission, ambient, lights with shadows, reflections).
-  void shade(const HitLanes& hits, int depth, RayCounts& counts, glm::vec3 (&colors)[kLanes]) const;
+  QUATRAY_WIDE_LANES void shade(const HitLanes& hits, int depth, RayCounts& counts,
+                                glm::vec3 (&colors)[kLanes]) const;
   /// Points, unit normals facing the rays (the shading one on the geometric one's
   /// side), frames, materials and shadow-ray origins of the hits.
-  void resolve(const HitLanes& hits, SurfaceLanes& s) const;
+  QUATRAY_WIDE_LANES void resolve(const HitLanes& hits, SurfaceLanes& s) const;
   /// The per-instance reads of `resolve`: frames, materials and object-space normals.
-  void gather_frames(const HitLanes& hits, SurfaceLanes& s, Lanes3& raw_shading) const;
-  void find_albedo(const HitLanes& hits, SurfaceLanes& s) const;
+  QUATRAY_WIDE_LANES void gather_frames(const HitLanes& hits, SurfaceLanes& s,
+                                        Lanes3& raw_shading) const;
+  QUATRAY_WIDE_LANES void find_albedo(const HitLanes& hits, SurfaceLanes& s) const;
   static glm::vec3 local_point(const HitLanes& hits, const SurfaceLanes& s, int i);
-  static void sample_light(const ShadingLight& light, const SurfaceLanes& s, int count,
-                           LightLanes& ls);
-  void find_blocked(const HitLanes& hits, const SurfaceLanes& s, LightLanes& ls,
-                    RayCounts& counts) const;
+  QUATRAY_WIDE_LANES static void sample_light(const ShadingLight& light, const SurfaceLanes& s,
+                                              int count, LightLanes& ls);
+  QUATRAY_WIDE_LANES void find_blocked(const HitLanes& hits, const SurfaceLanes& s, LightLanes& ls,
+                                       RayCounts& counts) const;
   /// Blinn-Phong: the light's diffuse and specular parts added to `color`.
-  static void add_light(const ShadingLight& light, const HitLanes& hits, const SurfaceLanes& s,
-                        const LightLanes& ls, Lanes3& color);
+  QUATRAY_WIDE_LANES static void add_light(const ShadingLight& light, const HitLanes& hits,
+                                           const SurfaceLanes& s, const LightLanes& ls,
+                                           Lanes3& color);
   /// Mirrors: traces the reflected rays (to max_depth) and mixes in what they see.
-  void add_reflections(const HitLanes& hits, const SurfaceLanes& s, int depth, RayCounts& counts,
-                       Lanes3& color) const;
+  QUATRAY_WIDE_LANES void add_reflections(const HitLanes& hits, const SurfaceLanes& s, int depth,
+                                          RayCounts& counts, Lanes3& color) const;
   glm::vec3 gradient(double image_v) const;
   glm::vec3 background_along(const glm::vec3& direction) const;
 
