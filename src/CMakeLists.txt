@@ -64,3 +64,13 @@ target_compile_definitions(quatray_cli PRIVATE QUATRAY_VERSION="${PROJECT_VERSIO
 
 add_executable(quatray cli/main.cpp)
 target_link_libraries(quatray PRIVATE quatray_cli)
+
+# The program again with the renderer's lane loops in their baseline copy only
+# (render/wide_lanes.hpp), for the test that both copies make the same pixels. The
+# renderer's objects are linked in directly, so the library's are never pulled in.
+if(NOT QUATRAY_SANITIZE AND NOT QUATRAY_FUZZ)
+  add_executable(quatray_baseline cli/main.cpp render/camera.cpp render/sampler.cpp
+    render/shading.cpp render/renderer.cpp)
+  target_compile_definitions(quatray_baseline PRIVATE QUATRAY_NO_WIDE_LANES)
+  target_link_libraries(quatray_baseline PRIVATE quatray_cli)
+endif()

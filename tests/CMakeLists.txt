@@ -83,3 +83,11 @@ add_test(NAME farm.slurm
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(farm.slurm PROPERTIES LABELS slurm RUN_SERIAL TRUE SKIP_RETURN_CODE 77
   TIMEOUT 900)
+
+# Both copies of the renderer's lane loops (src/render/wide_lanes.hpp) make the same
+# pixels: quatray against quatray_baseline, byte for byte.
+if(TARGET quatray_baseline)
+  add_test(NAME pixels.wide_lanes_same
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixels/same_pixels_test.sh $<TARGET_FILE:quatray>
+            $<TARGET_FILE:quatray_baseline> ${PROJECT_SOURCE_DIR})
+endif()
