@@ -9,7 +9,8 @@ namespace quatray::bench {
 
 struct BareTimes {
   double single_seconds = 0;  ///< camera rays one at a time, plus shadow rays
-  double packet_seconds = 0;  ///< camera rays in 4x4 packets of 16, shadow rays in packets too
+  double packet_seconds = 0;  ///< camera rays in packets of 16 shaped as quatray's (PacketShape),
+                              ///< shadow rays in packets too
   long long camera_rays = 0, shadow_rays = 0;
   double best() const { return std::min(single_seconds, packet_seconds); }
 };

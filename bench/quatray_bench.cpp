@@ -168,7 +168,9 @@ int main(int argc, char** argv) {
   if (counts.empty()) counts = {"1", "1000", "100000", "1000000"};
   std::printf(
       "1280x720, 4 spp, tori of 2304 triangles, %u hardware threads; bare = the same camera and\n"
-      "shadow rays through the same Embree scene, single rays / 4x4 packets; eff = best bare / "
+      "shadow rays through the same Embree scene, single rays / packets of 2x2 pixels x 4 "
+      "samples;\n"
+      "eff = best bare / "
       "quatray\n",
       std::thread::hardware_concurrency());
   std::printf("%9s %7s %7s %7s %8s %8s %8s %6s %8s %8s %8s %8s\n", "N", "load s", "proto s",

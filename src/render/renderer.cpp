@@ -15,8 +15,10 @@ namespace quatray {
 namespace {
 
 constexpr int kTileSize = 32;
-/// Packets of camera rays pay off while neighbouring rays meet the same instances;
-/// measured (bench/quatray_bench): faster up to 100 000 tori, 16 % slower at 1 000 000.
+/// Packets of camera rays pay off while their rays meet the same instances. Several
+/// samples of one pixel always do (1 000 000 tori at 1280x720: 4 spp 18 % faster than
+/// single rays, 16 spp 16 %). Single samples of 16 neighbouring pixels do only up to a
+/// few hundred thousand instances: at 1 000 000 they were 3-16 % slower than single rays.
 constexpr std::size_t kPacketInstanceLimit = 250000;
 
 struct Tile {
@@ -29,54 +31,70 @@ struct Frame {
   const CameraModel& camera;
   const SamplePattern& pattern;
   const RenderSettings& settings;
+  PacketShape shape;
   bool blurred, packets;
 };
 
-/// The 4x4 pixel blocks of a tile: every sample index is traced for the 16 pixels at
-/// once as one packet, then accumulated per pixel in sample order (so the sum, and
-/// the image, do not depend on how tiles are scheduled).
+/// The 4x4 pixel blocks of a tile, traced a packet at a time (see PacketShape), then
+/// accumulated per pixel in sample order (so the sum, and the image, do not depend on
+/// how tiles are scheduled or how samples share packets).
 QUATRAY_WIDE_LANES void render_block(const Frame& f, int x0, int y0, int x1, int y1, Image& image,
                                      RayCounts& counts) {
   const RenderSettings& s = f.settings;
+  const PacketShape shape = f.shape;
+  const int pixels = shape.width * shape.height;
   Ray rays[16] = {};  // lanes outside the image stay defined: the packet reads every lane
   bool valid[16];
+  int pixel[16];  ///< the lane's pixel in the block: (y - y0) * 4 + (x - x0)
   double image_v[16];
   TraceResult results[16];
   glm::vec3 sums[16] = {};
   int covered[16] = {};
   const double inverse_height = 1.0 / s.height;
-  for (int i = 0; i < s.samples; ++i) {
-    for (int k = 0; k < 16; ++k) {
-      const int x = x0 + k % 4, y = y0 + k / 4;
-      valid[k] = x < x1 && y < y1;
-      if (!valid[k]) continue;
-      const glm::dvec2 offset = f.pattern.offset(x, y, i);
-      const double px = x + offset.x, py = y + offset.y;
-      rays[k] = f.camera.ray(px, py);
-      if (f.blurred) rays[k].time = static_cast<float>(f.pattern.time(x, y, i, s.frame));
-      image_v[k] = py * inverse_height;
-    }
-    if (f.packets) {
-      f.tracer.trace_camera_packet(rays, valid, image_v, results, counts);
-    } else {
-      for (int k = 0; k < 16; ++k)
-        if (valid[k]) results[k] = f.tracer.trace_camera(rays[k], image_v[k], counts);
-    }
-    for (int k = 0; k < 16; ++k) {
-      if (!valid[k]) continue;
-      if (results[k].hit) ++covered[k];
-      if (results[k].hit || !s.alpha) sums[k] += results[k].color;
-    }
-  }
+  for (int by = 0; by < 4; by += shape.height)
+    for (int bx = 0; bx < 4; bx += shape.width)
+      for (int first = 0; first < s.samples; first += shape.samples) {
+        for (int k = 0; k < 16; ++k) {
+          const int p = k % pixels, i = first + k / pixels;
+          const int x = x0 + bx + p % shape.width, y = y0 + by + p / shape.width;
+          pixel[k] = (y - y0) * 4 + (x - x0);
+          valid[k] = x < x1 && y < y1;
+          if (!valid[k]) continue;
+          const glm::dvec2 offset = f.pattern.offset(x, y, i);
+          const double px = x + offset.x, py = y + offset.y;
+          rays[k] = f.camera.ray(px, py);
+          if (f.blurred) rays[k].time = static_cast<float>(f.pattern.time(x, y, i, s.frame));
+          image_v[k] = py * inverse_height;
+        }
+        if (f.packets) {
+          f.tracer.trace_camera_packet(rays, valid, image_v, results, counts);
+        } else {
+          for (int k = 0; k < 16; ++k)
+            if (valid[k]) results[k] = f.tracer.trace_camera(rays[k], image_v[k], counts);
+        }
+        // Lanes in order: a pixel's samples come in sample order.
+        for (int k = 0; k < 16; ++k) {
+          if (!valid[k]) continue;
+          if (results[k].hit) ++covered[pixel[k]];
+          if (results[k].hit || !s.alpha) sums[pixel[k]] += results[k].color;
+        }
+      }
   const float inv = 1.0f / static_cast<float>(s.samples);
-  for (int k = 0; k < 16; ++k) {
-    if (!valid[k]) continue;
-    const float alpha = s.alpha ? static_cast<float>(covered[k]) * inv : 1.0f;
-    image.at(x0 + k % 4, y0 + k / 4) = glm::vec4(sums[k] * inv, alpha);
+  for (int b = 0; b < 16; ++b) {
+    const int x = x0 + b % 4, y = y0 + b / 4;
+    if (x >= x1 || y >= y1) continue;
+    const float alpha = s.alpha ? static_cast<float>(covered[b]) * inv : 1.0f;
+    image.at(x, y) = glm::vec4(sums[b] * inv, alpha);
   }
 }
 
 }  // namespace
+
+PacketShape packet_shape(int samples_per_pixel) {
+  if (samples_per_pixel % 4 == 0) return {2, 2, 4};
+  if (samples_per_pixel % 2 == 0) return {4, 2, 2};
+  return {4, 4, 1};
+}
 
 std::size_t image_bytes(int width, int height) {
   const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
@@ -107,12 +125,14 @@ Image render(const Scene& scene, const InstancedScene& instances, const RenderSe
       tiles.push_back({x, y, std::min(x + kTileSize, s.width), std::min(y + kTileSize, s.height)});
 
   const SamplePattern pattern(s.samples);
+  const PacketShape frame_shape = packet_shape(s.samples);
   const Frame frame{tracer,
                     camera,
                     pattern,
                     s,
+                    frame_shape,
                     instances.time_steps() > 1,
-                    instances.instance_count() <= kPacketInstanceLimit};
+                    frame_shape.samples > 1 || instances.instance_count() <= kPacketInstanceLimit};
   std::mutex merge;
   std::atomic<int> done{0};
   RayCounts total;

@@ -178,6 +178,61 @@ nodes:
         0);
 }
 
+TEST_CASE("Camera packets fill their 16 lanes with whole blocks of pixels and samples",
+          "[render][packets]") {
+  CHECK(packet_shape(4).width == 2);
+  CHECK(packet_shape(4).height == 2);
+  CHECK(packet_shape(4).samples == 4);
+  CHECK(packet_shape(1).samples == 1);
+  for (int count = 1; count <= 64; ++count) {
+    const PacketShape shape = packet_shape(count);
+    CHECK(shape.width * shape.height * shape.samples == 16);
+    CHECK(4 % shape.width == 0);  // blocks of a 4x4 pixel block
+    CHECK(4 % shape.height == 0);
+    CHECK(count % shape.samples == 0);
+  }
+}
+
+TEST_CASE("A pixel is the mean of its samples in order, whatever pixels share its packets",
+          "[render][packets]") {
+  // Odd sizes leave partial blocks at the right and bottom; the sample counts give
+  // packets of 2x2 pixels x 4 samples, 4x2 x 2 and 4x4 x 1.
+  for (int count : {1, 2, 3, 4, 6, 8}) {
+    const std::string yaml = "output: {width: 23, height: 14, samples: " + std::to_string(count) +
+                             ", max_depth: 1}\n" + R"(
+camera: {position: [2, 3, 6], look_at: [0, 0.5, 0]}
+background: {top: [0.2, 0.3, 0.6], bottom: [0.9, 0.9, 0.8]}
+lights: [{type: directional, direction: [-1, -2, -1]}, {type: point, position: [2, 4, 3], intensity: 10}]
+materials:
+  floor: {pattern: checker, reflect: 0.3}
+  shiny: {color: [0.9, 0.3, 0.2], specular: 0.5}
+nodes:
+  - {shape: plane, material: floor}
+  - {shape: torus, material: shiny, translate: [0, 1, 0], rotate: {axis: [1, 0.3, 0], angle: 60}}
+)";
+    const Image image = render_scene(yaml);
+    const Scene scene = test::load(yaml);
+    Device device;
+    InstancedScene instances(device, scene, pose(scene, 0));
+    const CameraModel camera(scene.camera, 23, 14);
+    const Tracer tracer(scene, instances, glm::normalize(scene.camera.up), 1);
+    const SamplePattern pattern(count);
+    int differing = 0;
+    for (int y = 0; y < 14; ++y)
+      for (int x = 0; x < 23; ++x) {
+        glm::vec3 sum(0.0f);
+        RayCounts counts;
+        for (int i = 0; i < count; ++i) {
+          const glm::dvec2 o = pattern.offset(x, y, i);
+          sum += tracer.trace_camera(camera.ray(x + o.x, y + o.y), (y + o.y) / 14, counts).color;
+        }
+        differing += glm::vec3(image.at(x, y)) != sum * (1.0f / static_cast<float>(count));
+      }
+    INFO(count << " samples a pixel");
+    CHECK(differing == 0);
+  }
+}
+
 TEST_CASE("Samples: one at the pixel centre, else stratified in 2D and in each axis",
           "[render][sampler]") {
   CHECK(SamplePattern(1).offset(3, 7, 0) == glm::dvec2(0.5, 0.5));
