@@ -11,6 +11,8 @@
 //   quatray_bench --instances N DIR  the same instances as CSV, with a quatray scene using it and
 //                                    POV-Ray scenes (native torus, mesh2) of the same picture
 //   quatray_bench --one N            one N, one line (what the driver runs)
+//   quatray_bench --scaling          each stage's time and the peak memory as N grows by 10x,
+//                                    as the pixels grow by 4x, and on 1 and 2 threads
 //
 // Frame times are the best of three runs (quatray and the bare loop alternating).
 #include <sys/resource.h>
@@ -19,18 +21,23 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 #include <thread>
+
+#include <tbb/global_control.h>
 #include <vector>
 
 #include <yaml.h>
 
 #include "bare_loop.hpp"
 #include "bench_scene.hpp"
+#include "image/image_file.hpp"
 #include "scene/loader.hpp"
+#include "scene/pose.hpp"
 
 namespace {
 
@@ -75,6 +82,75 @@ int run_one(long count) {
               bare.single_seconds, bare.packet_seconds, bare.best() / stats.seconds,
               stats.rays.camera / stats.seconds / 1e6, stats.rays.shadow / stats.seconds / 1e6,
               stats.rays.total() / stats.seconds / 1e6, peak_mib());
+  return 0;
+}
+
+/// One row of the scaling table: the stages of a still of N tori at width x height
+/// (4 spp), each timed on its own, on `threads` threads (0: all), in a process of its
+/// own for its peak memory.
+int run_stages(long count, int width, int height, int threads) {
+  std::unique_ptr<tbb::global_control> limit;
+  if (threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  static_cast<std::size_t>(threads));
+  const std::string path =
+      quatray::bench::temporary_file("scatter", quatray::bench::scatter_scene(count));
+  auto t = Clock::now();
+  const quatray::Scene scene = quatray::load_scene(path);
+  const double load = since(t);
+  std::filesystem::remove(path);
+  t = Clock::now();
+  const std::vector<quatray::PosedNode> posed = quatray::pose(scene, 0);
+  const double posing = since(t);
+  quatray::Device device(threads > 0 ? "threads=" + std::to_string(threads) : "");
+  quatray::InstancedScene instances(device, scene, posed);
+  quatray::RenderStats stats;
+  const quatray::Image image =
+      quatray::render(scene, instances, {width, height, 4, 0, false, 0}, stats);
+  const std::string png = std::filesystem::temp_directory_path() /
+                          ("quatray-bench-" + std::to_string(::getpid()) + ".png");
+  t = Clock::now();
+  quatray::write_image(image, png, false);
+  const double write = since(t);
+  // The image's bytes, for the driver to compare runs on 1 and 2 threads.
+  std::ifstream file(png, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  std::filesystem::remove(png);
+  uint64_t digest = 1469598103934665603ull;  // FNV-1a of the PNG file
+  for (unsigned char c : bytes) digest = (digest ^ c) * 1099511628211ull;
+  std::printf("%9ld %9s %7d %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %8.1f  %016llx\n", count,
+              (std::to_string(width) + "x" + std::to_string(height)).c_str(),
+              threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency()), load,
+              posing + instances.posing_seconds(), instances.prototype_seconds(),
+              instances.top_level_seconds() - instances.posing_seconds(), stats.seconds, write,
+              peak_mib(), static_cast<unsigned long long>(digest));
+  return 0;
+}
+
+int run_scaling(const char* self) {
+  std::printf(
+      "a still of N tori, 4 spp, 2 lights with shadows; seconds per stage (load = parse and\n"
+      "scatter, pose = every node's and instance's world transform, given to Embree, proto /\n"
+      "top = Embree builds, trace = the frame, write = sRGB + PNG + file); png = FNV-1a of the\n"
+      "file (equal = the same image)\n");
+  std::printf("%9s %9s %7s %7s %7s %7s %7s %7s %7s %8s  %s\n", "N", "pixels", "threads", "load",
+              "pose", "proto", "top", "trace", "write", "peak MiB", "png");
+  std::fflush(stdout);
+  struct Row {
+    long count;
+    int width, height, threads;
+  };
+  const std::vector<Row> rows = {{1000, 1280, 720, 0},   {10000, 1280, 720, 0},
+                                 {100000, 1280, 720, 0}, {1000000, 1280, 720, 0},
+                                 {10000, 640, 360, 0},   {10000, 2560, 1440, 0},
+                                 {1000, 1280, 720, 1},   {1000, 1280, 720, 2},
+                                 {100000, 1280, 720, 1}, {100000, 1280, 720, 2}};
+  for (const Row& r : rows) {
+    const std::string command = std::string("\"") + self + "\" --stages " +
+                                std::to_string(r.count) + " " + std::to_string(r.width) + " " +
+                                std::to_string(r.height) + " " + std::to_string(r.threads);
+    if (std::system(command.c_str()) != 0) return 1;
+  }
   return 0;
 }
 
@@ -150,6 +226,10 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.size() == 2 && args[0] == "--one") return run_one(std::stol(args[1]));
   if (args.size() == 2 && args[0] == "--load") return run_load(std::stol(args[1]));
+  if (args.size() == 1 && args[0] == "--scaling") return run_scaling(argv[0]);
+  if (args.size() == 5 && args[0] == "--stages")
+    return run_stages(std::stol(args[1]), std::stoi(args[2]), std::stoi(args[3]),
+                      std::stoi(args[4]));
   if (args.size() == 3 && args[0] == "--animate")
     return run_animation(std::stol(args[1]), std::stoi(args[2]));
   if (args.size() == 3 && args[0] == "--instances")

@@ -75,8 +75,10 @@ InstancedScene::InstancedScene(const Device& device, const Scene& scene,
     for (std::size_t k = 0; k < set.size(); ++k)
       add_instance(static_cast<int>(i), static_cast<int>(k), prototype, node.material, copies_move);
   }
+  const auto posing_start = std::chrono::steady_clock::now();
   for (unsigned id = 0; id < instances_.size(); ++id)
     set_transform(id, world_from_local(instances_[id], posed, time));
+  posing_seconds_ = seconds_since(posing_start);
   commit_top_level();
   top_level_seconds_ = seconds_since(top_start);
 }

@@ -66,6 +66,9 @@ class InstancedScene {
   std::size_t prototype_count() const { return prototypes_.size(); }
   double prototype_seconds() const { return prototype_seconds_; }
   double top_level_seconds() const { return top_level_seconds_; }
+  /// The part of top_level_seconds spent working out and setting the instances'
+  /// transforms (the rest makes the instances and builds the top-level BVH).
+  double posing_seconds() const { return posing_seconds_; }
   /// The transform of a stepped instance at a ray's time in [0, 1], as Embree
   /// interpolates it.
   InstanceFrame frame_at(unsigned inst_id, float time) const;
@@ -92,6 +95,7 @@ class InstancedScene {
   unsigned time_steps_ = 1;
   double prototype_seconds_ = 0;
   double top_level_seconds_ = 0;
+  double posing_seconds_ = 0;
 };
 
 }  // namespace quatray
