@@ -54,13 +54,21 @@ double peak_mib() {
 
 constexpr int kRepeats = 3;
 
-int run_one(long count) {
+/// The benchmark scene of `count` tori, written to a file and loaded from it as a user's
+/// would be; `seconds` is how long loading took.
+quatray::Scene load_scatter(long count, double& seconds) {
   const std::string path =
       quatray::bench::temporary_file("scatter", quatray::bench::scatter_scene(count));
-  auto t = Clock::now();
-  const quatray::Scene scene = quatray::load_scene(path);
-  const double load = since(t);
+  const auto t = Clock::now();
+  quatray::Scene scene = quatray::load_scene(path);
+  seconds = since(t);
   std::filesystem::remove(path);
+  return scene;
+}
+
+int run_one(long count) {
+  double load = 0;
+  const quatray::Scene scene = load_scatter(count, load);
   quatray::Device device;
   quatray::InstancedScene instances(device, scene, quatray::pose(scene, 0));
   quatray::RenderSettings s{1280, 720, 4, 0, false, 0};
@@ -93,13 +101,9 @@ int run_stages(long count, int width, int height, int threads) {
   if (threads > 0)
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                   static_cast<std::size_t>(threads));
-  const std::string path =
-      quatray::bench::temporary_file("scatter", quatray::bench::scatter_scene(count));
+  double load = 0;
+  const quatray::Scene scene = load_scatter(count, load);
   auto t = Clock::now();
-  const quatray::Scene scene = quatray::load_scene(path);
-  const double load = since(t);
-  std::filesystem::remove(path);
-  t = Clock::now();
   const std::vector<quatray::PosedNode> posed = quatray::pose(scene, 0);
   const double posing = since(t);
   quatray::Device device(threads > 0 ? "threads=" + std::to_string(threads) : "");

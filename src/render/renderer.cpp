@@ -35,48 +35,61 @@ struct Frame {
   bool blurred, packets;
 };
 
+/// The camera rays of one packet and where their samples go.
+struct CameraPacket {
+  Ray rays[16] = {};  // lanes outside the image stay defined: the packet reads every lane
+  bool valid[16];     ///< inside the image
+  int pixel[16];      ///< the lane's pixel in its 4x4 block: (y - y0) * 4 + (x - x0)
+  double image_v[16];
+};
+
+/// Aims `packet` at samples first, first + 1, ... of the packet shape's pixels whose
+/// top-left is (x0 + bx, y0 + by) in the 4x4 block at (x0, y0).
+void aim_packet(const Frame& f, int x0, int y0, int x1, int y1, int bx, int by, int first,
+                CameraPacket& packet) {
+  const RenderSettings& s = f.settings;
+  const int pixels = f.shape.width * f.shape.height;
+  const double inverse_height = 1.0 / s.height;
+  for (int k = 0; k < 16; ++k) {
+    const int p = k % pixels, i = first + k / pixels;
+    const int x = x0 + bx + p % f.shape.width, y = y0 + by + p / f.shape.width;
+    packet.pixel[k] = (y - y0) * 4 + (x - x0);
+    packet.valid[k] = x < x1 && y < y1;
+    if (!packet.valid[k]) continue;
+    const glm::dvec2 offset = f.pattern.offset(x, y, i);
+    const double px = x + offset.x, py = y + offset.y;
+    packet.rays[k] = f.camera.ray(px, py);
+    if (f.blurred) packet.rays[k].time = static_cast<float>(f.pattern.time(x, y, i, s.frame));
+    packet.image_v[k] = py * inverse_height;
+  }
+}
+
 /// The 4x4 pixel blocks of a tile, traced a packet at a time (see PacketShape), then
 /// accumulated per pixel in sample order (so the sum, and the image, do not depend on
 /// how tiles are scheduled or how samples share packets).
 QUATRAY_WIDE_LANES void render_block(const Frame& f, int x0, int y0, int x1, int y1, Image& image,
                                      RayCounts& counts) {
   const RenderSettings& s = f.settings;
-  const PacketShape shape = f.shape;
-  const int pixels = shape.width * shape.height;
-  Ray rays[16] = {};  // lanes outside the image stay defined: the packet reads every lane
-  bool valid[16];
-  int pixel[16];  ///< the lane's pixel in the block: (y - y0) * 4 + (x - x0)
-  double image_v[16];
+  CameraPacket packet;
   TraceResult results[16];
   glm::vec3 sums[16] = {};
   int covered[16] = {};
-  const double inverse_height = 1.0 / s.height;
-  for (int by = 0; by < 4; by += shape.height)
-    for (int bx = 0; bx < 4; bx += shape.width)
-      for (int first = 0; first < s.samples; first += shape.samples) {
-        for (int k = 0; k < 16; ++k) {
-          const int p = k % pixels, i = first + k / pixels;
-          const int x = x0 + bx + p % shape.width, y = y0 + by + p / shape.width;
-          pixel[k] = (y - y0) * 4 + (x - x0);
-          valid[k] = x < x1 && y < y1;
-          if (!valid[k]) continue;
-          const glm::dvec2 offset = f.pattern.offset(x, y, i);
-          const double px = x + offset.x, py = y + offset.y;
-          rays[k] = f.camera.ray(px, py);
-          if (f.blurred) rays[k].time = static_cast<float>(f.pattern.time(x, y, i, s.frame));
-          image_v[k] = py * inverse_height;
-        }
+  for (int by = 0; by < 4; by += f.shape.height)
+    for (int bx = 0; bx < 4; bx += f.shape.width)
+      for (int first = 0; first < s.samples; first += f.shape.samples) {
+        aim_packet(f, x0, y0, x1, y1, bx, by, first, packet);
         if (f.packets) {
-          f.tracer.trace_camera_packet(rays, valid, image_v, results, counts);
+          f.tracer.trace_camera_packet(packet.rays, packet.valid, packet.image_v, results, counts);
         } else {
           for (int k = 0; k < 16; ++k)
-            if (valid[k]) results[k] = f.tracer.trace_camera(rays[k], image_v[k], counts);
+            if (packet.valid[k])
+              results[k] = f.tracer.trace_camera(packet.rays[k], packet.image_v[k], counts);
         }
         // Lanes in order: a pixel's samples come in sample order.
         for (int k = 0; k < 16; ++k) {
-          if (!valid[k]) continue;
-          if (results[k].hit) ++covered[pixel[k]];
-          if (results[k].hit || !s.alpha) sums[pixel[k]] += results[k].color;
+          if (!packet.valid[k]) continue;
+          if (results[k].hit) ++covered[packet.pixel[k]];
+          if (results[k].hit || !s.alpha) sums[packet.pixel[k]] += results[k].color;
         }
       }
   const float inv = 1.0f / static_cast<float>(s.samples);

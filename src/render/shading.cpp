@@ -35,16 +35,6 @@ void park_lane(Packet& ray, int k) {
   ray.mask[k] = 0, ray.id[k] = 0, ray.flags[k] = 0;
 }
 
-/// An active packet lane: a ray from `origin` along `direction` up to `tfar`.
-template <typename Packet>
-void aim_lane(Packet& ray, int k, const glm::vec3& origin, const glm::vec3& direction, float tfar,
-              float time) {
-  ray.org_x[k] = origin.x, ray.org_y[k] = origin.y, ray.org_z[k] = origin.z;
-  ray.dir_x[k] = direction.x, ray.dir_y[k] = direction.y, ray.dir_z[k] = direction.z;
-  ray.tnear[k] = 0.0f, ray.tfar[k] = tfar, ray.time[k] = time;
-  ray.mask[k] = ~0u, ray.id[k] = 0, ray.flags[k] = 0;
-}
-
 RTCRayHit embree_ray(const Ray& ray, float tfar) {
   RTCRayHit rh{};
   rh.ray.org_x = ray.origin.x, rh.ray.org_y = ray.origin.y, rh.ray.org_z = ray.origin.z;
@@ -246,7 +236,8 @@ void Tracer::find_blocked(const HitLanes& hits, const SurfaceLanes& s, LightLane
   }
   alignas(64) RTCRay16 shadow;
   alignas(64) int mask[kLanes];
-  // Field by field with selects, so that each field is written in whole vectors.
+  // Field by field with selects, so that each field is written in whole vectors (see
+  // wide_lanes.hpp); unlit lanes get park_lane's values.
   int any = 0;
   for (int k = 0; k < hits.count; ++k) {
     const bool on = ls.lit[k];
@@ -380,7 +371,7 @@ void Tracer::trace_packet(const Ray (&rays)[16], const bool (&valid)[16],
                           RayCounts& counts) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring pixels, one sample each
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // samples of neighbouring pixels
   alignas(64) RTCRayHit16 packet;
   alignas(64) int mask[16];
   // Field by field with selects (see find_blocked); lanes not valid are parked.

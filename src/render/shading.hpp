@@ -36,8 +36,9 @@ class Tracer {
   /// background gradient if it misses.
   TraceResult trace_camera(const Ray& ray, double image_v, RayCounts& counts) const;
 
-  /// The same for a 4x4 block of camera rays traced as one Embree packet (coherent
-  /// rays share traversal work); lanes not `valid` are left alone.
+  /// The same for 16 camera rays traced as one Embree packet (samples of neighbouring
+  /// pixels, see PacketShape: coherent rays share traversal work); lanes not `valid`
+  /// are left alone.
   void trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
                            const double (&image_v)[16], TraceResult (&results)[16],
                            RayCounts& counts) const;
