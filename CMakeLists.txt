@@ -40,6 +40,7 @@ pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
 find_package(OpenImageIO REQUIRED)
 find_package(GIF REQUIRED)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)  # PNG files are deflated in parallel pieces (image/png_file.cpp)
 find_package(TinyGLTF REQUIRED)
 # Debian's OpenImageIO config lists /usr/include/opencv4 even when OpenCV is not
 # installed, which makes generation fail: drop entries that do not exist.

@@ -31,7 +31,8 @@ target_link_libraries(quatray_overlay PUBLIC quatray_render PRIVATE PkgConfig::P
 add_library(quatray_image STATIC image/image_file.cpp image/png_file.cpp image/palette.cpp
   image/gif_writer.cpp image/frame_writer.cpp image/compare.cpp image/video_writer.cpp
   image/oiio_loader.cpp)
-target_link_libraries(quatray_image PUBLIC quatray_render PRIVATE GIF::GIF PNG::PNG ${CMAKE_DL_LIBS})
+target_link_libraries(quatray_image PUBLIC quatray_render PRIVATE GIF::GIF PNG::PNG ZLIB::ZLIB TBB::tbb
+  ${CMAKE_DL_LIBS})
 
 # OpenImageIO in a module of its own, loaded only by the commands that need it (formats
 # other than PNG, image comparison): linked into the program it cost every run 0.25 s

@@ -1,6 +1,7 @@
 #pragma once
-// PNG files through libpng's simplified API: the format quatray writes most (stills,
-// frames, goldens), kept in the program so that writing one needs no OpenImageIO.
+// PNG files, read through libpng's simplified API and written with zlib in parallel
+// pieces: the format quatray writes most (stills, frames, goldens), kept in the
+// program so that writing one needs no OpenImageIO.
 
 #include <optional>
 #include <string>

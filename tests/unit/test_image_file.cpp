@@ -1,9 +1,15 @@
 // Image files: sRGB in 8-bit formats, linear in EXR, alpha, and atomic writes.
 #include <OpenImageIO/imageio.h>
+#include <png.h>
+#include <tbb/global_control.h>
+#include <zlib.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <random>
 
 #include "image/image_file.hpp"
+#include "image/png_file.hpp"
 #include "test_support.hpp"
 
 using namespace quatray;
@@ -25,6 +31,24 @@ std::vector<float> read_back(const std::string& path, OIIO::ImageSpec& spec) {
   REQUIRE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, values.data()));
   return values;
 }
+
+/// The file's IDAT data inflated by zlib to the end, its checksum checked: libpng stops
+/// once it has every row and never looks at the stream's adler32.
+std::vector<unsigned char> inflated_idat(const std::vector<unsigned char>& file, std::size_t size) {
+  std::vector<unsigned char> stream;
+  for (std::size_t at = 8; at + 12 <= file.size();) {
+    const std::size_t length = (std::size_t{file[at]} << 24) | (std::size_t{file[at + 1]} << 16) |
+                               (std::size_t{file[at + 2]} << 8) | file[at + 3];
+    if (std::equal(file.begin() + at + 4, file.begin() + at + 8, "IDAT"))
+      stream.insert(stream.end(), file.begin() + at + 8, file.begin() + at + 8 + length);
+    at += 12 + length;
+  }
+  std::vector<unsigned char> out(size + 1);  // one more: the stream must not hold more
+  uLongf out_size = out.size();
+  REQUIRE(uncompress(out.data(), &out_size, stream.data(), stream.size()) == Z_OK);
+  out.resize(out_size);
+  return out;
+}
 }  // namespace
 
 TEST_CASE("sRGB transfer function", "[image]") {
@@ -45,6 +69,51 @@ TEST_CASE("PNG: 8-bit sRGB, three channels without alpha", "[image]") {
   CHECK(spec.format == OIIO::TypeDesc::UINT8);
   CHECK(v[1] == Approx(std::round(255 * srgb_from_linear(0.5f)) / 255).margin(1e-6));
   CHECK(v[(15) * 3] == Approx(1.0f));
+}
+
+namespace {
+/// A PNG decoded by libpng, 8 bits a channel as stored (no alpha applied).
+std::vector<unsigned char> decoded_by_libpng(const std::vector<unsigned char>& file, int channels,
+                                             int& width, int& height) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  REQUIRE(png_image_begin_read_from_memory(&image, file.data(), file.size()));
+  width = static_cast<int>(image.width), height = static_cast<int>(image.height);
+  image.format = channels == 4 ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB;
+  std::vector<unsigned char> values(PNG_IMAGE_SIZE(image));
+  REQUIRE(png_image_finish_read(&image, nullptr, values.data(), 0, nullptr));
+  return values;
+}
+}  // namespace
+
+TEST_CASE("PNG encoding: libpng reads back every value, whatever the size and thread count",
+          "[image][png]") {
+  std::mt19937 random(7);
+  // Heights around the 32-row pieces the encoder deflates in parallel, random values
+  // (which do not compress) and smooth ones (which do).
+  for (const auto& [width, height] : std::vector<std::pair<int, int>>{
+           {1, 1}, {7, 3}, {100, 31}, {100, 32}, {100, 65}, {3001, 70}})
+    for (int channels : {3, 4})
+      for (bool noise : {true, false}) {
+        std::vector<unsigned char> values(static_cast<std::size_t>(width) * height * channels);
+        for (std::size_t i = 0; i < values.size(); ++i)
+          values[i] = static_cast<unsigned char>(noise ? random() : i / 97);
+        const std::vector<unsigned char> file = encode_png(width, height, channels, values);
+        int w = 0, h = 0;
+        INFO(width << "x" << height << ", " << channels << " channels, noise " << noise);
+        CHECK(decoded_by_libpng(file, channels, w, h) == values);
+        std::vector<unsigned char> scanlines;  // a filter byte (0, none) before each row
+        for (int y = 0; y < height; ++y) {
+          scanlines.push_back(0);
+          scanlines.insert(scanlines.end(), values.begin() + std::size_t{1} * y * width * channels,
+                           values.begin() + std::size_t{1} * (y + 1) * width * channels);
+        }
+        CHECK(inflated_idat(file, scanlines.size()) == scanlines);
+        CHECK(w == width);
+        CHECK(h == height);
+        tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+        CHECK(encode_png(width, height, channels, values) == file);  // the same bytes
+      }
 }
 
 TEST_CASE("PNG with alpha stores the unassociated colour", "[image][alpha]") {
