@@ -105,17 +105,17 @@ double packets(const Scene& scene, const InstancedScene& instances, const Camera
     Tally tally;
     // Lanes shared between pixels and samples as quatray's renderer shares them.
     const PacketShape shape = packet_shape(s.samples);
-    const int pixels = shape.width * shape.height;
     for (int y0 = r.rows().begin(); y0 < r.rows().end(); y0 += shape.height)
       for (int x0 = r.cols().begin(); x0 < r.cols().end(); x0 += shape.width)
         for (int first = 0; first < s.samples; first += shape.samples) {
           alignas(64) RTCRayHit16 packet;
           alignas(64) int valid[16];
           for (int k = 0; k < 16; ++k) {
-            const int x = x0 + k % pixels % shape.width, y = y0 + k % pixels / shape.width;
+            const PacketShape::Lane lane = shape.lane(k);
+            const int x = x0 + lane.dx, y = y0 + lane.dy;
             valid[k] = x < r.cols().end() && y < r.rows().end() ? -1 : 0;
             const RTCRayHit one = camera_ray(camera, pattern, std::min(x, s.width - 1),
-                                             std::min(y, s.height - 1), first + k / pixels);
+                                             std::min(y, s.height - 1), first + lane.sample);
             packet.ray.org_x[k] = one.ray.org_x, packet.ray.org_y[k] = one.ray.org_y,
             packet.ray.org_z[k] = one.ray.org_z;
             packet.ray.dir_x[k] = one.ray.dir_x, packet.ray.dir_y[k] = one.ray.dir_y,

@@ -48,11 +48,10 @@ struct CameraPacket {
 void aim_packet(const Frame& f, int x0, int y0, int x1, int y1, int bx, int by, int first,
                 CameraPacket& packet) {
   const RenderSettings& s = f.settings;
-  const int pixels = f.shape.width * f.shape.height;
   const double inverse_height = 1.0 / s.height;
   for (int k = 0; k < 16; ++k) {
-    const int p = k % pixels, i = first + k / pixels;
-    const int x = x0 + bx + p % f.shape.width, y = y0 + by + p / f.shape.width;
+    const PacketShape::Lane lane = f.shape.lane(k);
+    const int x = x0 + bx + lane.dx, y = y0 + by + lane.dy, i = first + lane.sample;
     packet.pixel[k] = (y - y0) * 4 + (x - x0);
     packet.valid[k] = x < x1 && y < y1;
     if (!packet.valid[k]) continue;

@@ -48,6 +48,14 @@ using ProgressCallback = std::function<void(int done, int total)>;
 /// (bench/quatray_bench's bare loop).
 struct PacketShape {
   int width, height, samples;
+  struct Lane {
+    int dx, dy;  ///< the lane's pixel, from the block's top-left
+    int sample;  ///< from the packet's first sample
+  };
+  Lane lane(int k) const {
+    const int pixels = width * height, p = k % pixels;
+    return {p % width, p / width, k / pixels};
+  }
 };
 PacketShape packet_shape(int samples_per_pixel);
 

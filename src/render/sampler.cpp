@@ -103,16 +103,14 @@ SamplePattern::Range::Range(uint32_t l)
     : divisor(l), mask(mask_covering(l)), power_of_two((l & (l - 1)) == 0), inverse(1.0 / l) {}
 
 SamplePattern::SamplePattern(int count)
-    : count_(count),
-      all_(static_cast<uint32_t>(std::max(count, 1))),
+    : all_(static_cast<uint32_t>(std::max(count, 1))),
       columns_(columns_for(count)),
-      rows_((static_cast<uint32_t>(std::max(count, 1)) + columns_for(count) - 1) /
-            columns_for(count)) {}
+      rows_((all_.length() + columns_.length() - 1) / columns_.length()) {}
 
 glm::dvec2 SamplePattern::offset(int x, int y, int index) const {
-  if (count_ <= 1) return {0.5, 0.5};
+  if (all_.length() == 1) return {0.5, 0.5};
   const uint32_t p = pixel_pattern(x, y, 0), i = static_cast<uint32_t>(index);
-  switch (count_) {
+  switch (all_.length()) {
     case 4:
       return offset_in(FixedRange<4>{}, FixedRange<2>{}, FixedRange<2>{}, p, i);
     case 16:
@@ -125,7 +123,7 @@ glm::dvec2 SamplePattern::offset(int x, int y, int index) const {
 }
 
 double SamplePattern::time(int x, int y, int index, uint32_t frame) const {
-  if (count_ <= 1) return 0.5;
+  if (all_.length() == 1) return 0.5;
   const uint32_t p = pixel_pattern(x, y, frame + 0x9e3779b9u);
   const uint32_t stratum = permute(static_cast<uint32_t>(index), all_, p * 0x2e5be93u);
   return all_.divide(stratum + hashed_unit(static_cast<uint32_t>(index), p * 0x68bc21ebu));

@@ -59,8 +59,9 @@ class SamplePattern {
     double inverse;
   };
 
-  int count_;
-  Range all_, columns_, rows_;  ///< count, m = floor(√count), n = ceil(count / m)
+  /// The sample count (at least 1), m = floor(√count), n = ceil(count / m); declared
+  /// in this order, which the constructor relies on.
+  Range all_, columns_, rows_;
 };
 
 }  // namespace quatray

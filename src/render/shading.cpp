@@ -25,14 +25,25 @@ glm::vec3 offset_origin(const glm::vec3& p, const glm::vec3& n) {
   return p + scale * n;
 }
 
-/// An inactive packet lane: finite values and tnear > tfar. Embree's narrower code
-/// paths split a 16-packet and may look at every lane, so none may hold garbage.
+/// Sets lane k of a packet: a ray from `origin` along `direction` up to `tfar` when
+/// `active`, else parked (finite values, tnear > tfar: Embree's narrower code paths
+/// split a 16-packet and may look at every lane, so none may hold garbage). With
+/// selects rather than a branch, so that a loop over the lanes writes each field in
+/// whole vectors (see wide_lanes.hpp).
 template <typename Packet>
-void park_lane(Packet& ray, int k) {
-  ray.org_x[k] = ray.org_y[k] = ray.org_z[k] = 0.0f;
-  ray.dir_x[k] = ray.dir_y[k] = 0.0f, ray.dir_z[k] = 1.0f;
-  ray.tnear[k] = 1.0f, ray.tfar[k] = 0.0f, ray.time[k] = 0.0f;
-  ray.mask[k] = 0, ray.id[k] = 0, ray.flags[k] = 0;
+void set_lane(Packet& ray, int k, bool active, const glm::vec3& origin, const glm::vec3& direction,
+              float tfar, float time) {
+  ray.org_x[k] = active ? origin.x : 0.0f;
+  ray.org_y[k] = active ? origin.y : 0.0f;
+  ray.org_z[k] = active ? origin.z : 0.0f;
+  ray.dir_x[k] = active ? direction.x : 0.0f;
+  ray.dir_y[k] = active ? direction.y : 0.0f;
+  ray.dir_z[k] = active ? direction.z : 1.0f;
+  ray.tnear[k] = active ? 0.0f : 1.0f;
+  ray.tfar[k] = active ? tfar : 0.0f;
+  ray.time[k] = active ? time : 0.0f;
+  ray.mask[k] = active ? ~0u : 0u;
+  ray.id[k] = 0, ray.flags[k] = 0;
 }
 
 RTCRayHit embree_ray(const Ray& ray, float tfar) {
@@ -236,26 +247,14 @@ void Tracer::find_blocked(const HitLanes& hits, const SurfaceLanes& s, LightLane
   }
   alignas(64) RTCRay16 shadow;
   alignas(64) int mask[kLanes];
-  // Field by field with selects, so that each field is written in whole vectors (see
-  // wide_lanes.hpp); unlit lanes get park_lane's values.
   int any = 0;
   for (int k = 0; k < hits.count; ++k) {
-    const bool on = ls.lit[k];
     any |= ls.lit[k];
-    mask[k] = on ? -1 : 0;
-    shadow.org_x[k] = on ? s.shadow_origin.x[k] : 0.0f;
-    shadow.org_y[k] = on ? s.shadow_origin.y[k] : 0.0f;
-    shadow.org_z[k] = on ? s.shadow_origin.z[k] : 0.0f;
-    shadow.dir_x[k] = on ? ls.to_light.x[k] : 0.0f;
-    shadow.dir_y[k] = on ? ls.to_light.y[k] : 0.0f;
-    shadow.dir_z[k] = on ? ls.to_light.z[k] : 1.0f;
-    shadow.tnear[k] = on ? 0.0f : 1.0f;
-    shadow.tfar[k] = on ? ls.distance[k] : 0.0f;
-    shadow.time[k] = on ? hits.time[k] : 0.0f;
-    shadow.mask[k] = on ? ~0u : 0u;
-    shadow.id[k] = 0, shadow.flags[k] = 0;
+    mask[k] = ls.lit[k] ? -1 : 0;
+    set_lane(shadow, k, ls.lit[k], s.shadow_origin[k], ls.to_light[k], ls.distance[k],
+             hits.time[k]);
   }
-  for (int k = hits.count; k < kLanes; ++k) mask[k] = 0, park_lane(shadow, k);
+  for (int k = hits.count; k < kLanes; ++k) mask[k] = 0, set_lane(shadow, k, false, {}, {}, 0, 0);
   if (!any) return;
   // Not RTC_INTERSECT_CONTEXT_FLAG_COHERENT, though these rays are: with it, Embree
   // 3.13.5's AVX-512 code never returns from the first shadow packet (nor with quad
@@ -374,23 +373,10 @@ void Tracer::trace_packet(const Ray (&rays)[16], const bool (&valid)[16],
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // samples of neighbouring pixels
   alignas(64) RTCRayHit16 packet;
   alignas(64) int mask[16];
-  // Field by field with selects (see find_blocked); lanes not valid are parked.
-  RTCRay16& ray = packet.ray;
   for (int k = 0; k < 16; ++k) {
-    const bool on = valid[k];
-    const Ray& r = rays[k];
-    mask[k] = on ? -1 : 0;
-    ray.org_x[k] = on ? r.origin.x : 0.0f;
-    ray.org_y[k] = on ? r.origin.y : 0.0f;
-    ray.org_z[k] = on ? r.origin.z : 0.0f;
-    ray.dir_x[k] = on ? r.direction.x : 0.0f;
-    ray.dir_y[k] = on ? r.direction.y : 0.0f;
-    ray.dir_z[k] = on ? r.direction.z : 1.0f;
-    ray.tnear[k] = on ? 0.0f : 1.0f;
-    ray.tfar[k] = on ? std::numeric_limits<float>::infinity() : 0.0f;
-    ray.time[k] = on ? r.time : 0.0f;
-    ray.mask[k] = on ? ~0u : 0u;
-    ray.id[k] = 0, ray.flags[k] = 0;
+    mask[k] = valid[k] ? -1 : 0;
+    set_lane(packet.ray, k, valid[k], rays[k].origin, rays[k].direction,
+             std::numeric_limits<float>::infinity(), rays[k].time);
     packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
     packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
   }
