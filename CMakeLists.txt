@@ -37,26 +37,17 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
-find_package(OpenImageIO REQUIRED)
+# pangoft2 + fontconfig: labels ask which face fontconfig picked, to refuse faked ones.
+pkg_check_modules(PANGOFT2 REQUIRED IMPORTED_TARGET pangoft2 fontconfig)
+# OpenImageIO through its pkg-config file, not its CMake config: Debian's
+# OpenImageIOTargets.cmake imports the programs of openimageio-tools (iconvert, idiff...)
+# and aborts when that package is absent, and lists /usr/include/opencv4 even when OpenCV
+# is not installed. We link the library only; OpenImageIO.pc says just that.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 find_package(GIF REQUIRED)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)  # PNG files are deflated in parallel pieces (image/png_file.cpp)
 find_package(TinyGLTF REQUIRED)
-# Debian's OpenImageIO config lists /usr/include/opencv4 even when OpenCV is not
-# installed, which makes generation fail: drop entries that do not exist.
-foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
-  get_target_property(dirs OpenImageIO::OpenImageIO ${prop})
-  if(dirs)
-    set(kept "")
-    foreach(d IN LISTS dirs)
-      if(EXISTS "${d}")
-        list(APPEND kept "${d}")
-      endif()
-    endforeach()
-    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${kept}")
-  endif()
-endforeach()
-
 add_subdirectory(src)
 
 include(CTest)

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config clang libclang-rt-14-dev
   libembree-dev libopenimageio-dev libglm-dev libtbb-dev libyaml-dev
   libtinyobjloader-dev libcli11-dev catch2
-  libpango1.0-dev libcairo2-dev fonts-dejavu-core libgif-dev libpng-dev zlib1g-dev
+  libpango1.0-dev libcairo2-dev fonts-dejavu-core fonts-dejavu-extra libgif-dev libpng-dev zlib1g-dev
   libtinygltf-dev
 )
 case ${1:-} in

@@ -26,7 +26,8 @@ add_library(quatray_render STATIC render/camera.cpp render/sampler.cpp render/sh
 target_link_libraries(quatray_render PUBLIC quatray_accel TBB::tbb)
 
 add_library(quatray_overlay STATIC overlay/labels.cpp)
-target_link_libraries(quatray_overlay PUBLIC quatray_render PRIVATE PkgConfig::PANGOCAIRO)
+target_link_libraries(quatray_overlay PUBLIC quatray_render PRIVATE PkgConfig::PANGOCAIRO
+  PkgConfig::PANGOFT2)
 
 add_library(quatray_image STATIC image/image_file.cpp image/png_file.cpp image/palette.cpp
   image/gif_writer.cpp image/frame_writer.cpp image/compare.cpp image/video_writer.cpp
@@ -42,12 +43,12 @@ if(QUATRAY_SANITIZE OR QUATRAY_FUZZ)
   # in a process that dlopen()ed libraries with thread-local storage (while it walks the
   # thread's DTV, which glibc resized), so a dlopen()ed OpenImageIO fails every test.
   add_library(quatray_oiio STATIC image/oiio_module.cpp)
-  target_link_libraries(quatray_oiio PUBLIC OpenImageIO::OpenImageIO glm::glm)
+  target_link_libraries(quatray_oiio PUBLIC PkgConfig::OIIO glm::glm)
   target_link_libraries(quatray_image PRIVATE quatray_oiio)
   target_compile_definitions(quatray_image PRIVATE QUATRAY_OIIO_LINKED)
 else()
   add_library(quatray_oiio MODULE image/oiio_module.cpp)
-  target_link_libraries(quatray_oiio PRIVATE OpenImageIO::OpenImageIO glm::glm)
+  target_link_libraries(quatray_oiio PRIVATE PkgConfig::OIIO glm::glm)
   set_target_properties(quatray_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON)
   add_dependencies(quatray_image quatray_oiio)

@@ -23,7 +23,7 @@ add_executable(unit_tests
   unit/test_limits.cpp
   unit/test_yaml_events.cpp)
 target_link_libraries(unit_tests PRIVATE quatray_cli Catch2::Catch2 GIF::GIF PNG::PNG
-  ZLIB::ZLIB OpenImageIO::OpenImageIO)
+  ZLIB::ZLIB PkgConfig::OIIO)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 if(QUATRAY_SANITIZE OR QUATRAY_FUZZ)
   target_compile_definitions(unit_tests PRIVATE QUATRAY_OIIO_LINKED)

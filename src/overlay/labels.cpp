@@ -1,6 +1,7 @@
 #include "overlay/labels.hpp"
 
 #include <pango/pangocairo.h>
+#include <pango/pangofc-font.h>
 
 #include <algorithm>
 #include <cctype>
@@ -95,6 +96,38 @@ glm::dvec2 text_size(const Label& label) {
   return {logical.width / double(PANGO_SCALE), logical.height / double(PANGO_SCALE)};
 }
 
+/// The faces the label's text asks for that no installed font has, so that fontconfig
+/// would fake them (slanting the upright face for <i>, emboldening it for <b>): a
+/// rendering that then depends on which fonts a machine happens to have. One entry
+/// per faked face, e.g. "DejaVu Sans Oblique".
+std::vector<std::string> faked_faces(const Label& label) {
+  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1));
+  Cairo cr(cairo_create(surface.get()));
+  const Layout layout = make_layout(cr.get(), label);
+  std::vector<std::string> faked;
+  PangoLayoutIter* iter = pango_layout_get_iter(layout.get());
+  do {
+    const PangoGlyphItem* run = pango_layout_iter_get_run_readonly(iter);
+    if (!run || !PANGO_IS_FC_FONT(run->item->analysis.font)) continue;
+    PangoFont* font = run->item->analysis.font;
+    FcPattern* pattern = pango_fc_font_get_pattern(PANGO_FC_FONT(font));
+    FcMatrix* matrix = nullptr;
+    FcBool embolden = FcFalse;
+    const bool slanted = FcPatternGetMatrix(pattern, FC_MATRIX, 0, &matrix) == FcResultMatch &&
+                         matrix && matrix->xy != 0;
+    const bool bolder = FcPatternGetBool(pattern, FC_EMBOLDEN, 0, &embolden) == FcResultMatch &&
+                        embolden;
+    if (!slanted && !bolder) continue;
+    FontDescription wanted(pango_font_describe(font));
+    pango_font_description_unset_fields(wanted.get(), PANGO_FONT_MASK_SIZE);
+    char* name = pango_font_description_to_string(wanted.get());
+    if (std::find(faked.begin(), faked.end(), name) == faked.end()) faked.emplace_back(name);
+    g_free(name);
+  } while (pango_layout_iter_next_run(iter));
+  pango_layout_iter_free(iter);
+  return faked;
+}
+
 /// Text of coverage c over a premultiplied linear pixel, blended in sRGB.
 void blend(glm::vec4& pixel, const glm::vec3& text_srgb, float c) {
   const float alpha = c + pixel.a * (1.0f - c);
@@ -160,13 +193,23 @@ void check_labels(const Scene& scene) {
     const Label& label = scene.labels[i];
     const std::string where = "labels[" + std::to_string(i) + "]";
     GError* error = nullptr;
-    if (!pango_parse_markup(label.text.c_str(), -1, 0, nullptr, nullptr, nullptr, &error)) {
+    const bool markup_ok =
+        pango_parse_markup(label.text.c_str(), -1, 0, nullptr, nullptr, nullptr, &error);
+    if (!markup_ok) {
       diag.error(label.text_loc, "bad markup in " + in_quotes("text") + " of " + where + ": " +
                                      markup_problem(error));
       g_clear_error(&error);
     }
     const std::string family = family_of(label);
-    if (std::find(known.begin(), known.end(), lowercase(family)) != known.end()) continue;
+    if (std::find(known.begin(), known.end(), lowercase(family)) != known.end()) {
+      if (!markup_ok) continue;  // reported already
+      for (const std::string& face : faked_faces(label))
+        diag.error(label.text_loc, where + " needs the face " + in_quotes(face) +
+                                       ", which is not installed: it would be faked from "
+                                       "another face of the family (for DejaVu on Debian: "
+                                       "apt-get install fonts-dejavu-extra)");
+      continue;
+    }
     if (families.empty()) {
       diag.error(label.loc, "no fonts are installed to draw " + where +
                                 " (on Debian: apt-get install fonts-dejavu-core)");
