@@ -115,8 +115,8 @@ std::vector<std::string> faked_faces(const Label& label) {
     FcBool embolden = FcFalse;
     const bool slanted = FcPatternGetMatrix(pattern, FC_MATRIX, 0, &matrix) == FcResultMatch &&
                          matrix && matrix->xy != 0;
-    const bool bolder = FcPatternGetBool(pattern, FC_EMBOLDEN, 0, &embolden) == FcResultMatch &&
-                        embolden;
+    const bool bolder =
+        FcPatternGetBool(pattern, FC_EMBOLDEN, 0, &embolden) == FcResultMatch && embolden;
     if (!slanted && !bolder) continue;
     FontDescription wanted(pango_font_describe(font));
     pango_font_description_unset_fields(wanted.get(), PANGO_FONT_MASK_SIZE);

@@ -271,10 +271,10 @@ TEST_CASE("A face the text asks for that is not installed is an error, not a fak
             "<fontconfig><dir>" +
                 fonts + "</dir><cachedir>" + dir.file("cache") +
                 "</cachedir><include>/etc/fonts/conf.d</include></fontconfig>\n");
-  const std::string scene = dir.write(
-      "s.yaml",
-      "camera: {}\nnodes: []\nlabels:\n  - {text: plain, at: [1, 1]}\n"
-      "  - {text: \"a <i>slanted</i> word\", at: [1, 20]}\n");
+  const std::string scene =
+      dir.write("s.yaml",
+                "camera: {}\nnodes: []\nlabels:\n  - {text: plain, at: [1, 1]}\n"
+                "  - {text: \"a <i>slanted</i> word\", at: [1, 20]}\n");
   const test::Run r = test::quatray_cli("render " + scene + " -o " + dir.file("o.png"), dir,
                                         "FONTCONFIG_FILE=" + dir.file("fonts.conf"));
   CHECK(r.status == 2);
