@@ -60,9 +60,18 @@ target_include_directories(quatray_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(quatray_cli STATIC cli/options.cpp cli/render_setup.cpp cli/frame_plan.cpp cli/animation_plan.cpp
   cli/assemble_command.cpp
   cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp cli/progress.cpp
-  cli/compare_command.cpp cli/check_command.cpp cli/interrupt.cpp)
-target_link_libraries(quatray_cli PUBLIC quatray_image quatray_overlay CLI11::CLI11)
+  cli/compare_command.cpp cli/check_command.cpp cli/interrupt.cpp cli/version.cpp)
+target_link_libraries(quatray_cli PUBLIC quatray_image quatray_overlay CLI11::CLI11
+  PRIVATE embree TBB::tbb PkgConfig::YAML PkgConfig::PANGOCAIRO)
 target_compile_definitions(quatray_cli PRIVATE QUATRAY_VERSION="${PROJECT_VERSION}")
+# The commit `--version` names, refreshed at every build (cmake/git_commit.cmake).
+add_custom_target(quatray_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/quatray_git_commit.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/quatray_git_commit.hpp)
+add_dependencies(quatray_cli quatray_git_commit)
+target_include_directories(quatray_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 add_executable(quatray cli/main.cpp)
 target_link_libraries(quatray PRIVATE quatray_cli)

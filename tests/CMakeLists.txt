@@ -92,3 +92,8 @@ if(TARGET quatray_baseline)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixels/same_pixels_test.sh $<TARGET_FILE:quatray>
             $<TARGET_FILE:quatray_baseline> ${PROJECT_SOURCE_DIR})
 endif()
+
+# quatray installed into a temporary prefix works with the build tree out of reach.
+add_test(NAME install.prefix COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
+                                      ${PROJECT_BINARY_DIR})
+set_tests_properties(install.prefix PROPERTIES LABELS install SKIP_RETURN_CODE 77)

@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/version.hpp"
+
 namespace quatray {
 
 namespace {
@@ -114,8 +116,9 @@ void add_check_options(CLI::App& check, Options& o) {
 }  // namespace
 
 std::optional<int> parse_options(int argc, char** argv, Options& o) {
-  CLI::App app{"quatray: ray-traced pictures of quaternion rotations"};
-  app.set_version_flag("--version", std::string("quatray ") + QUATRAY_VERSION);
+  CLI::App app{"quatray: ray-traced pictures of quaternion rotations", "quatray"};
+  app.set_version_flag("--version", version_report,
+                       "Print the version, the commit and the libraries' versions");
   app.require_subcommand(1);
   CLI::App* render = app.add_subcommand("render", "Render a still image of a scene");
   add_scene_argument(*render, o);

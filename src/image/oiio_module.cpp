@@ -164,7 +164,13 @@ std::string difference(const std::string& path_a, const std::string& path_b, dou
   return "";
 }
 
-const Api kApi{kAbiVersion, write_format, write, read_rgb8, compare, difference};
+std::string library_version() {
+  const int v = OIIO::openimageio_version();  // 10000 major + 100 minor + patch
+  return std::to_string(v / 10000) + "." + std::to_string(v / 100 % 100) + "." +
+         std::to_string(v % 100);
+}
+
+const Api kApi{kAbiVersion, write_format, write, read_rgb8, compare, difference, library_version};
 
 }  // namespace
 

@@ -15,7 +15,7 @@
 
 namespace quatray::oiio {
 
-constexpr int kAbiVersion = 2;
+constexpr int kAbiVersion = 3;
 
 /// What OpenImageIO's writer for a file name can do; `problem` says why there is none.
 struct WriteFormat {
@@ -43,6 +43,8 @@ struct Api {
   /// |a − b| scaled so the largest difference is white (at most × max_gain), as RGB.
   std::string (*difference)(const std::string& a, const std::string& b, double max_gain,
                             Image* out);
+  /// OpenImageIO's version as the library reports it, e.g. "2.4.7".
+  std::string (*library_version)();
 };
 
 /// The module's functions, loading it on first use. Throws ImageWriteError saying where it

@@ -93,6 +93,11 @@ TEST_CASE("Help and version", "[cli]") {
   r = quatray_cli("--version", dir);
   CHECK(r.status == 0);
   CHECK(r.out.rfind("quatray ", 0) == 0);
+  // One item a line, each library as it reports itself at run time.
+  for (const char* line : {"\ncommit: ", "\nEmbree: 3.", "\nEmbree ISA on this CPU: ",
+                           "\nOpenImageIO: 2.", "\nTBB: ", "\nlibyaml: 0.", "\nPango: 1."})
+    CHECK(r.out.find(line) != std::string::npos);
+  CHECK(r.out.find("not loaded") == std::string::npos);
 }
 
 TEST_CASE("explain prints each node's rotations in a fixed layout", "[cli][explain]") {
