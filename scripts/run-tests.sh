@@ -5,7 +5,9 @@
 #   2. the same tests built with AddressSanitizer + UndefinedBehaviorSanitizer (the
 #      `debug` preset): any report fails its test, so fails this script. All but the
 #      Slurm test, which would take 3.4 minutes more under the sanitizers: the quatray
-#      commands it runs (animate shards, assemble) are unit-tested here already;
+#      commands it runs (animate shards, assemble) are unit-tested here already; and the
+#      install tests (label install: a sanitizer build links OpenImageIO in, so it has no
+#      module to install; what they check does not depend on the build flags);
 #   3. a short bounded fuzz run of every fuzzer (fuzz/run.sh, QUATRAY_FUZZ_SECONDS
 #      each, default 20), replaying the kept findings first.
 # Stops at the first failure.
@@ -16,6 +18,6 @@ step() { printf '\n=== %s\n' "$*"; }
 step "release build and tests"
 cmake --preset release && cmake --build --preset release -j"$jobs" && ctest --preset release -j"$jobs"
 step "the same tests under AddressSanitizer + UndefinedBehaviorSanitizer"
-cmake --preset debug && cmake --build --preset debug -j"$jobs" && ctest --preset debug -j"$jobs" -LE slurm
+cmake --preset debug && cmake --build --preset debug -j"$jobs" && ctest --preset debug -j"$jobs" -LE 'slurm|install'
 step "fuzzing, ${QUATRAY_FUZZ_SECONDS:-20} s a fuzzer"
 fuzz/run.sh "${QUATRAY_FUZZ_SECONDS:-20}"

@@ -97,3 +97,6 @@ endif()
 add_test(NAME install.prefix COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
                                       ${PROJECT_BINARY_DIR})
 set_tests_properties(install.prefix PROPERTIES LABELS install SKIP_RETURN_CODE 77)
+add_test(NAME install.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh
+                                   ${PROJECT_BINARY_DIR})
+set_tests_properties(install.deb PROPERTIES LABELS install SKIP_RETURN_CODE 77)

@@ -93,6 +93,27 @@ wait_for_idle_node() {
   return 1
 }
 
+# slurmd 22.05 initialises its cgroup plugin even with proctrack/linuxproc and task/none,
+# and stops when /sys/fs/cgroup holds no cgroup file system: so in a bare chroot (a
+# debootstrap'd Debian, as a fresh-machine check makes) it never starts, while every
+# booted machine or container has one. There, slurmd gets a private mount namespace with
+# a tmpfs and an empty named hierarchy in it, which is all its cgroup/v1 plugin reads;
+# the machine's own mounts are not touched, and the namespace ends with slurmd.
+start_slurmd() {
+  local dir=$1
+  if mountpoint -q /sys/fs/cgroup; then
+    slurmd -f "$dir/slurm.conf"
+    return
+  fi
+  echo "local-cluster: no cgroup file system at /sys/fs/cgroup (a chroot?): slurmd gets" \
+    "a private one" >&2
+  unshare --mount --propagation private sh -c '
+    mount -t tmpfs -o mode=755 quatray-cgroup /sys/fs/cgroup &&
+    mkdir /sys/fs/cgroup/systemd &&
+    mount -t cgroup -o none,name=systemd quatray-cgroup /sys/fs/cgroup/systemd &&
+    exec slurmd -f "$1"' sh "$dir/slurm.conf"
+}
+
 start() {
   local dir=$1
   [ "$(id -u)" -eq 0 ] || { echo "local-cluster: needs root (slurmd starts the jobs)" >&2; exit 1; }
@@ -110,7 +131,7 @@ start() {
   memory_mib=$(($(awk '/^MemTotal:/ {print $2}' /proc/meminfo) * 9 / 10 / 1024))
   write_slurm_conf "$dir" "$host" "$(nproc)" "$memory_mib"
   slurmctld -f "$dir/slurm.conf" -i
-  slurmd -f "$dir/slurm.conf"
+  start_slurmd "$dir"
   wait_for_idle_node "$dir"
   echo "export SLURM_CONF=$dir/slurm.conf"
 }
