@@ -1,6 +1,7 @@
 # One static library per stage; each links only the stages upstream of it, so an
 # include that points the wrong way fails to link.
-add_library(quatray_math STATIC math/rotation.cpp math/transform.cpp math/interpolation.cpp)
+add_library(quatray_math STATIC math/rotation.cpp math/transform.cpp math/interpolation.cpp
+  math/expression.cpp)
 target_include_directories(quatray_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatray_math PUBLIC glm::glm)
 
