@@ -9,7 +9,7 @@ add_library(quatray_scene STATIC
   scene/diagnostics.cpp scene/yaml_events.cpp scene/yaml_chunks.cpp scene/value_reader.cpp
   scene/load_settings.cpp scene/load_library.cpp scene/load_nodes.cpp scene/load_motion.cpp scene/load_many.cpp scene/load_labels.cpp
   scene/gltf_document.cpp scene/load_import.cpp scene/model_scene.cpp
-  scene/machine.cpp
+  scene/machine.cpp scene/input_file.cpp
   scene/loader.cpp
   scene/scatter.cpp scene/instances_csv.cpp
   scene/pose.cpp)

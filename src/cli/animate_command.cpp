@@ -56,7 +56,7 @@ std::optional<GifSettings> gif_settings(const AnimationPlan& plan) {
 
 int animate(const Options& o) {
   const auto start = Clock::now();
-  const Scene scene = load_scene_for_images(o.scene);
+  const Scene scene = load_scene_for_images(o.scene, o);
   const AnimationPlan plan = plan_animation(scene, o);
   check_gif_and_shard(plan);
   const RenderSettings base = settings_for(scene, o);

@@ -126,7 +126,7 @@ std::string size_of(const std::string& file) {
 int assemble(const Options& o) {
   const auto start = std::chrono::steady_clock::now();
   interrupt_flag();  // the handlers, before ffmpeg starts
-  const Scene scene = load_scene(o.scene);
+  const Scene scene = load_scene(o.scene, load_options(o));
   const AnimationPlan plan = plan_animation(scene, o);
   if (!plan.pattern)
     throw UsageError{"assemble works on frame files, and \"" + plan.pattern_text +

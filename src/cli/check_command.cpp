@@ -105,7 +105,7 @@ class Checker {
   void check_scene(const std::string& path) {
     Scene scene;
     try {
-      scene = load_scene_for_images(path);
+      scene = load_scene_for_images(path, o_);
     } catch (const SceneError& e) {
       for (const auto& line : e.messages) std::cerr << line << '\n';
       ++scene_errors_;

@@ -36,7 +36,7 @@ void print_summary(const std::string& path, const RenderSettings& s, const Rende
 
 int render_still(const Options& o) {
   const auto start = std::chrono::steady_clock::now();
-  const Scene scene = load_scene_for_images(o.scene);
+  const Scene scene = load_scene_for_images(o.scene, o);
   const RenderSettings settings = settings_for(scene, o);
   const std::string path = output_path(scene, o);
   check_not_an_input(scene, path);

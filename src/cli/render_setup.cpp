@@ -111,8 +111,12 @@ void pose_instances(InstancedScene& instances, const Scene& scene, double t, dou
   }
 }
 
-Scene load_scene_for_images(const std::string& path) {
-  Scene scene = load_scene(path);
+LoadOptions load_options(const Options& o) {
+  return LoadOptions{o.allow_paths};
+}
+
+Scene load_scene_for_images(const std::string& path, const Options& o) {
+  Scene scene = load_scene(path, load_options(o));
   check_labels(scene);
   return scene;
 }

@@ -11,6 +11,7 @@
 #include "accel/instances.hpp"
 #include "cli/options.hpp"
 #include "render/renderer.hpp"
+#include "scene/loader.hpp"
 
 namespace quatray {
 
@@ -25,7 +26,9 @@ int exit_status_of(const std::function<int()>& command);
 
 /// Loads a scene for making images: the scene file, then what later stages check
 /// before anything renders (the labels' markup and fonts). Throws SceneError.
-Scene load_scene_for_images(const std::string& path);
+Scene load_scene_for_images(const std::string& path, const Options& o);
+/// What the loader needs from the command line: the folders --allow-path names.
+LoadOptions load_options(const Options& o);
 
 /// Image settings: the command line over the scene's `output`.
 RenderSettings settings_for(const Scene& scene, const Options& options);

@@ -1,12 +1,15 @@
 // Triangle meshes from files, through tinyobjloader (Debian's libtinyobjloader-dev).
 #include <tiny_obj_loader.h>
 
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstdint>
+#include <cstdlib>
 #include <sstream>
 #include <unordered_map>
 
 #include "geometry/shape_geometry.hpp"
+#include "scene/input_file.hpp"
 
 namespace quatray {
 
@@ -15,20 +18,36 @@ std::string first_line(const std::string& text) {
   const auto end = text.find('\n');
   return end == std::string::npos ? text : text.substr(0, end);
 }
-}  // namespace
 
-/// tinyobjloader reads "nan" and "inf" as 0 without a word: every number of the
-/// vertex lines must be a finite number first (named by line).
-void check_obj_numbers(const std::string& path) {
-  std::ifstream in(path);
+/// tinyobjloader reads "nan" and "inf" as 0 without a word, and face indices past
+/// 2^31 wrap (4294967299 becomes 3): every number of the vertex lines must be a finite
+/// number and every face index an integer it can hold, first (named by line).
+void check_obj_numbers(const std::string& path, const std::string& text) {
+  std::istringstream in(text);
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
-    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != 'n' && line[1] != 't'))
-      continue;
+    if (line.size() < 2) continue;
+    const bool face = line[0] == 'f' && (line[1] == ' ' || line[1] == '\t');
+    const bool vertex = line[0] == 'v' && (line[1] == ' ' || line[1] == 'n' || line[1] == 't');
+    if (!vertex && !face) continue;
     std::istringstream words(line);
     std::string word;
-    words >> word;  // v, vn or vt
+    words >> word;  // v, vn, vt or f
     while (words >> word) {
+      if (face) {
+        std::istringstream indices(word);
+        std::string index;
+        while (std::getline(indices, index, '/')) {
+          char* end = nullptr;
+          errno = 0;
+          const long long value = std::strtoll(index.c_str(), &end, 10);
+          if (!index.empty() && (end != index.c_str() + index.size() || errno == ERANGE ||
+                                 value > INT32_MAX || value < -INT32_MAX))
+            throw GeometryError("cannot read mesh " + path + ": line " + std::to_string(number) +
+                                ": face index \"" + index.substr(0, 20) + "\" is out of range");
+        }
+        continue;
+      }
       char* end = nullptr;
       const double value = std::strtod(word.c_str(), &end);
       if (end != word.c_str() + word.size() || !std::isfinite(value))
@@ -37,14 +56,23 @@ void check_obj_numbers(const std::string& path) {
     }
   }
 }
+}  // namespace
 
 TriangleMesh load_obj(const std::string& path) {
-  check_obj_numbers(path);
+  std::string text;
+  try {
+    text = read_input_file(path);
+  } catch (const InputFileError& e) {
+    throw GeometryError("cannot read mesh " + path + ": " + e.what());
+  }
+  check_obj_numbers(path, text);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(path, config))
+  // From memory, with no material text: quatray uses no OBJ material, so `mtllib` names
+  // no file that is read (it could name any file, /dev/zero included).
+  if (!reader.ParseFromString(text, "", config))
     throw GeometryError("cannot read mesh " + path + ": " + first_line(reader.Error()));
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   const std::size_t vertex_count = attrib.vertices.size() / 3;

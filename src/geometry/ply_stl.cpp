@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "geometry/shape_geometry.hpp"
+#include "scene/input_file.hpp"
 
 namespace quatray {
 
@@ -22,9 +23,11 @@ namespace {
 }
 
 std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open the file");
-  return std::string(std::istreambuf_iterator<char>(in), {});
+  try {
+    return read_input_file(path);
+  } catch (const InputFileError& e) {
+    fail(path, e.what());
+  }
 }
 
 // ---- PLY -----------------------------------------------------------------------

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
+#include <sstream>
 #include <string_view>
+
+#include "scene/input_file.hpp"
 
 namespace quatray {
 
@@ -56,10 +58,12 @@ class CsvReader {
       : path_(std::move(path)), scene_loc_(scene_loc), diag_(diag) {}
 
   std::optional<InstanceSet> read() {
-    std::ifstream in(path_);
-    if (!in) {
+    std::istringstream in;
+    try {
+      in.str(read_input_file(path_));
+    } catch (const InputFileError& e) {
       diag_.error_in(scene_loc_, path_, {1, 1},
-                     std::string("cannot read the instances file: ") + std::strerror(errno));
+                     std::string("cannot read the instances file: ") + e.what());
       return std::nullopt;
     }
     std::string line;

@@ -191,16 +191,15 @@ class Importer {
 }  // namespace
 
 void expand_import(Context& cx, int owner, const NameRef& file, const NameRef& animation) {
-  namespace fs = std::filesystem;
-  fs::path path(file.name);
-  if (path.is_relative()) path = fs::path(cx.scene_folder) / path;
-  const std::string resolved = path.lexically_normal().string();
   const std::string who = "node " + in_quotes(cx.scene.nodes[owner].name);
-  if (!gltf::is_gltf_path(resolved)) {
+  if (!gltf::is_gltf_path(file.name)) {
     cx.diag.error(file.loc, "import of " + who + " must be a glTF file (.gltf or .glb), got " +
                                 in_quotes(file.name));
     return;
   }
+  const auto path = readable_path(cx, file.name, file.loc, "import", who);
+  if (!path) return;
+  const std::string resolved = *path;
   cx.scene.input_files.push_back(resolved);
   const std::size_t nodes_before = cx.scene.nodes.size(), shapes_before = cx.scene.shapes.size();
   const std::size_t motions_before = cx.scene.motions.size();

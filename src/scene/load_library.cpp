@@ -145,16 +145,9 @@ void check_mesh_file(Context& cx, ShapeDesc& s, const std::string& where) {
     cx.diag.error(s.loc, where + " of type mesh needs a " + in_quotes("file"));
     return;
   }
-  namespace fs = std::filesystem;
-  fs::path p(s.file);
-  if (p.is_relative()) p = fs::path(cx.scene_folder) / p;
-  std::error_code ec;
-  if (!fs::is_regular_file(p, ec)) {
-    cx.diag.error(s.file_loc, "mesh file " + in_quotes(s.file) + " of " + where +
-                                  " not found (looked for " + p.string() + ")");
-    return;
-  }
-  s.file = p.lexically_normal().string();
+  const auto path = readable_path(cx, s.file, s.file_loc, "mesh file", where);
+  if (!path) return;
+  s.file = *path;
   cx.scene.input_files.push_back(s.file);
 }
 

@@ -132,16 +132,10 @@ std::optional<InstanceSet> read_instances(Context& cx, const std::string& where)
     if (file_loc.line == 0) cx.diag.error(at, where + " needs a \"file\" (a .csv)");
     return std::nullopt;
   }
-  std::filesystem::path path(file);
-  if (path.is_relative()) path = std::filesystem::path(cx.scene_folder) / path;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    cx.diag.error(file_loc, "instances file " + in_quotes(file) + " of " + where +
-                                " not found (looked for " + path.string() + ")");
-    return std::nullopt;
-  }
-  cx.scene.input_files.push_back(path.lexically_normal().string());
-  return read_instances_csv(path.lexically_normal().string(), file_loc, cx.diag);
+  const auto path = readable_path(cx, file, file_loc, "instances file", where);
+  if (!path) return std::nullopt;
+  cx.scene.input_files.push_back(*path);
+  return read_instances_csv(*path, file_loc, cx.diag);
 }
 
 }  // namespace quatray::loading

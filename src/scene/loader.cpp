@@ -1,6 +1,8 @@
 // The scene loader's top level: the file's sections, then resolving names.
 #include "scene/loader.hpp"
 
+#include "scene/input_file.hpp"
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -150,6 +152,34 @@ void resolve_anchors(Context& cx) {
   }
 }
 
+}  // namespace
+
+namespace loading {
+
+std::optional<std::string> readable_path(Context& cx, const std::string& written, SourceLoc loc,
+                                         const std::string& kind, const std::string& owner) {
+  const std::string what = kind + " " + in_quotes(written) + " of " + owner;
+  std::filesystem::path path(written);
+  if (path.is_relative()) path = std::filesystem::path(cx.scene_folder) / path;
+  const std::string resolved = path.lexically_normal().string();
+  const std::string refusal = cx.access.refusal(resolved);
+  if (!refusal.empty()) {
+    cx.diag.error(loc, what + " may not be read: " + refusal);
+    return std::nullopt;
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(resolved, ec)) {
+    cx.diag.error(loc, what + " not found (looked for " + resolved +
+                           (std::filesystem::exists(resolved, ec) ? ", not a regular file)" : ")"));
+    return std::nullopt;
+  }
+  return resolved;
+}
+
+}  // namespace loading
+
+namespace {
+
 Scene fresh_scene(const std::string& path) {
   Scene scene;
   scene.source_path = path;
@@ -165,13 +195,17 @@ Scene fresh_scene(const std::string& path) {
 
 }  // namespace
 
-Scene load_scene_text(std::string text, const std::string& path) {
+Scene load_scene_text(std::string text, const std::string& path, const LoadOptions& options) {
   Diagnostics diag(path);
   YamlEvents events(std::move(text), diag);
   ValueReader in(events, diag);
   Scene scene = fresh_scene(path);
   const std::string folder = std::filesystem::path(path).parent_path().string();
-  Context cx{events, in, diag, scene, folder.empty() ? "." : folder, {}};
+  const std::string scene_folder = folder.empty() ? "." : folder;
+  Context cx{
+      events, in,           diag,
+      scene,  scene_folder, ReadAccess(scene_folder, allowed_folders(options.allowed_folders)),
+      {}};
   read_top_level(cx);
   if (!events.failed()) {
     resolve_names(cx);
@@ -181,7 +215,7 @@ Scene load_scene_text(std::string text, const std::string& path) {
   return scene;
 }
 
-Scene load_scene(const std::string& path) {
+Scene load_scene(const std::string& path, const LoadOptions& options) {
   if (gltf::is_gltf_path(path)) {
     try {
       return load_model_file(path);
@@ -189,17 +223,13 @@ Scene load_scene(const std::string& path) {
       throw SceneError{{e.what()}};
     }
   }
-  std::ifstream file(path, std::ios::binary);
-  std::error_code ec;
-  if (!file || std::filesystem::is_directory(path, ec))
-    throw SceneError{{path + ": error: cannot read the scene file: " +
-                      (errno ? std::strerror(errno) : "not a regular file")}};
   std::string text;
-  file.seekg(0, std::ios::end);
-  text.resize(static_cast<std::size_t>(std::max<std::streamoff>(0, file.tellg())));
-  file.seekg(0, std::ios::beg);
-  file.read(text.data(), static_cast<std::streamsize>(text.size()));
-  return load_scene_text(std::move(text), path);
+  try {
+    text = read_input_file(path);
+  } catch (const InputFileError& e) {
+    throw SceneError{{path + ": error: cannot read the scene file: " + e.what()}};
+  }
+  return load_scene_text(std::move(text), path, options);
 }
 
 }  // namespace quatray

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/input_file.hpp"
 #include "scene/value_reader.hpp"
 
 namespace quatray::loading {
@@ -30,6 +31,7 @@ struct Context {
   Diagnostics& diag;
   Scene& scene;
   std::string scene_folder;            ///< mesh paths are relative to it
+  ReadAccess access;                   ///< where the scene may read files
   std::vector<NodeDraft> node_drafts;  ///< parallel to scene.nodes
 };
 
@@ -56,6 +58,12 @@ std::optional<Quat> read_rotation(Context& cx, const std::string& where,
 /// A node's "scatter" and "instances" (load_many.cpp).
 std::optional<InstanceSet> read_scatter(Context& cx, const std::string& where);
 std::optional<InstanceSet> read_instances(Context& cx, const std::string& where);
+
+/// The file a scene names at `loc` ("mesh file" `written` of `owner`), resolved against
+/// the scene's folder; an error there, and nothing, when it is missing or outside the
+/// folders the scene may read.
+std::optional<std::string> readable_path(Context& cx, const std::string& written, SourceLoc loc,
+                                         const std::string& kind, const std::string& owner);
 
 /// A number as a message shows it (%g).
 std::string cx_number(double value);
