@@ -214,15 +214,18 @@ void add_builtin_shapes(Scene& scene) {
 }
 
 void read_materials(Context& cx) {
+  // The mapping refuses duplicate keys, so a name can only meet a built-in: searching
+  // just those keeps a long mapping linear.
+  const std::size_t builtins = cx.scene.materials.size();
   cx.in.mapping("materials", [&](const std::string& name, SourceLoc loc) {
     auto& list = cx.scene.materials;
-    auto found =
-        std::find_if(list.begin(), list.end(), [&](const Material& m) { return m.name == name; });
+    const auto end = list.begin() + static_cast<std::ptrdiff_t>(builtins);
+    auto found = std::find_if(list.begin(), end, [&](const Material& m) { return m.name == name; });
     Material m;
     m.name = name;
     m.loc = loc;
     read_material(cx, m);
-    if (found != list.end())
+    if (found != end)
       *found = m;  // a scene may redefine "default"
     else
       list.push_back(m);
@@ -230,15 +233,19 @@ void read_materials(Context& cx) {
 }
 
 void read_shapes(Context& cx) {
+  // The mapping refuses duplicate keys, so a name can only meet a built-in: searching
+  // just those keeps a long mapping linear.
+  const std::size_t builtins = cx.scene.shapes.size();
   cx.in.mapping("shapes", [&](const std::string& name, SourceLoc loc) {
     auto& list = cx.scene.shapes;
+    const auto end = list.begin() + static_cast<std::ptrdiff_t>(builtins);
     auto found =
-        std::find_if(list.begin(), list.end(), [&](const ShapeDesc& s) { return s.name == name; });
+        std::find_if(list.begin(), end, [&](const ShapeDesc& s) { return s.name == name; });
     ShapeDesc s;
     s.name = name;
     s.loc = loc;
     read_shape(cx, s);
-    if (found != list.end())
+    if (found != end)
       *found = s;  // the scene's definition replaces the built-in of that name
     else
       list.push_back(s);

@@ -80,12 +80,22 @@ std::vector<std::string> names_of(const std::vector<T>& items) {
   return names;
 }
 
-template <typename T>
-int index_of(const std::vector<T>& items, const std::string& name) {
-  for (std::size_t i = 0; i < items.size(); ++i)
-    if (items[i].name == name) return static_cast<int>(i);
-  return -1;
-}
+/// Each name's first index, so that looking names up stays linear in the scene's size.
+class IndexByName {
+ public:
+  template <typename T>
+  explicit IndexByName(const std::vector<T>& items) {
+    for (std::size_t i = 0; i < items.size(); ++i)
+      first_.emplace(items[i].name, static_cast<int>(i));
+  }
+  int operator()(const std::string& name) const {
+    const auto found = first_.find(name);
+    return found == first_.end() ? -1 : found->second;
+  }
+
+ private:
+  std::unordered_map<std::string, int> first_;
+};
 
 void report_unknown(Context& cx, const char* kind, const loading::NameRef& ref,
                     const std::vector<std::string>& names, const Node& node) {
@@ -99,17 +109,18 @@ void resolve_names(Context& cx) {
   Scene& scene = cx.scene;
   const auto shape_names = names_of(scene.shapes);
   const auto material_names = names_of(scene.materials);
+  const IndexByName shape_index(scene.shapes), material_index(scene.materials);
   std::unordered_map<std::string, int> first_with_name;
   for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
     Node& node = scene.nodes[i];
     const loading::NodeDraft& draft = cx.node_drafts[i];
     if (!draft.shape.name.empty()) {
-      node.shape = index_of(scene.shapes, draft.shape.name);
+      node.shape = shape_index(draft.shape.name);
       if (node.shape < 0) report_unknown(cx, "shape", draft.shape, shape_names, node);
     }
     node.material = node.parent >= 0 ? scene.nodes[node.parent].material : 0;
     if (!draft.material.name.empty()) {
-      const int m = index_of(scene.materials, draft.material.name);
+      const int m = material_index(draft.material.name);
       if (m < 0)
         report_unknown(cx, "material", draft.material, material_names, node);
       else

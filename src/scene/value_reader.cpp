@@ -253,14 +253,14 @@ bool ValueReader::at_end_of_container() {
 bool ValueReader::SeenKeys::contains(const std::string& key) const {
   for (std::size_t i = 0; i < std::min(count, first.size()); ++i)
     if (first[i] == key) return true;
-  return std::find(more.begin(), more.end(), key) != more.end();
+  return more.count(key) > 0;
 }
 
 void ValueReader::SeenKeys::add(std::string key) {
   if (count < first.size())
     first[count] = std::move(key);
   else
-    more.push_back(std::move(key));
+    more.insert(std::move(key));
   ++count;
 }
 

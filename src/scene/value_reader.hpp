@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "scene/yaml_events.hpp"
@@ -73,11 +74,12 @@ class ValueReader {
 
  private:
   /// The keys of one mapping so far, for reporting duplicates; the first few live on
-  /// the stack (no allocation for the usual short mapping).
+  /// the stack (no allocation for the usual short mapping), the rest in a hash set so
+  /// that a mapping of many keys is checked in linear time.
   struct SeenKeys {
     std::array<std::string, 12> first;
     std::size_t count = 0;
-    std::vector<std::string> more;
+    std::unordered_set<std::string> more;
     bool contains(const std::string& key) const;
     void add(std::string key);
   };
