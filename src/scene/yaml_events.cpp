@@ -52,7 +52,8 @@ class YamlEvents::Parser {
     batch_ = &batch;
     while (batch.events.size() < kBatchEvents) {
       if (finished_) {
-        batch.events.push_back({});
+        // Located where the text stopped, for "..., got the end of the file".
+        batch.events.push_back({YamlEventKind::End, {}, false, end_loc_});
         batch.last = true;
         break;
       }
@@ -149,10 +150,12 @@ class YamlEvents::Parser {
 
   void error(SourceLoc loc, std::string message, bool stops) {
     batch_->errors.push_back({batch_->events.size(), loc, std::move(message), stops});
-    if (stops) finished_ = true;
+    if (stops) finished_ = true, end_loc_ = loc;
   }
 
   void accept(RawEvent& raw) {
+    ++written_;
+    if (!finished_) end_loc_ = raw.loc;
     switch (raw.type) {
       case YAML_DOCUMENT_START_EVENT:
         if (document_seen_) {
@@ -209,7 +212,26 @@ class YamlEvents::Parser {
       produce({YamlEventKind::Scalar, {}, false, loc});
       return;
     }
-    for (const YamlEvent& e : found->second) produce(e);
+    // Every repeated event is also copied into each recording open around the alias.
+    const std::size_t cost = found->second.size() * (1 + recordings_.size());
+    const std::size_t budget = std::max(kAliasFloor, kAliasRatio * written_);
+    if (repeated_ + cost > budget) {
+      // Nested anchors repeated a few times a level grow exponentially (a "billion
+      // laughs"): refused before the work, even under a key the loader would skip.
+      error(loc,
+            "alias *" + name + " expands too far: the aliases would repeat more than " +
+                std::to_string(budget) + " events (the limit is " + std::to_string(kAliasRatio) +
+                " per event written before them, and at least " + std::to_string(kAliasFloor) + ")",
+            true);
+      return;
+    }
+    repeated_ += cost;
+    // Located at the alias: a problem with the repeated value is then reported where it
+    // is repeated, not a second time at the anchor.
+    for (YamlEvent e : found->second) {
+      e.loc = loc;
+      produce(std::move(e));
+    }
   }
 
   void produce(YamlEvent event) {
@@ -241,9 +263,14 @@ class YamlEvents::Parser {
   std::atomic<bool> fell_back_{false};
   YamlBatch* batch_ = nullptr;
   bool finished_ = false;
+  SourceLoc end_loc_{1, 1};  ///< where the text ended, or the parse stopped
   int depth_ = 0;
   static constexpr int kMaxNesting = 256;
   bool document_seen_ = false;
+  // The alias budget, as go-yaml has one: repeated events (and their copies into open
+  // recordings) may reach kAliasRatio times the events written so far, or kAliasFloor.
+  static constexpr std::size_t kAliasFloor = 100000, kAliasRatio = 10;
+  std::size_t written_ = 0, repeated_ = 0;
   std::vector<Recording> recordings_;
   std::map<std::string, std::vector<YamlEvent>> anchors_;
 };
@@ -286,7 +313,7 @@ const YamlEvent& YamlEvents::peek() {
 
 YamlEvent YamlEvents::next() {
   const YamlEvent& e = front();
-  if (&e == &end_) return end_;
+  if (&e == &end_ || e.kind == YamlEventKind::End) return e;  // End stays, with its place
   return std::move(batch_.events[cursor_++]);
 }
 
