@@ -194,8 +194,7 @@ glm::dvec3 sample_track_vector(const SampledTrack& track, double t) {
 Quat sample_track_rotation(const SampledTrack& track, double t) {
   const glm::dvec4 v = sample_track(track, t, true);
   const Quat q = quat_wxyz(v.w, v.x, v.y, v.z);
-  const double length = glm::length(q);
-  return length > 0 ? q / length : Quat(1, 0, 0, 0);
+  return is_zero(q) ? Quat(1, 0, 0, 0) : unit_quaternion(q);
 }
 
 }  // namespace quatray

@@ -1,11 +1,22 @@
 #include "math/rotation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace quatray {
 
+Vec3 unit_vector(const Vec3& v) {
+  const Vec3 scaled = v / std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  return scaled / glm::length(scaled);
+}
+
+Quat unit_quaternion(const Quat& q) {
+  const Quat scaled = q / std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+  return scaled / glm::length(scaled);
+}
+
 Quat quat_from_axis_angle(const Vec3& axis, double radians) {
-  const Vec3 u = glm::normalize(axis);
+  const Vec3 u = unit_vector(axis);
   const double half = 0.5 * radians;
   const double s = std::sin(half);
   return quat_wxyz(std::cos(half), u.x * s, u.y * s, u.z * s);

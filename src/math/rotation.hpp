@@ -43,7 +43,21 @@ inline std::array<double, 4> wxyz(const Quat& q) {
   return {q.w, q.x, q.y, q.z};
 }
 
-/// cos(θ/2) + u sin(θ/2) for u = axis/|axis|; the axis must be non-zero.
+/// v / |v| for any finite non-zero v, without overflow or underflow: v is divided by
+/// its largest |component| first, so [1e200, 0, 0] and [0, 0, 1e-200] give unit vectors
+/// as [1, 0, 0] does (glm::normalize squares them to infinity or zero).
+Vec3 unit_vector(const Vec3& v);
+/// q / |q| for any finite non-zero q, likewise.
+Quat unit_quaternion(const Quat& q);
+/// True only when every component is exactly zero: the one vector with no direction.
+inline bool is_zero(const Vec3& v) {
+  return v.x == 0 && v.y == 0 && v.z == 0;
+}
+inline bool is_zero(const Quat& q) {
+  return q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0;
+}
+
+/// cos(θ/2) + u sin(θ/2) for u = unit_vector(axis); the axis must be non-zero.
 Quat quat_from_axis_angle(const Vec3& axis, double radians);
 
 /// "Rotate by first, then by second": second · first.

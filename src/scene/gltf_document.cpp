@@ -274,9 +274,10 @@ void Document::node_trs(int index, glm::dvec3& translation, glm::dquat& rotation
   if (n.rotation.size() == 4) {
     // glTF stores [x, y, z, w], scalar last; quatray's quaternions are w first.
     rotation = quat_wxyz(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);
-    const double length = glm::length(rotation);
-    if (!(length > 0) || !std::isfinite(length)) fail(name + " has a zero rotation quaternion");
-    rotation /= length;
+    for (double c : n.rotation)
+      if (!std::isfinite(c)) fail(name + " has a rotation quaternion that is not finite");
+    if (is_zero(rotation)) fail(name + " has a zero rotation quaternion");
+    rotation = unit_quaternion(rotation);
   }
 }
 

@@ -117,8 +117,7 @@ class CsvReader {
       }
     }
     const Quat q = quat_wxyz(v[3], v[4], v[5], v[6]);
-    const double norm = glm::length(q);
-    if (norm == 0) {
+    if (is_zero(q)) {
       error({number, fields[3].column}, "the quaternion (qw, qx, qy, qz) is zero");
       return;
     }
@@ -127,7 +126,7 @@ class CsvReader {
       return;
     }
     set_.positions.emplace_back(v[0], v[1], v[2]);
-    set_.rotations.emplace_back(glm::quat(q / norm));
+    set_.rotations.emplace_back(glm::quat(unit_quaternion(q)));
     if (columns_ == 8) set_.scales.push_back(static_cast<float>(v[7]));
   }
 

@@ -29,11 +29,11 @@ std::optional<Spin> read_spin(Context& cx, const std::string& where) {
     if (!speed) cx.diag.error(at, where + " needs a \"speed\" (degrees per second)");
     return std::nullopt;
   }
-  if (glm::length(*axis) == 0) {
+  if (is_zero(*axis)) {
     cx.diag.error(axis_loc, "spin axis in " + where + " is zero");
     return std::nullopt;
   }
-  return Spin{glm::normalize(*axis), radians_from_degrees(*speed)};
+  return Spin{unit_vector(*axis), radians_from_degrees(*speed)};
 }
 
 std::optional<Vec3> read_key_scale(Context& cx, const std::string& what) {

@@ -124,7 +124,7 @@ std::optional<Quat> quaternion_of(Context& cx, const RotationForm& f, SourceLoc 
     cx.diag.error(at, where + " gives an axis but no \"angle\" (degrees)");
   if (!f.complete) return std::nullopt;
   if (form == "axis") {
-    if (glm::length(*f.axis) == 0.0) {
+    if (is_zero(*f.axis)) {
       cx.diag.error(f.axis_loc, "rotation axis in " + where + " is zero");
       return std::nullopt;
     }
@@ -132,12 +132,11 @@ std::optional<Quat> quaternion_of(Context& cx, const RotationForm& f, SourceLoc 
     return quat_from_axis_angle(*f.axis, radians_from_degrees(*f.angle_degrees));
   }
   if (form == "quaternion") {
-    const double norm = glm::length(*f.quaternion);
-    if (!(norm > 0.0) || !std::isfinite(norm)) {
+    if (is_zero(*f.quaternion)) {
       cx.diag.error(f.quaternion_loc, "quaternion in " + where + " is zero");
       return std::nullopt;
     }
-    return *f.quaternion / norm;
+    return unit_quaternion(*f.quaternion);
   }
   if (form == "euler")
     return quat_from_euler(glm::radians(*f.euler_degrees), f.order.value_or(EulerOrder::XYZ));
