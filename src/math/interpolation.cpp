@@ -99,10 +99,21 @@ Vec3 euler_of(const RotationKey& k) {
   return k.euler_xyz ? *k.euler_xyz : euler_xyz_from_quat(k.rotation);
 }
 
-/// Euler angles of key i+1 unwrapped (±2π per component) to lie nearest key i's.
+/// Euler angles unwrapped (±2π per component) to lie nearest the reference's.
 Vec3 unwrapped_near(const Vec3& reference, Vec3 angles) {
   for (int c = 0; c < 3; ++c)
     angles[c] += 2 * kPi * std::round((reference[c] - angles[c]) / (2 * kPi));
+  return angles;
+}
+
+/// The Euler angles of key `last`, unwrapped along the whole list from key 0: written
+/// angles as written, the others decomposed and unwrapped to the nearest of the previous
+/// key's unwrapped angles. (Unwrapping per interval, against the previous key's own
+/// decomposition, lets an interval that follows an unwrapped key turn an extra 360°.)
+Vec3 euler_along(const std::vector<RotationKey>& keys, std::size_t last) {
+  Vec3 angles = euler_of(keys[0]);
+  for (std::size_t k = 1; k <= last; ++k)
+    angles = keys[k].euler_xyz ? *keys[k].euler_xyz : unwrapped_near(angles, euler_of(keys[k]));
   return angles;
 }
 
@@ -132,7 +143,7 @@ RotationSample sample_rotation(const std::vector<RotationKey>& keys, double t, I
     case Interpolation::Step:
       return from_quat(a.rotation);
     case Interpolation::Euler: {
-      const Vec3 ea = euler_of(a);
+      const Vec3 ea = euler_along(keys, i);
       const Vec3 eb = b.euler_xyz ? *b.euler_xyz : unwrapped_near(ea, euler_of(b));
       return from_quat(quat_from_euler(glm::mix(ea, eb, span.u), EulerOrder::XYZ));
     }
