@@ -6,6 +6,7 @@ add_executable(unit_tests
   unit/test_rotation_forms.cpp
   unit/test_loader.cpp
   unit/test_loader_errors.cpp
+  unit/test_loader_hardening.cpp
   unit/test_render.cpp
   unit/test_shapes.cpp
   unit/test_many.cpp
@@ -21,7 +22,8 @@ add_executable(unit_tests
   unit/test_labels.cpp
   unit/test_gltf.cpp
   unit/test_limits.cpp
-  unit/test_yaml_events.cpp)
+  unit/test_yaml_events.cpp
+  unit/test_expression.cpp)
 target_link_libraries(unit_tests PRIVATE quatray_cli Catch2::Catch2 GIF::GIF PNG::PNG
   ZLIB::ZLIB PkgConfig::OIIO)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
@@ -97,3 +99,6 @@ endif()
 add_test(NAME install.prefix COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
                                       ${PROJECT_BINARY_DIR})
 set_tests_properties(install.prefix PROPERTIES LABELS install SKIP_RETURN_CODE 77)
+add_test(NAME install.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh
+                                   ${PROJECT_BINARY_DIR})
+set_tests_properties(install.deb PROPERTIES LABELS install SKIP_RETURN_CODE 77)
