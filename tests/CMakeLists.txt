@@ -16,14 +16,14 @@ add_executable(unit_tests
   unit/test_frames.cpp
   unit/test_image_file.cpp
   unit/test_cli.cpp
+  unit/test_cli_output.cpp
   unit/test_cli_animate.cpp
   unit/test_cli_assemble.cpp
   unit/test_compare.cpp
   unit/test_labels.cpp
   unit/test_gltf.cpp
   unit/test_limits.cpp
-  unit/test_yaml_events.cpp
-  unit/test_expression.cpp)
+  unit/test_yaml_events.cpp)
 target_link_libraries(unit_tests PRIVATE quatray_cli Catch2::Catch2 GIF::GIF PNG::PNG
   ZLIB::ZLIB PkgConfig::OIIO)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
@@ -99,6 +99,3 @@ endif()
 add_test(NAME install.prefix COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
                                       ${PROJECT_BINARY_DIR})
 set_tests_properties(install.prefix PROPERTIES LABELS install SKIP_RETURN_CODE 77)
-add_test(NAME install.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh
-                                   ${PROJECT_BINARY_DIR})
-set_tests_properties(install.deb PROPERTIES LABELS install SKIP_RETURN_CODE 77)

@@ -30,7 +30,11 @@ void add_image_options(CLI::App& command, Options& o) {
   command
       .add_option("--threads", o.threads, "Threads for loading and rendering (default: all cores)")
       ->check(CLI::Range(1, 1024));
-  command.add_flag("--alpha,!--no-alpha", o.alpha, "Background pixels transparent (alpha 0)");
+  // A callback, not add_flag(o.alpha): CLI11 2.1 sets a std::optional<bool> flag to false
+  // when it is not given, which hid the scene's output.alpha.
+  command.add_flag_function(
+      "--alpha,!--no-alpha", [&o](std::int64_t count) { o.alpha = count > 0; },
+      "Background pixels transparent (alpha 0; default: the scene's output.alpha)");
   command.add_flag("--no-labels", o.no_labels, "Leave the scene's labels off the image");
   command.add_option("--isa", o.isa, "Force Embree's code path (sse2, sse4.2, avx, avx2, avx512)")
       ->check(CLI::IsMember({"sse2", "sse4.2", "avx", "avx2", "avx512"}));
