@@ -6,6 +6,7 @@ add_executable(unit_tests
   unit/test_rotation_forms.cpp
   unit/test_loader.cpp
   unit/test_loader_errors.cpp
+  unit/test_loader_hardening.cpp
   unit/test_render.cpp
   unit/test_shapes.cpp
   unit/test_many.cpp
@@ -15,6 +16,7 @@ add_executable(unit_tests
   unit/test_frames.cpp
   unit/test_image_file.cpp
   unit/test_cli.cpp
+  unit/test_cli_output.cpp
   unit/test_cli_animate.cpp
   unit/test_cli_assemble.cpp
   unit/test_compare.cpp
