@@ -37,7 +37,8 @@ ShapePart primitive_part(const gltf::Document& doc, int mesh, std::size_t prim,
       "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(prim) + "]";
   const auto position = p.attributes.find("POSITION");
   if (position == p.attributes.end()) doc.fail(where + " has no POSITION attribute");
-  const std::vector<float> xyz = doc.floats(position->second, 3, where + " POSITION");
+  const std::vector<float> xyz =
+      doc.floats(position->second, 3, where + " POSITION", gltf::Document::Use::Positions);
   const std::size_t vertices = xyz.size() / 3;
   std::vector<uint32_t> idx;
   if (p.indices >= 0) {
@@ -57,7 +58,8 @@ ShapePart primitive_part(const gltf::Document& doc, int mesh, std::size_t prim,
         transform_point(transform, Vec3(xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2])));
   const auto normal = p.attributes.find("NORMAL");
   if (normal != p.attributes.end()) {
-    const std::vector<float> n = doc.floats(normal->second, 3, where + " NORMAL");
+    const std::vector<float> n =
+        doc.floats(normal->second, 3, where + " NORMAL", gltf::Document::Use::Normals);
     if (n.size() != xyz.size())
       doc.fail(where + " has " + std::to_string(n.size() / 3) + " normals for " +
                std::to_string(vertices) + " positions");

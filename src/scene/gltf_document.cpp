@@ -87,6 +87,114 @@ int component_bytes(int component_type) {
   }
 }
 
+/// nlohmann::json, under tinygltf, recurses once per nesting level of arrays and objects,
+/// so a file nested 100 000 deep overflows the stack: the nesting is counted first. glTF
+/// itself needs a handful of levels; 256 leaves room for deep `extras`.
+constexpr int kMaxJsonDepth = 256;
+
+void check_json_depth(const Document& doc, const unsigned char* text, std::size_t size) {
+  int depth = 0, line = 1;
+  std::size_t line_start = 0;
+  bool in_string = false, escaped = false;
+  for (std::size_t i = 0; i < size; ++i) {
+    const unsigned char c = text[i];
+    if (c == '\n') ++line, line_start = i + 1;
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth)
+        doc.fail("the JSON nests arrays and objects deeper than " + std::to_string(kMaxJsonDepth) +
+                 " levels (line " + std::to_string(line) + ", column " +
+                 std::to_string(i - line_start + 1) + ")");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
+/// The JSON of a .glb: its first chunk, when the header says there is one (else the
+/// parser reports the broken container).
+std::pair<const unsigned char*, std::size_t> glb_json(const std::vector<unsigned char>& bytes) {
+  if (bytes.size() < 20 || std::memcmp(bytes.data(), "glTF", 4) != 0) return {nullptr, 0};
+  uint32_t length;
+  std::memcpy(&length, bytes.data() + 12, 4);
+  return {bytes.data() + 20, std::min<std::size_t>(length, bytes.size() - 20)};
+}
+
+/// Buffer files are read through this, so that a uri naming a directory or a device
+/// (`"uri": "."`) is a located error rather than tinygltf sizing a vector by a
+/// directory's seek offset.
+struct Reading {
+  std::string refused, why;  ///< the path a read was refused for, and why
+};
+
+bool read_regular_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                       void* user) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    const std::string why = std::filesystem::is_directory(path, ec) ? "is a directory"
+                            : std::filesystem::exists(path, ec)     ? "is not a regular file"
+                                                                    : "does not exist";
+    *static_cast<Reading*>(user) = {path, why};
+    if (err) *err += why;
+    return false;
+  }
+  return tinygltf::ReadWholeFile(out, err, path, nullptr);
+}
+
+/// A file that requires an extension quatray does not read would be drawn wrong (or its
+/// compressed data read as garbage); KHR_mesh_quantization is read (Document::floats).
+void check_required_extensions(const Document& doc) {
+  for (const std::string& e : doc.model().extensionsRequired) {
+    if (e == "KHR_mesh_quantization") continue;
+    const char* what = e == "KHR_draco_mesh_compression" ? " (Draco-compressed meshes)"
+                       : e == "EXT_meshopt_compression"  ? " (meshoptimizer-compressed buffers)"
+                                                         : "";
+    doc.fail("the file requires the extension " + e + what + ", which quatray does not read");
+  }
+}
+
+/// glTF 2.0 nodes form disjoint strict trees. A node reached along two paths would be
+/// copied once per path: 40 nodes each listing the next twice make 2^40 copies.
+void check_trees(const Document& doc) {
+  const tinygltf::Model& m = doc.model();
+  const auto node = [](std::size_t n) { return "nodes[" + std::to_string(n) + "]"; };
+  const auto exists = [&](int n, const std::string& who) {
+    if (n < 0 || std::size_t(n) >= m.nodes.size())
+      doc.fail(who + " refers to " + node(std::size_t(n)) + ", but the file has " +
+               std::to_string(m.nodes.size()) + " nodes");
+  };
+  std::vector<int> parent(m.nodes.size(), -1);
+  for (std::size_t p = 0; p < m.nodes.size(); ++p)
+    for (int c : m.nodes[p].children) {
+      exists(c, node(p) + ".children");
+      if (parent[c] == int(p)) doc.fail(node(p) + " lists " + node(c) + " twice as a child");
+      if (parent[c] >= 0)
+        doc.fail(node(c) + " has two parents, " + node(parent[c]) + " and " + node(p) +
+                 " (glTF nodes form trees: one parent at most)");
+      parent[c] = int(p);
+    }
+  for (std::size_t s = 0; s < m.scenes.size(); ++s) {
+    const std::string scene = "scenes[" + std::to_string(s) + "]";
+    std::vector<bool> listed(m.nodes.size(), false);
+    for (int n : m.scenes[s].nodes) {
+      exists(n, scene);
+      if (listed[n]) doc.fail(scene + " lists " + node(n) + " twice among its roots");
+      if (parent[n] >= 0)
+        doc.fail(scene + " lists " + node(n) + " as a root, but it is a child of " +
+                 node(parent[n]));
+      listed[n] = true;
+    }
+  }
+}
+
 /// Where an accessor's elements are: checked against its buffer view and buffer.
 struct Span {
   const unsigned char* first;
@@ -102,16 +210,38 @@ bool is_gltf_path(const std::string& path) {
 }
 
 Document::Document(std::string path) : path_(std::move(path)), model_(new tinygltf::Model) {
-  tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(skip_image, nullptr);
-  std::string error, warning;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path_, ec))
     fail("cannot read the file: " + std::string(ec ? ec.message() : "not a regular file"));
-  const bool ok = lowercase_extension(path_) == ".glb"
-                      ? loader.LoadBinaryFromFile(model_.get(), &error, &warning, path_)
-                      : loader.LoadASCIIFromFile(model_.get(), &error, &warning, path_);
+  std::vector<unsigned char> bytes;
+  std::string error, warning;
+  if (!tinygltf::ReadWholeFile(&bytes, &error, path_, nullptr))
+    fail("cannot read the file: " + first_line(error));
+  const bool binary = lowercase_extension(path_) == ".glb";
+  const auto [json, json_size] =
+      binary ? glb_json(bytes) : std::make_pair(bytes.data(), bytes.size());
+  check_json_depth(*this, json, json_size);
+
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(skip_image, nullptr);
+  Reading reading;
+  loader.SetFsCallbacks({tinygltf::FileExists, tinygltf::ExpandFilePath, read_regular_file,
+                         tinygltf::WriteWholeFile, &reading});
+  // Buffer URIs are relative to the file's folder, as tinygltf's LoadASCIIFromFile has it.
+  const std::string folder = std::filesystem::path(path_).parent_path().string();
+  const bool ok = binary ? loader.LoadBinaryFromMemory(model_.get(), &error, &warning, bytes.data(),
+                                                       unsigned(bytes.size()), folder)
+                         : loader.LoadASCIIFromString(model_.get(), &error, &warning,
+                                                      reinterpret_cast<const char*>(bytes.data()),
+                                                      unsigned(bytes.size()), folder);
+  // Buffers are parsed first and in order, so the ones read are those before the
+  // refused one. (Images refused only warn: they are not drawn.)
+  if (!ok && !reading.refused.empty() && error.find(reading.refused) != std::string::npos)
+    fail("buffers[" + std::to_string(model_->buffers.size()) + "]: its uri names " +
+         reading.refused + ", which " + reading.why);
   if (!ok) fail(error.empty() ? "not a glTF 2.0 file" : first_line(error));
+  check_required_extensions(*this);
+  check_trees(*this);
 }
 
 Document::~Document() = default;
@@ -140,7 +270,7 @@ Span locate(const Document& doc, int index, const std::string& what) {
     doc.fail(view_name + " refers to buffers[" + std::to_string(view.buffer) +
              "], but the file has " + std::to_string(m.buffers.size()) + " buffers");
   const std::vector<unsigned char>& data = m.buffers[view.buffer].data;
-  if (view.byteOffset + view.byteLength > data.size())
+  if (view.byteLength > data.size() || view.byteOffset > data.size() - view.byteLength)
     doc.fail(view_name + " spans bytes " + std::to_string(view.byteOffset) + " to " +
              std::to_string(view.byteOffset + view.byteLength) + " of buffers[" +
              std::to_string(view.buffer) + "], which has " + std::to_string(data.size()) +
@@ -149,28 +279,103 @@ Span locate(const Document& doc, int index, const std::string& what) {
       std::size_t(component_bytes(a.componentType)) * std::size_t(components_of(a.type));
   if (element == 0) doc.fail(name + " (" + what + ") has an unknown component type or type");
   const std::size_t stride = view.byteStride ? view.byteStride : element;
-  if (a.count > 0 && a.byteOffset + (a.count - 1) * stride + element > view.byteLength)
-    doc.fail(name + " (" + what + ") needs " +
-             std::to_string(a.byteOffset + (a.count - 1) * stride + element) + " bytes of " +
-             view_name + ", which has " + std::to_string(view.byteLength));
+  // In 64 bits a count of 2^62 wraps around: each step is checked.
+  std::size_t needed = 0;
+  const bool huge = a.count > 0 && (__builtin_mul_overflow(a.count - 1, stride, &needed) ||
+                                    __builtin_add_overflow(needed, element, &needed) ||
+                                    __builtin_add_overflow(needed, a.byteOffset, &needed));
+  if (huge || needed > view.byteLength)
+    doc.fail(name + " (" + what + ") has count " + std::to_string(a.count) + ", which needs " +
+             (huge ? "more than 2^64" : std::to_string(needed)) + " bytes of " + view_name +
+             ", which has " + std::to_string(view.byteLength));
   return {data.data() + view.byteOffset + a.byteOffset, stride, a.count};
 }
 
 }  // namespace
 
-std::vector<float> Document::floats(int accessor, int components, const std::string& what) const {
+namespace {
+
+bool readable_as(Document::Use use, int type, bool normalized, bool quantized) {
+  const bool is_signed =
+      type == TINYGLTF_COMPONENT_TYPE_BYTE || type == TINYGLTF_COMPONENT_TYPE_SHORT;
+  const bool small = is_signed || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                     type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+  switch (use) {
+    case Document::Use::Floats:
+      return false;
+    case Document::Use::RotationKeys:
+      return small && normalized;
+    case Document::Use::Positions:
+      return small && quantized;
+    case Document::Use::Normals:
+      return is_signed && normalized && quantized;
+  }
+  return false;
+}
+
+const char* accepted(Document::Use use) {
+  switch (use) {
+    case Document::Use::RotationKeys:
+      return "floats or normalized bytes or shorts";
+    case Document::Use::Positions:
+      return "floats, or bytes or shorts with KHR_mesh_quantization";
+    case Document::Use::Normals:
+      return "floats, or normalized signed bytes or shorts with KHR_mesh_quantization";
+    default:
+      return "floats (componentType 5126)";
+  }
+}
+
+/// One component as a float, normalized integers by glTF 2.0's formulas.
+float component(const unsigned char* p, int type, bool normalized) {
+  switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+      int8_t c;
+      std::memcpy(&c, p, 1);
+      return normalized ? std::max(c / 127.0f, -1.0f) : float(c);
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return normalized ? p[0] / 255.0f : float(p[0]);
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+      int16_t c;
+      std::memcpy(&c, p, 2);
+      return normalized ? std::max(c / 32767.0f, -1.0f) : float(c);
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      uint16_t c;
+      std::memcpy(&c, p, 2);
+      return normalized ? c / 65535.0f : float(c);
+    }
+    default: {
+      float f;
+      std::memcpy(&f, p, 4);
+      return f;
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<float> Document::floats(int accessor, int components, const std::string& what,
+                                    Use use) const {
   const Span span = locate(*this, accessor, what);
   const tinygltf::Accessor& a = model_->accessors[accessor];
   const std::string name = "accessors[" + std::to_string(accessor) + "]";
   if (components_of(a.type) != components)
     fail(name + " (" + what + ") must be of " + std::to_string(components) +
          " components per element, but is " + type_name(a.type));
-  if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-    fail(name + " (" + what + ") must hold floats (componentType 5126), got componentType " +
-         std::to_string(a.componentType));
+  const auto& used = model_->extensionsUsed;
+  const bool quantized = std::find(used.begin(), used.end(), "KHR_mesh_quantization") != used.end();
+  if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT &&
+      !readable_as(use, a.componentType, a.normalized, quantized))
+    fail(name + " (" + what + ") must hold " + accepted(use) + ", got componentType " +
+         std::to_string(a.componentType) + (a.normalized ? " normalized" : ""));
+  const std::size_t bytes = std::size_t(component_bytes(a.componentType));
   std::vector<float> out(span.count * std::size_t(components));
   for (std::size_t i = 0; i < span.count; ++i)
-    std::memcpy(&out[i * components], span.first + i * span.stride, sizeof(float) * components);
+    for (int k = 0; k < components; ++k)
+      out[i * components + k] =
+          component(span.first + i * span.stride + k * bytes, a.componentType, a.normalized);
   for (float v : out)
     if (!std::isfinite(v)) fail(name + " (" + what + ") holds a value that is not finite");
   return out;
@@ -211,11 +416,7 @@ std::vector<int> Document::root_nodes() const {
   if (!m.scenes.empty()) {
     const int s =
         m.defaultScene >= 0 && std::size_t(m.defaultScene) < m.scenes.size() ? m.defaultScene : 0;
-    for (int n : m.scenes[s].nodes)
-      if (n < 0 || std::size_t(n) >= m.nodes.size())
-        fail("scenes[" + std::to_string(s) + "] refers to nodes[" + std::to_string(n) +
-             "], but the file has " + std::to_string(m.nodes.size()) + " nodes");
-    return m.scenes[s].nodes;
+    return m.scenes[s].nodes;  // checked when the file was read
   }
   std::vector<bool> is_child(m.nodes.size(), false);
   for (const auto& node : m.nodes)

@@ -46,9 +46,16 @@ class Document {
   /// An error about this file: "FILE: error: WHAT".
   [[noreturn]] void fail(const std::string& what) const;
 
-  /// The values of a float accessor of `components` (1, 2, 3, 4 or 16) per element,
-  /// `what` naming its use in messages.
-  std::vector<float> floats(int accessor, int components, const std::string& what) const;
+  /// What an accessor is read for, which decides the integer component types it may
+  /// hold besides floats: glTF 2.0 allows normalized (unsigned) bytes and shorts for
+  /// rotation keys, KHR_mesh_quantization (when the file uses it) any bytes and shorts
+  /// for positions and normalized signed ones for normals.
+  enum class Use { Floats, RotationKeys, Positions, Normals };
+  /// The values of an accessor of `components` (1, 2, 3, 4 or 16) per element as floats
+  /// (normalized integers by glTF's formulas, e.g. max(c / 127, -1) for a byte), `what`
+  /// naming its use in messages.
+  std::vector<float> floats(int accessor, int components, const std::string& what,
+                            Use use = Use::Floats) const;
   /// The values of an index accessor (unsigned byte, short or int scalars).
   std::vector<uint32_t> indices(int accessor, const std::string& what) const;
 

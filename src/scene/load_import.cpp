@@ -116,6 +116,13 @@ class Importer {
     if (path != "translation" && path != "rotation" && path != "scale")
       doc_.fail(where + " animates " + in_quotes(path) +
                 " (glTF knows translation, rotation, scale and weights)");
+    // Without a node the target is an extension's (glTF 2.0): nothing quatray draws.
+    if (channel.target_node == -1) return;
+    if (channel.target_node < 0 || std::size_t(channel.target_node) >= m_.nodes.size())
+      doc_.fail(where +
+                (animation.name.empty() ? std::string() : " (" + in_quotes(animation.name) + ")") +
+                " targets nodes[" + std::to_string(channel.target_node) + "], but the file has " +
+                std::to_string(m_.nodes.size()) + " nodes");
     const auto target = scene_node_of_.find(channel.target_node);
     if (target == scene_node_of_.end()) return;  // a node outside the scene shown
     if (channel.sampler < 0 || std::size_t(channel.sampler) >= animation.samplers.size())
@@ -153,7 +160,9 @@ class Importer {
       if (!(track.times[i] > track.times[i - 1]))
         doc_.fail(where + " input times must increase (key " + std::to_string(i) + ")");
     const int width = rotation ? 4 : 3;
-    const std::vector<float> out = doc_.floats(sampler.output, width, where + " output");
+    const std::vector<float> out =
+        doc_.floats(sampler.output, width, where + " output",
+                    rotation ? gltf::Document::Use::RotationKeys : gltf::Document::Use::Floats);
     const std::size_t per_key = track.mode == SampledTrack::Mode::CubicSpline ? 3 : 1;
     if (out.size() != track.times.size() * per_key * std::size_t(width))
       doc_.fail(where + " has " + std::to_string(track.times.size()) + " key times but " +
@@ -165,13 +174,20 @@ class Importer {
       for (int k = 0; k < width; ++k) v[k] = out[e * width + std::size_t(k)];
       return v;
     };
+    // Integer keys are unit only to within their step, and slerp wants unit keys.
+    const bool quantized =
+        rotation && m_.accessors[sampler.output].componentType != TINYGLTF_COMPONENT_TYPE_FLOAT;
+    const auto value = [&](std::size_t e) {
+      const glm::dvec4 v = element(e);
+      return quantized && glm::length(v) > 0 ? glm::normalize(v) : v;
+    };
     for (std::size_t i = 0; i < track.times.size(); ++i) {
       if (per_key == 3) {
         track.in_tangents.push_back(element(3 * i));
-        track.values.push_back(element(3 * i + 1));
+        track.values.push_back(value(3 * i + 1));
         track.out_tangents.push_back(element(3 * i + 2));
       } else {
-        track.values.push_back(element(i));
+        track.values.push_back(value(i));
       }
     }
     return track;

@@ -27,6 +27,30 @@ class GltfBuilder {
     }
     return add(values.data(), values.size() * 4, 5126, values.size() / components, type, bounds);
   }
+  /// An accessor of integers of glTF componentType `component` (5120 byte, 5121
+  /// unsigned byte, 5122 short, 5123 unsigned short), normalized or not, tightly packed;
+  /// min/max are written for VEC3 as the stored integers.
+  int integers(const std::vector<int>& values, int component, const std::string& type,
+               bool normalized) {
+    const int components = type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : 4;
+    const std::size_t size = component < 5122 ? 1 : 2;
+    std::vector<char> bytes(values.size() * size);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const int8_t b = int8_t(values[i]);
+      const int16_t h = int16_t(values[i]);
+      std::memcpy(&bytes[i * size], size == 1 ? static_cast<const void*>(&b) : &h, size);
+    }
+    std::string extra = normalized ? ", \"normalized\": true" : "";
+    if (type == "VEC3") {
+      std::vector<float> low(3, 1e30f), high(3, -1e30f);
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        low[i % 3] = std::min(low[i % 3], float(values[i]));
+        high[i % 3] = std::max(high[i % 3], float(values[i]));
+      }
+      extra += ", \"min\": " + list(low) + ", \"max\": " + list(high);
+    }
+    return add(bytes.data(), bytes.size(), component, values.size() / components, type, extra);
+  }
   int indices(const std::vector<uint16_t>& values) {
     return add(values.data(), values.size() * 2, 5123, values.size(), "SCALAR", "");
   }

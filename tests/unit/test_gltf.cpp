@@ -2,9 +2,12 @@
 // order, composition, each interpolation kind checked against values worked out by
 // hand, mesh instancing, the quick look, and bad files.
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 
 #include "accel/instances.hpp"
 #include "cli_support.hpp"
+#include "geometry/shape_geometry.hpp"
 #include "gltf_support.hpp"
 #include "loader_support.hpp"
 #include "math/interpolation.hpp"
@@ -297,4 +300,230 @@ TEST_CASE("Bad glTF files name the file and the element, exit 2, write nothing",
     dir.write("scene.yaml", "camera: {}\nnodes:\n  - {name: m, import: lost.gltf}\n");
     fails_with(dir.file("scene.yaml"), "scene.yaml:3:23: note: imported by node \"m\" here");
   }
+}
+
+namespace {
+
+/// `quatray render FILE` fails with exit 2 and `text` in its messages, writing nothing.
+void refused(const TempDir& dir, const std::string& file, const std::string& text) {
+  const auto r = quatray_cli("render " + file + " -o " + dir.file("out.png"), dir);
+  INFO(r.err);
+  CHECK(r.status == 2);
+  CHECK(r.err.find(text) != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir.file("out.png")));
+}
+
+/// `json` as a .glb holding only its JSON chunk.
+std::string write_glb(const TempDir& dir, const std::string& name, std::string json) {
+  while (json.size() % 4) json += ' ';
+  const auto u32 = [](std::size_t v) {
+    const uint32_t x = uint32_t(v);
+    return std::string(reinterpret_cast<const char*>(&x), 4);
+  };
+  return dir.write(name,
+                   "glTF" + u32(2) + u32(20 + json.size()) + u32(json.size()) + "JSON" + json);
+}
+
+void replace_in(const std::string& path, const std::string& from, const std::string& to) {
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  std::ofstream(path) << text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST_CASE("glTF JSON nested past 256 levels is refused before the parser recurses",
+          "[gltf][errors]") {
+  TempDir dir;
+  const std::string head = "{\"asset\": {\"version\": \"2.0\"}, \"extras\": ";
+  const std::string json = head + std::string(100000, '[') + std::string(100000, ']') + "}";
+  const std::string expected =
+      "deeper than 256 levels (line 1, column " + std::to_string(head.size() + 256) + ")";
+  dir.write("deep.gltf", json);
+  refused(dir, dir.file("deep.gltf"),
+          "deep.gltf: error: the JSON nests arrays and objects " + expected);  // the quick look
+  dir.write("import.yaml", "camera: {}\nnodes:\n  - {name: m, import: deep.gltf}\n");
+  refused(dir, dir.file("import.yaml"), expected);
+  dir.write("shape.yaml",
+            "camera: {}\nshapes:\n  deep: {type: mesh, file: deep.gltf}\nnodes:\n"
+            "  - {name: m, shape: deep}\n");
+  refused(dir, dir.file("shape.yaml"), expected);
+  write_glb(dir, "deep.glb", json);
+  refused(dir, dir.file("deep.glb"), "deep.glb: error: the JSON nests arrays and objects");
+  // Brackets inside strings (escaped quotes too) are not nesting.
+  GltfBuilder b;
+  b.write(dir.file(""), "strings",
+          "\"nodes\": [{\"name\": \"\\\"" + std::string(300, '[') + "\"}], \"extras\": [[[1]]]");
+  CHECK(
+      test::node_named(importing(dir, "strings.gltf"), "model/\"" + std::string(300, '[')).parent >=
+      0);
+}
+
+TEST_CASE("glTF nodes form strict trees: a second parent or a repeated root is an error",
+          "[gltf][errors]") {
+  TempDir dir;
+  const auto file = [&](const std::string& name, const std::string& body) {
+    return GltfBuilder().write(dir.file(""), name, body);
+  };
+  // Each node listing the next twice: 2^depth copies if read per path.
+  refused(dir, file("twice", "\"nodes\": [{\"children\": [1, 1]}, {\"children\": [2, 2]}, {}]"),
+          "twice.gltf: error: nodes[0] lists nodes[1] twice as a child");
+  refused(dir,
+          file("two",
+               "\"scenes\": [{\"nodes\": [0, 1]}], \"nodes\": [{\"children\": [2]}, "
+               "{\"children\": [2]}, {}]"),
+          "two.gltf: error: nodes[2] has two parents, nodes[0] and nodes[1]");
+  refused(dir, file("roots", "\"scenes\": [{\"nodes\": [0, 1, 0]}], \"nodes\": [{}, {}]"),
+          "roots.gltf: error: scenes[0] lists nodes[0] twice among its roots");
+  refused(dir,
+          file("inner", "\"scenes\": [{\"nodes\": [0, 1]}], \"nodes\": [{\"children\": [1]}, {}]"),
+          "inner.gltf: error: scenes[0] lists nodes[1] as a root, but it is a child of nodes[0]");
+  refused(dir, file("far", "\"nodes\": [{\"children\": [7]}]"),
+          "far.gltf: error: nodes[0].children refers to nodes[7], but the file has 1 nodes");
+}
+
+TEST_CASE("A glTF animation channel targeting a missing node is an error", "[gltf][errors]") {
+  TempDir dir;
+  GltfBuilder b;
+  const int times = b.floats({0, 1}, "SCALAR");
+  const int up = b.floats({0, 0, 0, 0, 1, 0}, "VEC3");
+  b.write(dir.file(""), "lost",
+          "\"nodes\": [{\"name\": \"n\"}], \"animations\": [{\"name\": \"rise\", \"samplers\": "
+          "[{\"input\": " +
+              std::to_string(times) + ", \"output\": " + std::to_string(up) +
+              "}], \"channels\": [{\"sampler\": 0, \"target\": {\"node\": 0, \"path\": "
+              "\"translation\"}}, {\"sampler\": 0, \"target\": {\"node\": 5, \"path\": "
+              "\"translation\"}}]}]");
+  refused(dir, dir.file("lost.gltf"),
+          "lost.gltf: error: animations[0].channels[1] (\"rise\") targets nodes[5], but the "
+          "file has 1 nodes");
+}
+
+TEST_CASE("extensionsRequired: an extension quatray does not read is an error naming it",
+          "[gltf][errors]") {
+  TempDir dir;
+  const auto requiring = [&](const std::string& extension) {
+    GltfBuilder b;
+    const std::string mesh = cube_mesh(b);
+    return b.write(dir.file(""), "needs",
+                   "\"extensionsUsed\": [\"" + extension + "\"], \"extensionsRequired\": [\"" +
+                       extension + "\"], \"nodes\": [{\"mesh\": 0}], \"meshes\": [" + mesh + "]");
+  };
+  refused(dir, requiring("KHR_draco_mesh_compression"),
+          "needs.gltf: error: the file requires the extension KHR_draco_mesh_compression "
+          "(Draco-compressed meshes), which quatray does not read");
+  refused(dir, requiring("EXT_meshopt_compression"),
+          "the file requires the extension EXT_meshopt_compression (meshoptimizer-compressed "
+          "buffers), which quatray does not read");
+  refused(dir, requiring("EXT_made_up"),
+          "the file requires the extension EXT_made_up, which quatray does not read");
+  requiring("KHR_mesh_quantization");
+  CHECK(load_gltf(dir.file("needs.gltf"), -1).parts.size() == 1);
+}
+
+TEST_CASE("A huge accessor count and a buffer uri naming a folder are located errors",
+          "[gltf][errors]") {
+  TempDir dir;
+  {
+    GltfBuilder b;
+    const std::string mesh = cube_mesh(b);
+    const std::string path =
+        b.write(dir.file(""), "count", "\"nodes\": [{\"mesh\": 0}], \"meshes\": [" + mesh + "]");
+    replace_in(path, "\"count\": 8", "\"count\": 4611686018427387904");  // 2^62
+    refused(dir, path,
+            "count.gltf: error: accessors[0] (meshes[0].primitives[0] POSITION) has count "
+            "4611686018427387904, which needs more than 2^64 bytes of bufferViews[0], which "
+            "has 96");
+  }
+  {
+    GltfBuilder b;
+    const std::string mesh = cube_mesh(b);
+    const std::string path =
+        b.write(dir.file(""), "dot", "\"nodes\": [{\"mesh\": 0}], \"meshes\": [" + mesh + "]");
+    replace_in(path, "\"uri\": \"dot.bin\"", "\"uri\": \".\"");
+    refused(dir, path, "dot.gltf: error: buffers[0]: its uri names ");
+    refused(dir, path, ", which is a directory");
+  }
+}
+
+TEST_CASE("glTF rotation keys as normalized integers: the spec's conversions",
+          "[gltf][animation]") {
+  TempDir dir;
+  GltfBuilder b;
+  const int times = b.floats({0, 1}, "SCALAR");
+  // From no turn to 90° about z, and (signed) to −90° about z with the clamped −128.
+  const int bytes = b.integers({0, 0, 0, 127, 0, 0, -128, 127}, 5120, "VEC4", true);
+  const int ubytes = b.integers({0, 0, 0, 255, 0, 0, 255, 255}, 5121, "VEC4", true);
+  const int shorts = b.integers({0, 0, 0, 32767, 0, 0, -32768, 32767}, 5122, "VEC4", true);
+  const int ushorts = b.integers({0, 0, 0, 65535, 0, 0, 65535, 65535}, 5123, "VEC4", true);
+  const int plain = b.integers({0, 0, 0, 1, 0, 0, 1, 1}, 5120, "VEC4", false);
+  std::string samplers, channels, nodes;
+  int i = 0;
+  for (int output : {bytes, ubytes, shorts, ushorts, plain}) {
+    samplers += std::string(i ? ", " : "") + "{\"input\": " + std::to_string(times) +
+                ", \"output\": " + std::to_string(output) + "}";
+    channels += std::string(i ? ", " : "") + "{\"sampler\": " + std::to_string(i) +
+                ", \"target\": {\"node\": " + std::to_string(i) + ", \"path\": \"rotation\"}}";
+    nodes += std::string(i ? ", " : "") + "{\"name\": \"n" + std::to_string(i) + "\"}";
+    ++i;
+  }
+  const std::string body = "\"nodes\": [" + nodes + "], \"animations\": [{\"samplers\": [" +
+                           samplers + "], \"channels\": [" + channels + "]}]";
+  b.write(dir.file(""), "packed", body);
+  // Not normalized: glTF 2.0 has no plain integers for rotations.
+  refused(dir, dir.file("packed.gltf"),
+          "packed.gltf: error: accessors[5] (animations[0].samplers[4] output) must hold floats "
+          "or normalized bytes or shorts, got componentType 5120");
+  replace_in(dir.file("packed.gltf"),
+             ", {\"sampler\": 4, \"target\": {\"node\": 4, \"path\": "
+             "\"rotation\"}}",
+             "");
+  const Scene s = importing(dir, "packed.gltf");
+  const auto at = [&](double t, int n) {
+    return local_pose(s, test::node_named(s, "model/n" + std::to_string(n)), t).local_rotation;
+  };
+  for (int n = 0; n < 4; ++n) {
+    INFO("node " << n);
+    CHECK(test::same_rotation(at(0, n), Quat(1, 0, 0, 0), 1e-7));
+    const double sign = n % 2 ? 1 : -1;  // the signed types go to −90°
+    CHECK(test::same_rotation(at(1, n), quat_from_axis_angle({0, 0, sign}, kPi / 2), 1e-7));
+    CHECK(test::same_rotation(at(0.5, n), quat_from_axis_angle({0, 0, sign}, kPi / 4), 1e-7));
+  }
+}
+
+TEST_CASE("KHR_mesh_quantization: integer positions and normalized normals", "[gltf]") {
+  TempDir dir;
+  GltfBuilder b;
+  const int position = b.integers({0, 0, 0, 2, 0, 0, 0, -3, 0}, 5122, "VEC3", false);
+  const int unit = b.integers({0, 0, 0, 255, 0, 0, 0, 255, 0}, 5121, "VEC3", true);
+  const int normal = b.integers({0, 0, 127, 0, 0, -128, 0, 127, 0}, 5120, "VEC3", true);
+  const auto write = [&](const std::string& name, const std::string& extension) {
+    return b.write(dir.file(""), name,
+                   extension +
+                       "\"nodes\": [{\"mesh\": 0}, {\"mesh\": 1}], \"meshes\": [{\"primitives\": "
+                       "[{\"attributes\": {\"POSITION\": " +
+                       std::to_string(position) + ", \"NORMAL\": " + std::to_string(normal) +
+                       "}}]}, {\"primitives\": [{\"attributes\": {\"POSITION\": " +
+                       std::to_string(unit) + "}}]}]");
+  };
+  const ShapeGeometry g =
+      load_gltf(write("packed",
+                      "\"extensionsUsed\": [\"KHR_mesh_quantization\"], \"extensionsRequired\": "
+                      "[\"KHR_mesh_quantization\"], "),
+                -1);
+  REQUIRE(g.parts.size() == 2);
+  const TriangleMesh& m = g.parts[0].mesh;
+  CHECK(m.positions == std::vector<glm::vec3>{{0, 0, 0}, {2, 0, 0}, {0, -3, 0}});
+  REQUIRE(m.normals.size() == 3);
+  CHECK(m.normals[0] == glm::vec3(0, 0, 1));
+  CHECK(m.normals[1] == glm::vec3(0, 0, -1));  // −128 clamps to −1
+  CHECK(m.normals[2] == glm::vec3(0, 1, 0));
+  CHECK(g.parts[1].mesh.positions == std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+  // Without the extension, integers are not glTF 2.0 positions.
+  CHECK_THROWS_WITH(load_gltf(write("plain", ""), -1),
+                    Catch::Contains("plain.gltf: accessors[0] (meshes[0].primitives[0] "
+                                    "POSITION) must hold floats, or bytes or shorts with "
+                                    "KHR_mesh_quantization, got componentType 5122"));
 }
