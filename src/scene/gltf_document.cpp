@@ -132,21 +132,26 @@ std::pair<const unsigned char*, std::size_t> glb_json(const std::vector<unsigned
 /// (`"uri": "."`) is a located error rather than tinygltf sizing a vector by a
 /// directory's seek offset.
 struct Reading {
+  const ReadAccess& access;
   std::string refused, why;  ///< the path a read was refused for, and why
 };
 
 bool read_regular_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
                        void* user) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    const std::string why = std::filesystem::is_directory(path, ec) ? "is a directory"
-                            : std::filesystem::exists(path, ec)     ? "is not a regular file"
-                                                                    : "does not exist";
-    *static_cast<Reading*>(user) = {path, why};
-    if (err) *err += why;
-    return false;
+  Reading& reading = *static_cast<Reading*>(user);
+  std::string why = reading.access.refusal(path);
+  if (why.empty()) {
+    try {
+      const std::string bytes = read_input_file(path);
+      out->assign(bytes.begin(), bytes.end());
+      return true;
+    } catch (const InputFileError& e) {
+      why = e.what();
+    }
   }
-  return tinygltf::ReadWholeFile(out, err, path, nullptr);
+  reading.refused = path, reading.why = why;
+  if (err) *err += why;
+  return false;
 }
 
 /// A file that requires an extension quatray does not read would be drawn wrong (or its
@@ -209,14 +214,16 @@ bool is_gltf_path(const std::string& path) {
   return ext == ".gltf" || ext == ".glb";
 }
 
-Document::Document(std::string path) : path_(std::move(path)), model_(new tinygltf::Model) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path_, ec))
-    fail("cannot read the file: " + std::string(ec ? ec.message() : "not a regular file"));
+Document::Document(std::string path, const ReadAccess& access)
+    : path_(std::move(path)), model_(new tinygltf::Model) {
   std::vector<unsigned char> bytes;
+  try {
+    const std::string text = read_input_file(path_);
+    bytes.assign(text.begin(), text.end());
+  } catch (const InputFileError& e) {
+    fail(std::string("cannot read the file: ") + e.what());
+  }
   std::string error, warning;
-  if (!tinygltf::ReadWholeFile(&bytes, &error, path_, nullptr))
-    fail("cannot read the file: " + first_line(error));
   const bool binary = lowercase_extension(path_) == ".glb";
   const auto [json, json_size] =
       binary ? glb_json(bytes) : std::make_pair(bytes.data(), bytes.size());
@@ -224,7 +231,7 @@ Document::Document(std::string path) : path_(std::move(path)), model_(new tinygl
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
-  Reading reading;
+  Reading reading{access, {}, {}};
   loader.SetFsCallbacks({tinygltf::FileExists, tinygltf::ExpandFilePath, read_regular_file,
                          tinygltf::WriteWholeFile, &reading});
   // Buffer URIs are relative to the file's folder, as tinygltf's LoadASCIIFromFile has it.
@@ -238,7 +245,7 @@ Document::Document(std::string path) : path_(std::move(path)), model_(new tinygl
   // refused one. (Images refused only warn: they are not drawn.)
   if (!ok && !reading.refused.empty() && error.find(reading.refused) != std::string::npos)
     fail("buffers[" + std::to_string(model_->buffers.size()) + "]: its uri names " +
-         reading.refused + ", which " + reading.why);
+         reading.refused + ": " + reading.why);
   if (!ok) fail(error.empty() ? "not a glTF 2.0 file" : first_line(error));
   check_required_extensions(*this);
   check_trees(*this);

@@ -19,6 +19,8 @@ namespace tinygltf {
 class Model;
 }
 
+#include "scene/input_file.hpp"
+
 namespace quatray::gltf {
 
 /// A problem with a glTF file; what() is "FILE: error: PROBLEM".
@@ -35,8 +37,10 @@ bool is_gltf_path(const std::string& path);
 
 class Document {
  public:
-  /// Parses the file and its buffers (images are not loaded). Throws GltfError.
-  explicit Document(std::string path);
+  /// Parses the file and its buffers (images are not loaded). Throws GltfError, also
+  /// for a buffer file `access` refuses (a scene's imports may read only where the scene
+  /// may: scene/input_file.hpp).
+  explicit Document(std::string path, const ReadAccess& access = ReadAccess{});
   ~Document();
   Document(Document&&) noexcept;
 

@@ -220,7 +220,7 @@ void expand_import(Context& cx, int owner, const NameRef& file, const NameRef& a
   const std::size_t nodes_before = cx.scene.nodes.size(), shapes_before = cx.scene.shapes.size();
   const std::size_t motions_before = cx.scene.motions.size();
   try {
-    const gltf::Document doc(resolved);
+    const gltf::Document doc(resolved, cx.access);
     Importer importer(cx, doc, owner);
     importer.nodes();
     importer.animations(animation.name, animation.loc);

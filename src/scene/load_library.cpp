@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "scene/gltf_document.hpp"
 #include "scene/loader_context.hpp"
 
 namespace quatray::loading {
@@ -149,6 +150,17 @@ void check_mesh_file(Context& cx, ShapeDesc& s, const std::string& where) {
   if (!path) return;
   s.file = *path;
   cx.scene.input_files.push_back(s.file);
+  // A glTF file's buffers are more files the scene reads: opened once here, where the
+  // scene's read access is known (geometry/ opens it again to build the mesh).
+  if (gltf::is_gltf_path(s.file)) try {
+      const gltf::Document doc(s.file, cx.access);
+    } catch (const gltf::GltfError& e) {
+      const std::string message = e.what();  // "FILE: error: WHAT"
+      const std::size_t what = message.find(": error: ");
+      cx.diag.error(s.file_loc,
+                    "mesh file " + in_quotes(s.file) + " of " + where + ": " +
+                        (what == std::string::npos ? message : message.substr(what + 9)));
+    }
 }
 
 void read_shape(Context& cx, ShapeDesc& s) {

@@ -7,7 +7,19 @@ namespace quatray::loading {
 
 namespace {
 constexpr int kMaxImageSide = 32768;
+
+/// A scene, untrusted, writes its images only below the current folder, its own folder
+/// or a folder the user allowed; paths typed on the command line (-o) are the user's own.
+std::string writable(Context& cx, const std::string& path, SourceLoc loc, const std::string& what) {
+  const std::string refusal = cx.output_access.refusal(path);
+  if (refusal.empty()) return path;
+  cx.diag.error(loc, what + " " + in_quotes(path) +
+                         " may not be written: it is outside the current folder and the folders "
+                         "the scene may use (" +
+                         refusal.substr(refusal.find('(') + 1));
+  return "";
 }
+}  // namespace
 
 void read_output(Context& cx) {
   OutputSettings& o = cx.scene.output;
@@ -24,9 +36,9 @@ void read_output(Context& cx) {
     } else if (key == "max_depth") {
       if (auto v = cx.in.integer(what, 0, 64)) o.max_depth = *v;
     } else if (key == "file") {
-      if (auto v = cx.in.string(what)) o.file = *v;
+      if (auto v = cx.in.string(what)) o.file = writable(cx, *v, loc, what);
     } else if (key == "frames") {
-      if (auto v = cx.in.string(what)) o.frames = *v;
+      if (auto v = cx.in.string(what)) o.frames = writable(cx, *v, loc, what);
     } else if (key == "alpha") {
       if (auto v = cx.in.boolean(what)) o.alpha = *v;
     } else if (key == "time") {

@@ -213,10 +213,10 @@ Scene load_scene_text(std::string text, const std::string& path, const LoadOptio
   Scene scene = fresh_scene(path);
   const std::string folder = std::filesystem::path(path).parent_path().string();
   const std::string scene_folder = folder.empty() ? "." : folder;
-  Context cx{
-      events, in,           diag,
-      scene,  scene_folder, ReadAccess(scene_folder, allowed_folders(options.allowed_folders)),
-      {}};
+  std::vector<std::string> allowed = allowed_folders(options.allowed_folders);
+  const ReadAccess access(scene_folder, allowed);
+  allowed.push_back(".");
+  Context cx{events, in, diag, scene, scene_folder, access, ReadAccess(scene_folder, allowed), {}};
   read_top_level(cx);
   if (!events.failed()) {
     resolve_names(cx);

@@ -32,6 +32,7 @@ struct Context {
   Scene& scene;
   std::string scene_folder;            ///< mesh paths are relative to it
   ReadAccess access;                   ///< where the scene may read files
+  ReadAccess output_access;            ///< where its `output` may write: also the current folder
   std::vector<NodeDraft> node_drafts;  ///< parallel to scene.nodes
 };
 

@@ -444,7 +444,7 @@ TEST_CASE("A huge accessor count and a buffer uri naming a folder are located er
         b.write(dir.file(""), "dot", "\"nodes\": [{\"mesh\": 0}], \"meshes\": [" + mesh + "]");
     replace_in(path, "\"uri\": \"dot.bin\"", "\"uri\": \".\"");
     refused(dir, path, "dot.gltf: error: buffers[0]: its uri names ");
-    refused(dir, path, ", which is a directory");
+    refused(dir, path, ": it is a folder, not a regular file");
   }
 }
 
@@ -526,4 +526,30 @@ TEST_CASE("KHR_mesh_quantization: integer positions and normalized normals", "[g
                     Catch::Contains("plain.gltf: accessors[0] (meshes[0].primitives[0] "
                                     "POSITION) must hold floats, or bytes or shorts with "
                                     "KHR_mesh_quantization, got componentType 5122"));
+}
+
+TEST_CASE("A glTF file's buffers are read only where the scene may read", "[gltf][input][errors]") {
+  TempDir dir;
+  std::filesystem::create_directories(dir.file("scene"));
+  std::filesystem::create_directories(dir.file("elsewhere"));
+  GltfBuilder b;
+  const std::string mesh = cube_mesh(b);
+  const std::string path =
+      b.write(dir.file("scene"), "cube", "\"nodes\": [{\"mesh\": 0}], \"meshes\": [" + mesh + "]");
+  std::filesystem::rename(dir.file("scene/cube.bin"), dir.file("elsewhere/cube.bin"));
+  replace_in(path, "\"uri\": \"cube.bin\"", "\"uri\": \"../elsewhere/cube.bin\"");
+  const std::string imported =
+      dir.write("scene/import.yaml", "camera: {}\nnodes: [{import: cube.gltf}]\n");
+  const std::string shaped =
+      dir.write("scene/shape.yaml",
+                "camera: {}\nshapes: {c: {type: mesh, file: cube.gltf}}\nnodes: [{shape: c}]\n");
+  for (const std::string& scene : {imported, shaped}) {
+    const quatray::test::Run r = quatray::test::quatray_cli("explain " + scene, dir);
+    CHECK(r.status == 2);
+    CHECK(r.err.find("buffers[0]: its uri names ") != std::string::npos);
+    CHECK(r.err.find("it is outside the folders a scene may read") != std::string::npos);
+    CHECK(quatray::test::quatray_cli("explain " + scene + " --allow-path " + dir.file("elsewhere"),
+                                     dir)
+              .status == 0);
+  }
 }

@@ -121,3 +121,40 @@ TEST_CASE("An OBJ's mtllib is never read, and face indices past 2^31 are refused
   CHECK(wrapped.err.find("line 4: face index \"4294967299\" is out of range") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir.file("w.png")));
 }
+
+TEST_CASE("A scene's output paths stay below the current folder, its own or an allowed one",
+          "[input][errors]") {
+  TempDir dir;
+  std::filesystem::create_directories(dir.file("scene"));
+  std::filesystem::create_directories(dir.file("elsewhere"));
+  const std::string image = dir.file("elsewhere/evil.png");
+  const std::string scene =
+      dir.write("scene/s.yaml",
+                "camera: {}\nnodes: []\noutput: {width: 8, height: 8, samples: 1, "
+                "file: " +
+                    image + "}\n");
+  const Run refused = quatray_cli("render " + scene, dir);
+  CHECK(refused.status == 2);
+  CHECK(refused.err.rfind(scene + ":3:", 0) == 0);
+  CHECK(refused.err.find(": error: \"file\" in output \"" + image + "\" may not be written") !=
+        std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(image));
+  // Below the scene's own folder, with -o (the user's own word), or allowed: written.
+  const std::string own = dir.write("scene/own.yaml",
+                                    "camera: {}\nnodes: []\noutput: {width: 8, height: 8, "
+                                    "samples: 1, file: " +
+                                        dir.file("scene/out/own.png") + "}\n");
+  CHECK(quatray_cli("render " + own, dir).status == 0);
+  CHECK(std::filesystem::exists(dir.file("scene/out/own.png")));
+  CHECK(quatray_cli("render " + scene + " -o " + dir.file("elsewhere/typed.png"), dir).status == 2);
+  CHECK(quatray_cli("render " + scene + " --allow-path " + dir.file("elsewhere"), dir).status == 0);
+  CHECK(std::filesystem::exists(image));
+  const std::string frames =
+      dir.write("scene/f.yaml",
+                "camera: {}\nnodes: []\nanimation: {duration: 1, fps: 1}\noutput: {frames: "
+                "../../../../../../../tmp/quatray-escape/f_##.png}\n");
+  const Run animate = quatray_cli("animate " + frames, dir);
+  CHECK(animate.status == 2);
+  CHECK(animate.err.find("\"frames\" in output") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists("/tmp/quatray-escape"));
+}

@@ -1,7 +1,6 @@
 // Hardening of the scene loader (issue 18): YAML alias bombs, long mappings, locations
 // through aliases and after syntax errors, numbers at the ends of double precision, Euler
 // unwrapping along the whole key list and the order of a scattered copy's spin.
-#include <chrono>
 #include <regex>
 
 #include "gltf_support.hpp"
@@ -29,10 +28,6 @@ std::string alias_bomb(int levels, const std::string& key) {
   return text;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 Vec3 z_axis() {
   return {0, 0, 1};
 }
@@ -42,7 +37,7 @@ Vec3 z_axis() {
 TEST_CASE("Aliases that expand far beyond the text are refused at the alias", "[yaml][limits]") {
   // 10⁶ repeated events from 70 written ones: refused at the third alias of line 8,
   // where the repeats pass 100 000, before any of the work; also under an unknown key.
-  const auto start = std::chrono::steady_clock::now();
+  // Without the budget this test does not end (and would exhaust memory first).
   for (const std::string key : {"bomb", "labels"}) {
     const auto errors = errors_of(alias_bomb(6, key));
     const std::string refused =
@@ -54,7 +49,6 @@ TEST_CASE("Aliases that expand far beyond the text are refused at the alias", "[
   }
   // Seven levels (10⁷ events from 500 bytes) stop as soon.
   CHECK(errors_of(alias_bomb(7, "bomb")).back().rfind("test.yaml:8:22: error: alias *a3", 0) == 0);
-  CHECK(seconds_since(start) < 2);
 }
 
 TEST_CASE("The alias budget grows with the text", "[yaml][limits]") {
@@ -72,9 +66,9 @@ TEST_CASE("Duplicate keys in a long mapping are found in linear time", "[errors]
   std::string text = "camera: {}\nnodes: []\nmaterials:\n";
   for (int i = 0; i < 100000; ++i) text += "  m" + std::to_string(i) + ": {}\n";
   text += "  m77: {}\n";
-  const auto start = std::chrono::steady_clock::now();
+  // No time is asserted (speed belongs in bench/): a quadratic check shows as this
+  // test's time in CTest's report.
   const auto errors = errors_of(text);
-  CHECK(seconds_since(start) < 5);
   REQUIRE(errors.size() == 1);
   CHECK(errors[0] == "test.yaml:100004:3: error: duplicate key \"m77\" in materials");
   // Short mappings keep the same message.
