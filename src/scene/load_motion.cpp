@@ -88,12 +88,23 @@ void read_key(Context& cx, NodeMotion& motion, const std::string& where,
   if (scale) motion.scale_keys.push_back({*time, *scale});
 }
 
-void read_keys(Context& cx, NodeMotion& motion, const std::string& where) {
+/// Where each rotation key was written, and its name in messages.
+struct KeyPlace {
+  SourceLoc loc;
+  std::string name;
+};
+
+void read_keys(Context& cx, NodeMotion& motion, const std::string& where,
+               std::vector<KeyPlace>& rotation_keys) {
   const SourceLoc at = cx.in.loc();
   std::optional<double> previous_time;
   std::size_t count = 0;
   const bool ok = cx.in.sequence("keys in " + where, [&](std::size_t i) {
-    read_key(cx, motion, "keys[" + std::to_string(i) + "] in " + where, previous_time);
+    const SourceLoc key_loc = cx.in.loc();
+    const std::size_t rotations_before = motion.rotation_keys.size();
+    const std::string name = "keys[" + std::to_string(i) + "] in " + where;
+    read_key(cx, motion, name, previous_time);
+    if (motion.rotation_keys.size() > rotations_before) rotation_keys.push_back({key_loc, name});
     count = i + 1;
   });
   if (ok && count == 0) cx.diag.error(at, "keys in " + where + " is empty (give at least one key)");
@@ -108,6 +119,24 @@ Interpolation interpolation_from(const std::string& word) {
   return Interpolation::Slerp;
 }
 
+/// Without the shorter arc, a key whose rotation is the negation of the one before asks
+/// for a turn by 360° about no axis in particular: slerp divides by sin 180° (0) and
+/// nlerp passes through the zero quaternion. An error asking for a key between them.
+void check_antipodal_keys(Context& cx, const NodeMotion& motion,
+                          const std::vector<KeyPlace>& places) {
+  if (motion.shorter_arc || motion.interpolation == Interpolation::Step ||
+      motion.interpolation == Interpolation::Euler || motion.interpolation == Interpolation::Matrix)
+    return;
+  const auto& keys = motion.rotation_keys;
+  for (std::size_t i = 1; i < keys.size() && i < places.size(); ++i)
+    if (glm::dot(keys[i - 1].rotation, keys[i].rotation) < -1 + 1e-9)
+      cx.diag.error(places[i].loc, places[i].name +
+                                       " turns to the negation of the key before it (q and -q) "
+                                       "and shorter_arc is false: the way between them is "
+                                       "undefined (a whole turn about any axis); add a key "
+                                       "between them");
+}
+
 }  // namespace
 
 std::string cx_number(double value) {
@@ -118,13 +147,14 @@ std::string cx_number(double value) {
 
 std::optional<int> read_motion(Context& cx, const std::string& where) {
   NodeMotion motion;
+  std::vector<KeyPlace> rotation_keys;
   const std::size_t errors_before = cx.diag.size();
   const bool ok = cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
     const std::string what = in_quotes(key) + " in " + where;
     if (key == "spin") {
       motion.spin = read_spin(cx, "spin in " + where);
     } else if (key == "keys") {
-      read_keys(cx, motion, where);
+      read_keys(cx, motion, where, rotation_keys);
     } else if (key == "interpolation") {
       if (auto w = cx.in.keyword(what, {"slerp", "squad", "nlerp", "step", "euler", "matrix"}))
         motion.interpolation = interpolation_from(*w);
@@ -137,6 +167,7 @@ std::optional<int> read_motion(Context& cx, const std::string& where) {
       cx.in.unknown_key(key, loc, where, {"spin", "keys", "interpolation", "ease", "shorter_arc"});
     }
   });
+  if (ok) check_antipodal_keys(cx, motion, rotation_keys);
   if (!ok || cx.diag.size() != errors_before) return std::nullopt;
   cx.scene.motions.push_back(std::move(motion));
   return static_cast<int>(cx.scene.motions.size() - 1);

@@ -215,3 +215,28 @@ TEST_CASE("A scattered copy spins about its axis after its own orientation", "[m
   }
   CHECK(order_matters);  // else the test could not tell the orders apart
 }
+
+TEST_CASE("Keys from q to -q without the shorter arc ask for a key between them",
+          "[errors][animation]") {
+  const std::string keys =
+      "camera: {}\nnodes:\n  - name: a\n    animate:\n      INTERP\n      shorter_arc: false\n"
+      "      keys:\n        - {time: 0, rotate: {axis: [0, 0, 1], angle: 0}}\n"
+      "        - {time: 1, rotate: {axis: [0, 0, 1], angle: 360}}\n";
+  for (const std::string interpolation : {"slerp", "nlerp", "squad"}) {
+    std::string text = keys;
+    text.replace(text.find("INTERP"), 6, "interpolation: " + interpolation);
+    INFO(interpolation);
+    CHECK(first_error(text).rfind("test.yaml:9:11: error: keys[1] in animate of node \"a\" turns "
+                                  "to the negation of the key before it (q and -q)",
+                                  0) == 0);
+  }
+  // With the shorter arc (the default) the same keys are no turn at all; step, euler and
+  // matrix interpolation never divide by the half-turn's sine.
+  std::string shorter = keys;
+  shorter.replace(shorter.find("INTERP"), 6, "interpolation: slerp");
+  shorter.replace(shorter.find("shorter_arc: false"), 18, "shorter_arc: true");
+  CHECK(errors_of(shorter).empty());
+  std::string step = keys;
+  step.replace(step.find("INTERP"), 6, "interpolation: step");
+  CHECK(errors_of(step).empty());
+}
