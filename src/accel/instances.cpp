@@ -1,8 +1,8 @@
 #include "accel/instances.hpp"
 
 #include <chrono>
-
-#include "scene/diagnostics.hpp"
+#include <cmath>
+#include <cstdio>
 
 namespace quatray {
 
@@ -77,7 +77,7 @@ InstancedScene::InstancedScene(const Device& device, const Scene& scene,
   }
   const auto posing_start = std::chrono::steady_clock::now();
   for (unsigned id = 0; id < instances_.size(); ++id)
-    set_transform(id, world_from_local(instances_[id], posed, time));
+    set_transform(id, world_from_local(instances_[id], posed, time), time);
   posing_seconds_ = seconds_since(posing_start);
   commit_top_level();
   top_level_seconds_ = seconds_since(top_start);
@@ -119,14 +119,53 @@ Quat InstancedScene::world_rotation(const InstanceInfo& info, const std::vector<
          copy_rotation(scene_.instance_sets[scene_.nodes[info.node].instance_set], info.copy, time);
 }
 
-void InstancedScene::set_transform(unsigned id, const Mat4& world_from_local) {
+bool InstancedScene::traceable(const InstanceInfo& info, const Mat4& m, double time) const {
+  const Mat3 linear(m);
+  const Vec3 t(m[3]);
+  double frobenius2 = 0;
+  for (int c = 0; c < 3; ++c) frobenius2 += glm::dot(linear[c], linear[c]);
+  const double reach = std::max(std::sqrt(frobenius2), glm::length(t));
+  if (!std::isfinite(reach) || reach > kMaxTraceCoordinate) {
+    const Node& node = scene_.nodes[info.node];
+    char text[96];
+    std::snprintf(text, sizeof text,
+                  " at t = %g s reaches %g, beyond the %g single precision can trace", time, reach,
+                  kMaxTraceCoordinate);
+    throw scene_error_at(scene_, node.loc,
+                         "node \"" + node.name + "\"" +
+                             (info.copy < 0 ? "" : " (copy " + std::to_string(info.copy) + ")") +
+                             (std::isfinite(reach) ? text : " has a transform that is not finite"));
+  }
+  // |det| / |L|² is at most the smallest singular value: a lower bound on the scale.
+  return std::abs(glm::determinant(linear)) >= kMinTraceScale * frobenius2;
+}
+
+void InstancedScene::set_hidden(unsigned id, bool hidden) {
   InstanceInfo& info = instances_[id];
-  info.world_from_local = glm::mat4x3(glm::mat4(world_from_local));
+  if (info.hidden == hidden) return;
+  info.hidden = hidden;
+  RTCGeometry g = rtcGetGeometry(top_, id);
+  if (hidden)
+    rtcDisableGeometry(g);
+  else
+    rtcEnableGeometry(g);
+}
+
+void InstancedScene::set_transform(unsigned id, const Mat4& world_from_local, double time) {
+  InstanceInfo& info = instances_[id];
   RTCGeometry g = rtcGetGeometry(top_, id);
   if (info.stepped) {
     rtcSetGeometryTimeStepCount(g, 1);
     info.stepped = false;
   }
+  // A zero-size instance is not drawn at this moment; its old transform stays.
+  const bool drawn = traceable(info, world_from_local, time);
+  set_hidden(id, !drawn);
+  if (!drawn) {
+    rtcCommitGeometry(g);  // the time step count may have changed
+    return;
+  }
+  info.world_from_local = glm::mat4x3(glm::mat4(world_from_local));
   // Embree reads a 3x4 column-major affine matrix: glm::mat4x3's layout exactly.
   rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, &info.world_from_local[0][0]);
   // A changed instance must be committed again, or Embree keeps the old transform.
@@ -134,7 +173,8 @@ void InstancedScene::set_transform(unsigned id, const Mat4& world_from_local) {
 }
 
 void InstancedScene::update(const std::vector<PosedNode>& posed, double time) {
-  for (unsigned id : moving_) set_transform(id, world_from_local(instances_[id], posed, time));
+  for (unsigned id : moving_)
+    set_transform(id, world_from_local(instances_[id], posed, time), time);
   time_steps_ = 1;
   commit_top_level();
 }

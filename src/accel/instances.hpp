@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "accel/prototypes.hpp"
+#include "scene/diagnostics.hpp"
 #include "scene/pose.hpp"
 
 namespace quatray {
@@ -22,6 +23,15 @@ struct InstanceFrame {
 /// The frame of an affine world_from_local (one 3x3 inverse).
 InstanceFrame frame_of(const glm::mat4x3& world_from_local);
 
+/// World coordinates (positions, scales, a camera's reach) beyond this are scene
+/// errors: Embree (whose Debian build asserts) takes no ray or bound beyond 1.8e18,
+/// and an instance's ray in its own frame is the world ray divided by its scale.
+constexpr double kMaxTraceCoordinate = 1e8;
+/// An instance whose transform shrinks some direction below this is not drawn: so
+/// that its own-frame rays stay below Embree's 1.8e18 for any world ray within
+/// kMaxTraceCoordinate (and a zero scale, singular, never reaches Embree).
+constexpr double kMinTraceScale = 1e-8;
+
 /// What shading needs to know of one instance (indexed by Embree's instID). Kept
 /// small: a million instances cost some 70 MB here.
 struct InstanceInfo {
@@ -31,6 +41,7 @@ struct InstanceInfo {
   int material = 0;
   glm::mat4x3 world_from_local{1.0f};  ///< at the frame's time (or the shutter's opening)
   bool stepped = false;                ///< has motion time steps: use frame_at(time)
+  bool hidden = false;                 ///< disabled: zero-size (singular) at this moment
 };
 
 class InstancedScene {
@@ -81,7 +92,11 @@ class InstancedScene {
   Quat world_rotation(const InstanceInfo& info, const std::vector<PosedNode>& posed,
                       double time) const;
   void add_instance(int node, int copy, int prototype, int material, bool moves);
-  void set_transform(unsigned inst_id, const Mat4& world_from_local);
+  void set_transform(unsigned inst_id, const Mat4& world_from_local, double time);
+  /// Whether a transform can be drawn: false when it is (nearly) singular; throws
+  /// SceneError when it is not finite or reaches beyond kMaxTraceCoordinate.
+  bool traceable(const InstanceInfo& info, const Mat4& world_from_local, double time) const;
+  void set_hidden(unsigned inst_id, bool hidden);
   void set_motion_steps(unsigned inst_id, const std::vector<std::vector<PosedNode>>& poses,
                         const std::vector<double>& times);
   void commit_top_level();

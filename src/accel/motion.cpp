@@ -84,8 +84,18 @@ void InstancedScene::update_shutter(const std::function<std::vector<PosedNode>(d
 void InstancedScene::set_motion_steps(unsigned id, const std::vector<std::vector<PosedNode>>& poses,
                                       const std::vector<double>& times) {
   InstanceInfo& info = instances_[id];
-  const Mat4 first = world_from_local(info, poses.front(), times.front());
-  const Mat4 last = world_from_local(info, poses.back(), times.back());
+  // Embree interpolates between the steps and inverts the result at the ray's time:
+  // an instance that is zero-size at some step is not drawn during this shutter.
+  std::vector<Mat4> steps;
+  bool drawn = true;
+  for (unsigned k = 0; k < times.size(); ++k) {
+    steps.push_back(world_from_local(info, poses[k], times[k]));
+    drawn = traceable(info, steps.back(), times[k]) && drawn;
+  }
+  set_hidden(id, !drawn);
+  if (!drawn) return;
+  const Mat4& first = steps.front();
+  const Mat4& last = steps.back();
   info.world_from_local = glm::mat4x3(glm::mat4(first));
   // The pivot: of the instance's origin and its node's and ancestors' origins (at the
   // opening), the one the instance's own motion displaces least.
@@ -101,8 +111,7 @@ void InstancedScene::set_motion_steps(unsigned id, const std::vector<std::vector
   rtcSetGeometryTimeStepCount(g, static_cast<unsigned>(times.size()));
   Quat previous(1, 0, 0, 0);
   for (unsigned k = 0; k < times.size(); ++k) {
-    const RTCQuaternionDecomposition qd =
-        decomposition(world_from_local(info, poses[k], times[k]), pivot, previous, k == 0);
+    const RTCQuaternionDecomposition qd = decomposition(steps[k], pivot, previous, k == 0);
     rtcSetGeometryTransformQuaternion(g, k, &qd);
   }
   rtcCommitGeometry(g);

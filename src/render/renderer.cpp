@@ -123,9 +123,26 @@ std::string image_memory_problem(int width, int height, std::size_t available) {
   return text;
 }
 
+void check_camera_range(const Scene& scene, int width, int height) {
+  // Every camera ray starts within this of the origin (an orthographic camera's rays
+  // start across its whole image plane), so it must stay within what Embree traces.
+  const Camera& c = scene.camera;
+  const double aspect = static_cast<double>(width) / height;
+  double reach = std::max(glm::length(c.position), glm::length(c.look_at));
+  if (c.projection == Projection::Orthographic)
+    reach = std::max(reach, glm::length(c.position) + c.height * std::max(1.0, aspect));
+  if (reach <= kMaxTraceCoordinate) return;  // (false for NaN)
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "the camera reaches %g from the origin, beyond the %g single precision can trace",
+                reach, kMaxTraceCoordinate);
+  throw scene_error_at(scene, c.loc, text);
+}
+
 Image render(const Scene& scene, const InstancedScene& instances, const RenderSettings& s,
              RenderStats& stats, const ProgressCallback& progress) {
   const auto start = std::chrono::steady_clock::now();
+  check_camera_range(scene, s.width, s.height);
   const CameraModel camera(scene.camera, s.width, s.height);
   const Tracer tracer(scene, instances, glm::normalize(scene.camera.up), s.max_depth);
   Image image{s.width, s.height,

@@ -67,6 +67,10 @@ std::size_t image_bytes(int width, int height);
 /// (it would need more than 3/4 of them), or "" if it can.
 std::string image_memory_problem(int width, int height, std::size_t available);
 
+/// Throws SceneError (at the camera) when its rays would start beyond what single
+/// precision can trace (kMaxTraceCoordinate): a far position, a huge orthographic height.
+void check_camera_range(const Scene& scene, int width, int height);
+
 Image render(const Scene& scene, const InstancedScene& instances, const RenderSettings& settings,
              RenderStats& stats, const ProgressCallback& progress = {});
 

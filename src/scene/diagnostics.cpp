@@ -96,4 +96,11 @@ std::string closest_match(const std::string& word, const std::vector<std::string
   return best;
 }
 
+SceneError scene_error_at(const Scene& scene, SourceLoc loc, const std::string& message) {
+  if (scene.quick_look || loc.line == 0)
+    return SceneError{{scene.source_path + ": error: " + message}};
+  return SceneError{{scene.source_path + ":" + std::to_string(loc.line) + ":" +
+                     std::to_string(loc.column) + ": error: " + message}};
+}
+
 }  // namespace quatray

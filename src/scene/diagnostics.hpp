@@ -54,6 +54,10 @@ struct SceneError {
   std::vector<std::string> messages;
 };
 
+/// One error found after loading (posing, rendering): "FILE:LINE:COL: error: message"
+/// at `loc` in the scene file ("FILE: error: ..." for a quick look at a model).
+SceneError scene_error_at(const Scene& scene, SourceLoc loc, const std::string& message);
+
 /// The candidate closest to word by edit distance, or "" when none is close enough
 /// to be a likely typo.
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
