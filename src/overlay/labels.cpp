@@ -8,6 +8,9 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
+#include <stdexcept>
+#include <utility>
 
 #include "render/camera.hpp"
 #include "render/srgb.hpp"
@@ -20,6 +23,12 @@ namespace quatray {
 namespace {
 
 constexpr const char* kDefaultFont = "DejaVu Sans";
+/// Pango measures in ints of 1/1024 pixel: far beyond any image, but a text size past
+/// this would overflow them.
+constexpr double kMaxLabelPixels = 100000;
+/// The coverage mask is drawn in tiles no larger than this: Cairo refuses surfaces
+/// wider or taller than 32767 pixels, and a tile this size is 16 MiB.
+constexpr int kMaskTile = 4096;
 
 template <typename T, void (*Free)(T*)>
 struct Deleter {
@@ -33,6 +42,25 @@ void unref(PangoLayout* p) {
   g_object_unref(p);
 }
 using Layout = std::unique_ptr<PangoLayout, Deleter<PangoLayout, unref>>;
+
+/// What Cairo says went wrong, or nothing (a failed surface or context does nothing and
+/// returns no data, so every one is checked before it is used).
+std::optional<std::string> cairo_problem(cairo_surface_t* surface, cairo_t* cr) {
+  cairo_status_t status = cairo_surface_status(surface);
+  if (status == CAIRO_STATUS_SUCCESS && cr) status = cairo_status(cr);
+  if (status == CAIRO_STATUS_SUCCESS) return std::nullopt;
+  return std::string(cairo_status_to_string(status));
+}
+
+/// An A8 surface and a context on it; throws std::runtime_error when Cairo cannot make them.
+std::pair<Surface, Cairo> make_canvas(int width, int height) {
+  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_A8, width, height));
+  Cairo cr(cairo_create(surface.get()));
+  if (auto problem = cairo_problem(surface.get(), cr.get()))
+    throw std::runtime_error("Cairo cannot make a " + std::to_string(width) + "x" +
+                             std::to_string(height) + " surface: " + *problem);
+  return {std::move(surface), std::move(cr)};
+}
 
 std::string lowercase(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -88,8 +116,7 @@ Layout make_layout(cairo_t* cr, const Label& label) {
 
 /// The logical size of the label's text, in pixels.
 glm::dvec2 text_size(const Label& label) {
-  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1));
-  Cairo cr(cairo_create(surface.get()));
+  const auto [surface, cr] = make_canvas(1, 1);
   const Layout layout = make_layout(cr.get(), label);
   PangoRectangle logical;
   pango_layout_get_extents(layout.get(), nullptr, &logical);
@@ -101,8 +128,7 @@ glm::dvec2 text_size(const Label& label) {
 /// rendering that then depends on which fonts a machine happens to have. One entry
 /// per faked face, e.g. "DejaVu Sans Oblique".
 std::vector<std::string> faked_faces(const Label& label) {
-  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1));
-  Cairo cr(cairo_create(surface.get()));
+  const auto [surface, cr] = make_canvas(1, 1);
   const Layout layout = make_layout(cr.get(), label);
   std::vector<std::string> faked;
   PangoLayoutIter* iter = pango_layout_get_iter(layout.get());
@@ -140,11 +166,13 @@ void blend(glm::vec4& pixel, const glm::vec3& text_srgb, float c) {
   pixel.a = alpha;
 }
 
+/// Draws the label's text into the part of `image` it covers, tile by tile (so that no
+/// text, however large, needs a mask wider than Cairo allows). Throws
+/// std::runtime_error with Cairo's words when Cairo fails.
 void draw_label(const Label& label, const LabelBox& box, Image& image) {
   // One layout: measured on a 1x1 surface first (the mask's size depends on it), then
-  // moved to the mask's context.
-  Surface probe(cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1));
-  Cairo probe_cr(cairo_create(probe.get()));
+  // moved to each tile's context.
+  const auto [probe, probe_cr] = make_canvas(1, 1);
   const Layout layout = make_layout(probe_cr.get(), label);
   PangoRectangle ink, logical;
   pango_layout_get_extents(layout.get(), &ink, &logical);
@@ -153,32 +181,44 @@ void draw_label(const Label& label, const LabelBox& box, Image& image) {
   const double origin_y = box.y - logical.y / double(PANGO_SCALE);
   // The coverage mask spans the logical and the ink box (italics overhang), with a
   // pixel to spare, at whole pixels; the fractions of a pixel move the text within it.
+  // Only its part inside the image is drawn.
   const double left = std::min(box.x, origin_x + ink.x / double(PANGO_SCALE));
   const double top = std::min(box.y, origin_y + ink.y / double(PANGO_SCALE));
   const double right =
       std::max(box.x + box.width, origin_x + (ink.x + ink.width) / double(PANGO_SCALE));
   const double bottom =
       std::max(box.y + box.height, origin_y + (ink.y + ink.height) / double(PANGO_SCALE));
-  const int x0 = static_cast<int>(std::floor(left)) - 1;
-  const int y0 = static_cast<int>(std::floor(top)) - 1;
-  const int w = static_cast<int>(std::ceil(right)) + 1 - x0;
-  const int h = static_cast<int>(std::ceil(bottom)) + 1 - y0;
-  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_A8, w, h));
-  Cairo cr(cairo_create(surface.get()));
-  pango_cairo_update_layout(cr.get(), layout.get());
-  cairo_move_to(cr.get(), origin_x - x0, origin_y - y0);
-  cairo_set_source_rgba(cr.get(), 1, 1, 1, 1);
-  pango_cairo_show_layout(cr.get(), layout.get());
-  cairo_surface_flush(surface.get());
-  const unsigned char* mask = cairo_image_surface_get_data(surface.get());
-  const int stride = cairo_image_surface_get_stride(surface.get());
+  const int x0 = static_cast<int>(std::clamp(std::floor(left) - 1, 0.0, double(image.width)));
+  const int y0 = static_cast<int>(std::clamp(std::floor(top) - 1, 0.0, double(image.height)));
+  const int x1 = static_cast<int>(std::clamp(std::ceil(right) + 1, 0.0, double(image.width)));
+  const int y1 = static_cast<int>(std::clamp(std::ceil(bottom) + 1, 0.0, double(image.height)));
   const glm::vec3 color(srgb_from_linear(static_cast<float>(label.color.r)),
                         srgb_from_linear(static_cast<float>(label.color.g)),
                         srgb_from_linear(static_cast<float>(label.color.b)));
-  for (int j = std::max(0, -y0); j < h && y0 + j < image.height; ++j)
-    for (int i = std::max(0, -x0); i < w && x0 + i < image.width; ++i)
-      if (const unsigned char c = mask[j * stride + i])
-        blend(image.at(x0 + i, y0 + j), color, c / 255.0f);
+  for (int ty = y0; ty < y1; ty += kMaskTile)
+    for (int tx = x0; tx < x1; tx += kMaskTile) {
+      const int w = std::min(kMaskTile, x1 - tx), h = std::min(kMaskTile, y1 - ty);
+      const auto [surface, cr] = make_canvas(w, h);
+      pango_cairo_update_layout(cr.get(), layout.get());
+      cairo_move_to(cr.get(), origin_x - tx, origin_y - ty);
+      cairo_set_source_rgba(cr.get(), 1, 1, 1, 1);
+      pango_cairo_show_layout(cr.get(), layout.get());
+      cairo_surface_flush(surface.get());
+      if (auto problem = cairo_problem(surface.get(), cr.get()))
+        throw std::runtime_error("Cairo cannot draw the text: " + *problem);
+      const unsigned char* mask = cairo_image_surface_get_data(surface.get());
+      const int stride = cairo_image_surface_get_stride(surface.get());
+      for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+          if (const unsigned char c = mask[j * stride + i])
+            blend(image.at(tx + i, ty + j), color, c / 255.0f);
+    }
+}
+
+/// A problem with labels[index] as a scene error at the label.
+SceneError label_error(const Scene& scene, std::size_t index, const std::string& problem) {
+  return scene_error_at(scene, scene.labels[index].loc,
+                        "labels[" + std::to_string(index) + "] cannot be drawn: " + problem);
 }
 
 }  // namespace
@@ -237,9 +277,16 @@ std::vector<LabelBox> place_labels(const Scene& scene, double time, int width, i
   // Positions and sizes are pixels of the image the scene's `output` describes; an
   // image made at another size (--width, check) gets them scaled to match.
   const glm::dvec2 scale(double(width) / scene.output.width, double(height) / scene.output.height);
-  for (const Label& label : scene.labels) {
+  for (std::size_t i = 0; i < scene.labels.size(); ++i) {
+    const Label& label = scene.labels[i];
     Label scaled = label;
     scaled.size = label.size * scale.y;
+    if (!(scaled.size <= kMaxLabelPixels)) {
+      char text[96];
+      std::snprintf(text, sizeof text, "its size is %g pixels, more than %g", scaled.size,
+                    kMaxLabelPixels);
+      throw label_error(scene, i, text);
+    }
     LabelBox box;
     glm::dvec2 point = label.at * scale;
     box.visible = true;
@@ -249,7 +296,12 @@ std::vector<LabelBox> place_labels(const Scene& scene, double time, int width, i
       box.visible = projected.has_value();
       if (projected) point = *projected;
     }
-    const glm::dvec2 size = text_size(scaled);
+    glm::dvec2 size;
+    try {
+      size = text_size(scaled);
+    } catch (const std::runtime_error& e) {
+      throw label_error(scene, i, e.what());
+    }
     point += label.offset * scale;
     if (label.align == LabelAlign::Center) point.x -= size.x / 2;
     if (label.align == LabelAlign::Right) point.x -= size.x;
@@ -292,7 +344,11 @@ std::vector<std::string> draw_labels(const Scene& scene, double time, Image& ima
     if (!boxes[i].visible) continue;
     Label scaled = scene.labels[i];
     scaled.size = boxes[i].size;
-    draw_label(scaled, boxes[i], image);
+    try {
+      draw_label(scaled, boxes[i], image);
+    } catch (const std::runtime_error& e) {
+      throw label_error(scene, i, e.what());
+    }
   }
   return warnings_for(scene, boxes, image.width, image.height);
 }
