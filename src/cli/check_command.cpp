@@ -132,11 +132,11 @@ class Checker {
     const std::string fresh = (fs::path(out_) / (m.base + ".new.png")).string();
     const std::string golden = (fs::path(o_.golden) / (m.base + ".png")).string();
     RenderStats stats;
-    write_image(render_moment(scene, settings, m.time, fps_for(scene, o_), o_, stats), fresh,
-                settings.alpha);
+    const Image image = render_moment(scene, settings, m.time, fps_for(scene, o_), o_, stats);
+    write_image(image, fresh, settings.alpha);
     std::error_code ec;
     const bool have_golden = fs::is_regular_file(golden, ec);
-    if (o_.update) return update(m, fresh, golden, have_golden, t);
+    if (o_.update) return update(m, image, settings.alpha, fresh, golden, have_golden, t);
     if (!have_golden) {
       fail({m, Verdict::Differ,
             "no golden image " + golden + " (quatray check --update creates it)", "",
@@ -161,8 +161,8 @@ class Checker {
     fail(outcome);
   }
 
-  void update(const Moment& m, const std::string& fresh, const std::string& golden,
-              bool have_golden, const CompareThresholds& t) {
+  void update(const Moment& m, const Image& image, bool alpha, const std::string& fresh,
+              const std::string& golden, bool have_golden, const CompareThresholds& t) {
     std::error_code ec;
     if (have_golden) {
       const Comparison c = compare_image_files(golden, fresh, t);
@@ -173,10 +173,17 @@ class Checker {
         return;
       }
     }
-    fs::create_directories(fs::path(golden).parent_path(), ec);
-    fs::rename(fresh, golden, ec);
-    if (ec)
-      fs::copy_file(fresh, golden, fs::copy_options::overwrite_existing, ec), fs::remove(fresh);
+    // Written like a frame (temporary name in the golden folder, every write checked,
+    // fsync, rename), not moved from the output folder: a rename across file systems
+    // falls back to a copy that a full disk leaves truncated in the golden's place.
+    try {
+      write_image(image, golden, alpha);
+    } catch (const ImageWriteError& e) {
+      std::printf("FAIL  %s: %s; the old golden, if any, is kept\n", m.label.c_str(), e.what());
+      ++failed_;
+      return;
+    }
+    fs::remove(fresh, ec);
     std::printf("%s %s: %s\n", have_golden ? "UPDATED" : "CREATED", m.label.c_str(),
                 golden.c_str());
     ++passed_;
