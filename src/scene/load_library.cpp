@@ -1,8 +1,10 @@
 // Reading the named libraries a scene draws on: materials and shape prototypes.
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include "scene/loader_context.hpp"
+#include "scene/machine.hpp"
 
 namespace quatray::loading {
 
@@ -133,6 +135,7 @@ void read_shape_key(Context& cx, ShapeDesc& s, const std::string& key, const std
   } else if (key == "size") {
     read_size(cx, s, what);
   } else if (key == "segments") {
+    s.segments_loc = cx.in.loc();
     read_segments(cx, s, what);
   } else if (key == "file") {
     s.file_loc = cx.in.loc();
@@ -199,9 +202,50 @@ void read_shape(Context& cx, ShapeDesc& s) {
     }
   }
   if (s.type == ShapeType::Mesh) check_mesh_file(cx, s, where);
+  if (const std::string problem = tessellation_memory_problem(tessellation_bytes(s));
+      !problem.empty())
+    cx.diag.error(s.segments_loc, in_quotes("segments") + " in " + where + problem);
 }
 
 }  // namespace
+
+double tessellation_bytes(const ShapeDesc& s) {
+  // Triangles the tessellation makes (geometry/tessellate.cpp), over-counted a little.
+  const double around = s.segments[0] > 0 ? s.segments[0] : 128;
+  const double across = s.segments[1] > 0 ? s.segments[1] : 64;
+  double triangles = 0;
+  switch (s.type) {
+    case ShapeType::Torus:
+      triangles = 2 * around * across;
+      break;
+    case ShapeType::Cylinder:
+    case ShapeType::Cone:
+    case ShapeType::Arrow:
+      triangles = 4 * around;
+      break;
+    case ShapeType::Axes:
+      triangles = 12 * around;
+      break;
+    default:
+      break;
+  }
+  // Measured: a torus of 4096 x 4096 segments (33.5 M triangles) peaks at 5.4 GB, with
+  // its vertices, normals and Embree's BVH.
+  constexpr double kBytesPerTriangle = 160;
+  return triangles * kBytesPerTriangle;
+}
+
+std::string tessellation_memory_problem(double bytes) {
+  // The budget images and scatter use: three quarters of the machine's memory.
+  const double spare = 0.75 * static_cast<double>(physical_memory());
+  if (bytes <= spare) return "";
+  char text[160];
+  std::snprintf(text, sizeof text,
+                " makes a mesh of about %.1f GiB, more than this machine can spare (%.1f GiB): "
+                "use fewer segments",
+                bytes / 1073741824.0, spare / 1073741824.0);
+  return text;
+}
 
 void add_builtin_shapes(Scene& scene) {
   for (const auto& t : kShapeTypes) {

@@ -130,6 +130,26 @@ void resolve_names(Context& cx) {
   }
 }
 
+/// The shapes nodes use are each tessellated once: together they must fit too.
+void check_tessellation_memory(Context& cx) {
+  std::vector<bool> used(cx.scene.shapes.size(), false);
+  for (const Node& node : cx.scene.nodes)
+    if (node.shape >= 0) used[node.shape] = true;
+  double total = 0, largest = 0;
+  const ShapeDesc* biggest = nullptr;
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    if (!used[i]) continue;
+    const double bytes = loading::tessellation_bytes(cx.scene.shapes[i]);
+    total += bytes;
+    if (bytes > largest) largest = bytes, biggest = &cx.scene.shapes[i];
+  }
+  if (!biggest || loading::tessellation_memory_problem(largest).size()) return;  // reported
+  if (const std::string problem = loading::tessellation_memory_problem(total); !problem.empty())
+    cx.diag.error(
+        biggest->segments_loc.line ? biggest->segments_loc : biggest->loc,
+        "the shapes the nodes use, the largest " + in_quotes(biggest->name) + "," + problem);
+}
+
 void resolve_anchors(Context& cx) {
   std::unordered_map<std::string, int> by_name;
   for (std::size_t i = 0; i < cx.scene.nodes.size(); ++i)
@@ -175,6 +195,7 @@ Scene load_scene_text(std::string text, const std::string& path) {
   read_top_level(cx);
   if (!events.failed()) {
     resolve_names(cx);
+    check_tessellation_memory(cx);
     resolve_anchors(cx);
   }
   if (!diag.empty()) throw SceneError{diag.formatted()};

@@ -47,6 +47,10 @@ void read_labels(Context& cx);
 void read_materials(Context& cx);
 void read_shapes(Context& cx);
 void add_builtin_shapes(Scene& scene);
+/// About how many bytes a built-in shape's tessellation takes, with Embree's BVH.
+double tessellation_bytes(const ShapeDesc& shape);
+/// Empty, or why meshes of `bytes` in all could not fit in this machine's memory.
+std::string tessellation_memory_problem(double bytes);
 void read_nodes(Context& cx);
 /// A rotation value: one form, or a list applied first to last. `where` names the
 /// owner in messages. When the value is a single XYZ Euler form, its angles (radians)

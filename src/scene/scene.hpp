@@ -96,7 +96,8 @@ struct ShapeDesc {
   std::string file;                   ///< mesh: path resolved against the scene file's folder
   int gltf_mesh = -1;  ///< a glTF file's meshes[gltf_mesh] (-1: all its meshes, in rest pose)
   SourceLoc loc;
-  SourceLoc file_loc;  ///< where the mesh file was named
+  SourceLoc file_loc;      ///< where the mesh file was named
+  SourceLoc segments_loc;  ///< where segments was given
 };
 
 /// Constant angular velocity about an axis of the parent frame, applied after the
