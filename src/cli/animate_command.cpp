@@ -60,8 +60,10 @@ int animate(const Options& o) {
   const AnimationPlan plan = plan_animation(scene, o);
   check_gif_and_shard(plan);
   const RenderSettings base = settings_for(scene, o);
-  if (plan.pattern)
-    for (int f : plan.frames) check_not_an_input(scene, plan.pattern->path(f));
+  if (plan.pattern)  // per input file, not per frame: a run may have a billion frames
+    for (const std::string& input : scene.input_files)
+      if (auto f = frame_named(*plan.pattern, input); f && plan.frames.contains(*f))
+        check_not_an_input(scene, plan.pattern->path(*f));
   if (!plan.gif.empty()) check_not_an_input(scene, plan.gif);
   if (plan.pattern && !plan.frames.empty()) check_writable(plan.pattern->path(plan.frames.front()));
   if (!plan.gif.empty()) check_writable(plan.gif);

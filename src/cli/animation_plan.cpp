@@ -1,8 +1,11 @@
 #include "cli/animation_plan.hpp"
 
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include "cli/render_setup.hpp"
+#include "scene/diagnostics.hpp"
 
 namespace quatray {
 
@@ -19,7 +22,18 @@ bool has_placeholder(const std::string& pattern) {
 
 FrameRange whole_range(const Scene& scene, const Options& o, AnimationPlan& plan) {
   const double duration = o.duration.value_or(scene.animation.duration);
-  if (duration > 0) plan.count = frame_count(duration, plan.fps);
+  if (duration > 0) {
+    const std::optional<int> count = frame_count(duration, plan.fps);
+    if (!count) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "%g s at %g fps is more frames than quatray counts (at most %d): give a "
+                    "shorter --duration or a lower --fps",
+                    duration, plan.fps, std::numeric_limits<int>::max());
+      throw UsageError{text};
+    }
+    plan.count = *count;
+  }
   if (!o.frames.empty()) {
     auto range = parse_frame_range(o.frames);
     if (!range)
@@ -34,6 +48,15 @@ FrameRange whole_range(const Scene& scene, const Options& o, AnimationPlan& plan
 }
 
 }  // namespace
+
+std::optional<int> frame_named(const FramePattern& pattern, const std::string& path) {
+  namespace fs = std::filesystem;
+  if (auto f = pattern.frame_of(path)) return f;
+  std::error_code ec;
+  const std::string canonical = fs::weakly_canonical(fs::absolute(path), ec).string();
+  if (ec) return std::nullopt;
+  return pattern.canonical().frame_of(canonical);
+}
 
 AnimationPlan plan_animation(const Scene& scene, const Options& o) {
   AnimationPlan plan;
@@ -55,7 +78,14 @@ AnimationPlan plan_animation(const Scene& scene, const Options& o) {
   }
   std::string error;
   plan.pattern = FramePattern::parse(plan.pattern_text, &error);
-  if (!plan.pattern) throw UsageError{error};
+  if (!plan.pattern) {
+    if (!o.output.empty()) throw UsageError{"-o: " + error};
+    throw scene_error_at(scene, scene.output.frames_loc, "\"frames\" in output: " + error);
+  }
+  // Written last, the GIF would replace a frame (or be replaced by one).
+  if (!plan.gif.empty() && frame_named(*plan.pattern, plan.gif))
+    throw UsageError{"--gif " + plan.gif + " is one of the frame files (" + plan.pattern_text +
+                     "); refusing to overwrite it"};
   return plan;
 }
 

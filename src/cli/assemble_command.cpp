@@ -56,6 +56,9 @@ Products products_for(const Scene& scene, const AnimationPlan& plan, const Optio
   for (const std::string& file : {p.gif, p.mp4})
     if (!file.empty()) {
       check_not_an_input(scene, file);
+      if (frame_named(*plan.pattern, file))
+        throw UsageError{file + " is one of the frame files (" + plan.pattern_text +
+                         "); refusing to overwrite it"};
       check_folder_writable(file);
     }
   return p;

@@ -66,8 +66,9 @@ std::vector<Moment> moments_of(const Scene& scene, const Options& o) {
   std::vector<int> frames = !o.frames.empty() ? parse_frame_list(o.frames) : scene.check.frames;
   const double fps = fps_for(scene, o);
   if (frames.empty() && scene.animation.duration > 0) {
-    const int count = frame_count(scene.animation.duration, fps);
-    frames = {0, count / 2, count - 1};
+    const std::optional<int> count = frame_count(scene.animation.duration, fps);
+    if (!count) throw UsageError{"--fps " + std::to_string(fps) + " makes too many frames"};
+    frames = {0, *count / 2, *count - 1};
     frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
   }
   if (frames.empty()) return {{scene.name, scene.name, scene.output.time}};

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <limits>
 #include <regex>
 
 namespace quatray {
@@ -22,7 +24,8 @@ std::size_t placeholder_length(const std::string& p, std::size_t i, int* width) 
     while (j < p.size() && std::isdigit(static_cast<unsigned char>(p[j]))) ++j;
     if (j < p.size() && p[j] == 'd') {
       const std::string digits = p.substr(i + 1, j - i - 1);
-      *width = digits.empty() ? 1 : std::max(1, std::stoi(digits));
+      // Too many digits for an int is simply too wide (parse refuses it), not a stoi error.
+      *width = digits.empty() ? 1 : digits.size() > 4 ? 10000 : std::max(1, std::stoi(digits));
       return j - i + 1;
     }
   }
@@ -46,6 +49,12 @@ std::optional<FramePattern> FramePattern::parse(const std::string& pattern, std:
       literal += pattern[i++];
       continue;
     }
+    if (width > kMaxWidth) {
+      *error = "frame pattern \"" + pattern + "\" pads the frame number to " +
+               (width > 9999 ? "more than 9999" : std::to_string(width)) + " digits; at most " +
+               std::to_string(kMaxWidth) + " are allowed";
+      return std::nullopt;
+    }
     if (++found == 1) {
       fp.prefix_ = literal;
       fp.width_ = width;
@@ -63,9 +72,38 @@ std::optional<FramePattern> FramePattern::parse(const std::string& pattern, std:
 }
 
 std::string FramePattern::path(int frame) const {
-  char digits[32];
+  char digits[kMaxWidth + 16];
   std::snprintf(digits, sizeof digits, "%0*d", width_, frame);
   return prefix_ + digits + suffix_;
+}
+
+std::optional<int> FramePattern::frame_of(const std::string& path) const {
+  if (path.size() <= prefix_.size() + suffix_.size() || path.compare(0, prefix_.size(), prefix_) ||
+      path.compare(path.size() - suffix_.size(), suffix_.size(), suffix_))
+    return std::nullopt;
+  const std::string digits =
+      path.substr(prefix_.size(), path.size() - prefix_.size() - suffix_.size());
+  if (digits.size() > 10 || !std::all_of(digits.begin(), digits.end(), [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c));
+      }))
+    return std::nullopt;
+  const long long frame = std::stoll(digits);
+  if (frame > std::numeric_limits<int>::max() || this->path(int(frame)) != path)
+    return std::nullopt;
+  return static_cast<int>(frame);
+}
+
+FramePattern FramePattern::canonical() const {
+  namespace fs = std::filesystem;
+  if (suffix_.find('/') != std::string::npos) return *this;
+  const std::size_t slash = prefix_.rfind('/');
+  const std::string folder = slash == std::string::npos ? "." : prefix_.substr(0, slash + 1);
+  std::error_code ec;
+  FramePattern p = *this;
+  p.prefix_ = (fs::weakly_canonical(fs::absolute(folder), ec) /
+               prefix_.substr(slash == std::string::npos ? 0 : slash + 1))
+                  .string();
+  return ec ? *this : p;
 }
 
 std::optional<FrameRange> parse_frame_range(const std::string& text) {
@@ -86,15 +124,19 @@ std::optional<Shard> parse_shard(const std::string& text) {
   return std::nullopt;
 }
 
-std::vector<int> frames_to_render(FrameRange range, Shard shard) {
-  std::vector<int> frames;
-  for (int f = range.first; f <= range.last; ++f)
-    if (f % shard.count == shard.index) frames.push_back(f);
-  return frames;
+FrameList::FrameList(FrameRange range, Shard shard) : step_(shard.count) {
+  first_ = range.first + ((shard.index - range.first % shard.count) + shard.count) % shard.count;
+  size_ = first_ > range.last ? 0 : static_cast<std::size_t>((range.last - first_) / step_ + 1);
 }
 
-int frame_count(double duration, double fps) {
-  return std::max(1, static_cast<int>(std::lround(duration * fps)));
+FrameList frames_to_render(FrameRange range, Shard shard) {
+  return FrameList(range, shard);
+}
+
+std::optional<int> frame_count(double duration, double fps) {
+  const double frames = std::round(duration * fps);
+  if (!(frames <= std::numeric_limits<int>::max())) return std::nullopt;  // NaN too
+  return std::max(1, static_cast<int>(frames));
 }
 
 }  // namespace quatray

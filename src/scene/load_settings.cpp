@@ -1,5 +1,7 @@
 // Reading the scene-wide settings: output, camera, background, ambient, lights, animation.
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 #include "scene/loader_context.hpp"
 
@@ -26,6 +28,7 @@ void read_output(Context& cx) {
     } else if (key == "file") {
       if (auto v = cx.in.string(what)) o.file = *v;
     } else if (key == "frames") {
+      o.frames_loc = cx.in.loc();
       if (auto v = cx.in.string(what)) o.frames = *v;
     } else if (key == "alpha") {
       if (auto v = cx.in.boolean(what)) o.alpha = *v;
@@ -163,9 +166,11 @@ void read_lights(Context& cx) {
 
 void read_animation(Context& cx) {
   AnimationSettings& a = cx.scene.animation;
+  SourceLoc duration_loc;
   cx.in.mapping("animation", [&](const std::string& key, SourceLoc loc) {
     const std::string what = in_quotes(key) + " in animation";
     if (key == "duration") {
+      duration_loc = cx.in.loc();
       if (auto v = cx.in.positive(what)) a.duration = *v;
     } else if (key == "fps") {
       if (auto v = cx.in.positive(what)) a.fps = *v;
@@ -173,6 +178,14 @@ void read_animation(Context& cx) {
       cx.in.unknown_key(key, loc, "animation", {"duration", "fps"});
     }
   });
+  // Frames are counted in an int (frame numbers, patterns, GIFs).
+  if (std::round(a.duration * a.fps) > std::numeric_limits<int>::max()) {
+    char text[128];
+    std::snprintf(text, sizeof text, " in animation at %g fps is more than %d frames", a.fps,
+                  std::numeric_limits<int>::max());
+    cx.diag.error(duration_loc, in_quotes("duration") + text);
+    a.duration = 0;
+  }
 }
 
 void read_check(Context& cx) {

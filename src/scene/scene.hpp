@@ -30,6 +30,7 @@ struct OutputSettings {
   int max_depth = 4;   ///< reflection bounces
   std::string file;    ///< still path; empty: out/<scene name>.png
   std::string frames;  ///< sequence pattern; empty: out/<scene name>/frame_####.png
+  SourceLoc frames_loc;
   bool alpha = false;  ///< background pixels get alpha 0
   double time = 0.0;   ///< extension: the moment a still shows without --time or --frame
 };
