@@ -1,5 +1,6 @@
 // quatray compare A B: are two images the same within tolerance? (idiff's rules)
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -50,8 +51,23 @@ const char* verdict_word(Verdict v) {
   return "ERROR";
 }
 
+namespace {
+/// The difference image must not replace what is being compared (often a golden).
+void check_diff_not_an_input(const Options& o) {
+  namespace fs = std::filesystem;
+  if (o.diff.empty()) return;
+  std::error_code ec;
+  for (const std::string& input : o.inputs)
+    if (fs::equivalent(o.diff, input, ec) ||
+        fs::weakly_canonical(o.diff, ec) == fs::weakly_canonical(input, ec))
+      throw UsageError{"--diff " + o.diff + " is the input " + input +
+                       "; refusing to overwrite it"};
+}
+}  // namespace
+
 int run_compare(const Options& o) {
   return exit_status_of([&] {
+    check_diff_not_an_input(o);
     const CompareThresholds t = thresholds_for(o, nullptr);
     const Comparison c = compare_image_files(o.inputs[0], o.inputs[1], t);
     if (c.verdict == Verdict::Unreadable) throw UsageError{c.problem};
