@@ -2,11 +2,31 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+
 #include "cli/version.hpp"
 
 namespace quatray {
 
 namespace {
+
+/// A finite number, above zero when `positive`, else not below it. CLI11's own number
+/// checks compare, and NaN fails every comparison, so "nan" passed them ("inf" too).
+CLI::Validator finite_number(bool positive) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double value = 0;
+        if (!CLI::detail::lexical_cast(text, value)) return "not a number: " + text;
+        if (!std::isfinite(value)) return "must be a finite number, got " + text;
+        if (positive ? !(value > 0) : !(value >= 0))
+          return std::string("must be ") + (positive ? "positive" : "zero or more") + ", got " +
+                 text;
+        return "";
+      },
+      positive ? "POSITIVE" : "NONNEGATIVE");
+}
+const CLI::Validator kPositive = finite_number(true);
+const CLI::Validator kNonNegative = finite_number(false);
 
 void add_scene_argument(CLI::App& command, Options& o) {
   command.add_option("SCENE", o.scene, "Scene file (.yaml, .yml or .json)")->required();
@@ -14,12 +34,12 @@ void add_scene_argument(CLI::App& command, Options& o) {
 
 void add_moment_options(CLI::App& command, Options& o) {
   auto* time = command.add_option("--time", o.time, "Moment to show, in seconds (default 0)")
-                   ->check(CLI::NonNegativeNumber);
+                   ->check(kNonNegative);
   command.add_option("--frame", o.frame, "Moment to show as a frame number (time = frame / fps)")
       ->check(CLI::NonNegativeNumber)
       ->excludes(time);
   command.add_option("--fps", o.fps, "Frames per second for --frame (default: the scene's)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
 }
 
 void add_image_options(CLI::App& command, Options& o) {
@@ -38,10 +58,9 @@ void add_image_options(CLI::App& command, Options& o) {
 
 void add_frame_options(CLI::App& command, Options& o) {
   command.add_option("--frames", o.frames, "Frames: A-B (inclusive) or A");
-  command.add_option("--fps", o.fps, "Frames per second (default: the scene's)")
-      ->check(CLI::PositiveNumber);
+  command.add_option("--fps", o.fps, "Frames per second (default: the scene's)")->check(kPositive);
   command.add_option("--duration", o.duration, "Seconds to animate (default: the scene's)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
 }
 
 void add_animate_options(CLI::App& animate, Options& o) {
@@ -79,21 +98,21 @@ void add_threshold_options(CLI::App& command, Options& o) {
   command
       .add_option("--fail", o.fail,
                   "A value differing by more than this fails its pixel (default 0.004)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   command
       .add_option("--fail-percent", o.fail_percent,
                   "Images differ when more than this % of pixels fail (default 0.02)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   command
       .add_option("--hard-fail", o.hard_fail,
                   "Images differ when any value differs by more than this (default 0.25)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   command.add_option("--warn", o.warn, "A value differing by more than this warns (default 0.004)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   command
       .add_option("--warn-percent", o.warn_percent,
                   "Warn when more than this % of pixels warn (default 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
 }
 
 void add_check_options(CLI::App& check, Options& o) {
