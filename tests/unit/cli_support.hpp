@@ -23,12 +23,19 @@ inline std::string slurp(const std::string& path) {
   return s.str();
 }
 
+/// The binary under test: QUATRAY_TEST_BINARY, when set, stands in for the one built
+/// here (to see a test fail against an older build).
+inline std::string quatray_binary() {
+  const char* other = std::getenv("QUATRAY_TEST_BINARY");
+  return other && *other ? other : QUATRAY_BINARY;
+}
+
 /// Runs quatray with `args`; `environment` ("NAME=value ...") is set for it alone.
 inline Run quatray_cli(const std::string& args, const TempDir& dir,
                        const std::string& environment = "") {
   const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
   const std::string command = (environment.empty() ? "" : "env " + environment + " ") +
-                              std::string(QUATRAY_BINARY) + " " + args + " >" + out + " 2>" + err;
+                              quatray_binary() + " " + args + " >" + out + " 2>" + err;
   const int raw = std::system(command.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }
