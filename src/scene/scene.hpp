@@ -30,6 +30,7 @@ struct OutputSettings {
   int max_depth = 4;   ///< reflection bounces
   std::string file;    ///< still path; empty: out/<scene name>.png
   std::string frames;  ///< sequence pattern; empty: out/<scene name>/frame_####.png
+  SourceLoc frames_loc;
   bool alpha = false;  ///< background pixels get alpha 0
   double time = 0.0;   ///< extension: the moment a still shows without --time or --frame
 };
@@ -96,7 +97,8 @@ struct ShapeDesc {
   std::string file;                   ///< mesh: path resolved against the scene file's folder
   int gltf_mesh = -1;  ///< a glTF file's meshes[gltf_mesh] (-1: all its meshes, in rest pose)
   SourceLoc loc;
-  SourceLoc file_loc;  ///< where the mesh file was named
+  SourceLoc file_loc;      ///< where the mesh file was named
+  SourceLoc segments_loc;  ///< where segments was given
 };
 
 /// Constant angular velocity about an axis of the parent frame, applied after the
