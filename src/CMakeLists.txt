@@ -16,7 +16,7 @@ add_library(quatray_scene STATIC
 target_link_libraries(quatray_scene PUBLIC quatray_math TinyGLTF::TinyGLTF PRIVATE PkgConfig::YAML TBB::tbb)
 
 add_library(quatray_geometry STATIC geometry/tessellate.cpp geometry/mesh_file.cpp
-  geometry/gltf_mesh.cpp geometry/ply_stl.cpp)
+  geometry/gltf_mesh.cpp geometry/ply_stl.cpp geometry/stop.cpp)
 target_link_libraries(quatray_geometry PUBLIC quatray_scene PRIVATE tinyobjloader::tinyobjloader)
 
 add_library(quatray_accel STATIC accel/device.cpp accel/prototypes.cpp accel/instances.cpp accel/motion.cpp)

@@ -1,5 +1,7 @@
 #include "accel/device.hpp"
 
+#include "geometry/stop.hpp"
+
 #include <cstdlib>
 #include <iostream>
 
@@ -7,6 +9,7 @@ namespace quatray {
 
 namespace {
 void report_error(void* /*user*/, RTCError code, const char* message) {
+  if (code == RTC_ERROR_CANCELLED) return;  // a build stopped on request: commit_or_stop says so
   std::cerr << "quatray: embree error " << static_cast<int>(code) << ": "
             << (message ? message : "(no message)") << '\n';
 }
@@ -41,6 +44,14 @@ void Device::check(const char* what) const {
   if (code != RTC_ERROR_NONE)
     throw AccelError(std::string("Embree failed to ") + what + " (error " +
                      std::to_string(static_cast<int>(code)) + ", see the message above)");
+}
+
+void commit_or_stop(RTCScene scene) {
+  rtcSetSceneProgressMonitorFunction(
+      scene, [](void*, double) { return !stop_requested(); }, nullptr);
+  rtcCommitScene(scene);
+  rtcSetSceneProgressMonitorFunction(scene, nullptr, nullptr);
+  throw_if_stopped();
 }
 
 }  // namespace quatray

@@ -36,4 +36,9 @@ class Device {
   RTCDevice device_ = nullptr;
 };
 
+/// rtcCommitScene, cancelled through Embree's progress monitor when a stop is requested
+/// (geometry/stop.hpp): a large BVH build then ends within a second and this throws
+/// Interrupted.
+void commit_or_stop(RTCScene scene);
+
 }  // namespace quatray

@@ -181,7 +181,7 @@ void InstancedScene::update(const std::vector<PosedNode>& posed, double time) {
 
 void InstancedScene::commit_top_level() {
   const auto start = std::chrono::steady_clock::now();
-  rtcCommitScene(top_);
+  commit_or_stop(top_);
   device_.check("build the top-level scene");
   top_level_seconds_ = seconds_since(start);
 }

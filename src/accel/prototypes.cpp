@@ -53,7 +53,7 @@ Prototype::Prototype(const Device& device, const ShapeGeometry& geometry) {
     triangle_count_ += part.mesh.triangles.size();
     parts_.push_back(std::move(info));
   }
-  rtcCommitScene(scene_);
+  commit_or_stop(scene_);
   device.check("build a prototype");
 }
 

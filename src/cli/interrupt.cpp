@@ -4,6 +4,8 @@
 
 #include <csignal>
 
+#include "geometry/stop.hpp"
+
 namespace quatray {
 
 namespace {
@@ -29,6 +31,7 @@ const std::atomic<bool>& interrupt_flag() {
   static const bool installed = [] {
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
+    set_stop_flag(&raised);  // tessellation and BVH builds poll it too
     return true;
   }();
   (void)installed;

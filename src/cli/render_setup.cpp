@@ -18,7 +18,7 @@ namespace quatray {
 int exit_status_of(const std::function<int()>& command) {
   try {
     return command();
-  } catch (const RenderInterrupted&) {
+  } catch (const Interrupted&) {  // a render between tiles, or a build
     std::cerr << "quatray: interrupted; finished frames are kept, nothing partial was written\n";
     return 128 + (interrupt_signal() ? interrupt_signal() : 2);
   } catch (const UsageError& e) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "geometry/shape_geometry.hpp"
+#include "geometry/stop.hpp"
 
 namespace quatray {
 
@@ -37,6 +38,7 @@ void add_triangle(TriangleMesh& m, uint32_t a, uint32_t b, uint32_t c) {
 void add_lathe(TriangleMesh& m, const std::vector<ProfilePoint>& profile, int around) {
   const uint32_t base = static_cast<uint32_t>(m.positions.size());
   for (const ProfilePoint& p : profile) {
+    throw_if_stopped();  // a ring at a time: a 4096 x 4096 torus takes most of a minute
     for (int k = 0; k <= around; ++k) {
       const float phi = kTwoPi * static_cast<float>(k % around) / static_cast<float>(around);
       const float c = std::cos(phi), s = std::sin(phi);
@@ -45,6 +47,7 @@ void add_lathe(TriangleMesh& m, const std::vector<ProfilePoint>& profile, int ar
   }
   const uint32_t ring = static_cast<uint32_t>(around + 1);
   for (uint32_t i = 0; i + 1 < profile.size(); ++i) {
+    throw_if_stopped();
     for (uint32_t k = 0; k < static_cast<uint32_t>(around); ++k) {
       const uint32_t a = base + i * ring + k, b = a + 1, c = a + ring, d = c + 1;
       add_triangle(m, a, b, d);

@@ -8,14 +8,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "geometry/stop.hpp"
 #include "render/image.hpp"
 #include "render/shading.hpp"
 
 namespace quatray {
 
 /// Thrown by render() when its stop flag was raised: the image is incomplete.
-struct RenderInterrupted : std::runtime_error {
-  RenderInterrupted() : std::runtime_error("interrupted") {}
+struct RenderInterrupted : Interrupted {
+  RenderInterrupted() = default;
 };
 
 struct RenderSettings {

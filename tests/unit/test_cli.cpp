@@ -247,3 +247,39 @@ TEST_CASE("A second SIGTERM ends a render at once; the first waits for the tile 
         std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir.file("slow.png")));
 }
+
+TEST_CASE("A stop during a long tessellation or BVH build answers at once", "[cli][signal]") {
+  // A torus of 4 million quads: some 30 s of tessellation and BVH build before the first
+  // tile. One SIGTERM once quatray has used 1 s and then 4 s of CPU (tessellating, then
+  // building): it must end cleanly (143, the clean-stop message) within a second or so;
+  // the script kills it after 3 s if not (137), which fails the test.
+  for (int cpu_seconds : {1, 4}) {
+    quatray::test::TempDir dir;
+    const std::string scene = dir.write(
+        "fine.yaml",
+        "output: {width: 32, height: 32, samples: 1}\ncamera: {position: [0, 0, 6]}\n"
+        "shapes: {fine: {type: torus, segments: [2048, 2048]}}\nnodes: [{shape: fine}]\n");
+    const std::string script = dir.write(
+        "run.sh",
+        "\"" + std::string(QUATRAY_BINARY) + "\" render " + scene + " -o " + dir.file("fine.png") +
+            " --threads 2 2>" + dir.file("err.txt") +
+            " &\npid=$!\nticks=$(getconf CLK_TCK)\n"
+            "for i in $(seq 1 6000); do\n"
+            "  read -r -a stat < /proc/$pid/stat || break\n"
+            "  [ $(( (stat[13] + stat[14]) / ticks )) -ge " +
+            std::to_string(cpu_seconds) +
+            " ] && break\n"
+            "  sleep 0.01\ndone\n"
+            "kill -TERM $pid\n"
+            "for i in $(seq 1 30); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done\n"
+            "kill -KILL $pid 2>/dev/null\n"
+            "wait $pid\necho $? > " +
+            dir.file("status") + "\n");
+    REQUIRE(std::system(("bash " + script).c_str()) == 0);
+    INFO("after " << cpu_seconds << " s of CPU: " << quatray::test::slurp(dir.file("err.txt")));
+    CHECK(quatray::test::slurp(dir.file("status")) == "143\n");
+    CHECK(quatray::test::slurp(dir.file("err.txt")).find("quatray: interrupted;") !=
+          std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir.file("fine.png")));
+  }
+}
