@@ -37,7 +37,8 @@ target_compile_definitions(unit_tests PRIVATE
   QUATRAY_BINARY="$<TARGET_FILE:quatray>"
   QUATRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(unit_tests quatray)
-catch_discover_tests(unit_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+catch_discover_tests(unit_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  PROPERTIES LABELS unit)
 
 # The golden suite: every scene the project ships, rendered small and compared with
 # its reference in tests/golden (thresholds and how they were chosen: golden/README.md).
