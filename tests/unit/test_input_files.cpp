@@ -158,3 +158,20 @@ TEST_CASE("A scene's output paths stay below the current folder, its own or an a
   CHECK(animate.err.find("\"frames\" in output") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists("/tmp/quatray-escape"));
 }
+
+TEST_CASE("compare opens only regular files: a device or a FIFO is unreadable at once",
+          "[input][compare][errors]") {
+  TempDir dir;
+  const std::string scene = dir.write("s.yaml", "camera: {}\nnodes: [{shape: sphere}]\n");
+  REQUIRE(quatray_cli(
+              "render " + scene + " --width 8 --height 8 --samples 1 -o " + dir.file("a.png"), dir)
+              .status == 0);
+  REQUIRE(::mkfifo(dir.file("fifo.png").c_str(), 0600) == 0);
+  // `timeout` turns a hang (what /dev/zero used to cause) into a failure here.
+  for (const std::string other : {std::string("/dev/zero"), dir.file("fifo.png")}) {
+    const Run r =
+        quatray_cli("compare " + dir.file("a.png") + " " + other, dir, "QUATRAY_TEST=1 timeout 20");
+    CHECK(r.status == 2);
+    CHECK(r.err == "quatray: error: cannot read " + other + ": it is not a regular file\n");
+  }
+}
