@@ -10,34 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "image/image_types.hpp"
 #include "render/image.hpp"
 #include "render/srgb.hpp"  // srgb_from_linear, which files encode with
 
 namespace quatray {
 
-/// A file could not be written; the message carries OpenImageIO's or the system's words.
-struct ImageWriteError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-/// A frame file is missing, unreadable, or not the size of the animation.
-struct ImageReadError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 /// The hidden temporary name beside `target` that a writer fills before renaming it into
 /// place: same folder (so the rename is atomic), the process id, the target's extension.
 std::string temporary_path_for(const std::string& target);
-
-struct ImageSize {
-  int width = 0, height = 0;
-};
-/// Decoded 8-bit RGB values and what the file had.
-struct Rgb8Image {
-  ImageSize size;
-  int channels = 0;  ///< in the file (fewer than 3: `rgb` is empty)
-  std::vector<unsigned char> rgb;
-};
 
 /// Why no image file can be written under this name (its format), or empty.
 std::string image_format_problem(const std::string& path);
@@ -48,10 +29,6 @@ std::optional<ImageSize> read_image_size(const std::string& path);
 /// Decodes a whole image file as 8-bit RGB (its first three channels), checking that it
 /// is width x height. Throws ImageReadError naming the file and what is wrong.
 std::vector<unsigned char> read_rgb8(const std::string& path, int width, int height);
-
-/// How 8-bit files store values: sRGB-encoded (renders) or as they are (diagrams such
-/// as difference images).
-enum class Encoding { Srgb, Raw };
 
 /// Writes `image` to `path`, creating parent folders. With `alpha`, the file gets an
 /// alpha channel where the format has one (colour stored unassociated in PNG and TIFF,

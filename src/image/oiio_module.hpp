@@ -9,8 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "image/compare.hpp"
-#include "image/image_file.hpp"
+#include "image/image_types.hpp"
 #include "render/image.hpp"
 
 namespace quatray::oiio {

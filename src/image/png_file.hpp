@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "image/image_file.hpp"
+#include "image/image_types.hpp"
 
 namespace quatray {
 
