@@ -52,4 +52,29 @@ inline std::string spinner_scene(int seconds) {
          "speed: 90}}}\n";
 }
 
+/// Runs the shell commands `inside` where `mount` is a small tmpfs they mount themselves
+/// (in a user and mount namespace, or as root with an unmount after): a full disk.
+/// False when no tmpfs can be mounted here (no user namespaces, not root).
+inline bool run_with_tmpfs(const TempDir& dir, const std::string& mount,
+                           const std::string& inside) {
+  const std::string script =
+      dir.write("full.sh", "unshare -rm sh -c '" + inside +
+                               "' 2>/dev/null || { [ \"$(id -u)\" = 0 ] && sh -c '" + inside +
+                               "; umount " + mount + "'; }\n");
+  std::system(("bash " + script).c_str());
+  return std::filesystem::exists(dir.file("status"));
+}
+
+/// A bash fragment that waits until process $pid has used `seconds` of CPU (read from
+/// /proc): a signal sent after it lands well past loading, whatever the machine's load.
+inline std::string wait_for_cpu_seconds(int seconds) {
+  return "ticks=$(getconf CLK_TCK)\n"
+         "for i in $(seq 1 6000); do\n"
+         "  read -r -a stat < /proc/$pid/stat || break\n"
+         "  [ $(( (stat[13] + stat[14]) / ticks )) -ge " +
+         std::to_string(seconds) +
+         " ] && break\n"
+         "  sleep 0.01\ndone\n";
+}
+
 }  // namespace quatray::test

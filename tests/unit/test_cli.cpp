@@ -233,11 +233,7 @@ TEST_CASE("A second SIGTERM ends a render at once; the first waits for the tile 
   const std::string script =
       dir.write("run.sh", "\"" + std::string(QUATRAY_BINARY) + "\" render " + scene + " -o " +
                               dir.file("slow.png") + " --threads 2 2>" + dir.file("err.txt") +
-                              " &\npid=$!\nticks=$(getconf CLK_TCK)\n"
-                              "for i in $(seq 1 6000); do\n"
-                              "  read -r -a stat < /proc/$pid/stat || break\n"
-                              "  [ $(( (stat[13] + stat[14]) / ticks )) -ge 3 ] && break\n"
-                              "  sleep 0.01\ndone\n"
+                              " &\npid=$!\n" + quatray::test::wait_for_cpu_seconds(3) +
                               "kill -TERM $pid\nsleep 0.05\nkill -TERM $pid\n"
                               "wait $pid\necho $? > " +
                               dir.file("status") + "\n");
@@ -262,14 +258,8 @@ TEST_CASE("A stop during a long tessellation or BVH build answers at once", "[cl
     const std::string script = dir.write(
         "run.sh",
         "\"" + std::string(QUATRAY_BINARY) + "\" render " + scene + " -o " + dir.file("fine.png") +
-            " --threads 2 2>" + dir.file("err.txt") +
-            " &\npid=$!\nticks=$(getconf CLK_TCK)\n"
-            "for i in $(seq 1 6000); do\n"
-            "  read -r -a stat < /proc/$pid/stat || break\n"
-            "  [ $(( (stat[13] + stat[14]) / ticks )) -ge " +
-            std::to_string(cpu_seconds) +
-            " ] && break\n"
-            "  sleep 0.01\ndone\n"
+            " --threads 2 2>" + dir.file("err.txt") + " &\npid=$!\n" +
+            quatray::test::wait_for_cpu_seconds(cpu_seconds) +
             "kill -TERM $pid\n"
             "for i in $(seq 1 30); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done\n"
             "kill -KILL $pid 2>/dev/null\n"

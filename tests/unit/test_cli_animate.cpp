@@ -299,12 +299,7 @@ TEST_CASE("animate: a full disk stops with a clear error and leaves no truncated
                              std::string(QUATRAY_BINARY) + "\" animate " + scene + " -o " + mount +
                              "/f_####.png >/dev/null 2>" + dir.file("err") + "; echo $? >" +
                              dir.file("status") + "; cp -a " + mount + "/. " + kept + "/";
-  const std::string script =
-      dir.write("full.sh", "unshare -rm sh -c '" + inside +
-                               "' 2>/dev/null || { [ \"$(id -u)\" = 0 ] && sh -c '" + inside +
-                               "; umount " + mount + "'; }\n");
-  std::system(("bash " + script).c_str());
-  if (!fs::exists(dir.file("status"))) {
+  if (!quatray::test::run_with_tmpfs(dir, mount, inside)) {
     WARN("no tmpfs could be mounted here (no user namespaces, not root): skipped");
     return;
   }

@@ -105,12 +105,7 @@ TEST_CASE("check --update keeps the old golden when it cannot write the new one"
                              "\" check " + scene + " --update --golden " + mount + " --out " +
                              dir.file("out") + " >" + dir.file("out.txt") + " 2>&1; echo $? >" +
                              dir.file("status") + "; cp " + mount + "/g.png " + kept;
-  const std::string script =
-      dir.write("full.sh", "unshare -rm sh -c '" + inside +
-                               "' 2>/dev/null || { [ \"$(id -u)\" = 0 ] && sh -c '" + inside +
-                               "; umount " + mount + "'; }\n");
-  std::system(("bash " + script).c_str());
-  if (!fs::exists(dir.file("status"))) {
+  if (!quatray::test::run_with_tmpfs(dir, mount, inside)) {
     WARN("no tmpfs could be mounted here (no user namespaces, not root): skipped");
     return;
   }
