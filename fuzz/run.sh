@@ -23,7 +23,6 @@ seed() {  # name, then seed files (a selector byte is prepended where the target
 seed scene scenes/*.yaml scenes/lectures/*.yaml fuzz/corpus/scene/*
 seed gltf fuzz/corpus/gltf/*
 seed mesh fuzz/corpus/mesh/*
-seed yaml fuzz/corpus/yaml/* scenes/*.yaml scenes/lectures/*.yaml
 
 # Findings already understood, kept as fuzz/regressions/<target>-<what>, are replayed
 # first: each must now pass (its target, run once on the file).
@@ -34,7 +33,7 @@ for input in fuzz/regressions/*-*; do
   "$out/fuzz/$target" "$input" >"$out/regression.log" 2>&1 ||
     { echo "regression $input fails again:"; grep -m5 -E 'ERROR|SUMMARY' "$out/regression.log"; status=1; }
 done
-for name in scene gltf mesh yaml; do
+for name in scene gltf mesh; do
   log="$out/fuzz_$name.log"
   # -rss_limit_mb: a bounded loader must never need more; -timeout: nor hang.
   if "$out/fuzz/fuzz_$name" "$out/corpus-$name" -max_total_time="$seconds" -timeout=10 \

@@ -6,14 +6,14 @@ target_include_directories(quatray_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatray_math PUBLIC glm::glm)
 
 add_library(quatray_scene STATIC
-  scene/diagnostics.cpp scene/yaml_events.cpp scene/yaml_chunks.cpp scene/value_reader.cpp
+  scene/diagnostics.cpp scene/yaml_events.cpp scene/value_reader.cpp
   scene/load_settings.cpp scene/load_library.cpp scene/load_nodes.cpp scene/load_motion.cpp scene/load_many.cpp scene/load_labels.cpp
   scene/gltf_document.cpp scene/load_import.cpp scene/model_scene.cpp
   scene/machine.cpp scene/input_file.cpp
   scene/loader.cpp
   scene/scatter.cpp scene/instances_csv.cpp
   scene/pose.cpp)
-target_link_libraries(quatray_scene PUBLIC quatray_math TinyGLTF::TinyGLTF PRIVATE PkgConfig::YAML TBB::tbb)
+target_link_libraries(quatray_scene PUBLIC quatray_math TinyGLTF::TinyGLTF PRIVATE PkgConfig::YAML)
 
 add_library(quatray_geometry STATIC geometry/tessellate.cpp geometry/mesh_file.cpp
   geometry/gltf_mesh.cpp geometry/ply_stl.cpp geometry/stop.cpp)

@@ -4,21 +4,14 @@
 // Anchors and aliases are supported by recording an anchored value's events and
 // replaying them where an alias names it.
 //
-// libyaml is most of a large scene's loading time, so for a large text it runs on a
-// thread of its own, a few thousand events ahead of the loader (a pipeline of two
-// stages), and the text's longest block sequence is parsed in chunks on further
-// threads. The loader sees exactly what a single-threaded parse would give it: the
-// same events, and each parse error reported when the loader reaches the event that
-// follows it.
+// One parse on the calling thread. A 100 000-node file written node by node loads in
+// about 0.6 s this way (bench/RESULTS.md); parsing it on several threads bought 0.1 s
+// for much code, and scenes that large are written as `scatter` or `instances`.
 
-#include <condition_variable>
-#include <cstddef>
 #include <deque>
-#include <exception>
+#include <map>
 #include <memory>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "scene/diagnostics.hpp"
@@ -34,35 +27,11 @@ struct YamlEvent {
   SourceLoc loc;        ///< 1-based
 };
 
-/// Events parsed in one go, with the errors met on the way.
-struct YamlBatch {
-  struct Error {
-    std::size_t before;  ///< reported when the reader reaches events[before]
-    SourceLoc loc;
-    std::string message;
-    bool stops;  ///< the parser read no further (failed() from then on)
-  };
-  std::vector<YamlEvent> events;  ///< the last batch ends with End
-  std::vector<Error> errors;
-  bool last = false;
-};
-
-/// Which texts are parsed on several threads, and how.
-struct YamlThreads {
-  /// Texts of this many bytes or more are parsed on a second thread, and their longest
-  /// block sequence in chunks of this many items on further threads (yaml_chunks.hpp).
-  static constexpr std::size_t kFromBytes = 1 << 20;
-  static constexpr std::size_t kItemsPerChunk = 256;
-
-  std::size_t from_bytes = kFromBytes;
-  std::size_t items_per_chunk = kItemsPerChunk;  ///< 0: never in chunks
-  unsigned count = 0;  ///< at most; 0: TBB's limit (quatray --threads), 1: none
-};
-
 class YamlEvents {
  public:
   /// Reads YAML (or JSON) text; syntax errors go to diag, after which only End follows.
-  YamlEvents(std::string text, Diagnostics& diag, YamlThreads threads = {});
+  /// An error is reported when the reader reaches the event after it.
+  YamlEvents(std::string text, Diagnostics& diag);
   ~YamlEvents();
   YamlEvents(const YamlEvents&) = delete;
   YamlEvents& operator=(const YamlEvents&) = delete;
@@ -71,35 +40,38 @@ class YamlEvents {
   YamlEvent next();
   /// True once a syntax error was reported (the rest of the file was not read).
   bool failed() const { return failed_; }
-  /// How the text is parsed (for tests): its longest sequence in chunks, and whether a
-  /// chunk that did not parse on its own sent the rest to one parse of the whole text.
-  bool chunked() const;
-  bool chunks_fell_back() const;
 
  private:
-  class Parser;
+  struct Libyaml;  // libyaml's parser, kept out of this header
+  struct Recording {
+    std::string anchor;
+    std::vector<YamlEvent> events;
+    int depth = 0;
+  };
 
-  const YamlEvent& front();
   void fill();
-  void produce_ahead();
-  YamlBatch take_queued();
+  void parse_one();
+  void container_start(YamlEventKind kind, const std::string& anchor, SourceLoc loc);
+  void replay(const std::string& name, SourceLoc loc);
+  void produce(YamlEvent event);
+  void error(SourceLoc loc, std::string message, bool stops);
 
   std::string text_;
   Diagnostics& diag_;
-  std::unique_ptr<Parser> parser_;
+  std::unique_ptr<Libyaml> libyaml_;
+  bool finished_ = false;
   bool failed_ = false;
-  YamlBatch batch_;
-  std::size_t cursor_ = 0;
-  std::size_t next_error_ = 0;
-  const YamlEvent end_{};
-
-  // The second thread's queue of parsed batches (empty when parsing in this thread).
-  std::thread ahead_;
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  std::deque<YamlBatch> queued_;
-  std::exception_ptr ahead_failure_;
-  bool stop_ = false;
+  SourceLoc end_loc_{1, 1};  ///< where the text ended, or the parse stopped
+  int depth_ = 0;
+  static constexpr int kMaxNesting = 256;
+  bool document_seen_ = false;
+  // The alias budget, as go-yaml has one: repeated events (and their copies into open
+  // recordings) may reach kAliasRatio times the events written so far, or kAliasFloor.
+  static constexpr std::size_t kAliasFloor = 100000, kAliasRatio = 10;
+  std::size_t written_ = 0, repeated_ = 0;
+  std::deque<YamlEvent> ready_;  ///< parsed, not yet read; ends with End once finished
+  std::vector<Recording> recordings_;
+  std::map<std::string, std::vector<YamlEvent>> anchors_;
 };
 
 }  // namespace quatray
