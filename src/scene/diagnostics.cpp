@@ -5,8 +5,8 @@
 
 namespace quatray {
 
-void Diagnostics::error(SourceLoc loc, std::string message) {
-  errors_.push_back({loc, std::move(message), {}, {}, {}, {}});
+void Diagnostics::error(SourceLoc loc, Phrase message) {
+  errors_.push_back({loc, std::move(message.text_), {}, {}, {}, {}, message.name_at_});
 }
 
 void Diagnostics::error_with_note(SourceLoc loc, std::string message, SourceLoc note_loc,
@@ -25,12 +25,13 @@ void Diagnostics::error_in_file(SourceLoc scene_loc, std::string file, std::stri
       {scene_loc, std::move(message), scene_loc, std::move(note), std::move(file), SourceLoc{}});
 }
 
-void Diagnostics::relabel(std::size_t from, const std::string& token, const std::string& label) {
+void Diagnostics::name_node(std::size_t from, const std::string& label) {
+  // A node's children are read within it, and named first: what is left names it.
   for (std::size_t i = from; i < errors_.size(); ++i) {
-    for (std::string* text : {&errors_[i].message, &errors_[i].note}) {
-      for (auto at = text->find(token); at != std::string::npos; at = text->find(token, at))
-        text->replace(at, token.size(), label);
-    }
+    Diagnostic& d = errors_[i];
+    if (d.name_at == std::string::npos) continue;
+    d.message.insert(d.name_at, label);
+    d.name_at = std::string::npos;
   }
 }
 

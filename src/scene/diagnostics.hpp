@@ -10,6 +10,36 @@
 
 namespace quatray {
 
+/// A message, or the part of one that says what it is about ("WHAT must be ..."),
+/// which may name the node being read. A node's keys come in any order, so a message
+/// about it can be written before its name is read: the phrase keeps the place of the
+/// name, and Diagnostics::name_node fills it in once the node has been read.
+class Phrase {
+ public:
+  Phrase(std::string text) : text_(std::move(text)) {}
+  Phrase(const char* text) : text_(text) {}
+  /// The name of the node being read, filled in later.
+  static Phrase node_name() {
+    Phrase p("");
+    p.name_at_ = 0;
+    return p;
+  }
+  friend Phrase operator+(const std::string& before, Phrase p) {
+    p.text_.insert(0, before);
+    if (p.name_at_ != std::string::npos) p.name_at_ += before.size();
+    return p;
+  }
+  friend Phrase operator+(Phrase p, const std::string& after) {
+    p.text_ += after;
+    return p;
+  }
+
+ private:
+  friend class Diagnostics;
+  std::string text_;
+  std::size_t name_at_ = std::string::npos;  ///< where the node's name goes (npos: none)
+};
+
 struct Diagnostic {
   SourceLoc loc;  ///< in the scene file (where an error in another file is sorted)
   std::string message;
@@ -17,13 +47,14 @@ struct Diagnostic {
   std::string note;
   std::string other_file;  ///< the error is in this file (a CSV the scene names), at other_loc
   SourceLoc other_loc;
+  std::size_t name_at = std::string::npos;  ///< where a node's name is still to be filled in
 };
 
 class Diagnostics {
  public:
   explicit Diagnostics(std::string file) : file_(std::move(file)) {}
 
-  void error(SourceLoc loc, std::string message);
+  void error(SourceLoc loc, Phrase message);
   void error_with_note(SourceLoc loc, std::string message, SourceLoc note_loc, std::string note);
   /// An error in another file the scene reads (e.g. an instances CSV), sorted as if
   /// at `scene_loc`.
@@ -32,9 +63,9 @@ class Diagnostics {
   /// then a note at `scene_loc` saying where the scene reads it.
   void error_in_file(SourceLoc scene_loc, std::string file, std::string message, std::string note);
 
-  /// Replaces token by label in every message added since index `from` (messages about
-  /// a node are written before the node's name is known).
-  void relabel(std::size_t from, const std::string& token, const std::string& label);
+  /// Fills in `label` where the messages added since index `from` name the node just
+  /// read (Phrase::node_name).
+  void name_node(std::size_t from, const std::string& label);
 
   bool empty() const { return errors_.empty(); }
   std::size_t size() const { return errors_.size(); }

@@ -30,7 +30,7 @@ std::string scatter_memory_problem(double count) {
   return text;
 }
 
-std::optional<std::pair<Vec3, Vec3>> read_box(Context& cx, const std::string& what) {
+std::optional<std::pair<Vec3, Vec3>> read_box(Context& cx, const Phrase& what) {
   std::vector<Vec3> corners;
   bool ok = true;
   const bool is_list = cx.in.sequence(what, [&](std::size_t i) {
@@ -46,7 +46,7 @@ std::optional<std::pair<Vec3, Vec3>> read_box(Context& cx, const std::string& wh
   return std::make_pair(corners[0], corners[1]);
 }
 
-void read_scale_range(Context& cx, ScatterSpec& spec, const std::string& what) {
+void read_scale_range(Context& cx, ScatterSpec& spec, const Phrase& what) {
   const SourceLoc at = cx.in.loc();
   if (!cx.in.at_sequence()) {
     if (auto s = cx.in.positive(what)) spec.scale_min = spec.scale_max = *s;
@@ -63,7 +63,7 @@ void read_scale_range(Context& cx, ScatterSpec& spec, const std::string& what) {
 
 }  // namespace
 
-std::optional<InstanceSet> read_scatter(Context& cx, const std::string& where) {
+std::optional<InstanceSet> read_scatter(Context& cx, const Phrase& where) {
   ScatterSpec spec;
   const SourceLoc at = cx.in.loc();
   bool has_count = false, has_within = false;
@@ -71,7 +71,7 @@ std::optional<InstanceSet> read_scatter(Context& cx, const std::string& where) {
   const std::vector<std::string> keys = {"count", "seed", "within",     "orientation",
                                          "scale", "spin", "euler_order"};
   const bool ok = cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
-    const std::string what = in_quotes(key) + " in " + where;
+    const Phrase what = in_quotes(key) + " in " + where;
     if (key == "count") {
       const SourceLoc count_at = cx.in.loc();
       if (auto v = cx.in.number(what)) {
@@ -115,7 +115,7 @@ std::optional<InstanceSet> read_scatter(Context& cx, const std::string& where) {
   return scatter_instances(spec);
 }
 
-std::optional<InstanceSet> read_instances(Context& cx, const std::string& where) {
+std::optional<InstanceSet> read_instances(Context& cx, const Phrase& where) {
   std::string file;
   SourceLoc file_loc;
   const SourceLoc at = cx.in.loc();

@@ -7,13 +7,13 @@ namespace quatray::loading {
 
 namespace {
 
-std::optional<Spin> read_spin(Context& cx, const std::string& where) {
+std::optional<Spin> read_spin(Context& cx, const Phrase& where) {
   std::optional<Vec3> axis;
   std::optional<double> speed;
   SourceLoc axis_loc;
   const SourceLoc at = cx.in.loc();
   const bool ok = cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
-    const std::string what = in_quotes(key) + " in " + where;
+    const Phrase what = in_quotes(key) + " in " + where;
     if (key == "axis") {
       axis_loc = cx.in.loc();
       axis = cx.in.vec3(what);
@@ -36,7 +36,7 @@ std::optional<Spin> read_spin(Context& cx, const std::string& where) {
   return Spin{unit_vector(*axis), radians_from_degrees(*speed)};
 }
 
-std::optional<Vec3> read_key_scale(Context& cx, const std::string& what) {
+std::optional<Vec3> read_key_scale(Context& cx, const Phrase& what) {
   const SourceLoc at = cx.in.loc();
   std::optional<Vec3> scale;
   if (cx.in.at_sequence())
@@ -51,7 +51,7 @@ std::optional<Vec3> read_key_scale(Context& cx, const std::string& what) {
 }
 
 /// One key: its time and whichever channels it sets.
-void read_key(Context& cx, NodeMotion& motion, const std::string& where,
+void read_key(Context& cx, NodeMotion& motion, const Phrase& where,
               std::optional<double>& previous_time) {
   const SourceLoc at = cx.in.loc();
   std::optional<double> time;
@@ -59,7 +59,7 @@ void read_key(Context& cx, NodeMotion& motion, const std::string& where,
   std::optional<Quat> rotation;
   std::optional<Vec3> euler, translation, scale;
   const bool ok = cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
-    const std::string what = in_quotes(key) + " in " + where;
+    const Phrase what = in_quotes(key) + " in " + where;
     if (key == "time") {
       time_loc = cx.in.loc();
       time = cx.in.number(what);
@@ -91,10 +91,10 @@ void read_key(Context& cx, NodeMotion& motion, const std::string& where,
 /// Where each rotation key was written, and its name in messages.
 struct KeyPlace {
   SourceLoc loc;
-  std::string name;
+  Phrase name;
 };
 
-void read_keys(Context& cx, NodeMotion& motion, const std::string& where,
+void read_keys(Context& cx, NodeMotion& motion, const Phrase& where,
                std::vector<KeyPlace>& rotation_keys) {
   const SourceLoc at = cx.in.loc();
   std::optional<double> previous_time;
@@ -102,7 +102,7 @@ void read_keys(Context& cx, NodeMotion& motion, const std::string& where,
   const bool ok = cx.in.sequence("keys in " + where, [&](std::size_t i) {
     const SourceLoc key_loc = cx.in.loc();
     const std::size_t rotations_before = motion.rotation_keys.size();
-    const std::string name = "keys[" + std::to_string(i) + "] in " + where;
+    const Phrase name = "keys[" + std::to_string(i) + "] in " + where;
     read_key(cx, motion, name, previous_time);
     if (motion.rotation_keys.size() > rotations_before) rotation_keys.push_back({key_loc, name});
     count = i + 1;
@@ -145,12 +145,12 @@ std::string cx_number(double value) {
   return buf;
 }
 
-std::optional<int> read_motion(Context& cx, const std::string& where) {
+std::optional<int> read_motion(Context& cx, const Phrase& where) {
   NodeMotion motion;
   std::vector<KeyPlace> rotation_keys;
   const std::size_t errors_before = cx.diag.size();
   const bool ok = cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
-    const std::string what = in_quotes(key) + " in " + where;
+    const Phrase what = in_quotes(key) + " in " + where;
     if (key == "spin") {
       motion.spin = read_spin(cx, "spin in " + where);
     } else if (key == "keys") {

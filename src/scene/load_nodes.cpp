@@ -23,7 +23,7 @@ struct RotationForm {
   bool complete = true;            ///< false when a part failed to read
 };
 
-std::optional<Quat> read_quaternion_value(Context& cx, const std::string& what) {
+std::optional<Quat> read_quaternion_value(Context& cx, const Phrase& what) {
   if (cx.in.at_mapping()) {
     std::optional<double> c[4];
     const char* names[4] = {"w", "x", "y", "z"};
@@ -47,7 +47,7 @@ std::optional<Quat> read_quaternion_value(Context& cx, const std::string& what) 
   return quat_wxyz((*v)[0], (*v)[1], (*v)[2], (*v)[3]);
 }
 
-std::optional<Mat3> read_matrix_value(Context& cx, const std::string& what) {
+std::optional<Mat3> read_matrix_value(Context& cx, const Phrase& what) {
   std::array<std::array<double, 3>, 3> rows{};
   bool ok = true;
   std::size_t count = 0;
@@ -68,7 +68,7 @@ std::optional<Mat3> read_matrix_value(Context& cx, const std::string& what) {
   return mat3_from_rows(rows);
 }
 
-RotationForm read_form_keys(Context& cx, const std::string& where) {
+RotationForm read_form_keys(Context& cx, const Phrase& where) {
   RotationForm f;
   const std::vector<std::string> keys = {"axis", "angle", "quaternion", "euler", "order", "matrix"};
   auto read = [&](auto value) {
@@ -76,7 +76,7 @@ RotationForm read_form_keys(Context& cx, const std::string& where) {
     return value;
   };
   cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
-    const std::string what = in_quotes(key) + " in " + where;
+    const Phrase what = in_quotes(key) + " in " + where;
     if (key == "axis") {
       f.axis_loc = cx.in.loc();
       f.axis = read(cx.in.vec3(what));
@@ -106,7 +106,7 @@ RotationForm read_form_keys(Context& cx, const std::string& where) {
 }
 
 std::optional<Quat> quaternion_of(Context& cx, const RotationForm& f, SourceLoc at,
-                                  const std::string& where) {
+                                  const Phrase& where) {
   if (f.forms.empty()) {
     cx.diag.error(at, where + " needs one of axis + angle, quaternion, euler or matrix");
     return std::nullopt;
@@ -150,7 +150,7 @@ std::optional<Quat> quaternion_of(Context& cx, const RotationForm& f, SourceLoc 
 
 }  // namespace
 
-std::optional<Quat> read_rotation(Context& cx, const std::string& where,
+std::optional<Quat> read_rotation(Context& cx, const Phrase& where,
                                   std::optional<Vec3>* euler_xyz) {
   const SourceLoc at = cx.in.loc();
   if (cx.in.at_sequence()) {
@@ -179,7 +179,7 @@ std::optional<Quat> read_rotation(Context& cx, const std::string& where,
 
 namespace {
 
-void read_scale(Context& cx, Node& node, const std::string& what) {
+void read_scale(Context& cx, Node& node, const Phrase& what) {
   const SourceLoc at = cx.in.loc();
   std::optional<Vec3> scale;
   if (cx.in.at_sequence()) {
@@ -206,20 +206,26 @@ int depth_of(const Context& cx, int index) {
   return depth;
 }
 
-/// `"key" in node <token>`: the same text for every node until relabelled, so made
-/// once per key rather than once per node (a scene may have a million nodes).
-const std::string& node_key_label(const std::string& key) {
-  static std::unordered_map<std::string, std::string> labels;
+/// The node being read, as messages name it (its name is filled in once it is read).
+const Phrase& this_node() {
+  static const Phrase where = "node " + Phrase::node_name();
+  return where;
+}
+
+/// `"key" in node NAME`: the same phrase for every node, so made once per key rather
+/// than once per node (a scene may have a million nodes).
+const Phrase& node_key_label(const std::string& key) {
+  static std::unordered_map<std::string, Phrase> labels;
   auto found = labels.find(key);
   if (found == labels.end())
-    found = labels.emplace(key, in_quotes(key) + " in node " + kNodeToken).first;
+    found = labels.emplace(key, in_quotes(key) + " in " + this_node()).first;
   return found->second;
 }
 
 void read_node_key(Context& cx, int index, const std::string& path, const std::string& key,
                    SourceLoc key_loc) {
-  static const std::string where = "node " + kNodeToken;
-  const std::string& what = node_key_label(key);
+  const Phrase& where = this_node();
+  const Phrase& what = node_key_label(key);
   Node& node = cx.scene.nodes[index];
   NodeDraft& draft = cx.node_drafts[index];
   if (key == "name") {
@@ -234,7 +240,7 @@ void read_node_key(Context& cx, int index, const std::string& path, const std::s
   } else if (key == "translate") {
     if (auto v = cx.in.vec3(what)) node.local.translation = *v;
   } else if (key == "rotate") {
-    static const std::string rotate_where = "rotate of " + where;
+    static const Phrase rotate_where = "rotate of " + where;
     if (auto q = read_rotation(cx, rotate_where)) node.local.rotation = *q;
   } else if (key == "scale") {
     read_scale(cx, node, what);
@@ -242,7 +248,7 @@ void read_node_key(Context& cx, int index, const std::string& path, const std::s
     cx.in.sequence(what, [&](std::size_t i) {
       if (depth_of(cx, index) >= kMaxNodeDepth) {
         cx.diag.error(cx.in.loc(), "nodes nested deeper than " + std::to_string(kMaxNodeDepth) +
-                                       " levels (node " + kNodeToken + "); flatten the hierarchy");
+                                       " levels (" + this_node() + "); flatten the hierarchy");
         cx.in.skip();
         return;
       }
@@ -282,10 +288,10 @@ void read_node(Context& cx, int parent, const std::string& path) {
   cx.scene.nodes.push_back(node);
   cx.node_drafts.emplace_back();
   const std::size_t first_message = cx.diag.size();
-  cx.in.mapping("node " + kNodeToken, [&](const std::string& key, SourceLoc loc) {
+  cx.in.mapping(this_node(), [&](const std::string& key, SourceLoc loc) {
     read_node_key(cx, index, path, key, loc);
   });
-  cx.diag.relabel(first_message, kNodeToken, in_quotes(cx.scene.nodes[index].name));
+  cx.diag.name_node(first_message, in_quotes(cx.scene.nodes[index].name));
   const NodeDraft draft = cx.node_drafts[index];  // a copy: importing adds drafts
   if (!draft.import.name.empty())
     expand_import(cx, index, draft.import, draft.animation);

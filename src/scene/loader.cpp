@@ -188,8 +188,8 @@ void resolve_anchors(Context& cx) {
 namespace loading {
 
 std::optional<std::string> readable_path(Context& cx, const std::string& written, SourceLoc loc,
-                                         const std::string& kind, const std::string& owner) {
-  const std::string what = kind + " " + in_quotes(written) + " of " + owner;
+                                         const std::string& kind, const Phrase& owner) {
+  const Phrase what = kind + " " + in_quotes(written) + " of " + owner;
   std::filesystem::path path(written);
   if (path.is_relative()) path = std::filesystem::path(cx.scene_folder) / path;
   const std::string resolved = path.lexically_normal().string();

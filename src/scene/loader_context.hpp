@@ -36,9 +36,6 @@ struct Context {
   std::vector<NodeDraft> node_drafts;  ///< parallel to scene.nodes
 };
 
-/// The token that messages about a node carry until the node's name is known.
-inline const std::string kNodeToken = "\x01node\x01";
-
 void read_output(Context& cx);
 void read_camera(Context& cx);
 void read_background(Context& cx);
@@ -58,17 +55,17 @@ void read_nodes(Context& cx);
 /// A rotation value: one form, or a list applied first to last. `where` names the
 /// owner in messages. When the value is a single XYZ Euler form, its angles (radians)
 /// go to *euler_xyz, for interpolating the written angles.
-std::optional<Quat> read_rotation(Context& cx, const std::string& where,
+std::optional<Quat> read_rotation(Context& cx, const Phrase& where,
                                   std::optional<Vec3>* euler_xyz = nullptr);
 /// A node's "scatter" and "instances" (load_many.cpp).
-std::optional<InstanceSet> read_scatter(Context& cx, const std::string& where);
-std::optional<InstanceSet> read_instances(Context& cx, const std::string& where);
+std::optional<InstanceSet> read_scatter(Context& cx, const Phrase& where);
+std::optional<InstanceSet> read_instances(Context& cx, const Phrase& where);
 
 /// The file a scene names at `loc` ("mesh file" `written` of `owner`), resolved against
 /// the scene's folder; an error there, and nothing, when it is missing or outside the
 /// folders the scene may read.
 std::optional<std::string> readable_path(Context& cx, const std::string& written, SourceLoc loc,
-                                         const std::string& kind, const std::string& owner);
+                                         const std::string& kind, const Phrase& owner);
 
 /// A number as a message shows it (%g).
 std::string cx_number(double value);
@@ -77,6 +74,6 @@ std::string cx_number(double value);
 void expand_import(Context& cx, int owner, const NameRef& file, const NameRef& animation);
 
 /// A node's "animate" mapping; returns an index into scene.motions.
-std::optional<int> read_motion(Context& cx, const std::string& where);
+std::optional<int> read_motion(Context& cx, const Phrase& where);
 
 }  // namespace quatray::loading

@@ -47,7 +47,7 @@ std::string ValueReader::describe_next() {
   }
 }
 
-void ValueReader::wrong_type(const std::string& what, const std::string& expected) {
+void ValueReader::wrong_type(const Phrase& what, const std::string& expected) {
   diag_.error(loc(), what + " must be " + expected + ", got " + describe_next());
   skip();
 }
@@ -67,7 +67,7 @@ bool parse_double(const std::string& text, double& out) {
 }
 }  // namespace
 
-std::optional<double> ValueReader::number(const std::string& what) {
+std::optional<double> ValueReader::number(const Phrase& what) {
   const YamlEvent& e = peek();
   double value = 0;
   if (e.kind != YamlEventKind::Scalar || e.quoted) {
@@ -89,7 +89,7 @@ std::optional<double> ValueReader::number(const std::string& what) {
   return value;
 }
 
-std::optional<double> ValueReader::positive(const std::string& what) {
+std::optional<double> ValueReader::positive(const Phrase& what) {
   const SourceLoc at = loc();
   const std::string text = peek().value;
   auto v = number(what);
@@ -100,7 +100,7 @@ std::optional<double> ValueReader::positive(const std::string& what) {
   return v;
 }
 
-std::optional<double> ValueReader::non_negative(const std::string& what) {
+std::optional<double> ValueReader::non_negative(const Phrase& what) {
   const SourceLoc at = loc();
   const std::string text = peek().value;
   auto v = number(what);
@@ -111,7 +111,7 @@ std::optional<double> ValueReader::non_negative(const std::string& what) {
   return v;
 }
 
-std::optional<int> ValueReader::integer(const std::string& what, int min, int max) {
+std::optional<int> ValueReader::integer(const Phrase& what, int min, int max) {
   const YamlEvent& e = peek();
   const std::string range =
       "a whole number from " + std::to_string(min) + " to " + std::to_string(max);
@@ -125,7 +125,7 @@ std::optional<int> ValueReader::integer(const std::string& what, int min, int ma
   return static_cast<int>(value);
 }
 
-std::optional<uint64_t> ValueReader::unsigned64(const std::string& what) {
+std::optional<uint64_t> ValueReader::unsigned64(const Phrase& what) {
   const YamlEvent& e = peek();
   if (e.kind == YamlEventKind::Scalar && !e.quoted && !e.value.empty() &&
       e.value.find_first_not_of("0123456789") == std::string::npos) {
@@ -140,7 +140,7 @@ std::optional<uint64_t> ValueReader::unsigned64(const std::string& what) {
   return std::nullopt;
 }
 
-std::optional<bool> ValueReader::boolean(const std::string& what) {
+std::optional<bool> ValueReader::boolean(const Phrase& what) {
   const YamlEvent& e = peek();
   if (e.kind == YamlEventKind::Scalar && !e.quoted) {
     for (const char* t : {"true", "True", "TRUE", "yes", "on"})
@@ -152,7 +152,7 @@ std::optional<bool> ValueReader::boolean(const std::string& what) {
   return std::nullopt;
 }
 
-std::optional<std::string> ValueReader::string(const std::string& what) {
+std::optional<std::string> ValueReader::string(const Phrase& what) {
   const YamlEvent& e = peek();
   if (e.kind != YamlEventKind::Scalar || (e.value.empty() && !e.quoted)) {
     wrong_type(what, "a string");
@@ -161,8 +161,7 @@ std::optional<std::string> ValueReader::string(const std::string& what) {
   return events_.next().value;
 }
 
-std::optional<std::vector<double>> ValueReader::numbers(const std::string& what,
-                                                        std::size_t count) {
+std::optional<std::vector<double>> ValueReader::numbers(const Phrase& what, std::size_t count) {
   auto expected = [count] {
     return count ? "a list of " + std::to_string(count) + " numbers"
                  : std::string("a list of numbers");
@@ -199,13 +198,13 @@ std::optional<std::vector<double>> ValueReader::numbers(const std::string& what,
   return values;
 }
 
-std::optional<Vec3> ValueReader::vec3(const std::string& what) {
+std::optional<Vec3> ValueReader::vec3(const Phrase& what) {
   auto v = numbers(what, 3);
   if (!v) return std::nullopt;
   return Vec3((*v)[0], (*v)[1], (*v)[2]);
 }
 
-std::optional<Color> ValueReader::color(const std::string& what) {
+std::optional<Color> ValueReader::color(const Phrase& what) {
   const SourceLoc at = loc();
   auto c = vec3(what);
   if (c && (c->r < 0 || c->g < 0 || c->b < 0)) {
@@ -215,7 +214,7 @@ std::optional<Color> ValueReader::color(const std::string& what) {
   return c;
 }
 
-std::optional<std::string> ValueReader::keyword(const std::string& what,
+std::optional<std::string> ValueReader::keyword(const Phrase& what,
                                                 const std::vector<std::string>& words) {
   const SourceLoc at = loc();
   auto s = string(what);
@@ -230,7 +229,7 @@ std::optional<std::string> ValueReader::keyword(const std::string& what,
   return std::nullopt;
 }
 
-bool ValueReader::begin(const std::string& what, YamlEventKind kind) {
+bool ValueReader::begin(const Phrase& what, YamlEventKind kind) {
   const bool is_mapping = kind == YamlEventKind::MappingStart;
   if (peek().kind != kind) {
     wrong_type(what, is_mapping ? "a mapping" : "a list");
@@ -264,7 +263,7 @@ void ValueReader::SeenKeys::add(std::string key) {
   ++count;
 }
 
-std::optional<YamlEvent> ValueReader::next_key(const std::string& what, SeenKeys& seen) {
+std::optional<YamlEvent> ValueReader::next_key(const Phrase& what, SeenKeys& seen) {
   while (!at_end_of_container()) {
     if (peek().kind != YamlEventKind::Scalar) {
       diag_.error(loc(), "a key in " + what + " must be a plain name");
@@ -284,7 +283,7 @@ std::optional<YamlEvent> ValueReader::next_key(const std::string& what, SeenKeys
   return std::nullopt;
 }
 
-void ValueReader::unknown_key(const std::string& key, SourceLoc key_loc, const std::string& where,
+void ValueReader::unknown_key(const std::string& key, SourceLoc key_loc, const Phrase& where,
                               const std::vector<std::string>& known) {
   const std::string guess = closest_match(key, known);
   diag_.error(key_loc, "unknown key " + in_quotes(key) + " in " + where +

@@ -30,28 +30,27 @@ class ValueReader {
 
   void skip();
 
-  std::optional<double> number(const std::string& what);
-  std::optional<double> positive(const std::string& what);
-  std::optional<double> non_negative(const std::string& what);
-  std::optional<int> integer(const std::string& what, int min, int max);
+  std::optional<double> number(const Phrase& what);
+  std::optional<double> positive(const Phrase& what);
+  std::optional<double> non_negative(const Phrase& what);
+  std::optional<int> integer(const Phrase& what, int min, int max);
   /// A whole number from 0 to 2⁶⁴ − 1 (seeds).
-  std::optional<uint64_t> unsigned64(const std::string& what);
-  std::optional<bool> boolean(const std::string& what);
-  std::optional<std::string> string(const std::string& what);
+  std::optional<uint64_t> unsigned64(const Phrase& what);
+  std::optional<bool> boolean(const Phrase& what);
+  std::optional<std::string> string(const Phrase& what);
   /// A sequence of exactly `count` numbers (count 0: any length).
-  std::optional<std::vector<double>> numbers(const std::string& what, std::size_t count);
-  std::optional<Vec3> vec3(const std::string& what);
+  std::optional<std::vector<double>> numbers(const Phrase& what, std::size_t count);
+  std::optional<Vec3> vec3(const Phrase& what);
   /// [r, g, b] with components ≥ 0.
-  std::optional<Color> color(const std::string& what);
+  std::optional<Color> color(const Phrase& what);
   /// One of the given words.
-  std::optional<std::string> keyword(const std::string& what,
-                                     const std::vector<std::string>& words);
+  std::optional<std::string> keyword(const Phrase& what, const std::vector<std::string>& words);
 
   /// Walks a mapping, calling on_key(key, key_loc) for each key; on_key must consume
   /// the value. Reports a non-mapping value and duplicate keys. Returns false if not a
   /// mapping. (A template, not std::function: this runs for every node of a scene.)
   template <typename OnKey>
-  bool mapping(const std::string& what, OnKey&& on_key) {
+  bool mapping(const Phrase& what, OnKey&& on_key) {
     if (!begin(what, YamlEventKind::MappingStart)) return false;
     SeenKeys seen;
     while (auto key = next_key(what, seen)) on_key(key->value, key->loc);
@@ -59,18 +58,18 @@ class ValueReader {
   }
   /// Walks a sequence, calling on_item(index) at each item; on_item must consume it.
   template <typename OnItem>
-  bool sequence(const std::string& what, OnItem&& on_item) {
+  bool sequence(const Phrase& what, OnItem&& on_item) {
     if (!begin(what, YamlEventKind::SequenceStart)) return false;
     for (std::size_t i = 0; !at_end_of_container(); ++i) on_item(i);
     return true;
   }
 
   /// Reports an unknown key (suggesting the closest known one) and skips its value.
-  void unknown_key(const std::string& key, SourceLoc loc, const std::string& where,
+  void unknown_key(const std::string& key, SourceLoc loc, const Phrase& where,
                    const std::vector<std::string>& known);
 
   /// Reports a type error for the value at hand and skips it.
-  void wrong_type(const std::string& what, const std::string& expected);
+  void wrong_type(const Phrase& what, const std::string& expected);
 
  private:
   /// The keys of one mapping so far, for reporting duplicates; the first few live on
@@ -84,10 +83,10 @@ class ValueReader {
     void add(std::string key);
   };
   std::string describe_next();
-  bool begin(const std::string& what, YamlEventKind kind);
+  bool begin(const Phrase& what, YamlEventKind kind);
   /// Consumes the end of a mapping or list (or notes the end of the file).
   bool at_end_of_container();
-  std::optional<YamlEvent> next_key(const std::string& what, SeenKeys& seen);
+  std::optional<YamlEvent> next_key(const Phrase& what, SeenKeys& seen);
 
   YamlEvents& events_;
   Diagnostics& diag_;
