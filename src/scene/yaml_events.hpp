@@ -4,9 +4,10 @@
 // Anchors and aliases are supported by recording an anchored value's events and
 // replaying them where an alias names it.
 //
-// One parse on the calling thread. A 100 000-node file written node by node loads in
-// about 0.6 s this way (bench/RESULTS.md); parsing it on several threads bought 0.1 s
-// for much code, and scenes that large are written as `scatter` or `instances`.
+// One parse, on the calling thread: a file of 100 000 nodes written one by one loads in
+// 0.44-0.69 s (bench/RESULTS.md, issue 19). Parsing it on several threads saved ~0.1 s
+// on an idle machine for ~900 lines; files that large are not written by hand, and
+// `scatter` and `instances` are the ways to many copies.
 
 #include <deque>
 #include <map>
