@@ -6,8 +6,8 @@
 //
 // One parse, on the calling thread: a file of 100 000 nodes written one by one loads in
 // 0.44-0.69 s (bench/RESULTS.md, issue 19). Parsing it on several threads saved ~0.1 s
-// on an idle machine for ~900 lines; files that large are not written by hand, and
-// `scatter` and `instances` are the ways to many copies.
+// on an idle machine for 640 more lines here; files that large are not written by hand,
+// and `scatter` and `instances` are the ways to many copies.
 
 #include <deque>
 #include <map>
