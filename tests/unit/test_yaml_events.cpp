@@ -43,8 +43,7 @@ std::string many_items(int count, const std::string& last_line) {
 
 }  // namespace
 
-TEST_CASE("An error is reported when the reader reaches the event after it, not before",
-          "[yaml]") {
+TEST_CASE("An error is reported when the reader reaches the event after it, not before", "[yaml]") {
   const auto alias = trace("a: *nothing\nb: 2\n");
   CHECK(alias[1] == "4 a p 1:1 errors 0");
   CHECK(alias[2] == "4  p 1:4 errors 1");
