@@ -6,18 +6,21 @@ target_include_directories(quatray_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatray_math PUBLIC glm::glm)
 
 add_library(quatray_scene STATIC
-  scene/diagnostics.cpp scene/yaml_events.cpp scene/value_reader.cpp
-  scene/load_settings.cpp scene/load_library.cpp scene/load_nodes.cpp scene/load_motion.cpp scene/load_many.cpp scene/load_labels.cpp
-  scene/gltf_document.cpp scene/load_import.cpp scene/model_scene.cpp
-  scene/machine.cpp scene/input_file.cpp
-  scene/loader.cpp
-  scene/scatter.cpp scene/instances_csv.cpp
-  scene/pose.cpp)
-target_link_libraries(quatray_scene PUBLIC quatray_math TinyGLTF::TinyGLTF PRIVATE PkgConfig::YAML)
+  scene/diagnostics.cpp scene/machine.cpp scene/scatter.cpp scene/pose.cpp)
+target_link_libraries(quatray_scene PUBLIC quatray_math)
+
+# Reading files into the scene description (load/loader.hpp has the map of its stages).
+add_library(quatray_load STATIC
+  load/yaml_events.cpp load/value_reader.cpp
+  load/load_settings.cpp load/load_library.cpp load/load_nodes.cpp load/load_motion.cpp
+  load/load_many.cpp load/load_labels.cpp load/load_import.cpp
+  load/gltf_document.cpp load/model_scene.cpp load/input_file.cpp load/instances_csv.cpp
+  load/loader.cpp)
+target_link_libraries(quatray_load PUBLIC quatray_scene TinyGLTF::TinyGLTF PRIVATE PkgConfig::YAML)
 
 add_library(quatray_geometry STATIC geometry/tessellate.cpp geometry/mesh_file.cpp
   geometry/gltf_mesh.cpp geometry/ply_stl.cpp geometry/stop.cpp)
-target_link_libraries(quatray_geometry PUBLIC quatray_scene PRIVATE tinyobjloader::tinyobjloader)
+target_link_libraries(quatray_geometry PUBLIC quatray_load PRIVATE tinyobjloader::tinyobjloader)
 
 add_library(quatray_accel STATIC accel/device.cpp accel/prototypes.cpp accel/instances.cpp accel/motion.cpp)
 target_link_libraries(quatray_accel PUBLIC quatray_geometry embree)

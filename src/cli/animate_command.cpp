@@ -12,9 +12,9 @@
 #include "cli/progress.hpp"
 #include "cli/render_setup.hpp"
 #include "image/frame_writer.hpp"
+#include "load/loader.hpp"
 #include "overlay/labels.hpp"
 #include "scene/diagnostics.hpp"
-#include "scene/loader.hpp"
 
 namespace quatray {
 

@@ -19,7 +19,7 @@
 #include "image/gif_writer.hpp"
 #include "image/image_file.hpp"
 #include "image/video_writer.hpp"
-#include "scene/loader.hpp"
+#include "load/loader.hpp"
 
 namespace quatray {
 
@@ -129,7 +129,7 @@ std::string size_of(const std::string& file) {
 int assemble(const Options& o) {
   const auto start = std::chrono::steady_clock::now();
   interrupt_flag();  // the handlers, before ffmpeg starts
-  const Scene scene = load_scene(o.scene, load_options(o));
+  const Scene scene = load_scene_or_model(o.scene, o);
   const AnimationPlan plan = plan_animation(scene, o);
   if (!plan.pattern)
     throw UsageError{"assemble works on frame files, and \"" + plan.pattern_text +

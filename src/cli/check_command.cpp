@@ -10,8 +10,8 @@
 #include "cli/frame_plan.hpp"
 #include "cli/render_setup.hpp"
 #include "image/image_file.hpp"
+#include "load/loader.hpp"
 #include "scene/diagnostics.hpp"
-#include "scene/loader.hpp"
 
 namespace quatray {
 

@@ -7,8 +7,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/render_setup.hpp"
+#include "load/loader.hpp"
 #include "scene/diagnostics.hpp"
-#include "scene/loader.hpp"
 #include "scene/pose.hpp"
 
 namespace quatray {
@@ -63,7 +63,7 @@ void print_copies(const Scene& scene, const Node& node, const PosedNode& p, doub
 }
 
 int explain(const Options& o) {
-  const Scene scene = load_scene(o.scene, load_options(o));
+  const Scene scene = load_scene_or_model(o.scene, o);
   const double t = time_for(scene, o);
   const std::vector<PosedNode> posed = pose(scene, t);
   for (std::size_t i = 0; i < scene.nodes.size(); ++i) {

@@ -57,8 +57,7 @@ void add_image_options(CLI::App& command, Options& o) {
   command.add_option("--height", o.height, "Image height in pixels")->check(CLI::Range(1, 32768));
   command.add_option("--samples", o.samples, "Samples per pixel")->check(CLI::Range(1, 65536));
   command.add_option("--max-depth", o.max_depth, "Reflection bounces")->check(CLI::Range(0, 64));
-  command
-      .add_option("--threads", o.threads, "Threads for rendering (default: all cores)")
+  command.add_option("--threads", o.threads, "Threads for rendering (default: all cores)")
       ->check(CLI::Range(1, 1024));
   // A callback, not add_flag(o.alpha): CLI11 2.1 sets a std::optional<bool> flag to false
   // when it is not given, which hid the scene's output.alpha.
@@ -139,8 +138,7 @@ void add_check_options(CLI::App& check, Options& o) {
   check.add_option("--width", o.width, "Test image width")->check(CLI::Range(1, 32768));
   check.add_option("--height", o.height, "Test image height")->check(CLI::Range(1, 32768));
   check.add_option("--samples", o.samples, "Test samples per pixel")->check(CLI::Range(1, 65536));
-  check
-      .add_option("--threads", o.threads, "Threads for rendering (default: all cores)")
+  check.add_option("--threads", o.threads, "Threads for rendering (default: all cores)")
       ->check(CLI::Range(1, 1024));
   check.add_option("--isa", o.isa, "Force Embree's code path (sse2, sse4.2, avx, avx2, avx512)")
       ->check(CLI::IsMember({"sse2", "sse4.2", "avx", "avx2", "avx512"}));

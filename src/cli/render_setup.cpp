@@ -8,9 +8,11 @@
 
 #include "cli/interrupt.hpp"
 #include "image/image_file.hpp"
+#include "load/gltf_document.hpp"
+#include "load/loader.hpp"
+#include "load/model_scene.hpp"
 #include "overlay/labels.hpp"
 #include "scene/diagnostics.hpp"
-#include "scene/loader.hpp"
 #include "scene/machine.hpp"
 
 namespace quatray {
@@ -115,8 +117,14 @@ LoadOptions load_options(const Options& o) {
   return LoadOptions{o.allow_paths};
 }
 
+Scene load_scene_or_model(const std::string& path, const Options& o) {
+  // A glTF model where a scene is expected: the quick look, a scene made around it.
+  if (gltf::is_gltf_path(path)) return load_model_file(path);
+  return load_scene(path, load_options(o));
+}
+
 Scene load_scene_for_images(const std::string& path, const Options& o) {
-  Scene scene = load_scene(path, load_options(o));
+  Scene scene = load_scene_or_model(path, o);
   check_labels(scene);
   return scene;
 }

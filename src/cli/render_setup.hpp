@@ -10,8 +10,8 @@
 
 #include "accel/instances.hpp"
 #include "cli/options.hpp"
+#include "load/loader.hpp"
 #include "render/renderer.hpp"
-#include "scene/loader.hpp"
 
 namespace quatray {
 
@@ -26,6 +26,9 @@ int exit_status_of(const std::function<int()>& command);
 
 /// Loads a scene for making images: the scene file, then what later stages check
 /// before anything renders (the labels' markup and fonts). Throws SceneError.
+/// The scene file at `path`, or the quick-look scene around a glTF model (.gltf, .glb).
+Scene load_scene_or_model(const std::string& path, const Options& o);
+/// The same, with its labels checked (for the commands that draw).
 Scene load_scene_for_images(const std::string& path, const Options& o);
 /// What the loader needs from the command line: the folders --allow-path names.
 LoadOptions load_options(const Options& o);

@@ -1,11 +1,11 @@
-// Triangles of glTF meshes, through the checked accessors of scene/gltf_document.
+// Triangles of glTF meshes, through the checked accessors of load/gltf_document.
 #include <tiny_gltf.h>
 
 #include <functional>
 
 #include "geometry/shape_geometry.hpp"
 #include "math/transform.hpp"
-#include "scene/gltf_document.hpp"
+#include "load/gltf_document.hpp"
 
 namespace quatray {
 

@@ -9,7 +9,7 @@
 #include <unordered_map>
 
 #include "geometry/shape_geometry.hpp"
-#include "scene/input_file.hpp"
+#include "load/input_file.hpp"
 
 namespace quatray {
 

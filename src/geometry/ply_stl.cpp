@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "geometry/shape_geometry.hpp"
-#include "scene/input_file.hpp"
+#include "load/input_file.hpp"
 
 namespace quatray {
 

@@ -16,7 +16,7 @@
 #include "render/srgb.hpp"
 #include "scene/diagnostics.hpp"
 #include "scene/pose.hpp"
-#include "scene/value_reader.hpp"
+#include "load/value_reader.hpp"
 
 namespace quatray {
 

@@ -1,6 +1,6 @@
 #pragma once
 #include "scene/diagnostics.hpp"
-#include "scene/loader.hpp"
+#include "load/loader.hpp"
 #include "scene/pose.hpp"
 #include "test_support.hpp"
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "cli_support.hpp"
-#include "scene/input_file.hpp"
+#include "load/input_file.hpp"
 
 using quatray::test::quatray_cli;
 using quatray::test::Run;

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "loader_support.hpp"
-#include "scene/yaml_events.hpp"
+#include "load/yaml_events.hpp"
 
 using namespace quatray;
 

@@ -1,4 +1,4 @@
-#include "scene/value_reader.hpp"
+#include "load/value_reader.hpp"
 
 #include <algorithm>
 #include <cerrno>

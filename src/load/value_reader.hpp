@@ -10,7 +10,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "scene/yaml_events.hpp"
+#include "load/yaml_events.hpp"
 
 namespace quatray {
 

@@ -1,6 +1,6 @@
 // Reading `labels`: text drawn over the image. The markup and the font are checked
 // later, by the overlay stage that knows Pango; here only the keys and their types.
-#include "scene/loader_context.hpp"
+#include "load/loader_context.hpp"
 
 namespace quatray::loading {
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "scene/input_file.hpp"
-#include "scene/value_reader.hpp"
+#include "load/input_file.hpp"
+#include "load/value_reader.hpp"
 
 namespace quatray::loading {
 

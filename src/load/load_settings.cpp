@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "scene/loader_context.hpp"
+#include "load/loader_context.hpp"
 
 namespace quatray::loading {
 

@@ -1,4 +1,4 @@
-#include "scene/instances_csv.hpp"
+#include "load/instances_csv.hpp"
 
 #include <cerrno>
 #include <charconv>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string_view>
 
-#include "scene/input_file.hpp"
+#include "load/input_file.hpp"
 
 namespace quatray {
 

@@ -1,4 +1,4 @@
-#include "scene/input_file.hpp"
+#include "load/input_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>

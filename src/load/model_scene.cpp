@@ -1,7 +1,7 @@
 // A quick look at a glTF model given instead of a scene (`quatray render model.glb`):
 // a scene that imports it, with a camera framing its bounds at rest, a light, a
 // floor under it, and its animations' length as the animation's duration.
-#include "scene/model_scene.hpp"
+#include "load/model_scene.hpp"
 
 #include <tiny_gltf.h>
 
@@ -12,10 +12,10 @@
 #include <functional>
 #include <limits>
 
+#include "load/gltf_document.hpp"
+#include "load/loader.hpp"
 #include "math/transform.hpp"
 #include "scene/diagnostics.hpp"
-#include "scene/gltf_document.hpp"
-#include "scene/loader.hpp"
 
 namespace quatray {
 
@@ -82,9 +82,22 @@ std::string vec(const Vec3& v) {
 
 }  // namespace
 
+namespace {
+Scene model_scene(const std::string& path);
+}
+
 Scene load_model_file(const std::string& path) {
+  try {
+    return model_scene(path);
+  } catch (const gltf::GltfError& e) {
+    throw SceneError{{e.what()}};
+  }
+}
+
+namespace {
+Scene model_scene(const std::string& path) {
   const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
-  const gltf::Document doc(absolute);  // throws GltfError: reported by the caller
+  const gltf::Document doc(absolute);
   Bounds b = rest_bounds(doc);
   if (b.empty()) b.add(Vec3(-1)), b.add(Vec3(1));
   const Vec3 centre = 0.5 * (b.low + b.high);
@@ -124,5 +137,6 @@ Scene load_model_file(const std::string& path) {
     throw about_the_file;
   }
 }
+}  // namespace
 
 }  // namespace quatray

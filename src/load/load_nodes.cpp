@@ -2,7 +2,7 @@
 #include <cmath>
 #include <unordered_map>
 
-#include "scene/loader_context.hpp"
+#include "load/loader_context.hpp"
 
 namespace quatray::loading {
 

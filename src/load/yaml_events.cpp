@@ -1,4 +1,4 @@
-#include "scene/yaml_events.hpp"
+#include "load/yaml_events.hpp"
 
 #include <algorithm>
 

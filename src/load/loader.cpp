@@ -1,7 +1,7 @@
 // The scene loader's top level: the file's sections, then resolving names.
-#include "scene/loader.hpp"
+#include "load/loader.hpp"
 
-#include "scene/input_file.hpp"
+#include "load/input_file.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -10,9 +10,8 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "scene/gltf_document.hpp"
-#include "scene/loader_context.hpp"
-#include "scene/model_scene.hpp"
+#include "load/gltf_document.hpp"
+#include "load/loader_context.hpp"
 
 namespace quatray {
 
@@ -248,13 +247,6 @@ Scene load_scene_text(std::string text, const std::string& path, const LoadOptio
 }
 
 Scene load_scene(const std::string& path, const LoadOptions& options) {
-  if (gltf::is_gltf_path(path)) {
-    try {
-      return load_model_file(path);
-    } catch (const gltf::GltfError& e) {
-      throw SceneError{{e.what()}};
-    }
-  }
   std::string text;
   try {
     text = read_input_file(path);

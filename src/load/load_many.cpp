@@ -2,8 +2,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "scene/instances_csv.hpp"
-#include "scene/loader_context.hpp"
+#include "load/instances_csv.hpp"
+#include "load/loader_context.hpp"
 #include "scene/machine.hpp"
 #include "scene/scatter.hpp"
 

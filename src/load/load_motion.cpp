@@ -1,7 +1,7 @@
 // Reading a node's "animate": spin, keys, interpolation and ease.
 #include <cmath>
 
-#include "scene/loader_context.hpp"
+#include "load/loader_context.hpp"
 
 namespace quatray::loading {
 

@@ -19,7 +19,7 @@ namespace tinygltf {
 class Model;
 }
 
-#include "scene/input_file.hpp"
+#include "load/input_file.hpp"
 
 namespace quatray::gltf {
 
@@ -39,7 +39,7 @@ class Document {
  public:
   /// Parses the file and its buffers (images are not loaded). Throws GltfError, also
   /// for a buffer file `access` refuses (a scene's imports may read only where the scene
-  /// may: scene/input_file.hpp).
+  /// may: load/input_file.hpp).
   explicit Document(std::string path, const ReadAccess& access = ReadAccess{});
   ~Document();
   Document(Document&&) noexcept;

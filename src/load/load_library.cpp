@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "scene/gltf_document.hpp"
-#include "scene/loader_context.hpp"
+#include "load/gltf_document.hpp"
+#include "load/loader_context.hpp"
 #include "scene/machine.hpp"
 
 namespace quatray::loading {

@@ -1,4 +1,4 @@
-#include "scene/gltf_document.hpp"
+#include "load/gltf_document.hpp"
 
 #include <tiny_gltf.h>
 

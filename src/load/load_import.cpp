@@ -9,8 +9,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "scene/gltf_document.hpp"
-#include "scene/loader_context.hpp"
+#include "load/gltf_document.hpp"
+#include "load/loader_context.hpp"
 
 namespace quatray::loading {
 
