@@ -36,7 +36,7 @@
 #include "bare_loop.hpp"
 #include "bench_scene.hpp"
 #include "image/image_file.hpp"
-#include "scene/loader.hpp"
+#include "load/loader.hpp"
 #include "scene/pose.hpp"
 
 namespace {

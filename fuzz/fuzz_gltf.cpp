@@ -6,8 +6,8 @@
 #include "fuzz_files.hpp"
 #include "geometry/shape_geometry.hpp"
 #include "scene/diagnostics.hpp"
-#include "scene/gltf_document.hpp"
-#include "scene/loader.hpp"
+#include "load/gltf_document.hpp"
+#include "load/loader.hpp"
 #include "scene/pose.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "scene/diagnostics.hpp"
-#include "scene/loader.hpp"
+#include "load/loader.hpp"
 #include "scene/pose.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
