@@ -8,10 +8,6 @@
 
 namespace quatray {
 
-std::string in_quotes(const std::string& s) {
-  return "\"" + s + "\"";
-}
-
 void ValueReader::skip() {
   int depth = 0;
   do {

@@ -14,9 +14,6 @@
 
 namespace quatray {
 
-/// Quote a name for a message: "name".
-std::string in_quotes(const std::string& s);
-
 class ValueReader {
  public:
   ValueReader(YamlEvents& events, Diagnostics& diag) : events_(events), diag_(diag) {}

@@ -16,7 +16,6 @@
 #include "render/srgb.hpp"
 #include "scene/diagnostics.hpp"
 #include "scene/pose.hpp"
-#include "load/value_reader.hpp"
 
 namespace quatray {
 

@@ -93,4 +93,7 @@ SceneError scene_error_at(const Scene& scene, SourceLoc loc, const std::string& 
 /// to be a likely typo.
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
 
+/// Quote a name for a message: "name".
+std::string in_quotes(const std::string& s);
+
 }  // namespace quatray
