@@ -124,3 +124,74 @@ TEST_CASE("Bad animation input is a located error", "[animation][errors]") {
               "angle: 5}}]}\n") ==
         "test.yaml:4:22: error: keys[0] in animate of node \"a\" needs a \"time\" (seconds)");
 }
+
+TEST_CASE("euler interpolation reaches every key, whatever order its angles were written in",
+          "[animation][euler]") {
+  // Only XYZ angles can be lerped as written; a key in another order is read off its
+  // quaternion, so the path still arrives at the orientation the key names.
+  const Scene s = load(R"(
+camera: {}
+nodes:
+  - name: n
+    animate:
+      interpolation: euler
+      keys:
+        - {time: 0, rotate: {euler: [10, 20, 30]}}
+        - {time: 1, rotate: {euler: [40, 50, 60], order: ZYX}}
+        - {time: 2, rotate: {euler: [-20, 10, 80], order: YXZ}}
+        - {time: 3, rotate: {euler: [5, 5, 5]}}
+)");
+  const std::pair<Vec3, EulerOrder> written[] = {{{10, 20, 30}, EulerOrder::XYZ},
+                                                 {{40, 50, 60}, EulerOrder::ZYX},
+                                                 {{-20, 10, 80}, EulerOrder::YXZ},
+                                                 {{5, 5, 5}, EulerOrder::XYZ}};
+  for (int k = 0; k < 4; ++k) {
+    const Quat key = quat_from_euler(glm::radians(written[k].first), written[k].second);
+    for (double side : {-1e-7, 0.0, 1e-7}) {
+      INFO("key " << k << " side " << side);
+      CHECK(same_rotation(pose(s, k + side)[0].local_rotation, key, 1e-5));
+    }
+  }
+}
+
+TEST_CASE("A posed node's matrix is its quaternion's, spin included: world = parent · T · R · S",
+          "[animation][hierarchy]") {
+  // Every interpolation but matrix turns the node by R(q) for the q it reports, and the
+  // world transform is built from those matrices: both must tell the same story.
+  const Scene s = load(R"(
+camera: {}
+nodes:
+  - name: parent
+    rotate: {axis: [1, 2, 0], angle: 50}
+    scale: 2
+    animate:
+      spin: {axis: [0, 1, 1], speed: 70}
+      keys:
+        - {time: 0, rotate: {axis: [1, 0, 0], angle: 10}}
+        - {time: 2, rotate: {axis: [0, 0, 1], angle: 120}}
+    children:
+      - name: child
+        translate: [1, -2, 0.5]
+        rotate: {euler: [20, 30, 40]}
+        scale: 0.5
+        animate: {spin: {axis: [1, 0, 0], speed: -45}}
+)");
+  for (double t : {0.0, 0.3, 1.1, 2.7}) {
+    INFO("t = " << t);
+    const auto posed = pose(s, t);
+    for (const PosedNode& p : posed) {
+      const Mat3 r = rotation_matrix(p.local_rotation);
+      for (int c = 0; c < 3; ++c) CHECK(test::near(p.local_matrix[c], r[c], 1e-12));
+    }
+    // Uniform scales: world linear part = R(q_parent q_child) · s_parent s_child.
+    const Mat3 world = rotation_matrix(posed[1].world_rotation) * (2 * 0.5);
+    for (int c = 0; c < 3; ++c)
+      CHECK(test::near(Vec3(posed[1].world_from_local[c]), world[c], 1e-12));
+    CHECK(test::same_rotation(posed[1].world_rotation,
+                              posed[0].local_rotation * posed[1].local_rotation, 1e-12));
+    // The child's origin: the parent's T · R · S applied to its translation.
+    const Vec3 origin = posed[0].local_translation +
+                        rotation_matrix(posed[0].local_rotation) * (2.0 * Vec3(1, -2, 0.5));
+    CHECK(test::near(Vec3(posed[1].world_from_local[3]), origin, 1e-12));
+  }
+}

@@ -553,3 +553,22 @@ TEST_CASE("A glTF file's buffers are read only where the scene may read", "[gltf
               .status == 0);
   }
 }
+
+TEST_CASE("A glTF node given by a matrix gets that matrix's T, R and S", "[gltf]") {
+  TempDir dir;
+  GltfBuilder b;
+  // T(1, 2, 3) · R(90° about x) · S(2, 3, 4), column-major: R·S's columns are 2x, 3z, −4y.
+  b.write(dir.file(""), "m",
+          "\"scenes\": [{\"nodes\": [0]}], \"nodes\": [{\"name\": \"m\", \"matrix\": "
+          "[2, 0, 0, 0, 0, 0, 3, 0, 0, -4, 0, 0, 1, 2, 3, 1]}]");
+  const Scene s = importing(dir, "m.gltf");
+  const Node& n = test::node_named(s, "model/m");
+  CHECK(test::same_rotation(n.local.rotation, quat_from_axis_angle({1, 0, 0}, kPi / 2), 1e-12));
+  CHECK(test::near(n.local.scale, Vec3(2, 3, 4), 1e-12));
+  CHECK(test::near(n.local.translation, Vec3(1, 2, 3), 1e-12));
+  const auto p = pose(s, 0);
+  const Mat4& m = posed(s, p, "model/m").world_from_local;
+  CHECK(test::near(transform_vector(m, {0, 1, 0}), Vec3(0, 0, 3), 1e-12));
+  CHECK(test::near(transform_vector(m, {0, 0, 1}), Vec3(0, -4, 0), 1e-12));
+  CHECK(test::near(transform_point(m, {1, 0, 0}), Vec3(3, 2, 3), 1e-12));
+}

@@ -71,3 +71,73 @@ TEST_CASE("Still objects stay sharp under an open shutter", "[render][blur]") {
   for (int y = 60; y < 100; ++y)
     for (int x = 0; x < 40; ++x) REQUIRE(open_shutter.at(x, y) == closed.at(x, y));
 }
+
+TEST_CASE("Blur steps reproduce the pose at every moment of the shutter", "[render][blur]") {
+  // A bar on an arm that spins (90°/s about +Z) while sliding at constant speed; the arm's
+  // scale is non-uniform and the bar turned 30° inside it, so the bar's frame is skewed.
+  // Its origin circles, but the arm's origin (the stiller pivot: it moves 2.2 during the
+  // shutter, the bar's origin 6.2) moves on a straight line and the rotation is uniform
+  // about a fixed axis: Embree's T·R·(U·p + shift), T lerped and R slerped, is then the
+  // exact pose at every ray time, between the steps too. The shutter turns the bar's
+  // frame from 75° to 255° (past 180°, where its canonical quaternion changes sign).
+  const Scene scene = test::load(
+      "camera: {position: [0, 0, 10]}\nlights: []\nmaterials: {w: {color: [1, 1, 1]}}\n"
+      "nodes:\n"
+      "  - name: arm\n"
+      "    scale: [1, 2, 1]\n"
+      "    animate:\n"
+      "      spin: {axis: [0, 0, 1], speed: 90}\n"
+      "      keys: [{time: 0, translate: [0, 0, 0]}, {time: 3, translate: [-3, -1.5, 0]}]\n"
+      "    children:\n"
+      "      - {name: bar, shape: box, material: w, translate: [2, 0, 0],\n"
+      "         rotate: {axis: [0, 0, 1], angle: 30}, scale: [0.6, 0.3, 0.3]}\n");
+  const double open = 0.5, close = 2.5;
+  Device device;
+  InstancedScene instances(device, scene, pose(scene, open), open, true);
+  instances.update_shutter([&](double t) { return pose(scene, t); }, open, close);
+  // No two steps more than 10° apart: 180° needs at least 19 steps.
+  CHECK((instances.time_steps() - 1) * 10.0 >= 180.0 - 1e-9);
+  REQUIRE(instances.instance_count() == 1);
+  const InstanceInfo& info = instances.instance(0);
+  REQUIRE(info.stepped);
+  for (int i = 0; i <= 40; ++i) {
+    const double tau = i / 40.0;
+    const Mat4 exact = pose(scene, open + tau * (close - open))[info.node].world_from_local;
+    const glm::mat4 embree = instances.frame_at(0, float(tau)).world_from_local;
+    INFO("ray time " << tau);
+    for (int c = 0; c < 4; ++c)
+      REQUIRE(test::near(Vec3(glm::dvec4(embree[c])), Vec3(exact[c]), 2e-5));
+  }
+}
+
+TEST_CASE("Blur steps count the turn of a copy as node · copy, not copy · node", "[render][blur]") {
+  // A copy turned 90° about x spins about +y inside a node spinning about +z, both at
+  // 90°/s. Its world rotation q_node(t) · q_copy(t) turns 120° over the shutter; the
+  // other order, q_copy(t) · q_node(t) = R_y(t) R_x(90°) R_z(t), is the constant R_x(90°).
+  Scene scene = test::load(
+      "camera: {position: [0, 0, 10]}\nlights: []\nmaterials: {w: {color: [1, 1, 1]}}\n"
+      "nodes:\n"
+      "  - name: n\n"
+      "    shape: box\n"
+      "    material: w\n"
+      "    animate: {spin: {axis: [0, 0, 1], speed: 90}}\n"
+      "    scatter: {count: 1, seed: 1, within: [[-0.01, -0.01, -0.01], [0.01, 0.01, 0.01]], "
+      "spin: 90}\n");
+  REQUIRE(scene.instance_sets.size() == 1);
+  InstanceSet& set = scene.instance_sets[0];
+  set.rotations[0] = glm::quat(quat_from_axis_angle({1, 0, 0}, kPi / 2));
+  set.spin_axes[0] = glm::vec3(0, 1, 0);
+  const int node = test::index_named(scene, "n");
+  auto world = [&](double t) {
+    return pose(scene, t)[std::size_t(node)].world_rotation * copy_rotation(set, 0, t);
+  };
+  const Quat d = glm::inverse(world(0)) * world(1);
+  const double turned =
+      degrees_from_radians(2 * std::atan2(glm::length(Vec3(d.x, d.y, d.z)), std::abs(d.w)));
+  REQUIRE(turned == Approx(120).margin(1e-3));
+  Device device;
+  InstancedScene instances(device, scene, pose(scene, 0), 0, true);
+  instances.update_shutter([&](double t) { return pose(scene, t); }, 0, 1);
+  // No two steps more than 10° apart.
+  CHECK((instances.time_steps() - 1) * 10.0 >= turned);
+}

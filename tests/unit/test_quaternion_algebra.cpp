@@ -192,3 +192,22 @@ TEST_CASE("Rotate by A, then by B is q_B q_A, and order matters", "[algebra][com
   CHECK(near(sandwich(then(y90, x90), z), Vec3(1, 0, 0), 1e-15));   // Y: z → x;  X keeps x
   CHECK_FALSE(test::same_rotation(then(x90, y90), then(y90, x90)));
 }
+
+TEST_CASE("The sandwich uses q⁻¹ = q̄/|q|²: every non-zero multiple of q is one rotation",
+          "[algebra][property]") {
+  // For |q| ≠ 1 the conjugate is not the inverse: q v q̄ = |q|² (q̂ v q̂⁻¹) would stretch v.
+  std::mt19937_64 rng(1866);
+  std::uniform_real_distribution<double> factor(0.05, 20);
+  for (int n = 0; n < 1000; ++n) {
+    const Quat q = test::random_quat(rng);  // components in [−3, 3]: not unit
+    const Vec3 v = test::random_unit(rng) * 2.5;
+    const Vec3 turned = sandwich(q, v);
+    REQUIRE(near(turned, rotation_matrix(unit_quaternion(q)) * v, 1e-11));
+    REQUIRE(glm::length(turned) == Approx(glm::length(v)).epsilon(1e-12));
+    REQUIRE(near(sandwich(factor(rng) * q, v), turned, 1e-11));
+    REQUIRE(near(sandwich(-q, v), turned, 1e-11));
+  }
+  // By hand: 2 + 2k = 2√2 (cos 45° + k sin 45°), a quarter turn about z of norm² 8.
+  CHECK(near(sandwich(quat_wxyz(2, 0, 0, 2), {1, 0, 0}), Vec3(0, 1, 0), 1e-15));
+  CHECK(near(sandwich(quat_wxyz(0, 0, 0, 5), {1, 2, 3}), Vec3(-1, -2, 3), 1e-14));  // 180° about z
+}

@@ -102,3 +102,39 @@ TEST_CASE("TRS matrix is T · R · S", "[forms][transform]") {
   CHECK(near(transform_point(m, {0, 1, 0}), Vec3(-2, 2, 3), 1e-15));
   CHECK(near(transform_vector(m, {0, 0, 1}), Vec3(0, 0, 4), 1e-15));
 }
+
+TEST_CASE("split_rotation_scale: L = R · U, R proper, U upper triangular", "[forms][transform]") {
+  std::mt19937_64 rng(1707);
+  std::uniform_real_distribution<double> entry(-2, 2);
+  int reflections = 0;
+  for (int n = 0; n < 2000; ++n) {
+    Mat3 l;
+    for (int c = 0; c < 3; ++c) l[c] = Vec3(entry(rng), entry(rng), entry(rng));
+    const double det = glm::determinant(l);
+    if (std::abs(det) < 0.05) continue;
+    reflections += det < 0;
+    const RotationScaleSplit split = split_rotation_scale(l);
+    INFO("matrix " << n);
+    REQUIRE(glm::length(split.rotation) == Approx(1).margin(1e-12));
+    const Mat3 r = rotation_matrix(split.rotation);
+    REQUIRE_FALSE(rotation_matrix_problem(r, 1e-9).has_value());
+    const Mat3 product = r * split.upper;
+    for (int c = 0; c < 3; ++c) REQUIRE(near(product[c], l[c], 1e-9));
+    for (int c = 0; c < 3; ++c)
+      for (int row = c + 1; row < 3; ++row) REQUIRE(split.upper[c][row] == 0.0);
+    // Gram-Schmidt's U has a positive diagonal, except that a reflection lives in the last.
+    REQUIRE(split.upper[0][0] > 0);
+    REQUIRE(split.upper[1][1] > 0);
+    REQUIRE((split.upper[2][2] > 0) == (det > 0));
+  }
+  CHECK(reflections > 100);
+  // By hand: turn 90° about z after scaling x by 2 and shearing y along x.
+  const Mat3 sheared = rotation_matrix(quat_from_axis_angle({0, 0, 1}, kPi / 2)) *
+                       mat3_from_rows({{{2, 1, 0}, {0, 3, 0}, {0, 0, 4}}});
+  const RotationScaleSplit split = split_rotation_scale(sheared);
+  CHECK(same_rotation(split.rotation, quat_from_axis_angle({0, 0, 1}, kPi / 2), 1e-12));
+  CHECK(split.upper[0][0] == Approx(2));
+  CHECK(split.upper[1][0] == Approx(1));  // column 1, row 0: the shear
+  CHECK(split.upper[1][1] == Approx(3));
+  CHECK(split.upper[2][2] == Approx(4));
+}
