@@ -4,7 +4,7 @@
 #             farm's integration test starts a single-node cluster) and ffmpeg (MP4s)
 set -euo pipefail
 packages=(
-  build-essential cmake pkg-config clang libclang-rt-14-dev
+  build-essential cmake pkg-config file clang libclang-rt-14-dev
   libembree-dev libopenimageio-dev libglm-dev libtbb-dev libyaml-dev
   libtinyobjloader-dev libcli11-dev catch2
   libpango1.0-dev libcairo2-dev fonts-dejavu-core fonts-dejavu-extra libgif-dev libpng-dev zlib1g-dev

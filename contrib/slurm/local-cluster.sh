@@ -107,7 +107,11 @@ start_slurmd() {
   fi
   echo "local-cluster: no cgroup file system at /sys/fs/cgroup (a chroot?): slurmd gets" \
     "a private one" >&2
-  unshare --mount --propagation private sh -c '
+  # --propagation unchanged: a chroot's / is no mount point, so unshare cannot make it
+  # private; /sys is one (made private here, in this namespace only, so that nothing
+  # mounted below it shows outside).
+  unshare --mount --propagation unchanged sh -c '
+    mount --make-rprivate /sys &&
     mount -t tmpfs -o mode=755 quatray-cgroup /sys/fs/cgroup &&
     mkdir /sys/fs/cgroup/systemd &&
     mount -t cgroup -o none,name=systemd quatray-cgroup /sys/fs/cgroup/systemd &&

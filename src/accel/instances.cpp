@@ -40,7 +40,7 @@ InstanceFrame frame_of(const glm::mat4x3& m) {
       glm::mat4(glm::vec4(m[0], 0), glm::vec4(m[1], 0), glm::vec4(m[2], 0), glm::vec4(m[3], 1));
   f.local_from_world = glm::mat4(inverse);
   f.local_from_world[3] = glm::vec4(-(inverse * m[3]), 1);
-  f.normal_to_world = glm::transpose(inverse);
+  f.world_from_local_normals = glm::transpose(inverse);
   return f;
 }
 

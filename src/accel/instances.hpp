@@ -17,7 +17,7 @@ namespace quatray {
 struct InstanceFrame {
   glm::mat4 world_from_local{1.0f};
   glm::mat4 local_from_world{1.0f};
-  glm::mat3 normal_to_world{1.0f};  ///< inverse transpose of the linear part
+  glm::mat3 world_from_local_normals{1.0f};  ///< inverse transpose of the linear part
 };
 
 /// The frame of an affine world_from_local (one 3x3 inverse).

@@ -42,10 +42,10 @@ void print_rotation(const char* frame, const Quat& q, const Mat3& m) {
               list(m[0][1], m[1][1], m[2][1]).c_str(), list(m[0][2], m[1][2], m[2][2]).c_str());
 }
 
-void print_entry(const std::string& name, const Quat& local, const Mat3& local_matrix,
+void print_entry(const std::string& name, const Quat& local, const Mat3& parent_from_local_rotation,
                  const Quat& world, const Mat4& world_from_local) {
   std::printf("%s\n", name.c_str());
-  print_rotation("local", local, local_matrix);
+  print_rotation("local", local, parent_from_local_rotation);
   print_rotation("world", world, rotation_matrix(world));
   const glm::dvec4 origin = world_from_local[3];
   std::printf("  world position = %s\n", list(origin.x, origin.y, origin.z).c_str());
@@ -68,7 +68,7 @@ int explain(const Options& o) {
   const std::vector<PosedNode> posed = pose(scene, t);
   for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
     const PosedNode& p = posed[i];
-    print_entry(scene.nodes[i].name, p.local_rotation, p.local_matrix, p.world_rotation,
+    print_entry(scene.nodes[i].name, p.local_rotation, p.parent_from_local_rotation, p.world_rotation,
                 p.world_from_local);
     if (scene.nodes[i].instance_set >= 0) print_copies(scene, scene.nodes[i], p, t);
   }

@@ -43,7 +43,9 @@ std::string embree_isa() {
 
 std::string openimageio_version() {
   try {
-    return oiio::api().library_version();
+    const std::string version = oiio::api().library_version();
+    const std::string path = oiio::module_path();
+    return path.empty() ? version : version + " (through " + path + ")";
   } catch (const std::exception& e) {
     return std::string("not loaded: ") + e.what();
   }

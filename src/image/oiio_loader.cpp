@@ -15,6 +15,10 @@ namespace quatray::oiio {
 const Api& api() {
   return *quatray_oiio_api();
 }  // the sanitizer builds (src/CMakeLists.txt)
+
+std::string module_path() {
+  return "";  // linked in
+}
 #else
 namespace {
 
@@ -43,6 +47,8 @@ std::vector<std::string> candidates() {
   return places;
 }
 
+std::string loaded_from;  // the module's path, once loaded
+
 const Api* load(std::string* problem) {
   for (const std::string& place : candidates()) {
     std::error_code ec;
@@ -59,6 +65,7 @@ const Api* load(std::string* problem) {
       *problem = place + " is not this quatray's OpenImageIO module";
       return nullptr;
     }
+    loaded_from = std::filesystem::weakly_canonical(place, ec).string();
     return api;  // kept loaded for the life of the process
   }
   *problem = std::string(kModuleName) + " was not found beside the program";
@@ -77,6 +84,11 @@ const Api& api() {
                           std::string(kModuleName) + ": " + problem +
                           " (or set QUATRAY_OIIO_MODULE to its path)");
   return *loaded;
+}
+
+std::string module_path() {
+  api();
+  return loaded_from;
 }
 #endif
 

@@ -51,6 +51,10 @@ struct Api {
 /// in ../lib/quatray from the program, then where the build put it.
 const Api& api();
 
+/// Where the module was loaded from (canonical), loading it if need be; empty when it is
+/// linked into the program (the sanitizer builds). Throws as api().
+std::string module_path();
+
 }  // namespace quatray::oiio
 
 extern "C" const quatray::oiio::Api* quatray_oiio_api();

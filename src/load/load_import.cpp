@@ -68,7 +68,7 @@ class Importer {
     node.name = unique_name(source.name.empty() ? where : source.name, g);
     node.parent = parent;
     node.loc = cx_.scene.nodes[owner_].loc;
-    doc_.node_trs(g, node.local.translation, node.local.rotation, node.local.scale);
+    doc_.node_trs(g, node.parent_from_local.translation, node.parent_from_local.rotation, node.parent_from_local.scale);
     if (source.mesh >= 0) node.shape = shape_for_mesh(source.mesh, where);
     const int index = int(cx_.scene.nodes.size());
     scene_node_of_[g] = index;

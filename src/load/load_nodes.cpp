@@ -192,7 +192,7 @@ void read_scale(Context& cx, Node& node, const Phrase& what) {
     cx.diag.error(at, what + " must not be zero in any axis");
     return;
   }
-  node.local.scale = *scale;
+  node.parent_from_local.scale = *scale;
 }
 
 void read_node(Context& cx, int parent, const std::string& path);
@@ -238,10 +238,10 @@ void read_node_key(Context& cx, int index, const std::string& path, const std::s
     const SourceLoc at = cx.in.loc();
     if (auto v = cx.in.string(what)) draft.material = {*v, at};
   } else if (key == "translate") {
-    if (auto v = cx.in.vec3(what)) node.local.translation = *v;
+    if (auto v = cx.in.vec3(what)) node.parent_from_local.translation = *v;
   } else if (key == "rotate") {
     static const Phrase rotate_where = "rotate of " + where;
-    if (auto q = read_rotation(cx, rotate_where)) node.local.rotation = *q;
+    if (auto q = read_rotation(cx, rotate_where)) node.parent_from_local.rotation = *q;
   } else if (key == "scale") {
     read_scale(cx, node, what);
   } else if (key == "children") {

@@ -4,30 +4,30 @@ namespace quatray {
 
 PosedNode local_pose(const Scene& scene, const Node& node, double time) {
   PosedNode p;
-  p.local_rotation = node.local.rotation;
-  p.local_matrix = rotation_matrix(node.local.rotation);
-  p.local_translation = node.local.translation;
-  p.local_scale = node.local.scale;
+  p.local_rotation = node.parent_from_local.rotation;
+  p.parent_from_local_rotation = rotation_matrix(node.parent_from_local.rotation);
+  p.local_translation = node.parent_from_local.translation;
+  p.local_scale = node.parent_from_local.scale;
   if (node.motion < 0) return p;
   const NodeMotion& m = scene.motions[node.motion];
   if (!m.rotation_keys.empty()) {
     const RotationSample r =
         sample_rotation(m.rotation_keys, time, m.interpolation, m.ease, m.shorter_arc);
     p.local_rotation = r.rotation;
-    p.local_matrix = r.matrix;
+    p.parent_from_local_rotation = r.matrix;
   }
   if (m.spin) {
     // About an axis of the parent frame, after the node's own rotation.
     const Quat turn = quat_from_axis_angle(m.spin->axis, m.spin->radians_per_second * time);
     p.local_rotation = turn * p.local_rotation;
-    p.local_matrix = rotation_matrix(turn) * p.local_matrix;
+    p.parent_from_local_rotation = rotation_matrix(turn) * p.parent_from_local_rotation;
   }
   if (!m.translation_keys.empty())
     p.local_translation = sample_vector(m.translation_keys, time, m.ease);
   if (!m.scale_keys.empty()) p.local_scale = sample_vector(m.scale_keys, time, m.ease);
   if (m.sampled_rotation) {
     p.local_rotation = sample_track_rotation(*m.sampled_rotation, time);
-    p.local_matrix = rotation_matrix(p.local_rotation);
+    p.parent_from_local_rotation = rotation_matrix(p.local_rotation);
   }
   if (m.sampled_translation)
     p.local_translation = sample_track_vector(*m.sampled_translation, time);
@@ -39,7 +39,7 @@ namespace {
 Mat4 parent_from_local(const PosedNode& p) {
   const Mat3 s(Vec3(p.local_scale.x, 0, 0), Vec3(0, p.local_scale.y, 0),
                Vec3(0, 0, p.local_scale.z));
-  Mat4 m(p.local_matrix * s);
+  Mat4 m(p.parent_from_local_rotation * s);
   m[3] = glm::dvec4(p.local_translation, 1.0);
   return m;
 }

@@ -11,7 +11,8 @@ namespace quatray {
 
 struct PosedNode {
   Quat local_rotation{1, 0, 0, 0};  ///< unit (the nearest one under matrix interpolation)
-  Mat3 local_matrix{1.0};  ///< what turns the node: a rotation, except under matrix interpolation
+  Mat3 parent_from_local_rotation{
+      1.0};  ///< what turns the node: a rotation, except under matrix interpolation
   Vec3 local_translation{0.0};
   Vec3 local_scale{1.0};
   Quat world_rotation{1, 0, 0, 0};  ///< q_parent_world · q_local (exact for uniform scales)

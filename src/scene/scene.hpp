@@ -141,7 +141,7 @@ struct Node {
   int parent = -1;        ///< index into Scene::nodes, -1 for a root
   int shape = -1;         ///< index into Scene::shapes, -1 for a pure group
   int material = 0;       ///< index into Scene::materials, inherited from the parent
-  Trs local;              ///< parent_from_local = T · R · S, at rest
+  Trs parent_from_local;  ///< T · R · S, at rest
   int motion = -1;        ///< index into Scene::motions, -1 for a static node
   int instance_set = -1;  ///< index into Scene::instance_sets: many copies instead of one
   SourceLoc loc;

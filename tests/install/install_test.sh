@@ -18,16 +18,15 @@ for f in bin/quatray bin/quatray-farm lib/quatray/libquatray_oiio.so \
   [ -e "$prefix/$f" ] || { echo "install_test: $f was not installed" >&2; exit 1; }
 done
 
-# Without the build tree: root may unshare a mount namespace; others map themselves to
-# root in a user namespace first. Where neither is allowed the test cannot hide it.
-hide=(unshare --mount)
-[ "$(id -u)" -eq 0 ] || hide=(unshare --mount --map-root-user)
-"${hide[@]}" true 2>/dev/null || { echo "install_test: cannot unshare a mount namespace" >&2; exit 77; }
+# Without the build tree: in a private mount namespace an empty folder is laid over it
+# (root may unshare one; others map themselves to root in a user namespace first).
+# Where no namespace can be had (a chroot, whose / is no mount point), the same runs
+# with the build tree in place, and the module's path that --version reports shows the
+# installed one was used.
 mkdir -p "$work/empty" "$work/elsewhere"
 cat >"$work/run.sh" <<SCRIPT
 set -euo pipefail
-mount --bind "$work/empty" "$build"
-[ -z "\$(ls -A "$build")" ]
+[ "\${HIDE_BUILD:-0}" = 0 ] || { mount --bind "$work/empty" "$build" && [ -z "\$(ls -A "$build")" ]; }
 cd "$work/elsewhere"
 export PATH="$prefix/bin:\$PATH"
 unset QUATRAY_OIIO_MODULE
@@ -40,6 +39,15 @@ quatray-farm submit "$prefix/share/quatray/scenes/showcase.yaml" --tasks 2 --dry
 grep -q "$prefix/share/quatray/slurm/render-shard.sbatch" farm.txt
 man -l "$prefix/share/man/man1/quatray.1" >/dev/null 2>&1 || [ ! -x /usr/bin/man ]
 SCRIPT
-"${hide[@]}" bash "$work/run.sh"
-grep -q "^OpenImageIO: 2\." "$work/elsewhere/version.txt"
-echo "install_test: the installed quatray rendered a PNG and an EXR without the build tree"
+hide=(unshare --mount)
+[ "$(id -u)" -eq 0 ] || hide=(unshare --mount --map-root-user)
+if "${hide[@]}" true 2>/dev/null; then
+  HIDE_BUILD=1 "${hide[@]}" bash "$work/run.sh"
+  how="with the build tree hidden"
+else
+  bash "$work/run.sh"
+  how="(no mount namespace here: the build tree stayed, the module path shows it was not used)"
+fi
+grep -q "^OpenImageIO: 2\..* (through $(realpath "$prefix")/lib/quatray/libquatray_oiio.so)" \
+  "$work/elsewhere/version.txt" || { echo "install_test: the installed module was not the one used" >&2; exit 1; }
+echo "install_test: the installed quatray rendered a PNG and an EXR $how"

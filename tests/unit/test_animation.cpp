@@ -99,7 +99,7 @@ nodes:
 )");
   const PosedNode mid = pose(s, 1.0)[0];
   CHECK(near(transform_vector(mid.world_from_local, {1, 0, 0}), Vec3(0.0), 1e-12));
-  CHECK(glm::determinant(mid.local_matrix) == Approx(0).margin(1e-12));
+  CHECK(glm::determinant(mid.parent_from_local_rotation) == Approx(0).margin(1e-12));
 }
 
 TEST_CASE("Bad animation input is a located error", "[animation][errors]") {
@@ -181,7 +181,7 @@ nodes:
     const auto posed = pose(s, t);
     for (const PosedNode& p : posed) {
       const Mat3 r = rotation_matrix(p.local_rotation);
-      for (int c = 0; c < 3; ++c) CHECK(test::near(p.local_matrix[c], r[c], 1e-12));
+      for (int c = 0; c < 3; ++c) CHECK(test::near(p.parent_from_local_rotation[c], r[c], 1e-12));
     }
     // Uniform scales: world linear part = R(q_parent q_child) · s_parent s_child.
     const Mat3 world = rotation_matrix(posed[1].world_rotation) * (2 * 0.5);

@@ -61,9 +61,9 @@ TEST_CASE("glTF rotations are [x, y, z, w]: scalar last", "[gltf]") {
           "\"scale\": [2, 2, 2]}]");
   const Scene s = importing(dir, "turn.gltf");
   const Node& n = test::node_named(s, "model/quarter");
-  CHECK(test::same_rotation(n.local.rotation, quat_from_axis_angle({0, 1, 0}, kPi / 2), 1e-7));
-  CHECK(n.local.translation == Vec3(1, 2, 3));
-  CHECK(n.local.scale == Vec3(2, 2, 2));
+  CHECK(test::same_rotation(n.parent_from_local.rotation, quat_from_axis_angle({0, 1, 0}, kPi / 2), 1e-7));
+  CHECK(n.parent_from_local.translation == Vec3(1, 2, 3));
+  CHECK(n.parent_from_local.scale == Vec3(2, 2, 2));
   CHECK(n.parent == test::index_named(s, "model"));
 }
 
@@ -563,9 +563,9 @@ TEST_CASE("A glTF node given by a matrix gets that matrix's T, R and S", "[gltf]
           "[2, 0, 0, 0, 0, 0, 3, 0, 0, -4, 0, 0, 1, 2, 3, 1]}]");
   const Scene s = importing(dir, "m.gltf");
   const Node& n = test::node_named(s, "model/m");
-  CHECK(test::same_rotation(n.local.rotation, quat_from_axis_angle({1, 0, 0}, kPi / 2), 1e-12));
-  CHECK(test::near(n.local.scale, Vec3(2, 3, 4), 1e-12));
-  CHECK(test::near(n.local.translation, Vec3(1, 2, 3), 1e-12));
+  CHECK(test::same_rotation(n.parent_from_local.rotation, quat_from_axis_angle({1, 0, 0}, kPi / 2), 1e-12));
+  CHECK(test::near(n.parent_from_local.scale, Vec3(2, 3, 4), 1e-12));
+  CHECK(test::near(n.parent_from_local.translation, Vec3(1, 2, 3), 1e-12));
   const auto p = pose(s, 0);
   const Mat4& m = posed(s, p, "model/m").world_from_local;
   CHECK(test::near(transform_vector(m, {0, 1, 0}), Vec3(0, 0, 3), 1e-12));

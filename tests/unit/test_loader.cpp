@@ -153,7 +153,7 @@ nodes:
   const Mat4 reference = posed[0].world_from_local;
   for (std::size_t n = 1; n < s.nodes.size(); ++n) {
     INFO(s.nodes[n].name);
-    CHECK(same_rotation(s.nodes[n].local.rotation, s.nodes[0].local.rotation, 1e-12));
+    CHECK(same_rotation(s.nodes[n].parent_from_local.rotation, s.nodes[0].parent_from_local.rotation, 1e-12));
     for (int c = 0; c < 4; ++c)
       CHECK(near(Vec3(posed[n].world_from_local[c]), Vec3(reference[c]), 1e-12));
   }
@@ -169,9 +169,9 @@ nodes:
 )");
   const Quat x90 = quat_from_axis_angle({1, 0, 0}, kPi / 2),
              y90 = quat_from_axis_angle({0, 1, 0}, kPi / 2);
-  CHECK(same_rotation(test::node_named(s, "ab").local.rotation, y90 * x90));
-  CHECK(same_rotation(test::node_named(s, "xyz").local.rotation, y90 * x90));
-  CHECK(same_rotation(test::node_named(s, "zyx").local.rotation, x90 * y90));
+  CHECK(same_rotation(test::node_named(s, "ab").parent_from_local.rotation, y90 * x90));
+  CHECK(same_rotation(test::node_named(s, "xyz").parent_from_local.rotation, y90 * x90));
+  CHECK(same_rotation(test::node_named(s, "zyx").parent_from_local.rotation, x90 * y90));
 }
 
 TEST_CASE("Node transforms are T · R · S and world = parent · local", "[loader][hierarchy]") {
@@ -203,7 +203,7 @@ TEST_CASE("JSON scenes load through the same loader", "[loader][json]") {
   "nodes": [{"name": "ball", "shape": "sphere", "material": "m", "rotate": {"axis": [0, 1, 0], "angle": 45}}]
 })");
   CHECK(s.camera.fov_degrees == 30);
-  CHECK(same_rotation(s.nodes[0].local.rotation, quat_from_axis_angle({0, 1, 0}, kPi / 4)));
+  CHECK(same_rotation(s.nodes[0].parent_from_local.rotation, quat_from_axis_angle({0, 1, 0}, kPi / 4)));
 }
 
 TEST_CASE("YAML anchors and aliases repeat a value", "[loader]") {
@@ -213,8 +213,8 @@ nodes:
   - {name: a, rotate: &tilt {axis: [1, 0, 0], angle: 30}, translate: &up [0, 1, 0]}
   - {name: b, rotate: *tilt, translate: *up}
 )");
-  CHECK(same_rotation(s.nodes[0].local.rotation, s.nodes[1].local.rotation, 0));
-  CHECK(s.nodes[1].local.translation == Vec3(0, 1, 0));
+  CHECK(same_rotation(s.nodes[0].parent_from_local.rotation, s.nodes[1].parent_from_local.rotation, 0));
+  CHECK(s.nodes[1].parent_from_local.translation == Vec3(0, 1, 0));
 }
 
 TEST_CASE("Mesh files resolve against the scene's folder", "[loader][mesh]") {

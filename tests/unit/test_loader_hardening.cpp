@@ -58,7 +58,7 @@ TEST_CASE("The alias budget grows with the text", "[yaml][limits]") {
   for (int i = 0; i < 20000; ++i) text += "  - {name: n" + std::to_string(i) + ", rotate: *r}\n";
   const Scene s = test::load(text);
   CHECK(s.nodes.size() == 20001);
-  CHECK(same_rotation(s.nodes.back().local.rotation, quat_from_axis_angle(z_axis(), kPi / 6)));
+  CHECK(same_rotation(s.nodes.back().parent_from_local.rotation, quat_from_axis_angle(z_axis(), kPi / 6)));
 }
 
 TEST_CASE("Duplicate keys in a long mapping are found in linear time", "[errors][limits]") {
@@ -111,7 +111,7 @@ TEST_CASE("Axes and quaternions at the ends of double precision", "[rotation][li
 
   const auto rotation_of = [](const std::string& rotate) {
     const Scene s = test::load("camera: {}\nnodes:\n  - {name: a, rotate: " + rotate + "}\n");
-    return s.nodes.at(0).local.rotation;
+    return s.nodes.at(0).parent_from_local.rotation;
   };
   const Quat big = rotation_of("{axis: [1e155, 2e155, 0], angle: 90}");
   CHECK(std::abs(glm::length(big) - 1) < 1e-15);
@@ -159,9 +159,9 @@ TEST_CASE("CSV and glTF quaternions at the ends of double precision", "[rotation
       "1e-200, 0]}, {\"name\": \"quarter\", \"rotation\": [0, 0, 1e160, 1e160]}]");
   const Scene s =
       load_scene(dir.write("g.yaml", "camera: {}\nnodes:\n  - {name: model, import: tiny.gltf}\n"));
-  CHECK(same_rotation(test::node_named(s, "model/half").local.rotation,
+  CHECK(same_rotation(test::node_named(s, "model/half").parent_from_local.rotation,
                       quat_from_axis_angle(z_axis(), kPi), 1e-15));
-  CHECK(same_rotation(test::node_named(s, "model/quarter").local.rotation,
+  CHECK(same_rotation(test::node_named(s, "model/quarter").parent_from_local.rotation,
                       quat_from_axis_angle(z_axis(), kPi / 2), 1e-15));
 }
 
