@@ -58,6 +58,21 @@ InstancedScene::InstancedScene(const Device& device, const Scene& scene,
 
   const auto top_start = std::chrono::steady_clock::now();
   top_ = rtcNewScene(device.handle());
+  try {
+    build_top_level(scene, posed, time, sequence, prototype_of_shape);
+  } catch (...) {
+    // A transform out of range or a stop request: the destructor will not run, and the
+    // top-level scene holds references to every prototype's.
+    rtcReleaseScene(top_);
+    top_ = nullptr;
+    throw;
+  }
+  top_level_seconds_ = seconds_since(top_start);
+}
+
+void InstancedScene::build_top_level(const Scene& scene, const std::vector<PosedNode>& posed,
+                                     double time, bool sequence,
+                                     const std::vector<int>& prototype_of_shape) {
   rtcSetSceneBuildQuality(top_, sequence ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_MEDIUM);
   if (sequence) rtcSetSceneFlags(top_, RTC_SCENE_FLAG_DYNAMIC);
   std::vector<bool> moves(scene.nodes.size(), false);
@@ -80,7 +95,6 @@ InstancedScene::InstancedScene(const Device& device, const Scene& scene,
     set_transform(id, world_from_local(instances_[id], posed, time), time);
   posing_seconds_ = seconds_since(posing_start);
   commit_top_level();
-  top_level_seconds_ = seconds_since(top_start);
 }
 
 InstancedScene::~InstancedScene() {

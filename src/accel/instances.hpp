@@ -100,6 +100,9 @@ class InstancedScene {
   void set_motion_steps(unsigned inst_id, const std::vector<std::vector<PosedNode>>& poses,
                         const std::vector<double>& times);
   void commit_top_level();
+  /// The constructor's second half: instances, their transforms, the commit.
+  void build_top_level(const Scene& scene, const std::vector<PosedNode>& posed, double time,
+                       bool sequence, const std::vector<int>& prototype_of_shape);
 
   const Device& device_;
   const Scene& scene_;

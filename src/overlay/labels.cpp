@@ -128,7 +128,11 @@ glm::dvec2 text_size(const Label& label) {
 /// per faked face, e.g. "DejaVu Sans Oblique".
 std::vector<std::string> faked_faces(const Label& label) {
   const auto [surface, cr] = make_canvas(1, 1);
-  const Layout layout = make_layout(cr.get(), label);
+  // The faces fontconfig picks do not depend on the size: laid out at a modest one, so
+  // that a size too large to draw (refused elsewhere) never reaches Pango here.
+  Label modest = label;
+  modest.size = 24;
+  const Layout layout = make_layout(cr.get(), modest);
   std::vector<std::string> faked;
   PangoLayoutIter* iter = pango_layout_get_iter(layout.get());
   do {
