@@ -241,8 +241,7 @@ double tessellation_bytes(const ShapeDesc& s) {
 }
 
 std::string tessellation_memory_problem(double bytes) {
-  // The budget images and scatter use: three quarters of the machine's memory.
-  const double spare = 0.75 * static_cast<double>(physical_memory());
+  const double spare = spare_memory();
   if (bytes <= spare) return "";
   char text[160];
   std::snprintf(text, sizeof text,

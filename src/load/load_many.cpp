@@ -20,7 +20,7 @@ constexpr double kBytesPerInstance = 480;
 /// Empty, or why `count` instances could not fit in this machine's memory.
 std::string scatter_memory_problem(double count) {
   const double needed = count * kBytesPerInstance;
-  const double spare = 0.75 * static_cast<double>(physical_memory());
+  const double spare = spare_memory();
   if (needed <= spare) return "";
   char text[160];
   std::snprintf(text, sizeof text,

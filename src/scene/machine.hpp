@@ -10,4 +10,10 @@ namespace quatray {
 /// quatray within a share of a machine).
 std::size_t physical_memory();
 
+/// What one scene's geometry may take: three quarters of physical_memory(), the budget
+/// the loader holds scatters and tessellations to.
+inline double spare_memory() {
+  return 0.75 * static_cast<double>(physical_memory());
+}
+
 }  // namespace quatray
