@@ -53,8 +53,15 @@ Prototype::Prototype(const Device& device, const ShapeGeometry& geometry) {
     triangle_count_ += part.mesh.triangles.size();
     parts_.push_back(std::move(info));
   }
-  commit_or_stop(scene_);
-  device.check("build a prototype");
+  try {
+    commit_or_stop(scene_);
+    device.check("build a prototype");
+  } catch (...) {
+    // A stop request or a device error: the destructor will not run for a throwing constructor.
+    rtcReleaseScene(scene_);
+    scene_ = nullptr;
+    throw;
+  }
 }
 
 Prototype::~Prototype() {
