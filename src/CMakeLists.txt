@@ -6,7 +6,8 @@ target_include_directories(quatray_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatray_math PUBLIC glm::glm)
 
 add_library(quatray_scene STATIC
-  scene/diagnostics.cpp scene/machine.cpp scene/scatter.cpp scene/pose.cpp)
+  scene/diagnostics.cpp scene/machine.cpp scene/scatter.cpp scene/pose.cpp
+  scene/parameters.cpp)
 target_link_libraries(quatray_scene PUBLIC quatray_math)
 
 # Reading files into the scene description (load/loader.hpp has the map of its stages).

@@ -12,16 +12,12 @@
 
 #include "math/interpolation.hpp"
 #include "math/transform.hpp"
+#include "scene/parameters.hpp"
+#include "scene/source_loc.hpp"
 
 namespace quatray {
 
 using Color = glm::dvec3;  ///< linear RGB, components usually in [0, 1]
-
-/// A position in a source file: 1-based line and column (0 = unknown).
-struct SourceLoc {
-  int line = 0;
-  int column = 0;
-};
 
 struct OutputSettings {
   int width = 960;
@@ -196,6 +192,8 @@ struct Scene {
   AnimationSettings animation;
   std::vector<Label> labels;
   CheckSettings check;
+  std::vector<Param> params;                 ///< after --set
+  std::vector<SceneExpression> expressions;  ///< every "=..." that is not folded to a number
 };
 
 }  // namespace quatray
