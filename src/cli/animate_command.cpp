@@ -89,8 +89,11 @@ int animate(const Options& o) {
     auto phase = Clock::now();
     pose_instances(instances, scene, f / plan.fps, plan.fps);
     t.pose += since(phase);
+    const View view = view_at(scene, f / plan.fps);
     RenderSettings s = base;
     s.frame = static_cast<uint32_t>(f);
+    s.camera = &view.camera;
+    s.lights = &view.lights;
     RenderStats stats;
     Image image = render(scene, instances, s, stats, [&](int done, int tiles) {
       progress.update(n * tiles + done, total * tiles);

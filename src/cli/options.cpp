@@ -19,6 +19,15 @@ void add_allow_path_option(CLI::App& command, Options& o) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
+void add_set_option(CLI::App& command, Options& o) {
+  command
+      .add_option("--set", o.sets,
+                  "NAME=VALUE: a new value for the scene's parameter NAME (repeatable; a "
+                  "number or a list such as [1,0,0])")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
 /// A finite number, above zero when `positive`, else not below it. CLI11's own number
 /// checks compare, and NaN fails every comparison, so "nan" passed them ("inf" too).
 CLI::Validator finite_number(bool positive) {
@@ -40,6 +49,7 @@ const CLI::Validator kNonNegative = finite_number(false);
 void add_scene_argument(CLI::App& command, Options& o) {
   command.add_option("SCENE", o.scene, "Scene file (.yaml, .yml or .json)")->required();
   add_allow_path_option(command, o);
+  add_set_option(command, o);
 }
 
 void add_moment_options(CLI::App& command, Options& o) {
@@ -131,6 +141,7 @@ void add_threshold_options(CLI::App& command, Options& o) {
 void add_check_options(CLI::App& check, Options& o) {
   check.add_option("SCENES", o.inputs, "Scenes to check (default: every scenes/*.yaml)");
   add_allow_path_option(check, o);
+  add_set_option(check, o);
   check.add_option("--golden", o.golden, "Folder of golden images (default tests/golden)");
   check.add_option("--out", o.check_out, "Where failures and report.html go (default out/check)");
   check.add_option("--frames", o.frames, "Frames of animated scenes to check, e.g. 0,24,48");

@@ -23,6 +23,7 @@ struct Options {
   std::optional<int> frame;    ///< render/explain the moment frame / fps
   std::string isa;             ///< force an Embree code path: sse2, sse4.2, avx, avx2, avx512
   std::vector<std::string> allow_paths;  ///< folders besides its own a scene may read
+  std::vector<std::string> sets;         ///< --set NAME=VALUE, in order
   // animate
   std::string frames;  ///< "A-B" or "A"
   std::optional<double> fps, duration;

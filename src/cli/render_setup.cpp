@@ -14,6 +14,7 @@
 #include "overlay/labels.hpp"
 #include "scene/diagnostics.hpp"
 #include "scene/machine.hpp"
+#include "scene/moment.hpp"
 
 namespace quatray {
 
@@ -114,12 +115,24 @@ void pose_instances(InstancedScene& instances, const Scene& scene, double t, dou
 }
 
 LoadOptions load_options(const Options& o) {
-  return LoadOptions{o.allow_paths};
+  return LoadOptions{o.allow_paths, o.sets, o.fps};
+}
+
+View view_at(const Scene& scene, double t) {
+  View view{scene.camera, lights_at(scene, t)};
+  if (camera_is_animated(scene))
+    view.camera = camera_at(
+        scene, t, scene.camera.look_at_node >= 0 ? pose(scene, t) : std::vector<PosedNode>{});
+  return view;
 }
 
 Scene load_scene_or_model(const std::string& path, const Options& o) {
   // A glTF model where a scene is expected: the quick look, a scene made around it.
-  if (gltf::is_gltf_path(path)) return load_model_file(path);
+  if (gltf::is_gltf_path(path)) {
+    if (!o.sets.empty())
+      throw UsageError{"--set " + o.sets.front() + ": a model file has no parameters"};
+    return load_model_file(path);
+  }
   return load_scene(path, load_options(o));
 }
 
@@ -134,7 +147,11 @@ Image render_moment(const Scene& scene, const RenderSettings& settings, double t
   Device device(embree_config(o));
   InstancedScene instances(device, scene, pose(scene, t), t);
   if (scene.camera.shutter > 0) pose_instances(instances, scene, t, fps);
-  Image image = render(scene, instances, settings, stats, progress);
+  const View view = view_at(scene, t);
+  RenderSettings at_moment = settings;
+  at_moment.camera = &view.camera;
+  at_moment.lights = &view.lights;
+  Image image = render(scene, instances, at_moment, stats, progress);
   if (!o.no_labels)
     for (const std::string& w : draw_labels(scene, t, image)) std::cerr << w << '\n';
   return image;

@@ -12,14 +12,11 @@
 #include "cli/options.hpp"
 #include "load/loader.hpp"
 #include "render/renderer.hpp"
+#include "scene/diagnostics.hpp"
 
 namespace quatray {
 
 /// A usage problem found after parsing (exit status 2).
-struct UsageError {
-  std::string message;
-};
-
 /// Runs a command, turning what it throws into stderr messages and an exit status:
 /// 2 for scene and usage errors, 1 for render and I/O failures.
 int exit_status_of(const std::function<int()>& command);
@@ -46,6 +43,13 @@ std::unique_ptr<tbb::global_control> thread_limit(const Options& options);
 void check_writable(const std::string& path);
 /// The same for a file of any kind (not only images): its folder can be made and written.
 void check_folder_writable(const std::string& path);
+
+/// The camera and lights at `t` (expressions of t, a camera following a node).
+struct View {
+  Camera camera;
+  std::vector<Light> lights;
+};
+View view_at(const Scene& scene, double t);
 
 /// Throws UsageError when an output path is a file the scene reads (the scene file, a
 /// mesh, an instances CSV): a slip of -o must not destroy the input.

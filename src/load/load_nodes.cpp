@@ -21,16 +21,34 @@ struct RotationForm {
   SourceLoc matrix_loc;
   std::vector<std::string> forms;  ///< the forms named, in file order
   bool complete = true;            ///< false when a part failed to read
+  /// Where a node's own rotate is read, the expressions of t of each part (quaternion:
+  /// as a list, or w, x, y, z as keys).
+  TimeCapture axis_t, angle_t, quaternion_t, euler_t, matrix_t, wxyz_t[4];
+  bool quaternion_as_keys = false;
 };
 
-std::optional<Quat> read_quaternion_value(Context& cx, const Phrase& what) {
+/// Reads with `capture` set when `times` is (a node's own rotate), else with time
+/// not allowed.
+template <typename Read>
+auto timed(Context& cx, TimeCapture* capture, Read read) {
+  TimeCapture* before = cx.in.capture(capture);
+  auto value = read();
+  cx.in.capture(before);
+  return value;
+}
+
+std::optional<Quat> read_quaternion_value(Context& cx, const Phrase& what, RotationForm& f,
+                                          bool times) {
   if (cx.in.at_mapping()) {
+    f.quaternion_as_keys = true;
     std::optional<double> c[4];
     const char* names[4] = {"w", "x", "y", "z"};
     const SourceLoc at = cx.in.loc();
     cx.in.mapping(what, [&](const std::string& key, SourceLoc loc) {
       for (int i = 0; i < 4; ++i)
-        if (key == names[i]) return void(c[i] = cx.in.number(in_quotes(key) + " in " + what));
+        if (key == names[i])
+          return void(c[i] = timed(cx, times ? &f.wxyz_t[i] : nullptr,
+                                   [&] { return cx.in.number(in_quotes(key) + " in " + what); }));
       cx.in.unknown_key(key, loc, what, {"w", "x", "y", "z"});
     });
     for (int i = 0; i < 4; ++i) {
@@ -42,7 +60,8 @@ std::optional<Quat> read_quaternion_value(Context& cx, const Phrase& what) {
     }
     return quat_wxyz(*c[0], *c[1], *c[2], *c[3]);
   }
-  auto v = cx.in.numbers(what + " [w, x, y, z]", 4);
+  auto v = timed(cx, times ? &f.quaternion_t : nullptr,
+                 [&] { return cx.in.numbers(what + " [w, x, y, z]", 4); });
   if (!v) return std::nullopt;
   return quat_wxyz((*v)[0], (*v)[1], (*v)[2], (*v)[3]);
 }
@@ -68,8 +87,20 @@ std::optional<Mat3> read_matrix_value(Context& cx, const Phrase& what) {
   return mat3_from_rows(rows);
 }
 
-RotationForm read_form_keys(Context& cx, const Phrase& where) {
+/// `key` names a node's own rotate in messages about its expressions of t ("" elsewhere:
+/// time is not allowed).
+RotationForm read_form_keys(Context& cx, const Phrase& where, const std::string& key_path) {
   RotationForm f;
+  const bool times = !key_path.empty();
+  auto part = [&](TimeCapture& c, const char* name, bool indexed) -> TimeCapture* {
+    if (!times) return nullptr;
+    c.key = key_path + "." + name;
+    c.indexed = indexed;
+    return &c;
+  };
+  f.wxyz_t[0].key = key_path + ".quaternion.w", f.wxyz_t[1].key = key_path + ".quaternion.x";
+  f.wxyz_t[2].key = key_path + ".quaternion.y", f.wxyz_t[3].key = key_path + ".quaternion.z";
+  for (TimeCapture& c : f.wxyz_t) c.indexed = false;
   const std::vector<std::string> keys = {"axis", "angle", "quaternion", "euler", "order", "matrix"};
   auto read = [&](auto value) {
     if (!value) f.complete = false;
@@ -79,23 +110,27 @@ RotationForm read_form_keys(Context& cx, const Phrase& where) {
     const Phrase what = in_quotes(key) + " in " + where;
     if (key == "axis") {
       f.axis_loc = cx.in.loc();
-      f.axis = read(cx.in.vec3(what));
+      f.axis = read(timed(cx, part(f.axis_t, "axis", true), [&] { return cx.in.vec3(what); }));
       f.forms.push_back("axis");
     } else if (key == "angle") {
-      f.angle_degrees = read(cx.in.number(what));
+      f.angle_degrees =
+          read(timed(cx, part(f.angle_t, "angle", false), [&] { return cx.in.number(what); }));
     } else if (key == "quaternion") {
       f.quaternion_loc = cx.in.loc();
-      f.quaternion = read(read_quaternion_value(cx, what));
+      part(f.quaternion_t, "quaternion", true);
+      f.quaternion = read(read_quaternion_value(cx, what, f, times));
       f.forms.push_back("quaternion");
     } else if (key == "euler") {
-      f.euler_degrees = read(cx.in.vec3(what));
+      f.euler_degrees =
+          read(timed(cx, part(f.euler_t, "euler", true), [&] { return cx.in.vec3(what); }));
       f.forms.push_back("euler");
     } else if (key == "order") {
       if (auto name = read(cx.in.keyword(what, {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"})))
         f.order = euler_order_from_name(*name);
     } else if (key == "matrix") {
       f.matrix_loc = cx.in.loc();
-      f.matrix = read(read_matrix_value(cx, what));
+      f.matrix = read(
+          timed(cx, part(f.matrix_t, "matrix", true), [&] { return read_matrix_value(cx, what); }));
       f.forms.push_back("matrix");
     } else {
       f.complete = false;
@@ -148,18 +183,63 @@ std::optional<Quat> quaternion_of(Context& cx, const RotationForm& f, SourceLoc 
   return quat_from_rotation_matrix(*f.matrix);
 }
 
+bool any_animated(const RotationForm& f) {
+  for (const TimeCapture* c : {&f.axis_t, &f.angle_t, &f.quaternion_t, &f.euler_t, &f.matrix_t,
+                               &f.wxyz_t[0], &f.wxyz_t[1], &f.wxyz_t[2], &f.wxyz_t[3]})
+    if (!c->animated.empty()) return true;
+  return false;
+}
+
+/// One complete form as a RotationStep: its numbers, each with its expression of t.
+RotationStep step_of(const RotationForm& f, const std::string& key, SourceLoc at) {
+  RotationStep step;
+  step.key = key;
+  step.loc = at;
+  auto add = [&](double v, const TimeCapture& c, int index) {
+    step.numbers.push_back({v, c.expression_at(index)});
+  };
+  const std::string& form = f.forms[0];
+  if (form == "axis") {
+    step.form = RotationStep::Form::AxisAngle;
+    for (int i = 0; i < 3; ++i) add((*f.axis)[i], f.axis_t, i);
+    add(*f.angle_degrees, f.angle_t, 0);
+  } else if (form == "quaternion") {
+    step.form = RotationStep::Form::Quaternion;
+    const Quat& q = *f.quaternion;
+    const double wxyz[4] = {q.w, q.x, q.y, q.z};
+    for (int i = 0; i < 4; ++i)
+      add(wxyz[i], f.quaternion_as_keys ? f.wxyz_t[i] : f.quaternion_t,
+          f.quaternion_as_keys ? 0 : i);
+  } else if (form == "euler") {
+    step.form = RotationStep::Form::Euler;
+    step.order = f.order.value_or(EulerOrder::XYZ);
+    for (int i = 0; i < 3; ++i) add((*f.euler_degrees)[i], f.euler_t, i);
+  } else {
+    step.form = RotationStep::Form::Matrix;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) add((*f.matrix)[c][r], f.matrix_t, 3 * r + c);
+  }
+  return step;
+}
+
 }  // namespace
 
-std::optional<Quat> read_rotation(Context& cx, const Phrase& where,
-                                  std::optional<Vec3>* euler_xyz) {
+std::optional<Quat> read_rotation(Context& cx, const Phrase& where, std::optional<Vec3>* euler_xyz,
+                                  RotationSteps* steps) {
   const SourceLoc at = cx.in.loc();
   if (cx.in.at_sequence()) {
     Quat composed(1, 0, 0, 0);
     bool ok = true;
     cx.in.sequence(where, [&](std::size_t i) {
-      auto q = read_rotation(cx, where + "[" + std::to_string(i) + "]");
+      const std::string index = "[" + std::to_string(i) + "]";
+      RotationSteps item{steps ? steps->key + index : "", {}, false};
+      auto q = read_rotation(cx, where + index, nullptr, steps ? &item : nullptr);
       ok = ok && q.has_value();
       if (q) composed = then(composed, *q);
+      if (steps) {
+        steps->animated = steps->animated || item.animated;
+        for (RotationStep& s : item.steps) steps->steps.push_back(std::move(s));
+      }
     });
     if (!ok) return std::nullopt;
     return composed;
@@ -170,24 +250,44 @@ std::optional<Quat> read_rotation(Context& cx, const Phrase& where,
         "a rotation mapping ({axis, angle}, {quaternion}, {euler}, {matrix}) or a list of them");
     return std::nullopt;
   }
-  const RotationForm form = read_form_keys(cx, where);
+  const RotationForm form = read_form_keys(cx, where, steps ? steps->key : "");
   if (euler_xyz && form.euler_degrees && form.forms.size() == 1 &&
       form.order.value_or(EulerOrder::XYZ) == EulerOrder::XYZ)
     *euler_xyz = glm::radians(*form.euler_degrees);
-  return quaternion_of(cx, form, at, where);
+  auto q = quaternion_of(cx, form, at, where);
+  if (q && steps) {
+    steps->steps.push_back(step_of(form, steps->key, at));
+    steps->animated = steps->animated || any_animated(form);
+  }
+  return q;
 }
 
 namespace {
 
-void read_scale(Context& cx, Node& node, const Phrase& what) {
+ExpressionChannels& channels_of(NodeDraft& draft) {
+  if (!draft.channels) draft.channels.emplace();
+  return *draft.channels;
+}
+
+void read_scale(Context& cx, Node& node, NodeDraft& draft, const std::string& path,
+                const Phrase& what) {
   const SourceLoc at = cx.in.loc();
   std::optional<Vec3> scale;
-  if (cx.in.at_sequence()) {
-    scale = cx.in.vec3(what);
-  } else if (auto s = cx.in.number(what)) {
-    scale = Vec3(*s);
+  const bool uniform = !cx.in.at_sequence();
+  TimeCapture times{path + ".scale", !uniform, 0, {}};
+  {
+    Capturing capturing(cx.in, times);
+    if (!uniform) {
+      scale = cx.in.vec3(what);
+    } else if (auto s = cx.in.number(what)) {
+      scale = Vec3(*s);
+    }
   }
   if (!scale) return;
+  if (!times.animated.empty()) {
+    VectorExpressions& e = channels_of(draft).scale;
+    for (int i = 0; i < 3; ++i) e[i] = times.expression_at(uniform ? 0 : i);
+  }
   if (scale->x == 0 || scale->y == 0 || scale->z == 0) {
     cx.diag.error(at, what + " must not be zero in any axis");
     return;
@@ -238,12 +338,24 @@ void read_node_key(Context& cx, int index, const std::string& path, const std::s
     const SourceLoc at = cx.in.loc();
     if (auto v = cx.in.string(what)) draft.material = {*v, at};
   } else if (key == "translate") {
-    if (auto v = cx.in.vec3(what)) node.parent_from_local.translation = *v;
+    TimeCapture times{path + ".translate", true, 0, {}};
+    std::optional<Vec3> v;
+    {
+      Capturing capturing(cx.in, times);
+      v = cx.in.vec3(what);
+    }
+    if (v) node.parent_from_local.translation = *v;
+    if (v && !times.animated.empty())
+      for (int i = 0; i < 3; ++i) channels_of(draft).translate[i] = times.expression_at(i);
   } else if (key == "rotate") {
     static const Phrase rotate_where = "rotate of " + where;
-    if (auto q = read_rotation(cx, rotate_where)) node.parent_from_local.rotation = *q;
+    RotationSteps steps{path + ".rotate", {}, false};
+    if (auto q = read_rotation(cx, rotate_where, nullptr, &steps)) {
+      node.parent_from_local.rotation = *q;
+      if (steps.animated) channels_of(draft).rotate = std::move(steps.steps);
+    }
   } else if (key == "scale") {
-    read_scale(cx, node, what);
+    read_scale(cx, node, draft, path, what);
   } else if (key == "children") {
     cx.in.sequence(what, [&](std::size_t i) {
       if (depth_of(cx, index) >= kMaxNodeDepth) {
@@ -279,6 +391,19 @@ void read_node_key(Context& cx, int index, const std::string& path, const std::s
   }
 }
 
+/// A node's own expressions of t join its motion (made for them if it has none).
+void attach_channels(Context& cx, int index) {
+  NodeDraft& draft = cx.node_drafts[index];
+  if (!draft.channels) return;
+  Node& node = cx.scene.nodes[index];
+  if (node.motion < 0) {
+    cx.scene.motions.emplace_back();
+    node.motion = static_cast<int>(cx.scene.motions.size() - 1);
+  }
+  cx.scene.motions[node.motion].expressions = std::move(draft.channels);
+  draft.channels.reset();
+}
+
 void read_node(Context& cx, int parent, const std::string& path) {
   const int index = static_cast<int>(cx.scene.nodes.size());
   Node node;
@@ -292,6 +417,7 @@ void read_node(Context& cx, int parent, const std::string& path) {
     read_node_key(cx, index, path, key, loc);
   });
   cx.diag.name_node(first_message, in_quotes(cx.scene.nodes[index].name));
+  attach_channels(cx, index);
   const NodeDraft draft = cx.node_drafts[index];  // a copy: importing adds drafts
   if (!draft.import.name.empty())
     expand_import(cx, index, draft.import, draft.animation);

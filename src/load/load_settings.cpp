@@ -65,6 +65,32 @@ void check_camera(Context& cx) {
 }
 }  // namespace
 
+namespace {
+/// A vector whose components may be expressions of t; their expressions go to `e`.
+std::optional<Vec3> read_timed_vec3(Context& cx, const Phrase& what, const std::string& key,
+                                    VectorExpressions& e) {
+  TimeCapture times{key, true, 0, {}};
+  Capturing capturing(cx.in, times);
+  auto v = cx.in.vec3(what);
+  if (v)
+    for (int i = 0; i < 3; ++i) e[i] = times.expression_at(i);
+  return v;
+}
+
+std::optional<double> read_timed_number(Context& cx, const Phrase& what, const std::string& key,
+                                        int& e) {
+  TimeCapture times{key, false, 0, {}};
+  Capturing capturing(cx.in, times);
+  auto v = cx.in.number(what);
+  if (v) e = times.expression_at(0);
+  return v;
+}
+
+bool is_node_name(const YamlEvent& e) {
+  return e.kind == YamlEventKind::Scalar && !e.value.empty() && e.value[0] != '=';
+}
+}  // namespace
+
 void read_camera(Context& cx) {
   Camera& c = cx.scene.camera;
   c.loc = cx.in.loc();
@@ -73,15 +99,18 @@ void read_camera(Context& cx) {
   const bool ok = cx.in.mapping("camera", [&](const std::string& key, SourceLoc loc) {
     const std::string what = in_quotes(key) + " in camera";
     if (key == "position") {
-      if (auto v = cx.in.vec3(what)) c.position = *v;
+      if (auto v = read_timed_vec3(cx, what, "camera.position", c.position_expr)) c.position = *v;
+    } else if (key == "look_at" && is_node_name(cx.in.peek())) {
+      c.look_at_loc = cx.in.loc();
+      c.look_at_node_name = *cx.in.string(what);
     } else if (key == "look_at") {
-      if (auto v = cx.in.vec3(what)) c.look_at = *v;
+      if (auto v = read_timed_vec3(cx, what, "camera.look_at", c.look_at_expr)) c.look_at = *v;
     } else if (key == "up") {
-      if (auto v = cx.in.vec3(what)) c.up = *v;
+      if (auto v = read_timed_vec3(cx, what, "camera.up", c.up_expr)) c.up = *v;
     } else if (key == "fov") {
       const SourceLoc at = cx.in.loc();
-      if (auto v = cx.in.number(what)) {
-        if (*v > 0 && *v < 180)
+      if (auto v = read_timed_number(cx, what, "camera.fov", c.fov_expr)) {
+        if (c.fov_expr >= 0 || (*v > 0 && *v < 180))
           c.fov_degrees = *v;
         else
           cx.diag.error(at, what + " must be between 0 and 180 degrees (exclusive)");
@@ -97,7 +126,10 @@ void read_camera(Context& cx) {
       cx.in.unknown_key(key, loc, "camera", keys);
     }
   });
-  if (ok) check_camera(cx);
+  // A camera that moves is checked at each moment drawn (scene/moment.cpp).
+  const bool moves = any_expression(c.position_expr) || any_expression(c.look_at_expr) ||
+                     any_expression(c.up_expr) || !c.look_at_node_name.empty();
+  if (ok && !moves) check_camera(cx);
 }
 
 void read_background(Context& cx) {
@@ -144,13 +176,21 @@ void read_light(Context& cx, std::size_t index) {
       }
     } else if (key == "direction") {
       direction_loc = cx.in.loc();
-      if (auto v = cx.in.vec3(what)) light.direction = *v, has_direction = true;
+      if (auto v = read_timed_vec3(cx, what, where + ".direction", light.direction_expr))
+        light.direction = *v, has_direction = true;
     } else if (key == "position") {
-      if (auto v = cx.in.vec3(what)) light.position = *v, has_position = true;
+      if (auto v = read_timed_vec3(cx, what, where + ".position", light.position_expr))
+        light.position = *v, has_position = true;
     } else if (key == "color") {
       if (auto v = cx.in.color(what)) light.color = *v;
     } else if (key == "intensity") {
-      if (auto v = cx.in.non_negative(what)) light.intensity = *v;
+      const SourceLoc at = cx.in.loc();
+      if (auto v = read_timed_number(cx, what, where + ".intensity", light.intensity_expr)) {
+        if (*v < 0 && light.intensity_expr < 0)
+          cx.diag.error(at, what + " must not be negative, got " + cx_number(*v));
+        else
+          light.intensity = *v;
+      }
     } else if (key == "shadows") {
       if (auto v = cx.in.boolean(what)) light.shadows = *v;
     } else {
@@ -165,7 +205,8 @@ void read_light(Context& cx, std::size_t index) {
                   where + " is directional and has no position (did you mean type: point?)");
   if (light.type == LightType::Point && has_direction)
     cx.diag.error(light.loc, where + " is a point light and has no direction");
-  if (light.type == LightType::Directional && glm::length(light.direction) == 0.0)
+  if (light.type == LightType::Directional && glm::length(light.direction) == 0.0 &&
+      !any_expression(light.direction_expr))
     cx.diag.error(direction_loc, in_quotes("direction") + " in " + where + " must not be zero");
   cx.scene.lights.push_back(light);
 }

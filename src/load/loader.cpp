@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "load/gltf_document.hpp"
+#include "load/load_params.hpp"
 #include "load/loader_context.hpp"
 
 namespace quatray {
@@ -26,9 +27,9 @@ void read_top_level(Context& cx) {
     return;
   }
   bool has_camera = false, has_nodes = false;
-  const std::vector<std::string> keys = {"format", "output",    "background", "ambient",
-                                         "camera", "lights",    "materials",  "shapes",
-                                         "nodes",  "animation", "labels",     "check"};
+  const std::vector<std::string> keys = {
+      "format", "output", "background", "ambient", "camera", "lights", "materials",
+      "shapes", "nodes",  "animation",  "labels",  "check",  "params"};
   const bool ok = cx.in.mapping("the scene", [&](const std::string& key, SourceLoc loc) {
     if (key == "format") {
       const SourceLoc at = cx.in.loc();
@@ -62,6 +63,8 @@ void read_top_level(Context& cx) {
       loading::read_check(cx);
     } else if (key == "labels") {
       loading::read_labels(cx);
+    } else if (key == "params") {
+      cx.in.skip();  // read first, by read_preamble
     } else {
       cx.in.unknown_key(key, loc, "the scene", keys);
     }
@@ -166,6 +169,19 @@ void resolve_anchors(Context& cx) {
   std::unordered_map<std::string, int> by_name;
   for (std::size_t i = 0; i < cx.scene.nodes.size(); ++i)
     by_name.emplace(cx.scene.nodes[i].name, static_cast<int>(i));
+  Camera& camera = cx.scene.camera;
+  if (!camera.look_at_node_name.empty()) {
+    const auto found = by_name.find(camera.look_at_node_name);
+    if (found != by_name.end()) {
+      camera.look_at_node = found->second;
+    } else {
+      const std::string guess = closest_match(camera.look_at_node_name, names_of(cx.scene.nodes));
+      cx.diag.error(camera.look_at_loc,
+                    "unknown node " + in_quotes(camera.look_at_node_name) + " as " +
+                        in_quotes("look_at") + " of the camera" +
+                        (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
+    }
+  }
   for (std::size_t i = 0; i < cx.scene.labels.size(); ++i) {
     Label& label = cx.scene.labels[i];
     if (label.anchor.empty()) continue;
@@ -227,9 +243,17 @@ Scene fresh_scene(const std::string& path) {
 
 Scene load_scene_text(std::string text, const std::string& path, const LoadOptions& options) {
   Diagnostics diag(path);
-  YamlEvents events(std::move(text), diag);
-  ValueReader in(events, diag);
+  loading::Preamble preamble = loading::read_preamble(text, diag);
+  loading::apply_sets(preamble.params, options.sets);
   Scene scene = fresh_scene(path);
+  scene.params = std::move(preamble.params);
+  const double fps = options.fps.value_or(preamble.fps.value_or(scene.animation.fps));
+  const ExpressionEnv expressions{expression_names(scene.params),
+                                  expression_slots(scene.params, fps, 0.0), &scene.expressions};
+  YamlEvents events(std::move(text), diag);
+  events.set_parameters(&scene.params);
+  ValueReader in(events, diag);
+  in.set_expressions(&expressions);
   const std::string folder = std::filesystem::path(path).parent_path().string();
   const std::string scene_folder = folder.empty() ? "." : folder;
   std::vector<std::string> allowed = allowed_folders(options.allowed_folders);
@@ -237,6 +261,7 @@ Scene load_scene_text(std::string text, const std::string& path, const LoadOptio
   allowed.push_back(".");
   Context cx{events, in, diag, scene, scene_folder, access, ReadAccess(scene_folder, allowed), {}};
   read_top_level(cx);
+  if (options.fps) scene.animation.fps = *options.fps;
   if (!events.failed()) {
     resolve_names(cx);
     check_tessellation_memory(cx);

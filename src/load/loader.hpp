@@ -21,6 +21,7 @@
 // overlay/labels, and mesh contents when geometry is built (docs/scene-format.md,
 // "Errors").
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,9 +33,14 @@ struct LoadOptions {
   /// Folders besides the scene's own that it may read files from (--allow-path); the
   /// environment's QUATRAY_ALLOW_PATHS adds more (load/input_file.hpp).
   std::vector<std::string> allowed_folders;
+  /// --set NAME=VALUE, in order: new values for the scene's parameters.
+  std::vector<std::string> sets;
+  /// --fps: the fps expressions see (default: the scene's animation.fps, else 24).
+  std::optional<double> fps;
 };
 
-/// Reads and checks a scene file. Throws SceneError (every message, in file order,
+/// Reads and checks a scene file. Throws UsageError for a --set the scene does not
+/// take, and SceneError (every message, in file order,
 /// as FILE:LINE:COL: error: ...) when the file cannot be read or has any problem.
 Scene load_scene(const std::string& path, const LoadOptions& options = {});
 

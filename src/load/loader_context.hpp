@@ -20,9 +20,10 @@ struct NodeDraft {
   NameRef material;  ///< empty name: inherit
   SourceLoc name_loc;
   bool named = false;
-  SourceLoc many_loc;  ///< where scatter or instances was given
-  NameRef import;      ///< a glTF file whose nodes become children
-  NameRef animation;   ///< which of its animations (empty name: all)
+  SourceLoc many_loc;                          ///< where scatter or instances was given
+  NameRef import;                              ///< a glTF file whose nodes become children
+  NameRef animation;                           ///< which of its animations (empty name: all)
+  std::optional<ExpressionChannels> channels;  ///< its own rotate/translate/scale of t
 };
 
 struct Context {
@@ -52,11 +53,20 @@ double tessellation_bytes(const ShapeDesc& shape);
 /// Empty, or why meshes of `bytes` in all could not fit in this machine's memory.
 std::string tessellation_memory_problem(double bytes);
 void read_nodes(Context& cx);
+/// A node's own rotate, kept as its forms when a number in it is an expression of t.
+struct RotationSteps {
+  std::string key;  ///< e.g. nodes[0].rotate
+  std::vector<RotationStep> steps;
+  bool animated = false;
+};
+
 /// A rotation value: one form, or a list applied first to last. `where` names the
 /// owner in messages. When the value is a single XYZ Euler form, its angles (radians)
 /// go to *euler_xyz, for interpolating the written angles.
+/// With `steps`, its numbers may be expressions of t (a node's own rotate).
 std::optional<Quat> read_rotation(Context& cx, const Phrase& where,
-                                  std::optional<Vec3>* euler_xyz = nullptr);
+                                  std::optional<Vec3>* euler_xyz = nullptr,
+                                  RotationSteps* steps = nullptr);
 /// A node's "scatter" and "instances" (load_many.cpp).
 std::optional<InstanceSet> read_scatter(Context& cx, const Phrase& where);
 std::optional<InstanceSet> read_instances(Context& cx, const Phrase& where);

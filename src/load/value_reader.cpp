@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace quatray {
@@ -44,7 +45,8 @@ std::string ValueReader::describe_next() {
 }
 
 void ValueReader::wrong_type(const Phrase& what, const std::string& expected) {
-  diag_.error(loc(), what + " must be " + expected + ", got " + describe_next());
+  if (!peek().reported)
+    diag_.error(loc(), what + " must be " + expected + ", got " + describe_next());
   skip();
 }
 
@@ -61,10 +63,72 @@ bool parse_double(const std::string& text, double& out) {
   out = std::strtod(text.c_str(), &strtod_end);
   return strtod_end == text.c_str() + text.size();
 }
+
+std::string cx_number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+bool is_expression(const YamlEvent& e) {
+  return e.kind == YamlEventKind::Scalar && !e.value.empty() && e.value[0] == '=';
+}
+
+std::string expression_problem(const expr::ExpressionError& error, const expr::Names& names) {
+  std::string message = error.what();
+  if (error.unknown.empty()) return message;
+  std::vector<std::string> known = names.all();
+  known.push_back("pi");
+  const std::string guess = closest_match(error.unknown, known);
+  if (message.rfind("unknown name ", 0) == 0) message = "unknown name " + in_quotes(error.unknown);
+  return message + (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)");
+}
+
 }  // namespace
+
+std::optional<double> ValueReader::expression(const Phrase& what) {
+  const YamlEvent e = events_.next();
+  const int index = capture_ ? capture_->count++ : 0;
+  if (!env_) {
+    diag_.error(e.loc, what + " must be a number, got " + in_quotes(e.value) +
+                           " (expressions are not read here)");
+    return std::nullopt;
+  }
+  std::optional<expr::Expression> program;
+  try {
+    program = expr::Expression::compile(std::string_view(e.value).substr(1), env_->names);
+  } catch (const expr::ExpressionError& error) {
+    diag_.error(e.loc, "in the expression " + in_quotes(e.value) + " of " + what + ": " +
+                           expression_problem(error, env_->names));
+    return std::nullopt;
+  }
+  const double value = program->evaluate(env_->slots.data());
+  if (program->uses(kSlotTime) || program->uses(kSlotFrame)) {
+    if (!capture_ || !env_->kept) {
+      diag_.error(e.loc, "the expression " + in_quotes(e.value) + " of " + what +
+                             " uses t or frame, which may not drive it (time may drive node "
+                             "translate, rotate and scale; camera position, look_at, up and "
+                             "fov; light direction, position and intensity; label at, offset "
+                             "and size)");
+      return std::nullopt;
+    }
+    const std::string key =
+        capture_->key + (capture_->indexed ? "[" + std::to_string(index) + "]" : "");
+    capture_->animated.emplace_back(index, static_cast<int>(env_->kept->size()));
+    env_->kept->push_back({std::move(*program), e.value, key, e.loc, true});
+    return std::isfinite(value) ? value : 0.0;  // checked at each moment drawn
+  }
+  if (!std::isfinite(value)) {
+    diag_.error(e.loc, "the expression " + in_quotes(e.value) + " of " + what + " is not finite");
+    return std::nullopt;
+  }
+  return value;
+}
 
 std::optional<double> ValueReader::number(const Phrase& what) {
   const YamlEvent& e = peek();
+  if (is_expression(e)) return expression(what);
+  count_number();
   double value = 0;
   if (e.kind != YamlEventKind::Scalar || e.quoted) {
     wrong_type(what, "a number");
@@ -111,6 +175,18 @@ std::optional<int> ValueReader::integer(const Phrase& what, int min, int max) {
   const YamlEvent& e = peek();
   const std::string range =
       "a whole number from " + std::to_string(min) + " to " + std::to_string(max);
+  if (is_expression(e)) {
+    const SourceLoc at = e.loc;
+    const std::string text = e.value;
+    const auto v = expression(what);
+    if (!v) return std::nullopt;
+    if (*v != std::floor(*v) || *v < min || *v > max) {
+      diag_.error(at, what + " must be " + range + ", got " + cx_number_text(*v) + " from " +
+                          in_quotes(text));
+      return std::nullopt;
+    }
+    return static_cast<int>(*v);
+  }
   double value = 0;
   if (e.kind != YamlEventKind::Scalar || e.quoted || !parse_double(e.value, value) ||
       !std::isfinite(value) || value != std::floor(value) || value < min || value > max) {
@@ -150,7 +226,7 @@ std::optional<bool> ValueReader::boolean(const Phrase& what) {
 
 std::optional<std::string> ValueReader::string(const Phrase& what) {
   const YamlEvent& e = peek();
-  if (e.kind != YamlEventKind::Scalar || (e.value.empty() && !e.quoted)) {
+  if (e.kind != YamlEventKind::Scalar || (e.value.empty() && !e.quoted) || e.reported) {
     wrong_type(what, "a string");
     return std::nullopt;
   }
@@ -178,6 +254,7 @@ std::optional<std::vector<double>> ValueReader::numbers(const Phrase& what, std:
     if (e.kind == YamlEventKind::Scalar && !e.quoted && parse_double(e.value, value) &&
         std::isfinite(value)) {
       events_.next();
+      count_number();
       values.push_back(value);
       continue;
     }

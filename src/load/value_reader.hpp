@@ -11,8 +11,32 @@
 #include <vector>
 
 #include "load/yaml_events.hpp"
+#include "scene/parameters.hpp"
 
 namespace quatray {
+
+/// What "=..." expressions may use while a scene is read: the names (scene/parameters.hpp)
+/// and their values at t = 0, and where expressions of t are kept.
+struct ExpressionEnv {
+  expr::Names names;
+  std::vector<double> slots;
+  std::vector<SceneExpression>* kept = nullptr;
+};
+
+/// While a capture is set, a number read may be an expression of t (where the format
+/// lets time drive a value): each such expression is kept, and noted here by its index
+/// among the numbers read since the capture began.
+struct TimeCapture {
+  std::string key;      ///< names the value in messages, e.g. nodes[0].translate
+  bool indexed = true;  ///< components are named key[0], key[1], ...
+  int count = 0;        ///< numbers read so far
+  std::vector<std::pair<int, int>> animated;  ///< (number index, expression index)
+  int expression_at(int index) const {
+    for (const auto& [i, e] : animated)
+      if (i == index) return e;
+    return -1;
+  }
+};
 
 class ValueReader {
  public:
@@ -26,6 +50,14 @@ class ValueReader {
   bool at_scalar() { return peek().kind == YamlEventKind::Scalar; }
 
   void skip();
+
+  void set_expressions(const ExpressionEnv* env) { env_ = env; }
+  /// Starts capturing expressions of t into `capture` (nullptr: time not allowed);
+  /// returns the capture it replaces.
+  TimeCapture* capture(TimeCapture* capture) {
+    std::swap(capture, capture_);
+    return capture;
+  }
 
   std::optional<double> number(const Phrase& what);
   std::optional<double> positive(const Phrase& what);
@@ -80,6 +112,11 @@ class ValueReader {
     void add(std::string key);
   };
   std::string describe_next();
+  /// A number written as "=EXPR": compiled, folded to its value unless it uses t.
+  std::optional<double> expression(const Phrase& what);
+  void count_number() {
+    if (capture_) ++capture_->count;
+  }
   bool begin(const Phrase& what, YamlEventKind kind);
   /// Consumes the end of a mapping or list (or notes the end of the file).
   bool at_end_of_container();
@@ -87,6 +124,21 @@ class ValueReader {
 
   YamlEvents& events_;
   Diagnostics& diag_;
+  const ExpressionEnv* env_ = nullptr;
+  TimeCapture* capture_ = nullptr;
+};
+
+/// Lets a value's numbers be expressions of t while it is read (see TimeCapture).
+class Capturing {
+ public:
+  Capturing(ValueReader& in, TimeCapture& capture) : in_(in), before_(in.capture(&capture)) {}
+  ~Capturing() { in_.capture(before_); }
+  Capturing(const Capturing&) = delete;
+  Capturing& operator=(const Capturing&) = delete;
+
+ private:
+  ValueReader& in_;
+  TimeCapture* before_;
 };
 
 }  // namespace quatray

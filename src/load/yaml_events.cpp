@@ -1,5 +1,8 @@
 #include "load/yaml_events.hpp"
 
+#include <cctype>
+#include <cstdio>
+
 #include <algorithm>
 
 #include <yaml.h>
@@ -101,10 +104,13 @@ void YamlEvents::parse_one() {
     case YAML_SCALAR_EVENT: {
       const std::string anchor = text_of(raw.data.scalar.anchor);
       if (!anchor.empty()) recordings_.push_back({anchor, {}, 0});
-      produce({YamlEventKind::Scalar,
-               std::string(reinterpret_cast<const char*>(raw.data.scalar.value),
-                           raw.data.scalar.length),
-               raw.data.scalar.style != YAML_PLAIN_SCALAR_STYLE, loc});
+      std::string value(reinterpret_cast<const char*>(raw.data.scalar.value),
+                        raw.data.scalar.length);
+      if (params_ && is_parameter_reference(value))
+        substitute(value, loc);
+      else
+        produce({YamlEventKind::Scalar, std::move(value),
+                 raw.data.scalar.style != YAML_PLAIN_SCALAR_STYLE, loc});
       break;
     }
     case YAML_ALIAS_EVENT:
@@ -168,6 +174,39 @@ void YamlEvents::produce(YamlEvent event) {
     }
   }
   ready_.push_back(std::move(event));
+}
+
+bool is_parameter_reference(const std::string& value) {
+  if (value.size() < 2 || value[0] != '$') return false;
+  auto letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
+  if (!letter(value[1])) return false;
+  for (std::size_t i = 2; i < value.size(); ++i)
+    if (!letter(value[i]) && !std::isdigit(static_cast<unsigned char>(value[i]))) return false;
+  return true;
+}
+
+void YamlEvents::substitute(const std::string& reference, SourceLoc loc) {
+  const std::string name = reference.substr(1);
+  for (const Param& p : *params_) {
+    if (p.name != name) continue;
+    if (p.vector) produce({YamlEventKind::SequenceStart, {}, false, loc});
+    for (double v : p.value) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.17g", v);
+      produce({YamlEventKind::Scalar, text, false, loc});
+    }
+    if (p.vector) produce({YamlEventKind::SequenceEnd, {}, false, loc});
+    return;
+  }
+  std::vector<std::string> names;
+  for (const Param& p : *params_) names.push_back("$" + p.name);
+  const std::string guess = closest_match(reference, names);
+  error(loc,
+        "unknown parameter " + in_quotes(reference) +
+            (guess.empty() ? " (the scene's params: declares no such name)"
+                           : " (did you mean " + in_quotes(guess) + "?)"),
+        false);
+  produce({YamlEventKind::Scalar, reference, false, loc, /*reported=*/true});
 }
 
 // Reported now: the reader is at the event after it (fill() runs only once the events

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "scene/diagnostics.hpp"
+#include "scene/parameters.hpp"
 
 namespace quatray {
 
@@ -23,9 +24,10 @@ enum class YamlEventKind { MappingStart, MappingEnd, SequenceStart, SequenceEnd,
 
 struct YamlEvent {
   YamlEventKind kind = YamlEventKind::End;
-  std::string value;    ///< scalars only
-  bool quoted = false;  ///< a quoted scalar is always a string, never a number
-  SourceLoc loc;        ///< 1-based
+  std::string value;      ///< scalars only
+  bool quoted = false;    ///< a quoted scalar is always a string, never a number
+  SourceLoc loc;          ///< 1-based
+  bool reported = false;  ///< already reported (an unknown "$NAME"): readers add no message
 };
 
 class YamlEvents {
@@ -39,6 +41,9 @@ class YamlEvents {
 
   const YamlEvent& peek();
   YamlEvent next();
+  /// From now on a scalar "$NAME" stands for parameter NAME's value (a number, or a
+  /// list of numbers), and names no parameter is an error.
+  void set_parameters(const std::vector<Param>* params) { params_ = params; }
   /// True once a syntax error was reported (the rest of the file was not read).
   bool failed() const { return failed_; }
 
@@ -55,6 +60,7 @@ class YamlEvents {
   void container_start(YamlEventKind kind, const std::string& anchor, SourceLoc loc);
   void replay(const std::string& name, SourceLoc loc);
   void produce(YamlEvent event);
+  void substitute(const std::string& reference, SourceLoc loc);
   void error(SourceLoc loc, std::string message, bool stops);
 
   std::string text_;
@@ -73,6 +79,10 @@ class YamlEvents {
   std::deque<YamlEvent> ready_;  ///< parsed, not yet read; ends with End once finished
   std::vector<Recording> recordings_;
   std::map<std::string, std::vector<YamlEvent>> anchors_;
+  const std::vector<Param>* params_ = nullptr;
 };
+
+/// True for "$NAME" with NAME a possible parameter name.
+bool is_parameter_reference(const std::string& value);
 
 }  // namespace quatray

@@ -123,10 +123,9 @@ std::string image_memory_problem(int width, int height, std::size_t available) {
   return text;
 }
 
-void check_camera_range(const Scene& scene, int width, int height) {
+void check_camera_range(const Scene& scene, const Camera& c, int width, int height) {
   // Every camera ray starts within this of the origin (an orthographic camera's rays
   // start across its whole image plane), so it must stay within what Embree traces.
-  const Camera& c = scene.camera;
   const double aspect = static_cast<double>(width) / height;
   double reach = std::max(glm::length(c.position), glm::length(c.look_at));
   if (c.projection == Projection::Orthographic)
@@ -142,9 +141,11 @@ void check_camera_range(const Scene& scene, int width, int height) {
 Image render(const Scene& scene, const InstancedScene& instances, const RenderSettings& s,
              RenderStats& stats, const ProgressCallback& progress) {
   const auto start = std::chrono::steady_clock::now();
-  check_camera_range(scene, s.width, s.height);
-  const CameraModel camera(scene.camera, s.width, s.height);
-  const Tracer tracer(scene, instances, glm::normalize(scene.camera.up), s.max_depth);
+  const Camera& at_moment = s.camera ? *s.camera : scene.camera;
+  check_camera_range(scene, at_moment, s.width, s.height);
+  const CameraModel camera(at_moment, s.width, s.height);
+  const Tracer tracer(scene, instances, glm::normalize(at_moment.up), s.max_depth,
+                      s.lights ? *s.lights : scene.lights);
   Image image{s.width, s.height,
               std::vector<glm::vec4>(static_cast<std::size_t>(s.width) * s.height)};
 

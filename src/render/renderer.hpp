@@ -29,6 +29,10 @@ struct RenderSettings {
   /// When set and raised (a signal handler does), remaining tiles are skipped and
   /// render() throws RenderInterrupted.
   const std::atomic<bool>* stop = nullptr;
+  /// The camera and lights at the moment drawn, where expressions of t move them
+  /// (scene/moment.hpp); unset: the scene's as loaded.
+  const Camera* camera = nullptr;
+  const std::vector<Light>* lights = nullptr;
 };
 
 struct RenderStats {
@@ -70,7 +74,7 @@ std::string image_memory_problem(int width, int height, std::size_t available);
 
 /// Throws SceneError (at the camera) when its rays would start beyond what single
 /// precision can trace (kMaxTraceCoordinate): a far position, a huge orthographic height.
-void check_camera_range(const Scene& scene, int width, int height);
+void check_camera_range(const Scene& scene, const Camera& camera, int width, int height);
 
 Image render(const Scene& scene, const InstancedScene& instances, const RenderSettings& settings,
              RenderStats& stats, const ProgressCallback& progress = {});

@@ -109,12 +109,16 @@ struct Tracer::SurfaceLanes {
 
 Tracer::Tracer(const Scene& scene, const InstancedScene& instances, const glm::dvec3& camera_up,
                int max_depth)
+    : Tracer(scene, instances, camera_up, max_depth, scene.lights) {}
+
+Tracer::Tracer(const Scene& scene, const InstancedScene& instances, const glm::dvec3& camera_up,
+               int max_depth, const std::vector<Light>& lights)
     : scene_(scene),
       instances_(instances),
       ambient_(scene.ambient),
       camera_up_(camera_up),
       max_depth_(max_depth) {
-  for (const Light& l : scene.lights)
+  for (const Light& l : lights)
     lights_.push_back({l.type == LightType::Directional, -glm::normalize(glm::vec3(l.direction)),
                        glm::vec3(l.position), glm::vec3(l.color) * static_cast<float>(l.intensity),
                        l.shadows});

@@ -30,7 +30,10 @@ struct TraceResult {
 class Tracer {
  public:
   /// `up` (unit) orients the background gradient for rays that leave the scene.
+  /// `lights`: as they are at the moment drawn (the scene's own when not given).
   Tracer(const Scene& scene, const InstancedScene& instances, const glm::dvec3& up, int max_depth);
+  Tracer(const Scene& scene, const InstancedScene& instances, const glm::dvec3& up, int max_depth,
+         const std::vector<Light>& lights);
 
   /// Traces a camera ray; `image_v` in [0, 1] (top to bottom) places it in the
   /// background gradient if it misses.

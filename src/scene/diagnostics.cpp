@@ -108,4 +108,9 @@ SceneError scene_error_at(const Scene& scene, SourceLoc loc, const std::string& 
                      std::to_string(loc.column) + ": error: " + message}};
 }
 
+void Diagnostics::take(Diagnostics&& other) {
+  for (Diagnostic& d : other.errors_) errors_.push_back(std::move(d));
+  other.errors_.clear();
+}
+
 }  // namespace quatray

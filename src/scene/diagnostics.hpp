@@ -67,6 +67,9 @@ class Diagnostics {
   /// read (Phrase::node_name).
   void name_node(std::size_t from, const std::string& label);
 
+  /// Adds every message of `other` (about the same file).
+  void take(Diagnostics&& other);
+
   bool empty() const { return errors_.empty(); }
   std::size_t size() const { return errors_.size(); }
   const std::string& file() const { return file_; }
@@ -78,6 +81,12 @@ class Diagnostics {
  private:
   std::string file_;
   std::vector<Diagnostic> errors_;
+};
+
+/// A problem with what the command line asks for (quatray: error: MESSAGE, exit 2):
+/// a bad option value, or a --set the scene's parameters do not take.
+struct UsageError {
+  std::string message;
 };
 
 /// Thrown by the loader when a scene cannot be loaded; carries every message.

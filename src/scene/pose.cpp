@@ -1,5 +1,8 @@
 #include "scene/pose.hpp"
 
+#include "scene/diagnostics.hpp"
+#include "scene/moment.hpp"
+
 namespace quatray {
 
 PosedNode local_pose(const Scene& scene, const Node& node, double time) {
@@ -10,6 +13,21 @@ PosedNode local_pose(const Scene& scene, const Node& node, double time) {
   p.local_scale = node.parent_from_local.scale;
   if (node.motion < 0) return p;
   const NodeMotion& m = scene.motions[node.motion];
+  if (m.expressions) {
+    const Moment now(scene, time);
+    const ExpressionChannels& e = *m.expressions;
+    if (!e.rotate.empty()) {
+      p.local_rotation = now.rotation(e.rotate);
+      p.parent_from_local_rotation = rotation_matrix(p.local_rotation);
+    }
+    p.local_translation = now.vector(p.local_translation, e.translate);
+    p.local_scale = now.vector(p.local_scale, e.scale);
+    for (int i = 0; i < 3; ++i)
+      if (e.scale[i] >= 0 && p.local_scale[i] == 0)
+        throw scene_error_at(scene, scene.expressions[e.scale[i]].loc,
+                             scene.expressions[e.scale[i]].key + " is 0 at t = " +
+                                 std::to_string(time) + " (a scale must not be zero)");
+  }
   if (!m.rotation_keys.empty()) {
     const RotationSample r =
         sample_rotation(m.rotation_keys, time, m.interpolation, m.ease, m.shorter_arc);

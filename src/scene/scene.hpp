@@ -38,6 +38,21 @@ struct Background {
 
 enum class Projection { Perspective, Orthographic };
 
+/// A number that may be an expression of time: `value` as loaded (at t = 0), or, with
+/// `expression` >= 0, Scene::expressions[expression] evaluated at each moment drawn.
+struct AnimatedNumber {
+  double value = 0;
+  int expression = -1;
+  bool animated() const { return expression >= 0; }
+};
+
+/// Components of a vector written with expressions of time (-1: the loaded value).
+using VectorExpressions = std::array<int, 3>;
+constexpr VectorExpressions kNoExpressions{-1, -1, -1};
+inline bool any_expression(const VectorExpressions& e) {
+  return e[0] >= 0 || e[1] >= 0 || e[2] >= 0;
+}
+
 struct Camera {
   Vec3 position{0, 0, 10};
   Vec3 look_at{0, 0, 0};
@@ -46,7 +61,13 @@ struct Camera {
   Projection projection = Projection::Perspective;
   double height = 10.0;  ///< world units visible vertically (orthographic)
   double shutter = 0.0;  ///< in frames (1/fps); 0 = no motion blur
-  SourceLoc loc;
+  // Animated by expressions of t (Scene::expressions), or following a node.
+  VectorExpressions position_expr = kNoExpressions, look_at_expr = kNoExpressions,
+                    up_expr = kNoExpressions;
+  int fov_expr = -1;
+  std::string look_at_node_name;  ///< `look_at: NODE`
+  int look_at_node = -1;          ///< resolved; its world origin at the moment drawn
+  SourceLoc loc, look_at_loc;
 };
 
 enum class LightType { Directional, Point };
@@ -58,6 +79,8 @@ struct Light {
   Color color{1.0};
   double intensity = 1.0;
   bool shadows = true;
+  VectorExpressions direction_expr = kNoExpressions, position_expr = kNoExpressions;
+  int intensity_expr = -1;
   SourceLoc loc;
 };
 
@@ -104,6 +127,24 @@ struct Spin {
   double radians_per_second = 0;
 };
 
+/// One rotation form of a `rotate` written with expressions of time, with its numbers
+/// in a fixed order: axis x, y, z and angle (degrees); quaternion w, x, y, z; Euler
+/// angles (degrees) about X, Y, Z; or a matrix's 9 numbers row by row.
+struct RotationStep {
+  enum class Form { AxisAngle, Quaternion, Euler, Matrix } form = Form::AxisAngle;
+  EulerOrder order = EulerOrder::XYZ;
+  std::vector<AnimatedNumber> numbers;
+  std::string key;  ///< e.g. nodes[0].rotate[1], for messages
+  SourceLoc loc;
+};
+
+/// A node's `rotate`, `translate` and `scale` where they use t: evaluated at each moment.
+struct ExpressionChannels {
+  std::vector<RotationStep> rotate;  ///< applied first to last; empty: rotate is static
+  VectorExpressions translate = kNoExpressions;
+  VectorExpressions scale = kNoExpressions;  ///< a uniform scale has all three the same
+};
+
 /// A node's time-varying motion. Each channel comes from the keys that set it; a
 /// channel no key sets keeps the node's static value.
 struct NodeMotion {
@@ -117,6 +158,9 @@ struct NodeMotion {
   /// From an imported glTF animation: each channel with its own sampler (and glTF's
   /// semantics), replacing the node's static value.
   std::optional<SampledTrack> sampled_translation, sampled_rotation, sampled_scale;
+  /// Expressions of t in the node's own rotate, translate or scale; applied before keys
+  /// and spin (keys replace what they key; spin turns the result).
+  std::optional<ExpressionChannels> expressions;
 };
 
 /// Many copies of one node's shape (from `scatter` or `instances`), kept compact so a

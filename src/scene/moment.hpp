@@ -1,0 +1,41 @@
+#pragma once
+// The values expressions of t drive (scene/parameters.hpp), at one moment: a node's
+// rotate, translate and scale, the camera, the lights. An expression whose value is not
+// finite at the moment drawn is a scene error naming its key and the moment.
+
+#include <vector>
+
+#include "scene/pose.hpp"
+#include "scene/scene.hpp"
+
+namespace quatray {
+
+class Moment {
+ public:
+  Moment(const Scene& scene, double time);
+
+  double time() const { return slots_[kSlotTime]; }
+  /// Expression `expression`'s value now, or `loaded` for -1.
+  double value(int expression, double loaded) const;
+  double value(const AnimatedNumber& n) const { return value(n.expression, n.value); }
+  Vec3 vector(const Vec3& loaded, const VectorExpressions& expressions) const;
+  /// A `rotate` written with expressions: its forms evaluated and composed.
+  Quat rotation(const std::vector<RotationStep>& steps) const;
+
+ private:
+  Quat step_rotation(const RotationStep& step) const;
+
+  const Scene& scene_;
+  std::vector<double> slots_;
+};
+
+/// The camera at `time`; `posed` (the nodes at that moment) serves `look_at: NODE`.
+Camera camera_at(const Scene& scene, double time, const std::vector<PosedNode>& posed);
+
+/// The lights at `time`.
+std::vector<Light> lights_at(const Scene& scene, double time);
+
+/// True when the camera moves with time (expressions of t, or a node it follows).
+bool camera_is_animated(const Scene& scene);
+
+}  // namespace quatray
