@@ -16,7 +16,7 @@ add_library(quatray_load STATIC
   load/load_settings.cpp load/load_library.cpp load/load_nodes.cpp load/load_motion.cpp
   load/load_many.cpp load/load_labels.cpp load/load_import.cpp
   load/gltf_document.cpp load/model_scene.cpp load/input_file.cpp load/instances_csv.cpp
-  load/load_params.cpp load/loader.cpp)
+  load/load_params.cpp load/includes.cpp load/loader.cpp)
 target_link_libraries(quatray_load PUBLIC quatray_scene TinyGLTF::TinyGLTF PRIVATE PkgConfig::YAML)
 
 add_library(quatray_geometry STATIC geometry/tessellate.cpp geometry/mesh_file.cpp

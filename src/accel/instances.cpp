@@ -24,9 +24,9 @@ Prototype build_prototype(const Device& device, const Scene& scene, int shape_in
       throw SceneError{{message}};
     }
     const SourceLoc at = shape.file_loc.line ? shape.file_loc : shape.loc;
-    throw SceneError{{scene.source_path + ":" + std::to_string(at.line) + ":" +
-                      std::to_string(at.column) + ": error: " + e.what() + " (shape \"" +
-                      shape.name + "\")"}};
+    const std::string& file = shape.defined_in.empty() ? scene.source_path : shape.defined_in;
+    throw SceneError{{file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+                      ": error: " + e.what() + " (shape \"" + shape.name + "\")"}};
   }
 }
 

@@ -292,6 +292,7 @@ void read_shapes(Context& cx) {
     ShapeDesc s;
     s.name = name;
     s.loc = loc;
+    if (cx.diag.file() != cx.scene.source_path) s.defined_in = cx.diag.file();
     read_shape(cx, s);
     if (found != end)
       *found = s;  // the scene's definition replaces the built-in of that name

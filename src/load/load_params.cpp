@@ -2,6 +2,7 @@
 // declared below it), then changed by --set NAME=VALUE.
 #include "load/load_params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -120,11 +121,35 @@ void read_fps(ValueReader& in, Preamble& preamble) {
   });
 }
 
+void read_includes(ValueReader& in, Preamble& preamble) {
+  const Phrase what = in_quotes("include");
+  auto one = [&] {
+    const SourceLoc at = in.loc();
+    if (auto s = in.string(what + " entry")) preamble.includes.push_back({*s, at});
+  };
+  if (in.at_sequence())
+    in.sequence(what, [&](std::size_t) { one(); });
+  else
+    one();
+}
+
 }  // namespace
+
+void merge_params(std::vector<Param>& params, const std::vector<Param>& later) {
+  for (const Param& p : later) {
+    auto same = std::find_if(params.begin(), params.end(),
+                             [&](const Param& q) { return q.name == p.name; });
+    if (same != params.end())
+      *same = p;
+    else
+      params.push_back(p);
+  }
+}
 
 Preamble read_preamble(const std::string& text, Diagnostics& diag) {
   Preamble preamble;
-  if (text.find("params") == std::string::npos && text.find("fps") == std::string::npos)
+  if (text.find("params") == std::string::npos && text.find("fps") == std::string::npos &&
+      text.find("include") == std::string::npos)
     return preamble;
   Diagnostics own(diag.file());
   YamlEvents events(text, own);
@@ -137,6 +162,8 @@ Preamble read_preamble(const std::string& text, Diagnostics& diag) {
         });
       } else if (key == "params") {
         in.wrong_type(in_quotes("params"), "a mapping of names to values");
+      } else if (key == "include") {
+        read_includes(in, preamble);
       } else if (key == "animation") {
         read_fps(in, preamble);
       } else {

@@ -3,6 +3,7 @@
 
 #include "load/input_file.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <unordered_map>
 
 #include "load/gltf_document.hpp"
+#include "load/includes.hpp"
 #include "load/load_params.hpp"
 #include "load/loader_context.hpp"
 
@@ -20,7 +22,15 @@ namespace {
 
 using loading::Context;
 
-void read_top_level(Context& cx) {
+/// What an included file may hold.
+bool includable(const std::string& key) {
+  for (const char* k : {"format", "include", "params", "materials", "shapes", "lights", "output",
+                        "background", "ambient"})
+    if (key == k) return true;
+  return false;
+}
+
+void read_top_level(Context& cx, bool included) {
   const SourceLoc top = cx.in.peek().kind == YamlEventKind::End ? SourceLoc{1, 1} : cx.in.loc();
   if (cx.in.peek().kind == YamlEventKind::End) {
     if (cx.diag.empty()) cx.diag.error(top, "the scene file is empty");
@@ -31,7 +41,12 @@ void read_top_level(Context& cx) {
       "format", "output", "background", "ambient", "camera", "lights", "materials",
       "shapes", "nodes",  "animation",  "labels",  "check",  "params"};
   const bool ok = cx.in.mapping("the scene", [&](const std::string& key, SourceLoc loc) {
-    if (key == "format") {
+    if (included && !includable(key) && std::find(keys.begin(), keys.end(), key) != keys.end()) {
+      cx.diag.error(loc, in_quotes(key) +
+                             " may not be in an included file (it may hold format, include, "
+                             "params, materials, shapes, lights, output, background, ambient)");
+      cx.in.skip();
+    } else if (key == "format") {
       const SourceLoc at = cx.in.loc();
       if (auto v = cx.in.integer(in_quotes("format"), -1000000, 1000000)) {
         cx.scene.format = *v;
@@ -63,14 +78,14 @@ void read_top_level(Context& cx) {
       loading::read_check(cx);
     } else if (key == "labels") {
       loading::read_labels(cx);
-    } else if (key == "params") {
+    } else if (key == "params" || key == "include") {
       cx.in.skip();  // read first, by read_preamble
     } else {
       cx.in.unknown_key(key, loc, "the scene", keys);
     }
   });
   if (cx.in.peek().kind != YamlEventKind::End) cx.in.skip();  // reports a second document
-  if (!ok || cx.events.failed()) return;
+  if (!ok || cx.events.failed() || included) return;
   if (!has_camera)
     cx.diag.error(top, "the scene has no " + in_quotes("camera") + " (it is required)");
   if (!has_nodes)
@@ -241,33 +256,70 @@ Scene fresh_scene(const std::string& path) {
 
 }  // namespace
 
-Scene load_scene_text(std::string text, const std::string& path, const LoadOptions& options) {
-  Diagnostics diag(path);
-  loading::Preamble preamble = loading::read_preamble(text, diag);
-  loading::apply_sets(preamble.params, options.sets);
-  Scene scene = fresh_scene(path);
-  scene.params = std::move(preamble.params);
-  const double fps = options.fps.value_or(preamble.fps.value_or(scene.animation.fps));
-  const ExpressionEnv expressions{expression_names(scene.params),
-                                  expression_slots(scene.params, fps, 0.0), &scene.expressions};
+namespace {
+
+struct Access {
+  std::string scene_folder;
+  ReadAccess read;    ///< where the scene may read files
+  ReadAccess output;  ///< where its `output` may write: also the current folder
+};
+
+/// Reads one file's sections into `scene`: an included file's (fewer keys are allowed,
+/// its relative paths are relative to its own folder), or the scene's own.
+void read_file(Scene& scene, std::string text, const std::string& path, Diagnostics& diag,
+               const ExpressionEnv& expressions, const Access& access, bool included) {
   YamlEvents events(std::move(text), diag);
   events.set_parameters(&scene.params);
   ValueReader in(events, diag);
   in.set_expressions(&expressions);
   const std::string folder = std::filesystem::path(path).parent_path().string();
+  Context cx{events,        in, diag, scene, folder.empty() ? "." : folder, access.read,
+             access.output, {}};
+  read_top_level(cx, included);
+  if (included || events.failed()) return;
+  resolve_names(cx);
+  check_tessellation_memory(cx);
+  resolve_anchors(cx);
+}
+
+}  // namespace
+
+Scene load_scene_text(std::string text, const std::string& path, const LoadOptions& options) {
+  Diagnostics diag(path);
+  const std::string folder = std::filesystem::path(path).parent_path().string();
   const std::string scene_folder = folder.empty() ? "." : folder;
   std::vector<std::string> allowed = allowed_folders(options.allowed_folders);
-  const ReadAccess access(scene_folder, allowed);
+  Access access{scene_folder, ReadAccess(scene_folder, allowed), {}};
   allowed.push_back(".");
-  Context cx{events, in, diag, scene, scene_folder, access, ReadAccess(scene_folder, allowed), {}};
-  read_top_level(cx);
-  if (options.fps) scene.animation.fps = *options.fps;
-  if (!events.failed()) {
-    resolve_names(cx);
-    check_tessellation_memory(cx);
-    resolve_anchors(cx);
+  access.output = ReadAccess(scene_folder, allowed);
+
+  // Parameters first, from the included files and then the scene's own (which win).
+  loading::Preamble preamble = loading::read_preamble(text, diag);
+  std::vector<loading::IncludedFile> included;
+  std::error_code ec;
+  std::vector<std::string> chain = {std::filesystem::weakly_canonical(path, ec).string()};
+  loading::read_included_files(path, preamble.includes, access.read, diag, chain, included);
+  std::vector<Param> params;
+  for (const loading::IncludedFile& file : included)
+    loading::merge_params(params, file.preamble.params);
+  loading::merge_params(params, preamble.params);
+  loading::apply_sets(params, options.sets);
+
+  Scene scene = fresh_scene(path);
+  scene.params = std::move(params);
+  const double fps = options.fps.value_or(preamble.fps.value_or(scene.animation.fps));
+  const ExpressionEnv expressions{expression_names(scene.params),
+                                  expression_slots(scene.params, fps, 0.0), &scene.expressions};
+  std::vector<std::string> messages;
+  for (loading::IncludedFile& file : included) {
+    scene.input_files.push_back(file.path);
+    read_file(scene, std::move(file.text), file.path, file.diag, expressions, access, true);
+    for (std::string& m : file.diag.formatted()) messages.push_back(std::move(m));
   }
-  if (!diag.empty()) throw SceneError{diag.formatted()};
+  read_file(scene, std::move(text), path, diag, expressions, access, false);
+  if (options.fps) scene.animation.fps = *options.fps;
+  for (std::string& m : diag.formatted()) messages.push_back(std::move(m));
+  if (!messages.empty()) throw SceneError{std::move(messages)};
   return scene;
 }
 

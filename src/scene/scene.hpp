@@ -118,6 +118,7 @@ struct ShapeDesc {
   SourceLoc loc;
   SourceLoc file_loc;      ///< where the mesh file was named
   SourceLoc segments_loc;  ///< where segments was given
+  std::string defined_in;  ///< the included file that defines it ("": the scene file)
 };
 
 /// Constant angular velocity about an axis of the parent frame, applied after the
