@@ -87,13 +87,14 @@ Camera camera_at(const Scene& scene, double time, const std::vector<PosedNode>& 
     throw scene_error_at(scene, scene.expressions[c.fov_expr].loc,
                          "camera.fov must be between 0 and 180 degrees (exclusive), got " +
                              std::to_string(c.fov_degrees) + " at " + moment_text(time));
-  if (is_zero(c.look_at - c.position))
+  const Vec3 forward = c.look_at - c.position;
+  if (glm::length(forward) == 0.0)
     throw scene_error_at(scene, c.loc,
                          "the camera's position and look_at meet at " + moment_text(time));
-  if (is_zero(glm::cross(glm::normalize(c.look_at - c.position), glm::normalize(c.up))) ||
-      is_zero(c.up))
+  if (glm::length(glm::cross(forward, c.up)) <= 1e-9 * glm::length(forward) * glm::length(c.up))
     throw scene_error_at(scene, c.loc,
-                         "the camera's up is along its view direction at " + moment_text(time));
+                         "the camera's up is zero or along its view direction at " +
+                             moment_text(time));
   return c;
 }
 
@@ -104,6 +105,10 @@ std::vector<Light> lights_at(const Scene& scene, double time) {
     l.direction = now.vector(l.direction, l.direction_expr);
     l.position = now.vector(l.position, l.position_expr);
     l.intensity = now.value(l.intensity_expr, l.intensity);
+    if (l.intensity < 0)
+      throw scene_error_at(scene, scene.expressions[l.intensity_expr].loc,
+                           scene.expressions[l.intensity_expr].key + " is negative at " +
+                               moment_text(time));
     if (is_zero(l.direction) && any_expression(l.direction_expr))
       throw scene_error_at(scene, l.loc, "the light's direction is zero at " + moment_text(time));
   }
