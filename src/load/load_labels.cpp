@@ -6,9 +6,14 @@ namespace quatray::loading {
 
 namespace {
 
-std::optional<glm::dvec2> read_point(Context& cx, const std::string& what) {
+/// A point in pixels whose components may be expressions of t (their indices to `e`).
+std::optional<glm::dvec2> read_point(Context& cx, const std::string& what, const std::string& key,
+                                     std::array<int, 2>& e) {
+  TimeCapture times{key, true, 0, {}};
+  Capturing capturing(cx.in, times);
   auto v = cx.in.numbers(what, 2);
   if (!v) return std::nullopt;
+  e = {times.expression_at(0), times.expression_at(1)};
   return glm::dvec2((*v)[0], (*v)[1]);
 }
 
@@ -27,19 +32,28 @@ void read_label(Context& cx, std::size_t index) {
       if (auto v = cx.in.string(what)) label.text = *v, has_text = true;
     } else if (key == "at") {
       at_loc = loc, has_at = true;  // even when bad: one error, not two
-      if (auto v = read_point(cx, what)) label.at = *v;
+      if (auto v = read_point(cx, what, where + ".at", label.at_expr)) label.at = *v;
     } else if (key == "anchor") {
       label.anchor_loc = cx.in.loc();
       if (auto v = cx.in.string(what)) label.anchor = *v;
     } else if (key == "size") {
-      if (auto v = cx.in.positive(what)) label.size = *v;
+      TimeCapture times{where + ".size", false, 0, {}};
+      Capturing capturing(cx.in, times);
+      const SourceLoc at = cx.in.loc();
+      if (auto v = cx.in.number(what)) {
+        label.size_expr = times.expression_at(0);
+        if (label.size_expr < 0 && !(*v > 0))
+          cx.diag.error(at, what + " must be greater than 0, got " + cx_number(*v));
+        else
+          label.size = *v;
+      }
     } else if (key == "color") {
       if (auto v = cx.in.color(what)) label.color = *v;
     } else if (key == "font") {
       label.font_loc = cx.in.loc();
       if (auto v = cx.in.string(what)) label.font = *v;
     } else if (key == "offset") {
-      if (auto v = read_point(cx, what)) label.offset = *v;
+      if (auto v = read_point(cx, what, where + ".offset", label.offset_expr)) label.offset = *v;
     } else if (key == "align") {
       if (auto v = cx.in.keyword(what, {"left", "center", "right"}))
         label.align = *v == "left"     ? LabelAlign::Left

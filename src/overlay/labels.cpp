@@ -15,6 +15,7 @@
 #include "render/camera.hpp"
 #include "render/srgb.hpp"
 #include "scene/diagnostics.hpp"
+#include "scene/moment.hpp"
 #include "scene/pose.hpp"
 
 namespace quatray {
@@ -275,13 +276,15 @@ std::vector<LabelBox> place_labels(const Scene& scene, double time, int width, i
   if (scene.labels.empty()) return boxes;
   const bool anchored = std::any_of(scene.labels.begin(), scene.labels.end(),
                                     [](const Label& l) { return l.anchor_node >= 0; });
-  const std::vector<PosedNode> posed = anchored ? pose(scene, time) : std::vector<PosedNode>{};
-  const CameraModel camera(scene.camera, width, height);
+  const bool follows = scene.camera.look_at_node >= 0;
+  const std::vector<PosedNode> posed =
+      anchored || follows ? pose(scene, time) : std::vector<PosedNode>{};
+  const CameraModel camera(camera_at(scene, time, posed), width, height);
   // Positions and sizes are pixels of the image the scene's `output` describes; an
   // image made at another size (--width, check) gets them scaled to match.
   const glm::dvec2 scale(double(width) / scene.output.width, double(height) / scene.output.height);
   for (std::size_t i = 0; i < scene.labels.size(); ++i) {
-    const Label& label = scene.labels[i];
+    const Label label = label_at(scene, scene.labels[i], time);
     Label scaled = label;
     scaled.size = label.size * scale.y;
     if (!(scaled.size <= kMaxLabelPixels)) {

@@ -92,9 +92,9 @@ Camera camera_at(const Scene& scene, double time, const std::vector<PosedNode>& 
     throw scene_error_at(scene, c.loc,
                          "the camera's position and look_at meet at " + moment_text(time));
   if (glm::length(glm::cross(forward, c.up)) <= 1e-9 * glm::length(forward) * glm::length(c.up))
-    throw scene_error_at(scene, c.loc,
-                         "the camera's up is zero or along its view direction at " +
-                             moment_text(time));
+    throw scene_error_at(
+        scene, c.loc,
+        "the camera's up is zero or along its view direction at " + moment_text(time));
   return c;
 }
 
@@ -106,13 +106,29 @@ std::vector<Light> lights_at(const Scene& scene, double time) {
     l.position = now.vector(l.position, l.position_expr);
     l.intensity = now.value(l.intensity_expr, l.intensity);
     if (l.intensity < 0)
-      throw scene_error_at(scene, scene.expressions[l.intensity_expr].loc,
-                           scene.expressions[l.intensity_expr].key + " is negative at " +
-                               moment_text(time));
+      throw scene_error_at(
+          scene, scene.expressions[l.intensity_expr].loc,
+          scene.expressions[l.intensity_expr].key + " is negative at " + moment_text(time));
     if (is_zero(l.direction) && any_expression(l.direction_expr))
       throw scene_error_at(scene, l.loc, "the light's direction is zero at " + moment_text(time));
   }
   return lights;
+}
+
+Label label_at(const Scene& scene, const Label& label, double time) {
+  Label l = label;
+  if (l.at_expr[0] < 0 && l.at_expr[1] < 0 && l.offset_expr[0] < 0 && l.offset_expr[1] < 0 &&
+      l.size_expr < 0)
+    return l;
+  const Moment now(scene, time);
+  l.at = {now.value(l.at_expr[0], l.at.x), now.value(l.at_expr[1], l.at.y)};
+  l.offset = {now.value(l.offset_expr[0], l.offset.x), now.value(l.offset_expr[1], l.offset.y)};
+  l.size = now.value(l.size_expr, l.size);
+  if (!(l.size > 0))
+    throw scene_error_at(
+        scene, scene.expressions[l.size_expr].loc,
+        scene.expressions[l.size_expr].key + " is not above 0 at " + moment_text(time));
+  return l;
 }
 
 bool camera_is_animated(const Scene& scene) {

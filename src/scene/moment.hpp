@@ -35,6 +35,9 @@ Camera camera_at(const Scene& scene, double time, const std::vector<PosedNode>& 
 /// The lights at `time`.
 std::vector<Light> lights_at(const Scene& scene, double time);
 
+/// A label's `at`, `offset` and `size` at `time` (its text is resolved elsewhere).
+Label label_at(const Scene& scene, const Label& label, double time);
+
 /// True when the camera moves with time (expressions of t, or a node it follows).
 bool camera_is_animated(const Scene& scene);
 

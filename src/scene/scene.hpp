@@ -215,6 +215,8 @@ struct Label {
   Color color{1.0};
   std::string font;                     ///< extension: a font family; empty: DejaVu Sans
   LabelAlign align = LabelAlign::Left;  ///< extension: which point of the box's top edge sits there
+  std::array<int, 2> at_expr{-1, -1}, offset_expr{-1, -1};  ///< expressions of t (-1: none)
+  int size_expr = -1;
   SourceLoc loc, text_loc, anchor_loc, font_loc;
 };
 

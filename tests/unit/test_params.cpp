@@ -242,3 +242,16 @@ TEST_CASE("The camera follows a node and moves by expressions; lights too", "[pa
         "test.yaml:1:19: error: unknown node \"targte\" as \"look_at\" of the camera (did you mean "
         "\"target\"?)");
 }
+
+TEST_CASE("Labels move and grow by expressions of t", "[params][labels]") {
+  const Scene s = test::load(
+      "camera: {}\nnodes: []\nlabels:\n"
+      "  - {text: x, at: [\"=10+100*t\", 40], offset: [0, \"=-5*t\"], size: \"=12+12*t\"}\n");
+  const Label l = label_at(s, s.labels[0], 1.0);
+  CHECK(l.at == glm::dvec2(110, 40));
+  CHECK(l.offset == glm::dvec2(0, -5));
+  CHECK(l.size == 24.0);
+  const Scene bad =
+      test::load("camera: {}\nnodes: []\nlabels:\n  - {text: x, at: [0, 0], size: \"=12-12*t\"}\n");
+  CHECK_THROWS_AS(label_at(bad, bad.labels[0], 1.0), SceneError);
+}
