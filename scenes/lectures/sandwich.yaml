@@ -11,9 +11,13 @@
 # Animation: quatray animate scenes/lectures/sandwich.yaml --gif out/sandwich.gif
 #            (φ grows from 0 to 45° in 3 s: the grey arrow turns by φ, V' by 2φ)
 #
-# To edit: change V (the arrow "V" and its parts), or φ in the quaternion keys of
-# "turned" and in the angle keys of "half_turn" (keep the two the same φ).
+# Knobs: --set phi=30 (the half angle φ, 0 to 90 degrees; V' turns by 2φ) and
+#        --set ease=2 (seconds φ takes to grow from 0 to its value).
 format: 1
+
+params:
+  phi: {value: 45, min: 0, max: 90, step: 1, label: "φ (degrees)"}
+  ease: {value: 3, min: 0.1, max: 10, step: 0.1, label: "seconds to grow φ"}
 
 output: {width: 960, height: 540, samples: 16, time: 4}
 animation: {duration: 4.5, fps: 12}
@@ -69,14 +73,10 @@ nodes:
 
   - {name: circle, shape: tip_circle, material: circle, translate: [0, 1.2, 0]}
 
-  # The image V' = q V q⁻¹: the same arrows under q = cos φ + U sin φ, φ = 45°,
-  # i.e. q = [cos 45°, 0, sin 45°, 0]. It turns them by 2φ = 90° about U.
+  # The image V' = q V q⁻¹: the same arrows under q = cos φ + U sin φ (U = +Y), written
+  # as the quaternion itself, φ growing smoothly from 0. It turns them by 2φ about U.
   - name: turned
-    animate:
-      keys:                                            # slerp from 1 to q: cos φt + U sin φt
-        - {time: 0, rotate: {quaternion: [1, 0, 0, 0]}}
-        - {time: 3, rotate: {quaternion: [0.7071068, 0, 0.7071068, 0]}}
-      ease: smooth
+    rotate: {quaternion: ["=cosd(phi*smoothstep(t/ease))", 0, "=sind(phi*smoothstep(t/ease))", 0]}
     children:
       - name: V_image
         shape: v
@@ -91,27 +91,23 @@ nodes:
 
   # Where V would be if it turned by φ: the half-way mark.
   - name: half_turn
-    animate:
-      keys:
-        - {time: 0, rotate: {axis: [0, 1, 0], angle: 0}}
-        - {time: 3, rotate: {axis: [0, 1, 0], angle: 45}}
-      ease: smooth
+    rotate: {axis: [0, 1, 0], angle: "=phi*smoothstep(t/ease)"}
     children:
       - {name: V_ghost, shape: ghost, material: ghost, rotate: {axis: [0, 0, -1], angle: 53.130102},
          children: [{name: ghost_tip, translate: [0, 2, 0]}]}
 
-  # The arc V's tip sweeps from V to V' (0° to 90° about U), a bead every 11.25°.
+  # The arc V's tip sweeps from V to V' (0 to 2φ about U), a bead every 2φ/8.
   - name: arc
     translate: [0, 1.2, 0]
     material: arc
     children:
-      - {rotate: {axis: [0, 1, 0], angle: 11.25}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
-      - {rotate: {axis: [0, 1, 0], angle: 22.5}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
-      - {rotate: {axis: [0, 1, 0], angle: 33.75}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
-      - {name: arc_middle, rotate: {axis: [0, 1, 0], angle: 45}, children: [{name: arc_mid_bead, shape: bead, translate: [1.6, 0, 0]}]}
-      - {rotate: {axis: [0, 1, 0], angle: 56.25}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
-      - {rotate: {axis: [0, 1, 0], angle: 67.5}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
-      - {rotate: {axis: [0, 1, 0], angle: 78.75}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+      - {rotate: {axis: [0, 1, 0], angle: "=2*phi/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+      - {rotate: {axis: [0, 1, 0], angle: "=2*phi*2/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+      - {rotate: {axis: [0, 1, 0], angle: "=2*phi*3/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+      - {name: arc_middle, rotate: {axis: [0, 1, 0], angle: "=phi"}, children: [{name: arc_mid_bead, shape: bead, translate: [1.6, 0, 0]}]}
+      - {rotate: {axis: [0, 1, 0], angle: "=2*phi*5/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+      - {rotate: {axis: [0, 1, 0], angle: "=2*phi*6/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+      - {rotate: {axis: [0, 1, 0], angle: "=2*phi*7/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
 
 labels:
   - {text: "<b>V</b>′ = <i>e</i><sup><b>U</b>φ</sup> <b>V</b> <i>e</i><sup>−<b>U</b>φ</sup> turns <b>V</b> about <b>U</b> by 2φ, not φ",
