@@ -11,6 +11,8 @@
 //   quatray_bench --instances N DIR  the same instances as CSV, with a quatray scene using it and
 //                                    POV-Ray scenes (native torus, mesh2) of the same picture
 //   quatray_bench --one N            one N, one line (what the driver runs)
+//   quatray_bench --moment SCENE...  the time to evaluate each scene at a moment (expressions,
+//                                    keys, camera, lights, labels: per-frame work before tracing)
 //   quatray_bench --scaling          each stage's time and the peak memory as N grows by 10x,
 //                                    as the pixels grow by 4x, and on 1 and 2 threads
 //
@@ -37,6 +39,7 @@
 #include "bench_scene.hpp"
 #include "image/image_file.hpp"
 #include "load/loader.hpp"
+#include "moment_bench.hpp"
 #include "scene/pose.hpp"
 
 namespace {
@@ -231,6 +234,8 @@ int main(int argc, char** argv) {
   if (args.size() == 2 && args[0] == "--one") return run_one(std::stol(args[1]));
   if (args.size() == 2 && args[0] == "--load") return run_load(std::stol(args[1]));
   if (args.size() == 1 && args[0] == "--scaling") return run_scaling(argv[0]);
+  if (args.size() >= 2 && args[0] == "--moment")
+    return quatray::bench::run_moments({args.begin() + 1, args.end()});
   if (args.size() == 5 && args[0] == "--stages")
     return run_stages(std::stol(args[1]), std::stoi(args[2]), std::stoi(args[3]),
                       std::stoi(args[4]));
