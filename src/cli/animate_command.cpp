@@ -15,6 +15,7 @@
 #include "load/loader.hpp"
 #include "overlay/labels.hpp"
 #include "scene/diagnostics.hpp"
+#include "scene/moment.hpp"
 
 namespace quatray {
 
@@ -54,6 +55,20 @@ std::optional<GifSettings> gif_settings(const AnimationPlan& plan) {
   return GifSettings{plan.gif, plan.fps, static_cast<int>(plan.frames.size())};
 }
 
+/// Expressions are evaluated at every frame first, so that a value that is not finite at
+/// some frame stops the run before any frame is written (when the frames are few enough
+/// for that to take a moment: a moment costs microseconds, bench --moment).
+void check_moments(const Scene& scene, const AnimationPlan& plan) {
+  constexpr std::size_t kMaxChecked = 100000;
+  if (scene.expressions.empty() || plan.frames.size() > kMaxChecked) return;
+  for (int f : plan.frames) {
+    const double t = f / plan.fps;
+    view_at(scene, t);  // poses the nodes too when the camera follows one
+    pose(scene, t);
+    for (const Label& label : scene.labels) label_at(scene, label, t);
+  }
+}
+
 int animate(const Options& o) {
   const auto start = Clock::now();
   const Scene scene = load_scene_for_images(o.scene, o);
@@ -68,6 +83,7 @@ int animate(const Options& o) {
   if (plan.pattern && !plan.frames.empty()) check_writable(plan.pattern->path(plan.frames.front()));
   if (!plan.gif.empty()) check_writable(plan.gif);
 
+  check_moments(scene, plan);
   Device device(embree_config(o));
   const double first_time = plan.frames.empty() ? 0 : plan.frames.front() / plan.fps;
   InstancedScene instances(device, scene, pose(scene, first_time), first_time, /*sequence=*/true);

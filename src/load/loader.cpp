@@ -308,8 +308,12 @@ Scene load_scene_text(std::string text, const std::string& path, const LoadOptio
   Scene scene = fresh_scene(path);
   scene.params = std::move(params);
   const double fps = options.fps.value_or(preamble.fps.value_or(scene.animation.fps));
-  const ExpressionEnv expressions{expression_names(scene.params),
-                                  expression_slots(scene.params, fps, 0.0), &scene.expressions};
+  ExpressionEnv expressions{expression_names(scene.params),
+                            expression_slots(scene.params, fps, 0.0),
+                            &scene.expressions,
+                            {}};
+  for (const Param& p : scene.params)
+    if (p.vector) expressions.vector_params.push_back(p.name);
   std::vector<std::string> messages;
   for (loading::IncludedFile& file : included) {
     scene.input_files.push_back(file.path);

@@ -74,9 +74,15 @@ bool is_expression(const YamlEvent& e) {
   return e.kind == YamlEventKind::Scalar && !e.value.empty() && e.value[0] == '=';
 }
 
-std::string expression_problem(const expr::ExpressionError& error, const expr::Names& names) {
+std::string expression_problem(const expr::ExpressionError& error, const ExpressionEnv& env) {
+  const expr::Names& names = env.names;
   std::string message = error.what();
   if (error.unknown.empty()) return message;
+  for (const std::string& v : env.vector_params)
+    if (v == error.unknown && message.rfind("unknown name ", 0) == 0)
+      return "parameter " + in_quotes(v) +
+             " is a vector, and an expression takes numbers (write $" + v +
+             " where a whole vector goes)";
   std::vector<std::string> known = names.all();
   known.push_back("pi");
   const std::string guess = closest_match(error.unknown, known);
@@ -99,7 +105,7 @@ std::optional<double> ValueReader::expression(const Phrase& what) {
     program = expr::Expression::compile(std::string_view(e.value).substr(1), env_->names);
   } catch (const expr::ExpressionError& error) {
     diag_.error(e.loc, "in the expression " + in_quotes(e.value) + " of " + what + ": " +
-                           expression_problem(error, env_->names));
+                           expression_problem(error, *env_));
     return std::nullopt;
   }
   const double value = program->evaluate(env_->slots.data());

@@ -21,6 +21,7 @@ struct ExpressionEnv {
   expr::Names names;
   std::vector<double> slots;
   std::vector<SceneExpression>* kept = nullptr;
+  std::vector<std::string> vector_params;  ///< not names in expressions: for a clear message
 };
 
 /// While a capture is set, a number read may be an expression of t (where the format
