@@ -20,7 +20,8 @@ add_library(quatray_load STATIC
 target_link_libraries(quatray_load PUBLIC quatray_scene TinyGLTF::TinyGLTF PRIVATE PkgConfig::YAML)
 
 add_library(quatray_geometry STATIC geometry/tessellate.cpp geometry/mesh_file.cpp
-  geometry/gltf_mesh.cpp geometry/ply_stl.cpp geometry/stop.cpp)
+  geometry/gltf_mesh.cpp geometry/ply_stl.cpp geometry/stop.cpp geometry/scene_shape.cpp
+  geometry/world_mesh.cpp geometry/mesh_writer.cpp)
 target_link_libraries(quatray_geometry PUBLIC quatray_load PRIVATE tinyobjloader::tinyobjloader)
 
 add_library(quatray_accel STATIC accel/device.cpp accel/prototypes.cpp accel/instances.cpp accel/motion.cpp)
@@ -36,7 +37,7 @@ target_link_libraries(quatray_overlay PUBLIC quatray_render PRIVATE PkgConfig::P
 
 add_library(quatray_image STATIC image/image_file.cpp image/png_file.cpp image/palette.cpp
   image/gif_writer.cpp image/frame_writer.cpp image/compare.cpp image/video_writer.cpp
-  image/oiio_loader.cpp)
+  image/oiio_loader.cpp image/output_file.cpp)
 target_link_libraries(quatray_image PUBLIC quatray_render PRIVATE GIF::GIF PNG::PNG ZLIB::ZLIB TBB::tbb
   ${CMAKE_DL_LIBS})
 
@@ -65,7 +66,7 @@ target_include_directories(quatray_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(quatray_cli STATIC cli/options.cpp cli/render_setup.cpp cli/frame_plan.cpp cli/animation_plan.cpp
   cli/assemble_command.cpp
   cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp cli/progress.cpp
-  cli/compare_command.cpp cli/check_command.cpp cli/interrupt.cpp cli/version.cpp)
+  cli/compare_command.cpp cli/check_command.cpp cli/export_command.cpp cli/interrupt.cpp cli/version.cpp)
 target_link_libraries(quatray_cli PUBLIC quatray_image quatray_overlay CLI11::CLI11
   PRIVATE embree TBB::tbb PkgConfig::YAML PkgConfig::PANGOCAIRO)
 target_compile_definitions(quatray_cli PRIVATE QUATRAY_VERSION="${PROJECT_VERSION}")

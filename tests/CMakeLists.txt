@@ -18,6 +18,7 @@ add_executable(unit_tests
   unit/test_frames.cpp
   unit/test_image_file.cpp
   unit/test_cli.cpp
+  unit/test_export.cpp
   unit/test_cli_output.cpp
   unit/test_cli_animate.cpp
   unit/test_cli_assemble.cpp

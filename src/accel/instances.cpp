@@ -12,24 +12,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-Prototype build_prototype(const Device& device, const Scene& scene, int shape_index) {
-  const ShapeDesc& shape = scene.shapes[shape_index];
-  try {
-    return Prototype(device, build_shape(shape));
-  } catch (const GeometryError& e) {
-    if (scene.quick_look) {  // no scene file of the user's to point into
-      std::string message = e.what();
-      const std::string file = shape.file + ": ";
-      if (message.rfind(file, 0) == 0) message.insert(file.size(), "error: ");
-      throw SceneError{{message}};
-    }
-    const SourceLoc at = shape.file_loc.line ? shape.file_loc : shape.loc;
-    const std::string& file = shape.defined_in.empty() ? scene.source_path : shape.defined_in;
-    throw SceneError{{file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
-                      ": error: " + e.what() + " (shape \"" + shape.name + "\")"}};
-  }
-}
-
 }  // namespace
 
 InstanceFrame frame_of(const glm::mat4x3& m) {
@@ -52,7 +34,7 @@ InstancedScene::InstancedScene(const Device& device, const Scene& scene,
   for (const Node& node : scene.nodes) {
     if (node.shape < 0 || prototype_of_shape[node.shape] >= 0) continue;
     prototype_of_shape[node.shape] = static_cast<int>(prototypes_.size());
-    prototypes_.push_back(build_prototype(device, scene, node.shape));
+    prototypes_.emplace_back(device, build_scene_shape(scene, node.shape));
   }
   prototype_seconds_ = seconds_since(start);
 

@@ -13,6 +13,7 @@ int run_animate(const Options& options);
 int run_assemble(const Options& options);
 int run_compare(const Options& options);
 int run_check(const Options& options);
+int run_export(const Options& options);
 
 /// Thresholds: the command line, then the scene's `check` block, then the defaults.
 CompareThresholds thresholds_for(const Options& options, const CheckSettings* scene);

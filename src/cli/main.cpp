@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
       return quatray::run_check(options);
     case quatray::Command::Explain:
       return quatray::run_explain(options);
+    case quatray::Command::Export:
+      return quatray::run_export(options);
     case quatray::Command::None:
       break;
   }

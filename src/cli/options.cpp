@@ -182,6 +182,14 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
       "explain", "Print every node's local and world rotation (quaternion, axis-angle, matrix)");
   add_scene_argument(*explain, o);
   add_moment_options(*explain, o);
+  CLI::App* export_ = app.add_subcommand(
+      "export", "Write the scene at one moment as one triangle mesh in world space (PLY or OBJ)");
+  add_scene_argument(*export_, o);
+  export_
+      ->add_option("-o,--output", o.output,
+                   "Mesh file: .ply (binary, float x y z, int indices) or .obj")
+      ->required();
+  add_moment_options(*export_, o);
   CLI::App* compare =
       app.add_subcommand("compare", "Compare two images (exit 0 same, 1 different, 2 unreadable)");
   compare->add_option("A", o.inputs, "Two images")->required()->expected(2);
@@ -208,6 +216,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
               : assemble->parsed() ? Command::Assemble
               : compare->parsed()  ? Command::Compare
               : check->parsed()    ? Command::Check
+              : export_->parsed()  ? Command::Export
                                    : Command::Explain;
   return std::nullopt;
 }

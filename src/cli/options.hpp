@@ -10,16 +10,16 @@ namespace quatray {
 
 enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitUsage = 2 };
 
-enum class Command { None, Render, Explain, Animate, Assemble, Compare, Check };
+enum class Command { None, Render, Explain, Animate, Assemble, Compare, Check, Export };
 
 struct Options {
   Command command = Command::None;
   std::string scene;
-  std::string output;  ///< render: the image; animate: the frame pattern
+  std::string output;  ///< render: the image; animate: the frame pattern; export: the mesh
   std::optional<int> width, height, samples, max_depth, threads;
   std::optional<bool> alpha;
   bool no_labels = false;      ///< leave the scene's labels off the image
-  std::optional<double> time;  ///< seconds (render, explain)
+  std::optional<double> time;  ///< seconds (render, explain, export)
   std::optional<int> frame;    ///< render/explain the moment frame / fps
   std::string isa;             ///< force an Embree code path: sse2, sse4.2, avx, avx2, avx512
   std::vector<std::string> allow_paths;  ///< folders besides its own a scene may read

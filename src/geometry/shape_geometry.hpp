@@ -2,7 +2,7 @@
 // The geometry of a shape prototype in its own object space: triangle meshes with
 // optional per-vertex normals, and analytic spheres where Embree has them.
 //
-// Depends on scene/ (ShapeDesc) only; knows nothing about Embree.
+// Depends on scene/ (ShapeDesc, SceneError) only; knows nothing about Embree.
 
 #include <optional>
 #include <stdexcept>
@@ -39,6 +39,26 @@ struct GeometryError : std::runtime_error {
 
 /// Builds (tessellates, or loads from its file) the geometry of a prototype.
 ShapeGeometry build_shape(const ShapeDesc& shape);
+
+/// How build_scene_shape treats the analytic sphere: Embree's primitive (rendering), or
+/// triangles (export, which writes nothing but triangles).
+enum class SphereAs { Primitive, Mesh };
+
+/// Builds scene.shapes[index] as build_shape does, with each Sphere part made a mesh by
+/// sphere_mesh (the shape's `segments`, default 64 x 32) when asked. Throws SceneError
+/// at the shape (or where its file is named) when its geometry cannot be built.
+ShapeGeometry build_scene_shape(const Scene& scene, int index,
+                                SphereAs spheres = SphereAs::Primitive);
+
+/// The default tessellation of a sphere made a mesh: around x across.
+constexpr int kSphereMeshAround = 64;
+constexpr int kSphereMeshAcross = 32;
+
+/// A UV sphere of `radius` about the origin, pole to pole along +Y: `across` bands of
+/// latitude, each `around` quads (a triangle at each pole), smooth normals, a seam of
+/// duplicated vertices at phi = 0 as the other surfaces of revolution have
+/// ((across + 1) x (around + 1) vertices, 2 · around · (across − 1) triangles).
+TriangleMesh sphere_mesh(float radius, int around, int across);
 
 /// Reads a Wavefront OBJ file into one triangle mesh (polygons are triangulated).
 TriangleMesh load_obj(const std::string& path);

@@ -170,6 +170,21 @@ ShapeGeometry single(TriangleMesh mesh) {
 
 }  // namespace
 
+TriangleMesh sphere_mesh(float radius, int around, int across) {
+  std::vector<ProfilePoint> meridian;
+  for (int j = 0; j <= across; ++j) {
+    const double theta = kPi * (static_cast<double>(j) / across - 0.5);
+    // Exactly on the axis at the poles, so add_triangle drops the polar slivers.
+    const bool pole = j == 0 || j == across;
+    const float c = pole ? 0.0f : static_cast<float>(std::cos(theta));
+    const float s = pole ? (j == 0 ? -1.0f : 1.0f) : static_cast<float>(std::sin(theta));
+    meridian.push_back({radius * c, radius * s, c, s});
+  }
+  TriangleMesh m;
+  add_lathe(m, meridian, around);
+  return m;
+}
+
 namespace {
 std::string lowercase_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();

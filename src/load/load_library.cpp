@@ -64,7 +64,7 @@ constexpr ShapeTypeName kShapeTypes[] = {
 std::vector<std::string> size_keys(ShapeType type) {
   switch (type) {
     case ShapeType::Sphere:
-      return {"radius"};
+      return {"radius", "segments"};  // segments: only export meshes the analytic sphere
     case ShapeType::Box:
       return {"size"};
     case ShapeType::Cylinder:
