@@ -1,7 +1,7 @@
 # Run at build time (cmake -P) after the program is built: writes the man page quatray.1
 # from the program's own --help texts, so the page lists exactly the options it takes.
 #   -DQUATRAY=<program> -DOUT=<quatray.1> -DVERSION=<x.y.z>
-set(commands render animate assemble explain compare check)
+set(commands render animate assemble explain export compare check)
 
 function(help_of out)
   execute_process(COMMAND "${QUATRAY}" ${ARGN} --help OUTPUT_VARIABLE text RESULT_VARIABLE rc)
@@ -30,7 +30,8 @@ quatray \\- ray-traced pictures of 3D rotations done with quaternions
 quatray reads a scene file (YAML or JSON) that places objects whose orientations are
 quaternions, axis-angle pairs, Euler angles or matrices, composed through a parent/child
 hierarchy, traces them with Embree and writes images (PNG directly; JPEG, TIFF, EXR and
-other formats through OpenImageIO), animations, GIFs and MP4s.
+other formats through OpenImageIO), animations, GIFs and MP4s, and meshes of a posed
+scene (PLY, OBJ) for other programs.
 Quaternions are written scalar first, [w, x, y, z]; angles are degrees; a rotation by q
 maps v to q v q\\(ha-1, and \"A, then B\" is q_B q_A.
 A glTF model (.gltf, .glb) given instead of a scene is shown with a camera, lights and a floor.
@@ -51,7 +52,7 @@ string(APPEND page ".SH EXIT STATUS
 success
 .TP
 .B 1
-a failure while running: an image that could not be written, images that differ
+a failure while running: an image or mesh that could not be written, images that differ
 .RB ( compare ,
 .BR check ),
 missing frames
@@ -71,8 +72,8 @@ appended to Embree's device configuration (e.g. isa=avx2)
 .B QUATRAY_MEMORY_BYTES
 the memory budget scenes are checked against before building (default: the machine's)
 .SH SIGNALS
-SIGINT or SIGTERM stops a render between tiles; finished frames stay and nothing partial is
-written. A second one ends the process at once.
+SIGINT or SIGTERM stops a render between tiles (an export between instances); finished
+frames stay and nothing partial is written. A second one ends the process at once.
 .SH SEE ALSO
 .B quatray-farm submit --help
 for rendering an animation as a Slurm job array (share/doc/quatray/render-farm.md).

@@ -79,36 +79,39 @@ void write_ply(const WorldMesh& mesh, const std::string& comment, Stream& out) {
   });
 }
 
-/// Appends " " and x as %.9g would print it (locale-independent).
-void put_number(std::string& line, float x) {
-  char digits[32];
-  const auto end =
-      std::to_chars(digits, digits + sizeof digits, unsigned_zero(x), std::chars_format::general, 9)
-          .ptr;
-  line += ' ';
-  line.append(digits, end);
+/// Writes " " and x as %.9g would print it (to_chars: no locale, and several times
+/// faster than snprintf, which made most of a big OBJ's time); returns the end.
+char* put_number(char* at, float x) {
+  *at++ = ' ';
+  return std::to_chars(at, at + 24, unsigned_zero(x), std::chars_format::general, 9).ptr;
+}
+
+char* put_index(char* at, std::uint64_t i) {
+  *at++ = ' ';
+  return std::to_chars(at, at + 24, i).ptr;
 }
 
 void write_obj(const WorldMesh& mesh, const std::string& comment, Stream& out) {
   out.text("# " + one_line(comment) + "\n");
   std::uint64_t first = 1;  // OBJ counts vertices from 1, through the whole file
-  std::string line;
+  char line[128];           // "v" and three numbers of at most 15 characters, or "f" and three
   mesh.for_each_instance([&](const WorldInstance& instance) {
     out.text("o " + one_line(instance.name) + "\n");
     for (std::size_t v = 0; v < instance.mesh->positions.size(); ++v) {
       const glm::vec3 p = instance.position(v);
-      line = "v";
-      put_number(line, p.x);
-      put_number(line, p.y);
-      put_number(line, p.z);
-      line += '\n';
-      out.text(line);
+      char* at = line;
+      *at++ = 'v';
+      at = put_number(put_number(put_number(at, p.x), p.y), p.z);
+      *at++ = '\n';
+      out.append(line, static_cast<std::size_t>(at - line));
     }
     for (std::size_t f = 0; f < instance.mesh->triangles.size(); ++f) {
       const glm::uvec3 t = instance.triangle(f);
-      line = "f " + std::to_string(first + t.x) + ' ' + std::to_string(first + t.y) + ' ' +
-             std::to_string(first + t.z) + '\n';
-      out.text(line);
+      char* at = line;
+      *at++ = 'f';
+      at = put_index(put_index(put_index(at, first + t.x), first + t.y), first + t.z);
+      *at++ = '\n';
+      out.append(line, static_cast<std::size_t>(at - line));
     }
     first += instance.mesh->positions.size();
   });

@@ -70,7 +70,10 @@ void check_free_space(const std::string& path, std::uint64_t bytes) {
   if (static_cast<double>(bytes) <= free) return;
   auto gib = [](double b) {
     char text[32];
-    std::snprintf(text, sizeof text, "%.2f GiB", b / 1073741824.0);
+    if (b < 1073741824.0)
+      std::snprintf(text, sizeof text, "%.1f MiB", b / 1048576.0);
+    else
+      std::snprintf(text, sizeof text, "%.2f GiB", b / 1073741824.0);
     return std::string(text);
   };
   throw ImageWriteError("cannot write " + path + ": it takes at least " +

@@ -355,3 +355,45 @@ TEST_CASE("export: parent folders are made and the mesh is written whole", "[exp
     files += entry.is_regular_file();
   CHECK(files == 1);  // no temporary left beside it
 }
+
+TEST_CASE("export: more vertices than PLY indices reach are refused before writing", "[export]") {
+  TempDir dir;
+  // 1.1 M spheres of 2145 vertices: 2.36e9, past 2^31 − 1 (the copies are never made).
+  const Run r = export_scene(dir,
+                             "nodes: [{name: s, shape: sphere, scatter: {count: 1100000,\n"
+                             "  within: [[0, 0, 0], [1, 1, 1]]}}]\n",
+                             "huge.ply");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("2359500000 vertices are more than a PLY file's int indices reach "
+                   "(2147483647); write .obj") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir.file("huge.ply")));
+}
+
+TEST_CASE("export: a full disk fails the export and leaves nothing", "[export]") {
+  TempDir dir;
+  // 128 KiB of tmpfs: too small for the PLY (refused before writing, its size is known)
+  // and for the OBJ (which fails as it writes: its least size fits).
+  const std::string scene = dir.write("s.yaml", kCamera +
+                                                    "shapes: {ball: {type: sphere, segments: [16, "
+                                                    "8]}}\n"
+                                                    "nodes: [{shape: ball, scatter: {count: 30, "
+                                                    "within: [[0, 0, 0], [1, 1, 1]]}}]\n");
+  const std::string mount = dir.file("disk");
+  std::filesystem::create_directories(mount);
+  std::string inside = "mount -t tmpfs -o size=128k tmpfs " + mount;
+  for (const char* name : {"m.ply", "m.obj"})
+    inside += std::string(" && { \"") + test::quatray_binary() + "\" export " + scene + " -o " +
+              mount + "/" + name + " 2>>" + dir.file("err.txt") + "; echo $? >>" +
+              dir.file("status") + "; }";
+  inside += " && ls -A " + mount + " >" + dir.file("left.txt");
+  if (!test::run_with_tmpfs(dir, mount, inside)) {
+    WARN("no tmpfs could be mounted here (no user namespaces, not root): skipped");
+    return;
+  }
+  const std::string err = test::slurp(dir.file("err.txt"));
+  INFO(err);
+  CHECK(test::slurp(dir.file("status")) == "1\n1\n");
+  CHECK(err.find("m.ply: it takes at least 0.1 MiB and ") != std::string::npos);
+  CHECK(err.find("m.obj: No space left on device") != std::string::npos);
+  CHECK(test::slurp(dir.file("left.txt")).empty());
+}
