@@ -64,7 +64,7 @@ constexpr ShapeTypeName kShapeTypes[] = {
 std::vector<std::string> size_keys(ShapeType type) {
   switch (type) {
     case ShapeType::Sphere:
-      return {"radius", "segments"};  // segments: only export meshes the analytic sphere
+      return {"radius", "segments"};  // segments: for export, which writes spheres as meshes
     case ShapeType::Box:
       return {"size"};
     case ShapeType::Cylinder:
