@@ -397,3 +397,24 @@ TEST_CASE("export: a full disk fails the export and leaves nothing", "[export]")
   CHECK(err.find("m.obj: No space left on device") != std::string::npos);
   CHECK(test::slurp(dir.file("left.txt")).empty());
 }
+
+TEST_CASE("export: --set and expressions of t place what is written", "[export]") {
+  TempDir dir;
+  // A unit box at x = 2 · d · cos(90° t): d from --set, t from --time.
+  const std::string yaml =
+      "params: {d: 1}\n"
+      "nodes: [{name: b, shape: box, translate: [\"=2*d*cosd(90*t)\", 0, 0]}]\n";
+  REQUIRE(export_scene(dir, yaml, "a.obj", "--set d=3").status == 0);
+  REQUIRE(export_scene(dir, yaml, "b.obj", "--set d=3 --time 2").status == 0);
+  const Exported a = read_obj(dir.file("a.obj")), b = read_obj(dir.file("b.obj"));
+  REQUIRE(a.vertices.size() == b.vertices.size());
+  for (std::size_t i = 0; i < a.vertices.size(); ++i) {
+    const float x = a.vertices[i].x;  // the box spans 5.5 .. 6.5 at t = 0
+    CHECK((std::abs(x - 5.5f) < 1e-5f || std::abs(x - 6.5f) < 1e-5f));
+    CHECK(glm::length(b.vertices[i] - (a.vertices[i] - glm::vec3(12, 0, 0))) < 1e-5f);
+  }
+  const Run r = export_scene(dir, yaml, "c.obj", "--set e=3");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("\"d\"") != std::string::npos);  // the closest name
+  CHECK_FALSE(std::filesystem::exists(dir.file("c.obj")));
+}
