@@ -135,9 +135,9 @@ TEST_CASE("YAML syntax errors carry libyaml's position and words", "[errors][syn
 }
 
 TEST_CASE("Shape size keys are checked against the shape's type", "[errors][shapes]") {
-  CHECK(
-      first_error("camera: {}\nshapes:\n  s: {type: sphere, major: 2}\nnodes: []\n") ==
-      "test.yaml:3:21: error: key \"major\" does not apply to shape \"s\" (a sphere takes radius, segments)");
+  CHECK(first_error("camera: {}\nshapes:\n  s: {type: sphere, major: 2}\nnodes: []\n") ==
+        "test.yaml:3:21: error: key \"major\" does not apply to shape \"s\" (a sphere takes "
+        "radius, segments)");
   CHECK(first_error("camera: {}\nshapes:\n  s: {radius: 2}\nnodes: []\n") ==
         "test.yaml:3:3: error: shape \"s\" needs a \"type\"");
   CHECK(first_error("camera: {}\nshapes:\n  s: {type: sphere, radius: -1}\nnodes: []\n") ==
