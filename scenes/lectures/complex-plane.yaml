@@ -2,21 +2,31 @@
 #
 # Multiplying by the unit complex number e^(iφ) = cos φ + i sin φ turns every point
 # of the plane by φ about 0: z ↦ e^(iφ) z. Here the plane is the xy plane (real
-# axis right, imaginary axis up) and φ = 50°: the arrow z, the letter F and the grid
-# square they stand on all turn together, rigidly, about the normal k.
+# axis right, imaginary axis up) and φ = 50°: the arrow z (at arg z = 20°) and the
+# letter F turn together, rigidly, about the normal k.
 #
 # Quaternions do the same in space: for a vector v in the plane perpendicular to a
 # unit axis k, the sandwich with q = e^(kφ/2) gives q v q⁻¹ = e^(kφ) v, the complex
-# multiplication again. The rotations below are written as that quaternion:
-# q = cos 25° + k sin 25° = [0.9063078, 0, 0, 0.4226183].
+# multiplication again. The turn below is written as that quaternion:
+# q = cos(φ/2) + k sin(φ/2), [0.906, 0, 0, 0.423] at φ = 50°.
 #
 # Still:     quatray render scenes/lectures/complex-plane.yaml
 # Animation: quatray animate scenes/lectures/complex-plane.yaml --gif out/complex-plane.gif
 #            (φ grows from 0 to 50° in 2.5 s)
+#
+# Knobs: --set phi=120 (the angle φ of e^(iφ), −180 to 180 degrees),
+#        --set arg=60 (arg z, the angle of the arrow z, 0 to 360 degrees) and
+#        --set ease=4 (seconds φ takes to grow from 0 to its value; the still, 1 s
+#        later, and the animation's length follow it).
 format: 1
 
-output: {width: 960, height: 540, samples: 16, time: 3.5}
-animation: {duration: 3.5, fps: 12}
+params:
+  phi: {value: 50, min: -180, max: 180, step: 1, label: "φ (degrees)"}
+  arg: {value: 20, min: 0, max: 360, step: 1, label: "arg z (degrees)"}
+  ease: {value: 2.5, min: 0.1, max: 10, step: 0.1, label: "seconds to grow φ"}
+
+output: {width: 960, height: 540, samples: 16, time: "=ease + 1"}
+animation: {duration: "=ease + 1", fps: 12}
 check: {width: 480, frames: [10, 20, 41]}
 
 camera: {position: [0.9, 0.6, 10], look_at: [0.9, 0.6, 0], projection: orthographic, height: 7.6}
@@ -51,11 +61,12 @@ nodes:
      children: [{name: imaginary_tip, translate: [0, 3.3, 0]}]}
   - {name: circle, shape: unit_circle, material: circle, rotate: {axis: [1, 0, 0], angle: 90}}
 
-  # z = e^(i 20°) and an F, before the turn (pale) ...
+  # z = e^(i arg z) (the arrow, along +y, tipped by arg z − 90°) and an F, before the
+  # turn (pale) ...
   - name: before
     material: ghost
-    children: &figure
-      - {name: z_arrow, shape: z, material: z, rotate: {axis: [0, 0, 1], angle: -70}, children: [{name: z_tip, translate: [0, 2.4, 0]}]}
+    children:
+      - {name: z_arrow, shape: z, material: z, rotate: {axis: [0, 0, 1], angle: "=arg - 90"}, children: [{name: z_tip, translate: [0, 2.4, 0]}]}
       - name: letter_F
         translate: [-2.0, -0.3, 0]
         material: letter
@@ -64,16 +75,13 @@ nodes:
           - {shape: bar, translate: [0.35, 0.54, 0], scale: [0.7, 0.22, 1]} # the top arm
           - {shape: bar, translate: [0.25, 0.05, 0], scale: [0.5, 0.2, 1]}  # the middle arm
 
-  # ... and after multiplying by e^(iφ), φ = 50°: the quaternion e^(kφ/2).
+  # ... and after multiplying by e^(iφ): the quaternion e^(kφ/2) = cos(φ/2) + k sin(φ/2),
+  # φ growing smoothly from 0.
   - name: after
-    animate:
-      keys:
-        - {time: 0, rotate: {quaternion: [1, 0, 0, 0]}}
-        - {time: 2.5, rotate: {quaternion: [0.9063078, 0, 0, 0.4226183]}}
-      ease: smooth
+    rotate: {quaternion: ["=cosd(phi/2*smoothstep(t/ease))", 0, 0, "=sind(phi/2*smoothstep(t/ease))"]}
     translate: [0, 0, 0.02]
     children:
-      - {name: turned_z, shape: z, material: turned, rotate: {axis: [0, 0, 1], angle: -70}, children: [{name: turned_tip, translate: [0, 2.4, 0]}]}
+      - {name: turned_z, shape: z, material: turned, rotate: {axis: [0, 0, 1], angle: "=arg - 90"}, children: [{name: turned_tip, translate: [0, 2.4, 0]}]}
       - name: turned_F
         translate: [-2.0, -0.3, 0]
         material: turned
@@ -82,20 +90,20 @@ nodes:
           - {shape: bar, translate: [0.35, 0.54, 0], scale: [0.7, 0.22, 1]}
           - {shape: bar, translate: [0.25, 0.05, 0], scale: [0.5, 0.2, 1]}
 
-  # The arc z's tip sweeps: 20° to 70°.
+  # The arc z's tip sweeps: arg z to arg z + φ, a bead every φ/10.
   - name: arc
     material: arc
     children:
-      - {rotate: {axis: [0, 0, 1], angle: 25}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-      - {rotate: {axis: [0, 0, 1], angle: 30}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-      - {rotate: {axis: [0, 0, 1], angle: 35}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-      - {rotate: {axis: [0, 0, 1], angle: 40}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-      - {rotate: {axis: [0, 0, 1], angle: 45}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-      - {rotate: {axis: [0, 0, 1], angle: 50}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-      - {rotate: {axis: [0, 0, 1], angle: 55}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-      - {rotate: {axis: [0, 0, 1], angle: 60}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-      - {rotate: {axis: [0, 0, 1], angle: 65}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-  - {name: arc_label_at, rotate: {axis: [0, 0, 1], angle: 45}, children: [{name: arc_mid, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*1/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*2/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*3/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*4/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*5/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*6/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*7/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*8/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*9/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+  - {name: arc_label_at, rotate: {axis: [0, 0, 1], angle: "=arg + phi/2"}, children: [{name: arc_mid, translate: [2.4, 0, 0]}]}
 
 labels:
   - {text: "Multiplying by <i>e</i><sup><i>iφ</i></sup> turns the plane by φ", at: [24, 16], size: 30, color: [0, 0, 0], font: DejaVu Serif}

@@ -6,11 +6,19 @@
 # The same object starts in the middle (its own axes: red x, green y, blue z) and is
 # turned by A then B on the left, by B then A on the right. The two end poses differ,
 # so q_B q_A ≠ q_A q_B. In the animation each turn takes a second: the slerp from
-# q_A to q_B q_A is q_B^t q_A, exactly "B applied a fraction t at a time".
+# q_A to q_B q_A is q_B^t q_A, exactly "B applied a fraction t at a time", and that
+# is how the turns are written below.
 #
 # Still (the end poses, t = 2.5 s): quatray render scenes/lectures/composition.yaml
 # Animation: quatray animate scenes/lectures/composition.yaml --gif out/composition.gif
+#
+# Knobs: --set a=45 (the angle of A about x, −180 to 180 degrees) and
+#        --set b=45 (the angle of B about y, −180 to 180 degrees).
 format: 1
+
+params:
+  a: {value: 90, min: -180, max: 180, step: 1, label: "A: degrees about x"}
+  b: {value: 90, min: -180, max: 180, step: 1, label: "B: degrees about y"}
 
 output: {width: 960, height: 540, samples: 16, time: 2.5}
 animation: {duration: 3, fps: 12}
@@ -41,26 +49,17 @@ nodes:
       - {shape: body, material: body}
       - {shape: frame}
 
+  # Each turn is applied a smooth fraction at a time: A during the first second, B
+  # during the next. A list of rotations is applied first to last, so the left one is
+  # q_B(b·s(t − 1)) q_A(a·s(t)), s the smoothstep: q_B q_A from t = 2 on.
   - name: a_then_b                # q_B q_A: A about x first, then B about y
     translate: [-3.4, 0, 0]
-    rotate: [{axis: [1, 0, 0], angle: 90}, {axis: [0, 1, 0], angle: 90}]
-    animate:
-      keys:
-        - {time: 0, rotate: {quaternion: [1, 0, 0, 0]}}
-        - {time: 1, rotate: {axis: [1, 0, 0], angle: 90}}
-        - {time: 2, rotate: [{axis: [1, 0, 0], angle: 90}, {axis: [0, 1, 0], angle: 90}]}
-      ease: smooth
+    rotate: [{axis: [1, 0, 0], angle: "=a*smoothstep(t)"}, {axis: [0, 1, 0], angle: "=b*smoothstep(t - 1)"}]
     children: *object
 
   - name: b_then_a                # q_A q_B: B about y first, then A about x
     translate: [3.4, 0, 0]
-    rotate: [{axis: [0, 1, 0], angle: 90}, {axis: [1, 0, 0], angle: 90}]
-    animate:
-      keys:
-        - {time: 0, rotate: {quaternion: [1, 0, 0, 0]}}
-        - {time: 1, rotate: {axis: [0, 1, 0], angle: 90}}
-        - {time: 2, rotate: [{axis: [0, 1, 0], angle: 90}, {axis: [1, 0, 0], angle: 90}]}
-      ease: smooth
+    rotate: [{axis: [0, 1, 0], angle: "=b*smoothstep(t)"}, {axis: [1, 0, 0], angle: "=a*smoothstep(t - 1)"}]
     children: *object
 
   # Anchors for the captions, under each object.

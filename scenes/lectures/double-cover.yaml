@@ -10,10 +10,18 @@
 # squad) notices that q is nearer to 1 than −q (dot product > 0) and goes there
 # instead: 90° counter-clockwise. They end in the same orientation.
 # The beads mark each path; the small dials on the far left are q and −q at rest.
+# Below, q is written as cos(θ/2) + k sin(θ/2) with θ = 90° the turn it makes.
 #
 # Still (t = 1.5 s, half-way): quatray render scenes/lectures/double-cover.yaml
 # Animation: quatray animate scenes/lectures/double-cover.yaml --gif out/double-cover.gif
+#
+# Knobs: --set theta=150 (the turn θ of q about z, 0 to 175 degrees: the shorter arc
+#        turns θ counter-clockwise, −q as written 360° − θ clockwise; from 180° on
+#        −q is itself the nearer one and the two paths would be the same).
 format: 1
+
+params:
+  theta: {value: 90, min: 0, max: 175, step: 5, label: "θ: the turn of q (degrees)"}
 
 output: {width: 960, height: 540, samples: 16, time: 1.5}
 animation: {duration: 3.5, fps: 12}
@@ -46,12 +54,12 @@ nodes:
   - name: at_rest_q
     translate: [-4.9, 1.55, 0]
     scale: 0.55
-    rotate: {quaternion: [0.7071068, 0, 0, 0.7071068]}     # q
+    rotate: {quaternion: ["=cosd(theta/2)", 0, 0, "=sind(theta/2)"]}     # q
     children: &pointer [{shape: pointer, material: pointer, rotate: {axis: [0, 0, 1], angle: -90}, translate: [0, 0, 0.08]}]
   - name: at_rest_minus_q
     translate: [-4.9, -1.45, 0]
     scale: 0.55
-    rotate: {quaternion: [-0.7071068, 0, 0, -0.7071068]}   # −q: the same pointer
+    rotate: {quaternion: ["=-cosd(theta/2)", 0, 0, "=-sind(theta/2)"]}   # −q: the same pointer
     children: *pointer
   - {name: face_q, shape: face, material: face, translate: [-4.9, 1.55, -0.05], scale: 0.55, rotate: {axis: [1, 0, 0], angle: 90}}
   - {name: face_minus_q, shape: face, material: face, translate: [-4.9, -1.45, -0.05], scale: 0.55, rotate: {axis: [1, 0, 0], angle: 90}}
@@ -65,19 +73,19 @@ nodes:
         animate:
           keys:
             - {time: 0, rotate: {quaternion: [1, 0, 0, 0]}}
-            - {time: 3, rotate: {quaternion: [-0.7071068, 0, 0, -0.7071068]}}   # −q
+            - {time: 3, rotate: {quaternion: ["=-cosd(theta/2)", 0, 0, "=-sind(theta/2)"]}}   # −q
           ease: smooth                         # shorter_arc: true, the default
         children: *pointer
-      - name: short_path                       # 0° to 90°, counter-clockwise
+      - name: short_path                       # 0° to θ, counter-clockwise, a bead every θ/6
         material: short
         children:
-          - {rotate: {axis: [0, 0, 1], angle: 15}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: 30}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: 45}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: 60}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: 75}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=theta*1/6"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=theta*2/6"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=theta*3/6"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=theta*4/6"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=theta*5/6"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
       - {name: short_start, shape: mark, material: start, translate: [1.5, 0, 0]}        # where both start (0°)
-      - {name: short_end, shape: mark, material: pointer, translate: [0, 1.5, 0]}        # where both end (90°)
+      - {name: short_end, shape: mark, material: pointer, translate: ["=1.5*cosd(theta)", "=1.5*sind(theta)", 0]}   # where both end (θ)
       - {name: short_caption, translate: [0, -1.75, 0]}
 
   - name: long_dial
@@ -89,32 +97,32 @@ nodes:
         animate:
           keys:
             - {time: 0, rotate: {quaternion: [1, 0, 0, 0]}}
-            - {time: 3, rotate: {quaternion: [-0.7071068, 0, 0, -0.7071068]}}   # −q
+            - {time: 3, rotate: {quaternion: ["=-cosd(theta/2)", 0, 0, "=-sind(theta/2)"]}}   # −q
           ease: smooth
           shorter_arc: false                   # interpolate 1 → −q as written
         children: *pointer
-      - name: long_path                        # 0° to −270°, clockwise
+      - name: long_path                        # 0° to −(360° − θ), clockwise, a bead every (360° − θ)/18
         material: long
         children:
-          - {rotate: {axis: [0, 0, 1], angle: -15}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: -30}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: -45}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: -60}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: -75}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: -90}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: -105}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: -120}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: -135}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: -150}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: -165}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: -180}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: -195}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: -210}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: -225}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: -240}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-          - {rotate: {axis: [0, 0, 1], angle: -255}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*1/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*2/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*3/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*4/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*5/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*6/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*7/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*8/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*9/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*10/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*11/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*12/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*13/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*14/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*15/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*16/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
+          - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*17/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
       - {name: long_start, shape: mark, material: start, translate: [1.5, 0, 0]}        # where both start (0°)
-      - {name: long_end, shape: mark, material: pointer, translate: [0, 1.5, 0]}        # where both end (90°)
+      - {name: long_end, shape: mark, material: pointer, translate: ["=1.5*cosd(theta)", "=1.5*sind(theta)", 0]}   # where both end (θ)
       - {name: long_caption, translate: [0, -1.75, 0]}
 
 labels:

@@ -3,7 +3,8 @@
 # Left: a gimbal. The outer ring turns about the world's y (yaw), the middle ring
 # about the outer ring's x (pitch), the inner ring about the middle ring's z (roll);
 # the object inside turns with the inner ring: R = R_y(yaw) R_x(pitch) R_z(roll).
-# Its three angles are interpolated one by one from (0°, 0°, 0°) to (90°, 90°, 90°).
+# Its three angles are interpolated one by one from (0°, 0°, 0°) to (90°, 90°, 90°),
+# each eased by the smoothstep s(t/3) over three seconds.
 # As the middle ring reaches 90° it lies in the outer ring's plane and the roll axis
 # lines up with the yaw axis: one degree of freedom is gone. (90°, 90°, 90°) is then
 # just 90° about x, the same as (0°, 90°, 0°), since R_x(90°) R_z(b) = R_y(−b) R_x(90°).
@@ -13,7 +14,16 @@
 #
 # Still (the locked end, t = 3 s): quatray render scenes/lectures/gimbal-lock.yaml
 # Animation: quatray animate scenes/lectures/gimbal-lock.yaml --gif out/gimbal-lock.gif
+#
+# Knobs: the end angles, each −180 to 180 degrees: --set yaw=45, --set pitch=60 (away
+#        from ±90° the rings do not lock, and the end pose is no longer a turn about
+#        x alone), --set roll=30.
 format: 1
+
+params:
+  yaw: {value: 90, min: -180, max: 180, step: 1, label: "yaw at the end (degrees about y)"}
+  pitch: {value: 90, min: -180, max: 180, step: 1, label: "pitch at the end (degrees about x)"}
+  roll: {value: 90, min: -180, max: 180, step: 1, label: "roll at the end (degrees about z)"}
 
 output: {width: 960, height: 540, samples: 16, time: 3}
 animation: {duration: 4, fps: 12}
@@ -52,46 +62,36 @@ nodes:
       - {name: stand, shape: stand, material: steel, translate: [0, -1.25, 0], scale: [1, 0.5, 1]}
       - name: yaw                     # outer ring, in the xy plane: turns about y
         material: yaw
-        animate:
-          keys:
-            - {time: 0, rotate: {axis: [0, 1, 0], angle: 0}}
-            - {time: 3, rotate: {axis: [0, 1, 0], angle: 90}}
-          ease: smooth
+        rotate: {axis: [0, 1, 0], angle: "=yaw*smoothstep(t/3)"}
         children:
           - {shape: ring_outer, rotate: {axis: [1, 0, 0], angle: 90}}
           - {shape: pin, material: steel, translate: [0, 2.0, 0]}
           - {shape: pin, material: steel, translate: [0, -2.0, 0]}
           - name: pitch               # middle ring, in the xz plane: turns about x
             material: pitch
-            animate:
-              keys:
-                - {time: 0, rotate: {axis: [1, 0, 0], angle: 0}}
-                - {time: 3, rotate: {axis: [1, 0, 0], angle: 90}}
-              ease: smooth
+            rotate: {axis: [1, 0, 0], angle: "=pitch*smoothstep(t/3)"}
             children:
               - {shape: ring_middle}
               - {shape: pin, material: steel, translate: [1.85, 0, 0], rotate: {axis: [0, 0, 1], angle: 90}}
               - {shape: pin, material: steel, translate: [-1.85, 0, 0], rotate: {axis: [0, 0, 1], angle: 90}}
               - name: roll            # inner ring, in the yz plane: turns about z
                 material: roll
-                animate:
-                  keys:
-                    - {time: 0, rotate: {axis: [0, 0, 1], angle: 0}}
-                    - {time: 3, rotate: {axis: [0, 0, 1], angle: 90}}
-                  ease: smooth
+                rotate: {axis: [0, 0, 1], angle: "=roll*smoothstep(t/3)"}
                 children:
                   - {shape: ring_inner, rotate: {axis: [0, 0, 1], angle: 90}}
                   - {shape: pin, material: steel, translate: [0, 0, 1.55], rotate: {axis: [1, 0, 0], angle: 90}}
                   - {shape: pin, material: steel, translate: [0, 0, -1.55], rotate: {axis: [1, 0, 0], angle: 90}}
                   - {name: euler_object, material: body, children: [{shape: frame}, {shape: wing}]}
 
-  # The same object, slerped: identity to 90° about x, the orientation the gimbal ends in.
+  # The same object, slerped from identity to the orientation the gimbal ends in,
+  # R_y(yaw) R_x(pitch) R_z(roll): roll first, then pitch, then yaw (at the defaults,
+  # 90° about x).
   - name: slerped
     translate: [3.3, 2.5, 0]
     animate:
       keys:
         - {time: 0, rotate: {quaternion: [1, 0, 0, 0]}}
-        - {time: 3, rotate: {axis: [1, 0, 0], angle: 90}}
+        - {time: 3, rotate: [{axis: [0, 0, 1], angle: $roll}, {axis: [1, 0, 0], angle: $pitch}, {axis: [0, 1, 0], angle: $yaw}]}
       ease: smooth
     children: [{material: body, children: [{shape: frame}, {shape: wing}]}]
   - {name: slerp_stand, shape: stand, material: steel, translate: [3.3, 0.75, 0], scale: [1, 1.5, 1]}

@@ -12,7 +12,20 @@
 #
 # Still:     quatray render scenes/lectures/hierarchy.yaml
 # Animation: quatray animate scenes/lectures/hierarchy.yaml --gif out/hierarchy.gif
+#
+# Knobs: --set elbow=30 (the elbow's bend at rest, 0 to 100 degrees) and
+#        --set bend=60 (how much further it bends as the arm swings, 0 to 60 degrees),
+#        --set wave=60 (the wrist's wave, ± 0 to 80 degrees),
+#        --set orbit=30 (the planet's orbit about the sun, −360 to 360 degrees per
+#        second) and --set moon=120 (the moon's orbit about the planet, likewise).
 format: 1
+
+params:
+  elbow: {value: 60, min: 0, max: 100, step: 1, label: "elbow bent at rest (degrees)"}
+  bend: {value: 35, min: 0, max: 60, step: 1, label: "elbow bends further by (degrees)"}
+  wave: {value: 35, min: 0, max: 80, step: 1, label: "wrist waves by ± (degrees)"}
+  orbit: {value: 60, min: -360, max: 360, step: 5, label: "planet's orbit (degrees per second)"}
+  moon: {value: 240, min: -360, max: 360, step: 5, label: "moon's orbit (degrees per second)"}
 
 output: {width: 960, height: 540, samples: 16, time: 0.5}
 animation: {duration: 6, fps: 12}
@@ -69,32 +82,32 @@ nodes:
             translate: [0, 2.0, 0]
             animate:
               keys:
-                - {time: 0, rotate: {axis: [0, 0, 1], angle: 60}}
-                - {time: 1.5, rotate: {axis: [0, 0, 1], angle: 95}}
-                - {time: 3, rotate: {axis: [0, 0, 1], angle: 60}}
-                - {time: 4.5, rotate: {axis: [0, 0, 1], angle: 95}}
-                - {time: 6, rotate: {axis: [0, 0, 1], angle: 60}}
+                - {time: 0, rotate: {axis: [0, 0, 1], angle: $elbow}}
+                - {time: 1.5, rotate: {axis: [0, 0, 1], angle: "=elbow + bend"}}
+                - {time: 3, rotate: {axis: [0, 0, 1], angle: $elbow}}
+                - {time: 4.5, rotate: {axis: [0, 0, 1], angle: "=elbow + bend"}}
+                - {time: 6, rotate: {axis: [0, 0, 1], angle: $elbow}}
               ease: smooth
             children:
               - {name: elbow_ball, shape: ball, material: joint}
               - {name: forearm, shape: bone, material: lower, translate: [0, 0.8, 0], scale: [0.85, 1.6, 0.85]}
-              - name: wrist             # waves: ±35° about the forearm's z, twice a second
+              - name: wrist             # waves: ±wave about the forearm's z, twice a second
                 translate: [0, 1.6, 0]
                 animate:
                   keys:
-                    - {time: 0, rotate: {axis: [0, 0, 1], angle: 35}}
-                    - {time: 0.5, rotate: {axis: [0, 0, 1], angle: -35}}
-                    - {time: 1, rotate: {axis: [0, 0, 1], angle: 35}}
-                    - {time: 1.5, rotate: {axis: [0, 0, 1], angle: -35}}
-                    - {time: 2, rotate: {axis: [0, 0, 1], angle: 35}}
-                    - {time: 2.5, rotate: {axis: [0, 0, 1], angle: -35}}
-                    - {time: 3, rotate: {axis: [0, 0, 1], angle: 35}}
-                    - {time: 3.5, rotate: {axis: [0, 0, 1], angle: -35}}
-                    - {time: 4, rotate: {axis: [0, 0, 1], angle: 35}}
-                    - {time: 4.5, rotate: {axis: [0, 0, 1], angle: -35}}
-                    - {time: 5, rotate: {axis: [0, 0, 1], angle: 35}}
-                    - {time: 5.5, rotate: {axis: [0, 0, 1], angle: -35}}
-                    - {time: 6, rotate: {axis: [0, 0, 1], angle: 35}}
+                    - {time: 0, rotate: {axis: [0, 0, 1], angle: $wave}}
+                    - {time: 0.5, rotate: {axis: [0, 0, 1], angle: "=-wave"}}
+                    - {time: 1, rotate: {axis: [0, 0, 1], angle: $wave}}
+                    - {time: 1.5, rotate: {axis: [0, 0, 1], angle: "=-wave"}}
+                    - {time: 2, rotate: {axis: [0, 0, 1], angle: $wave}}
+                    - {time: 2.5, rotate: {axis: [0, 0, 1], angle: "=-wave"}}
+                    - {time: 3, rotate: {axis: [0, 0, 1], angle: $wave}}
+                    - {time: 3.5, rotate: {axis: [0, 0, 1], angle: "=-wave"}}
+                    - {time: 4, rotate: {axis: [0, 0, 1], angle: $wave}}
+                    - {time: 4.5, rotate: {axis: [0, 0, 1], angle: "=-wave"}}
+                    - {time: 5, rotate: {axis: [0, 0, 1], angle: $wave}}
+                    - {time: 5.5, rotate: {axis: [0, 0, 1], angle: "=-wave"}}
+                    - {time: 6, rotate: {axis: [0, 0, 1], angle: $wave}}
                   ease: smooth
                 children:
                   - {name: wrist_ball, shape: ball, material: joint, scale: 0.8}
@@ -112,7 +125,7 @@ nodes:
       - {name: sun, shape: sphere, material: sun, scale: 0.55}
       - {name: planet_path, shape: planet_orbit, material: orbit}
       - name: planet_arm                # the orbit: a spinning parent ...
-        animate: {spin: {axis: [0, 1, 0], speed: 60}}
+        animate: {spin: {axis: [0, 1, 0], speed: $orbit}}
         children:
           - name: planet                # ... with a translated child, itself spinning
             translate: [2.3, 0, 0]
@@ -120,7 +133,7 @@ nodes:
               - {name: planet_ball, shape: sphere, material: planet, scale: 0.32, animate: {spin: {axis: [0, 1, 0], speed: 180}}}
               - {name: moon_path, shape: moon_orbit, material: orbit}
               - name: moon_arm          # the moon's orbit, a child of the planet
-                animate: {spin: {axis: [0, 1, 0], speed: 240}}
+                animate: {spin: {axis: [0, 1, 0], speed: $moon}}
                 children: [{name: moon, shape: sphere, material: moon, translate: [0.75, 0, 0], scale: 0.1}]
 
 labels:

@@ -11,7 +11,19 @@
 # Still (t = 0.7 s, a third of the way to the second key):
 #   quatray render scenes/lectures/interpolation.yaml
 # Animation: quatray animate scenes/lectures/interpolation.yaml --gif out/interpolation.gif
+#
+# Knobs: the keys' Euler angles (XYZ, degrees, −360 to 360): --set x2=90 --set y2=45
+#        --set z2=0 for the key at 2 s, and x4, y4, z4 for the key at 4 s
+#        (--set x4=-270: the same key for slerp, squad and nlerp, another path for euler).
 format: 1
+
+params:
+  x2: {value: 150, min: -360, max: 360, step: 5, label: "key at 2 s: degrees about x"}
+  y2: {value: 0, min: -360, max: 360, step: 5, label: "key at 2 s: degrees about y"}
+  z2: {value: 90, min: -360, max: 360, step: 5, label: "key at 2 s: degrees about z"}
+  x4: {value: 90, min: -360, max: 360, step: 5, label: "key at 4 s: degrees about x"}
+  y4: {value: 90, min: -360, max: 360, step: 5, label: "key at 4 s: degrees about y"}
+  z4: {value: 0, min: -360, max: 360, step: 5, label: "key at 4 s: degrees about z"}
 
 output: {width: 960, height: 540, samples: 16, time: 0.7}
 animation: {duration: 4.5, fps: 12}
@@ -47,8 +59,8 @@ nodes:
       interpolation: slerp
       keys: &keys
         - {time: 0, rotate: {euler: [0, 0, 0]}}
-        - {time: 2, rotate: {euler: [150, 0, 90]}}
-        - {time: 4, rotate: {euler: [90, 90, 0]}}
+        - {time: 2, rotate: {euler: [$x2, $y2, $z2]}}
+        - {time: 4, rotate: {euler: [$x4, $y4, $z4]}}
     children: &object [{shape: body}, {shape: frame}]
   - name: squad
     translate: [-3, 0, 0]

@@ -12,15 +12,16 @@
 #            (φ grows from 0 to 45° in 3 s: the grey arrow turns by φ, V' by 2φ)
 #
 # Knobs: --set phi=30 (the half angle φ, 0 to 90 degrees; V' turns by 2φ) and
-#        --set ease=2 (seconds φ takes to grow from 0 to its value).
+#        --set ease=2 (seconds φ takes to grow from 0 to its value; the still, 1 s
+#        later, and the animation's length follow it).
 format: 1
 
 params:
   phi: {value: 45, min: 0, max: 90, step: 1, label: "φ (degrees)"}
   ease: {value: 3, min: 0.1, max: 10, step: 0.1, label: "seconds to grow φ"}
 
-output: {width: 960, height: 540, samples: 16, time: 4}
-animation: {duration: 4.5, fps: 12}
+output: {width: 960, height: 540, samples: 16, time: "=ease + 1"}
+animation: {duration: "=ease + 1.5", fps: 12}
 check: {width: 480, frames: [12, 24, 48]}
 
 camera: {position: [3.3, 3.6, 5.4], look_at: [0.25, 1.35, -0.6], fov: 36}

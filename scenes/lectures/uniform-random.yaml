@@ -14,7 +14,15 @@
 # only the map from numbers to rotations differs.
 #
 # Still: quatray render scenes/lectures/uniform-random.yaml
+#
+# Knobs: --set count=1000 (arrows in each set, 100 to 5 000; more hide the crowding,
+#        the dots then cover both spheres) and
+#        --set seed=8 (another draw of the same three numbers per arrow, for both sets).
 format: 1
+
+params:
+  count: {value: 4000, min: 100, max: 5000, step: 100, label: "arrows in each set"}
+  seed: {value: 7, min: 0, max: 1000000, step: 1, label: "random seed"}
 
 output: {width: 960, height: 540, samples: 16}
 check: {width: 480}
@@ -45,13 +53,13 @@ nodes:
     material: uniform
     translate: [-2.3, 0, 0]
     rotate: {axis: [1, 0, 0], angle: -90}
-    scatter: {count: 4000, seed: 7, within: [[0, 0, 0], [0, 0, 0]]}
+    scatter: {count: $count, seed: $seed, within: [[0, 0, 0], [0, 0, 0]]}
   - name: naive
     shape: dot
     material: naive
     translate: [2.3, 0, 0]
     rotate: {axis: [1, 0, 0], angle: -90}
-    scatter: {count: 4000, seed: 7, within: [[0, 0, 0], [0, 0, 0]], orientation: euler, euler_order: YXZ}
+    scatter: {count: $count, seed: $seed, within: [[0, 0, 0], [0, 0, 0]], orientation: euler, euler_order: YXZ}
   - {name: uniform_core, shape: core, material: core, translate: [-2.3, 0, 0]}
   - {name: naive_core, shape: core, material: core, translate: [2.3, 0, 0]}
   - {name: uniform_pole, shape: pole_ring, material: pole, translate: [-2.3, 1.52, 0]}
