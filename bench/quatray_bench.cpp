@@ -13,6 +13,7 @@
 //   quatray_bench --one N            one N, one line (what the driver runs)
 //   quatray_bench --moment SCENE...  the time to evaluate each scene at a moment (expressions,
 //                                    keys, camera, lights, labels: per-frame work before tracing)
+//   quatray_bench --skinning N       ms a frame to skin N vertices of 4 influences, each method
 //   quatray_bench --scaling          each stage's time and the peak memory as N grows by 10x,
 //                                    as the pixels grow by 4x, and on 1 and 2 threads
 //
@@ -41,6 +42,7 @@
 #include "load/loader.hpp"
 #include "moment_bench.hpp"
 #include "scene/pose.hpp"
+#include "skinning_bench.hpp"
 
 namespace {
 
@@ -234,6 +236,8 @@ int main(int argc, char** argv) {
   if (args.size() == 2 && args[0] == "--one") return run_one(std::stol(args[1]));
   if (args.size() == 2 && args[0] == "--load") return run_load(std::stol(args[1]));
   if (args.size() == 1 && args[0] == "--scaling") return run_scaling(argv[0]);
+  if (args.size() == 2 && args[0] == "--skinning")
+    return quatray::bench::run_skinning(std::stol(args[1]));
   if (args.size() >= 2 && args[0] == "--moment")
     return quatray::bench::run_moments({args.begin() + 1, args.end()});
   if (args.size() == 5 && args[0] == "--stages")

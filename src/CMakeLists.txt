@@ -7,7 +7,7 @@ target_link_libraries(quatray_math PUBLIC glm::glm)
 
 add_library(quatray_scene STATIC
   scene/diagnostics.cpp scene/machine.cpp scene/scatter.cpp scene/pose.cpp
-  scene/parameters.cpp scene/moment.cpp)
+  scene/parameters.cpp scene/moment.cpp scene/skin_weights.cpp)
 target_link_libraries(quatray_scene PUBLIC quatray_math)
 
 # Reading files into the scene description (load/loader.hpp has the map of its stages).
@@ -16,13 +16,13 @@ add_library(quatray_load STATIC
   load/load_settings.cpp load/load_library.cpp load/load_nodes.cpp load/load_motion.cpp
   load/load_many.cpp load/load_labels.cpp load/load_import.cpp
   load/gltf_document.cpp load/model_scene.cpp load/input_file.cpp load/instances_csv.cpp
-  load/load_params.cpp load/includes.cpp load/loader.cpp)
+  load/load_params.cpp load/includes.cpp load/loader.cpp load/load_skin.cpp)
 target_link_libraries(quatray_load PUBLIC quatray_scene TinyGLTF::TinyGLTF PRIVATE PkgConfig::YAML)
 
 add_library(quatray_geometry STATIC geometry/tessellate.cpp geometry/mesh_file.cpp
   geometry/gltf_mesh.cpp geometry/ply_stl.cpp geometry/stop.cpp geometry/scene_shape.cpp
-  geometry/world_mesh.cpp geometry/mesh_writer.cpp)
-target_link_libraries(quatray_geometry PUBLIC quatray_load PRIVATE tinyobjloader::tinyobjloader)
+  geometry/world_mesh.cpp geometry/mesh_writer.cpp geometry/skinning.cpp geometry/skinned_shape.cpp)
+target_link_libraries(quatray_geometry PUBLIC quatray_load PRIVATE tinyobjloader::tinyobjloader TBB::tbb)
 
 add_library(quatray_accel STATIC accel/device.cpp accel/prototypes.cpp accel/instances.cpp accel/motion.cpp)
 target_link_libraries(quatray_accel PUBLIC quatray_geometry embree)

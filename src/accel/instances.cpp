@@ -31,17 +31,29 @@ InstancedScene::InstancedScene(const Device& device, const Scene& scene,
     : device_(device), scene_(scene) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<int> prototype_of_shape(scene.shapes.size(), -1);
-  for (const Node& node : scene.nodes) {
-    if (node.shape < 0 || prototype_of_shape[node.shape] >= 0) continue;
-    prototype_of_shape[node.shape] = static_cast<int>(prototypes_.size());
-    prototypes_.emplace_back(device, build_scene_shape(scene, node.shape));
+  std::vector<int> prototype_of_node(scene.nodes.size(), -1);
+  std::vector<PosedNode> bind;  // the scene at t = 0, where skins get their weights
+  for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
+    const Node& node = scene.nodes[i];
+    if (node.shape < 0) continue;
+    if (node.skin >= 0) {
+      if (bind.empty()) bind = pose(scene, 0.0);
+      prototype_of_node[i] = add_skinned_prototype(static_cast<int>(i), bind);
+      continue;
+    }
+    if (prototype_of_shape[node.shape] < 0) {
+      prototype_of_shape[node.shape] = static_cast<int>(prototypes_.size());
+      prototypes_.emplace_back(device, build_scene_shape(scene, node.shape));
+    }
+    prototype_of_node[i] = prototype_of_shape[node.shape];
   }
+  deform_skins(posed);
   prototype_seconds_ = seconds_since(start);
 
   const auto top_start = std::chrono::steady_clock::now();
   top_ = rtcNewScene(device.handle());
   try {
-    build_top_level(scene, posed, time, sequence, prototype_of_shape);
+    build_top_level(scene, posed, time, sequence, prototype_of_node);
   } catch (...) {
     // A transform out of range or a stop request: the destructor will not run, and the
     // top-level scene holds references to every prototype's.
@@ -54,7 +66,7 @@ InstancedScene::InstancedScene(const Device& device, const Scene& scene,
 
 void InstancedScene::build_top_level(const Scene& scene, const std::vector<PosedNode>& posed,
                                      double time, bool sequence,
-                                     const std::vector<int>& prototype_of_shape) {
+                                     const std::vector<int>& prototype_of_node) {
   rtcSetSceneBuildQuality(top_, sequence ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_MEDIUM);
   if (sequence) rtcSetSceneFlags(top_, RTC_SCENE_FLAG_DYNAMIC);
   std::vector<bool> moves(scene.nodes.size(), false);
@@ -62,9 +74,10 @@ void InstancedScene::build_top_level(const Scene& scene, const std::vector<Posed
     const Node& node = scene.nodes[i];
     moves[i] = node.motion >= 0 || (node.parent >= 0 && moves[node.parent]);
     if (node.shape < 0) continue;
-    const int prototype = prototype_of_shape[node.shape];
+    const int prototype = prototype_of_node[i];
     if (node.instance_set < 0) {
-      add_instance(static_cast<int>(i), -1, prototype, node.material, moves[i]);
+      // A skinned node's instance is committed with its deformed prototype each frame.
+      add_instance(static_cast<int>(i), -1, prototype, node.material, moves[i] || node.skin >= 0);
       continue;
     }
     const InstanceSet& set = scene.instance_sets[node.instance_set];
@@ -168,7 +181,31 @@ void InstancedScene::set_transform(unsigned id, const Mat4& world_from_local, do
   rtcCommitGeometry(g);
 }
 
+int InstancedScene::add_skinned_prototype(int node, const std::vector<PosedNode>& bind) {
+  // Embree's analytic sphere has no vertices to move: a skinned sphere is a mesh, as
+  // the export writes it.
+  const ShapeGeometry geometry =
+      build_scene_shape(scene_, scene_.nodes[node].shape, SphereAs::Mesh);
+  skins_.emplace_back(scene_, node, geometry, bind);
+  skin_prototypes_.push_back(static_cast<int>(prototypes_.size()));
+  prototypes_.emplace_back(device_, geometry, true);
+  return skin_prototypes_.back();
+}
+
+void InstancedScene::deform_skins(const std::vector<PosedNode>& posed) {
+  for (std::size_t s = 0; s < skins_.size(); ++s) {
+    SkinnedShape& skin = skins_[s];
+    skin.set_pose(posed);
+    prototypes_[skin_prototypes_[s]].deform(
+        [&](unsigned part, glm::vec3* positions, glm::vec3* normals) {
+          skin.deform(part, positions, normals);
+        });
+  }
+  device_.check("deform a skinned mesh");
+}
+
 void InstancedScene::update(const std::vector<PosedNode>& posed, double time) {
+  deform_skins(posed);
   for (unsigned id : moving_)
     set_transform(id, world_from_local(instances_[id], posed, time), time);
   time_steps_ = 1;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "accel/prototypes.hpp"
+#include "geometry/skinned_shape.hpp"
 #include "scene/diagnostics.hpp"
 #include "scene/pose.hpp"
 
@@ -58,13 +59,15 @@ class InstancedScene {
   InstancedScene& operator=(const InstancedScene&) = delete;
 
   /// Moves the instances that can move (a node or an ancestor has motion, or a
-  /// scatter spins) to their poses at `time` and re-commits the top level.
+  /// scatter spins) to their poses at `time`, deforms skinned meshes (each refitted
+  /// and re-committed) and re-commits the top level.
   void update(const std::vector<PosedNode>& posed, double time);
 
   /// Motion blur: gives every moving instance time steps over the shutter interval
   /// [open, close] as quaternion decompositions, so Embree sweeps rotations along
   /// their true arcs (see motion.cpp). `posed_at(t)` poses the whole scene at time t.
-  /// Rays then carry a time in [0, 1].
+  /// Rays then carry a time in [0, 1]. Skinned meshes are deformed as at `open`: their
+  /// deformation is not blurred (yet).
   void update_shutter(const std::function<std::vector<PosedNode>(double)>& posed_at, double open,
                       double close);
 
@@ -102,7 +105,11 @@ class InstancedScene {
   void commit_top_level();
   /// The constructor's second half: instances, their transforms, the commit.
   void build_top_level(const Scene& scene, const std::vector<PosedNode>& posed, double time,
-                       bool sequence, const std::vector<int>& prototype_of_shape);
+                       bool sequence, const std::vector<int>& prototype_of_node);
+  /// A skinned node's own prototype (no other node shares its deformed vertices).
+  int add_skinned_prototype(int node, const std::vector<PosedNode>& bind);
+  /// Deforms every skinned prototype to `posed` and re-commits it (before the top level).
+  void deform_skins(const std::vector<PosedNode>& posed);
 
   const Device& device_;
   const Scene& scene_;
@@ -110,6 +117,8 @@ class InstancedScene {
   std::vector<Prototype> prototypes_;
   std::vector<InstanceInfo> instances_;
   std::vector<unsigned> moving_;  ///< ids of instances whose transform depends on time
+  std::vector<SkinnedShape> skins_;
+  std::vector<int> skin_prototypes_;  ///< parallel to skins_
   unsigned time_steps_ = 1;
   double prototype_seconds_ = 0;
   double top_level_seconds_ = 0;

@@ -55,6 +55,7 @@ void InstancedScene::update_shutter(const std::function<std::vector<PosedNode>(d
   // How far does the fastest moving instance turn during the shutter?
   std::vector<double> travelled(moving_.size(), 0.0);
   std::vector<PosedNode> previous = posed_at(open);
+  deform_skins(previous);  // a skin's deformation is not blurred: it stays as at the opening
   for (int k = 1; k <= kProbeSteps; ++k) {
     const double t0 = open + (close - open) * (k - 1) / kProbeSteps;
     const double t1 = open + (close - open) * k / kProbeSteps;

@@ -33,23 +33,32 @@ RTCGeometry sphere_geometry(RTCDevice device, float radius) {
 
 }  // namespace
 
-Prototype::Prototype(const Device& device, const ShapeGeometry& geometry) {
+Prototype::Prototype(const Device& device, const ShapeGeometry& geometry, bool deformable) {
   scene_ = rtcNewScene(device.handle());
-  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+  rtcSetSceneBuildQuality(scene_, deformable ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_HIGH);
+  if (deformable) rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_DYNAMIC);
   for (const ShapePart& part : geometry.parts) {
     const bool triangles = part.kind == ShapePart::Kind::Triangles;
     RTCGeometry g = triangles ? triangle_geometry(device.handle(), part.mesh)
                               : sphere_geometry(device.handle(), part.sphere_radius);
+    glm::vec3* writable = nullptr;
+    if (deformable && triangles) {
+      // Refit keeps the BVH's topology and moves its boxes: the triangles stay the same.
+      rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_REFIT);
+      writable = static_cast<glm::vec3*>(rtcGetGeometryBufferData(g, RTC_BUFFER_TYPE_VERTEX, 0));
+    }
+    vertex_buffers_.push_back(writable);
     rtcCommitGeometry(g);
     rtcAttachGeometry(scene_, g);  // ids count up from 0, matching parts_
     rtcReleaseGeometry(g);
     PrototypePart info;
     info.kind = part.kind;
     info.fixed_color = part.fixed_color;
-    if (triangles && !part.mesh.normals.empty()) {
+    if (triangles && (deformable || !part.mesh.normals.empty())) {
       info.triangles = part.mesh.triangles;
       info.normals = part.mesh.normals;
     }
+    if (writable) info.rest_positions = part.mesh.positions;
     triangle_count_ += part.mesh.triangles.size();
     parts_.push_back(std::move(info));
   }
@@ -71,8 +80,21 @@ Prototype::~Prototype() {
 Prototype::Prototype(Prototype&& other) noexcept
     : scene_(other.scene_),
       parts_(std::move(other.parts_)),
+      vertex_buffers_(std::move(other.vertex_buffers_)),
       triangle_count_(other.triangle_count_) {
   other.scene_ = nullptr;
+}
+
+void Prototype::recommit() {
+  for (unsigned g = 0; g < parts_.size(); ++g) {
+    if (!vertex_buffers_[g]) continue;
+    RTCGeometry geometry = rtcGetGeometry(scene_, g);
+    // Embree reads the buffer again only when told it changed, and the geometry and
+    // then its scene must be committed, or rays meet the old triangles.
+    rtcUpdateGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0);
+    rtcCommitGeometry(geometry);
+  }
+  commit_or_stop(scene_);
 }
 
 glm::vec3 Prototype::shading_normal(unsigned geom_id, unsigned prim_id, float u, float v,

@@ -61,10 +61,16 @@ void add_disc(TriangleMesh& m, float r, float y, bool up, int around) {
   add_lathe(m, {{0, y, 0, up ? 1.f : -1.f}, {r, y, 0, up ? 1.f : -1.f}}, around);
 }
 
-TriangleMesh cylinder(float radius, float height, int around) {
+/// `bands` rings of quads along the height: one draws the same, more give a skin
+/// vertices to bend and twist.
+TriangleMesh cylinder(float radius, float height, int around, int bands) {
   TriangleMesh m;
   const float h = height / 2;
-  add_lathe(m, {{radius, -h, 1, 0}, {radius, h, 1, 0}}, around);
+  std::vector<ProfilePoint> side;
+  for (int i = 0; i < bands; ++i)
+    side.push_back({radius, -h + height * static_cast<float>(i) / static_cast<float>(bands), 1, 0});
+  side.push_back({radius, h, 1, 0});  // exactly: one band is the cylinder it always was
+  add_lathe(m, side, around);
   add_disc(m, radius, h, true, around);
   add_disc(m, radius, -h, false, around);
   return m;
@@ -215,7 +221,8 @@ ShapeGeometry build_shape(const ShapeDesc& s) {
     case ShapeType::Box:
       return single(flat(box(s.size.x > 0 ? glm::vec3(s.size) : glm::vec3(1.0f))));
     case ShapeType::Cylinder:
-      return single(cylinder(or_default(s.radius, 0.5), or_default(s.height, 1.0), around));
+      return single(cylinder(or_default(s.radius, 0.5), or_default(s.height, 1.0), around,
+                             s.segments[1] > 0 ? s.segments[1] : 1));
     case ShapeType::Cone: {
       TriangleMesh m;
       const float h = or_default(s.height, 1.0);

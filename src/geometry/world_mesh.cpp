@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "geometry/skinned_shape.hpp"
 #include "geometry/stop.hpp"
 #include "scene/diagnostics.hpp"
 
@@ -28,6 +29,20 @@ TriangleMesh joined(ShapeGeometry geometry) {
   return out;
 }
 
+}  // namespace
+
+ShapeGeometry WorldMesh::posed_skin(const Scene& scene, int node,
+                                    const std::vector<PosedNode>& bind) const {
+  ShapeGeometry geometry = build_scene_shape(scene, scene.nodes[node].shape, SphereAs::Mesh);
+  SkinnedShape skin(scene, node, geometry, bind);
+  skin.set_pose(posed_);
+  for (std::size_t p = 0; p < geometry.parts.size(); ++p)
+    skin.deform(p, geometry.parts[p].mesh.positions.data(), nullptr);
+  return geometry;
+}
+
+namespace {
+
 bool finite(const Mat4& m) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 3; ++r)
@@ -47,17 +62,22 @@ glm::uvec3 WorldInstance::triangle(std::size_t f) const {
 }
 
 WorldMesh::WorldMesh(const Scene& scene, double time)
-    : scene_(scene),
-      time_(time),
-      posed_(pose(scene, time)),
-      mesh_of_shape_(scene.shapes.size(), -1) {
-  for (const Node& node : scene.nodes) {
+    : scene_(scene), time_(time), posed_(pose(scene, time)), mesh_of_node_(scene.nodes.size(), -1) {
+  std::vector<int> mesh_of_shape(scene.shapes.size(), -1);
+  std::vector<PosedNode> bind;  // the scene at t = 0, where skins get their weights
+  for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
+    const Node& node = scene.nodes[i];
     if (node.shape < 0) continue;
-    int& mesh = mesh_of_shape_[node.shape];
-    if (mesh < 0) {
+    int& mesh = node.skin >= 0 ? mesh_of_node_[i] : mesh_of_shape[node.shape];
+    if (node.skin >= 0) {  // a mesh of its own, posed as rendering poses it at `time`
+      if (bind.empty()) bind = pose(scene, 0.0);
+      mesh = static_cast<int>(meshes_.size());
+      meshes_.push_back(joined(posed_skin(scene, static_cast<int>(i), bind)));
+    } else if (mesh < 0) {
       mesh = static_cast<int>(meshes_.size());
       meshes_.push_back(joined(build_scene_shape(scene, node.shape, SphereAs::Mesh)));
     }
+    mesh_of_node_[i] = mesh;
     const std::uint64_t copies =
         node.instance_set < 0 ? 1 : scene.instance_sets[node.instance_set].size();
     instance_count_ += copies;
@@ -86,7 +106,7 @@ void WorldMesh::for_each_instance(const std::function<void(const WorldInstance&)
   for (std::size_t i = 0; i < scene_.nodes.size(); ++i) {
     const Node& node = scene_.nodes[i];
     if (node.shape < 0) continue;
-    instance.mesh = &meshes_[mesh_of_shape_[node.shape]];
+    instance.mesh = &meshes_[mesh_of_node_[i]];
     const Mat4& world_from_node = posed_[i].world_from_local;
     if (node.instance_set < 0) {
       place(node, -1, world_from_node);

@@ -3,9 +3,10 @@
 // instance (a node with a shape, or each copy of a node's scatter or instances) in the
 // order `explain` lists them, each with its prototype's triangles. A prototype is built
 // once per shape, as rendering builds it, except that spheres are tessellated
-// (build_scene_shape with SphereAs::Mesh). Nothing is stored per instance: a world
-// position is worked out when it is asked for, so a million copies of a big mesh cost
-// the prototypes and the nodes' poses, not a mesh each.
+// (build_scene_shape with SphereAs::Mesh), and that a skinned node has a mesh of its
+// own, deformed to the moment (geometry/skinned_shape.hpp). Nothing is stored per
+// instance: a world position is worked out when it is asked for, so a million copies
+// of a big mesh cost the prototypes and the nodes' poses, not a mesh each.
 //
 // Depends on scene/ (posing) and geometry/ (building); knows nothing of file formats.
 
@@ -55,7 +56,11 @@ class WorldMesh {
   const Scene& scene_;
   double time_;
   std::vector<PosedNode> posed_;
-  std::vector<int> mesh_of_shape_;    ///< index into meshes_; -1 for shapes no node uses
+  /// Node `node`'s shape deformed by its skin at time_, in the node's frame.
+  ShapeGeometry posed_skin(const Scene& scene, int node, const std::vector<PosedNode>& bind) const;
+
+  /// Per node, an index into meshes_ (a skinned node has its own); -1: no shape.
+  std::vector<int> mesh_of_node_;
   std::vector<TriangleMesh> meshes_;  ///< positions and triangles only (no normals)
   std::uint64_t instance_count_ = 0, vertex_count_ = 0, triangle_count_ = 0;
 };

@@ -223,7 +223,9 @@ double tessellation_bytes(const ShapeDesc& s) {
     case ShapeType::Torus:
       triangles = 2 * around * across;
       break;
-    case ShapeType::Cylinder:
+    case ShapeType::Cylinder:  // `across`: bands along the height (default 1)
+      triangles = 2 * around * (s.segments[1] > 0 ? s.segments[1] : 1) + 2 * around;
+      break;
     case ShapeType::Cone:
     case ShapeType::Arrow:
       triangles = 4 * around;

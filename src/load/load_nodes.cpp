@@ -381,13 +381,16 @@ void read_node_key(Context& cx, int index, const std::string& path, const std::s
       cx.scene.instance_sets.push_back(std::move(*set));
       cx.scene.nodes[index].instance_set = static_cast<int>(cx.scene.instance_sets.size() - 1);
     }
+  } else if (key == "skin") {
+    static const Phrase skin_where = "skin of " + where;
+    read_skin(cx, draft, key_loc, skin_where);
   } else if (key == "import" || key == "animation") {
     const SourceLoc at = cx.in.loc();
     if (auto v = cx.in.string(what)) (key == "import" ? draft.import : draft.animation) = {*v, at};
   } else {
     cx.in.unknown_key(key, key_loc, where,
                       {"name", "shape", "material", "translate", "rotate", "scale", "animate",
-                       "children", "scatter", "instances", "import", "animation"});
+                       "children", "scatter", "instances", "import", "animation", "skin"});
   }
 }
 

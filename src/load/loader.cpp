@@ -180,6 +180,8 @@ void check_tessellation_memory(Context& cx) {
         "the shapes the nodes use, the largest " + in_quotes(biggest->name) + "," + problem);
 }
 
+void resolve_skins(Context& cx, const std::unordered_map<std::string, int>& by_name);
+
 void resolve_anchors(Context& cx) {
   std::unordered_map<std::string, int> by_name;
   for (std::size_t i = 0; i < cx.scene.nodes.size(); ++i)
@@ -210,6 +212,46 @@ void resolve_anchors(Context& cx) {
                   "unknown node " + in_quotes(label.anchor) + " as " + in_quotes("anchor") +
                       " of labels[" + std::to_string(i) + "]" +
                       (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
+  }
+  resolve_skins(cx, by_name);
+}
+
+/// A skin's joints by name, and what it may deform: one node's shape.
+void resolve_skins(Context& cx, const std::unordered_map<std::string, int>& by_name) {
+  for (std::size_t i = 0; i < cx.scene.nodes.size(); ++i) {
+    const std::optional<loading::SkinDraft>& draft = cx.node_drafts[i].skin;
+    if (!draft) continue;
+    Node& node = cx.scene.nodes[i];
+    const std::string of = " in the skin of node " + in_quotes(node.name);
+    bool ok = !draft->joints.empty();
+    if (node.shape < 0) {
+      if (cx.node_drafts[i].shape.name.empty())
+        cx.diag.error(draft->loc,
+                      "node " + in_quotes(node.name) + " has a skin but no shape to deform");
+      ok = false;
+    }
+    if (node.instance_set >= 0) {
+      cx.diag.error(draft->loc, "node " + in_quotes(node.name) +
+                                    " has both a skin and scatter or instances; give one");
+      ok = false;
+    }
+    Skin skin = draft->skin;
+    skin.loc = draft->loc;
+    for (const loading::NameRef& joint : draft->joints) {
+      const auto found = by_name.find(joint.name);
+      if (found != by_name.end()) {
+        skin.joints.push_back(found->second);
+        continue;
+      }
+      const std::string guess = closest_match(joint.name, names_of(cx.scene.nodes));
+      cx.diag.error(joint.loc,
+                    "unknown node " + in_quotes(joint.name) + " as a joint" + of +
+                        (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
+      ok = false;
+    }
+    if (!ok) continue;
+    cx.scene.skins.push_back(std::move(skin));
+    node.skin = static_cast<int>(cx.scene.skins.size() - 1);
   }
 }
 

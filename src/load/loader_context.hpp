@@ -15,6 +15,14 @@ struct NameRef {
   SourceLoc loc;
 };
 
+/// A node's `skin` as written: the joints are resolved once every node is read.
+struct SkinDraft {
+  Skin skin;                    ///< method and blend; joints still empty
+  std::vector<NameRef> joints;  ///< as written
+  SourceLoc loc;                ///< the "skin" key
+  SourceLoc values_loc, joints_loc;
+};
+
 struct NodeDraft {
   NameRef shape;     ///< empty name: a pure group
   NameRef material;  ///< empty name: inherit
@@ -24,6 +32,7 @@ struct NodeDraft {
   NameRef import;                              ///< a glTF file whose nodes become children
   NameRef animation;                           ///< which of its animations (empty name: all)
   std::optional<ExpressionChannels> channels;  ///< its own rotate/translate/scale of t
+  std::optional<SkinDraft> skin;
 };
 
 struct Context {
@@ -53,6 +62,8 @@ double tessellation_bytes(const ShapeDesc& shape);
 /// Empty, or why meshes of `bytes` in all could not fit in this machine's memory.
 std::string tessellation_memory_problem(double bytes);
 void read_nodes(Context& cx);
+/// A node's "skin" mapping into draft.skin (load_skin.cpp).
+void read_skin(Context& cx, NodeDraft& draft, SourceLoc key_loc, const Phrase& where);
 /// A node's own rotate, kept as its forms when a number in it is an expression of t.
 struct RotationSteps {
   std::string key;  ///< e.g. nodes[0].rotate

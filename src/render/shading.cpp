@@ -184,8 +184,13 @@ void Tracer::find_albedo(const HitLanes& hits, SurfaceLanes& s) const {
     if (part.fixed_color) {
       albedo = glm::vec3(*part.fixed_color);
     } else if (m.pattern != Pattern::None) {
-      const glm::dvec3 p =
-          glm::dvec3(local_point(hits, s, i)) * static_cast<double>(m.pattern_scale);
+      // On a skin, where the hit was at rest: the pattern moves with the skin.
+      const glm::vec3 local =
+          part.rest_positions.empty()
+              ? local_point(hits, s, i)
+              : instances_.prototype(instances_.instance(hits.inst[i]).prototype)
+                    .rest_point(hits.geom[i], hits.prim[i], hits.u[i], hits.v[i]);
+      const glm::dvec3 p = glm::dvec3(local) * static_cast<double>(m.pattern_scale);
       const bool even = m.pattern == Pattern::Checker
                             ? is_even(std::floor(p.x) + std::floor(p.y) + std::floor(p.z))
                             : is_even(p.x);

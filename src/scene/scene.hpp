@@ -176,6 +176,17 @@ struct InstanceSet {
   std::size_t size() const { return positions.size(); }
 };
 
+enum class SkinMethod { Linear, DualQuaternion };
+
+/// A node's `skin`: its shape's mesh deforms with a chain of joint nodes (spec: Skins).
+/// Weights come from the bind pose, the scene at t = 0 (scene/skin_weights.hpp).
+struct Skin {
+  std::vector<int> joints;  ///< indices into Scene::nodes, in chain order; at least one
+  SkinMethod method = SkinMethod::Linear;
+  double blend = 0.2;  ///< blend region around an inner joint: ± blend · L / 2, in [0, 1]
+  SourceLoc loc;
+};
+
 /// A node of the hierarchy. Nodes are stored parents before children.
 struct Node {
   std::string name;       ///< unique; defaults to the node's path, e.g. nodes[2].children[0]
@@ -185,6 +196,7 @@ struct Node {
   Trs parent_from_local;  ///< T · R · S, at rest
   int motion = -1;        ///< index into Scene::motions, -1 for a static node
   int instance_set = -1;  ///< index into Scene::instance_sets: many copies instead of one
+  int skin = -1;          ///< index into Scene::skins: the shape deforms with joints
   SourceLoc loc;
 };
 
@@ -236,6 +248,7 @@ struct Scene {
   std::vector<Node> nodes;
   std::vector<NodeMotion> motions;
   std::vector<InstanceSet> instance_sets;
+  std::vector<Skin> skins;
   AnimationSettings animation;
   std::vector<Label> labels;
   CheckSettings check;
