@@ -7,7 +7,8 @@ target_link_libraries(quatray_math PUBLIC glm::glm)
 
 add_library(quatray_scene STATIC
   scene/diagnostics.cpp scene/machine.cpp scene/scatter.cpp scene/pose.cpp
-  scene/parameters.cpp scene/moment.cpp)
+  scene/parameters.cpp scene/moment.cpp scene/node_report.cpp scene/label_template.cpp
+  scene/label_text.cpp)
 target_link_libraries(quatray_scene PUBLIC quatray_math)
 
 # Reading files into the scene description (load/loader.hpp has the map of its stages).
@@ -31,7 +32,8 @@ add_library(quatray_render STATIC render/camera.cpp render/sampler.cpp render/sh
   render/renderer.cpp)
 target_link_libraries(quatray_render PUBLIC quatray_accel TBB::tbb)
 
-add_library(quatray_overlay STATIC overlay/labels.cpp)
+add_library(quatray_overlay STATIC overlay/labels.cpp overlay/label_check.cpp
+  overlay/pango_text.cpp)
 target_link_libraries(quatray_overlay PUBLIC quatray_render PRIVATE PkgConfig::PANGOCAIRO
   PkgConfig::PANGOFT2)
 
@@ -65,8 +67,9 @@ target_include_directories(quatray_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(quatray_cli STATIC cli/options.cpp cli/render_setup.cpp cli/frame_plan.cpp cli/animation_plan.cpp
   cli/assemble_command.cpp
-  cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp cli/progress.cpp
-  cli/compare_command.cpp cli/check_command.cpp cli/export_command.cpp cli/interrupt.cpp cli/version.cpp)
+  cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp cli/json_text.cpp
+  cli/progress.cpp cli/compare_command.cpp cli/check_command.cpp cli/export_command.cpp
+  cli/interrupt.cpp cli/version.cpp)
 target_link_libraries(quatray_cli PUBLIC quatray_image quatray_overlay CLI11::CLI11
   PRIVATE embree TBB::tbb PkgConfig::YAML PkgConfig::PANGOCAIRO)
 target_compile_definitions(quatray_cli PRIVATE QUATRAY_VERSION="${PROJECT_VERSION}")

@@ -15,6 +15,7 @@
 #include "load/loader.hpp"
 #include "overlay/labels.hpp"
 #include "scene/diagnostics.hpp"
+#include "scene/label_text.hpp"
 #include "scene/moment.hpp"
 
 namespace quatray {
@@ -103,7 +104,7 @@ int animate(const Options& o) {
       continue;
     }
     auto phase = Clock::now();
-    pose_instances(instances, scene, f / plan.fps, plan.fps);
+    const std::vector<PosedNode> posed = pose_instances(instances, scene, f / plan.fps, plan.fps);
     t.pose += since(phase);
     const View view = view_at(scene, f / plan.fps);
     RenderSettings s = base;
@@ -115,7 +116,9 @@ int animate(const Options& o) {
       progress.update(n * tiles + done, total * tiles);
     });
     if (!o.no_labels)
-      for (const std::string& w : draw_labels(scene, f / plan.fps, image))
+      for (const std::string& w :
+           draw_labels(scene, f / plan.fps, posed,
+                       label_texts(scene, posed, f / plan.fps, plan.fps), image))
         if (warned.insert(w).second) progress.warn(w + " (from frame " + std::to_string(f) + ")");
     t.trace += stats.seconds;
     t.rays += stats.rays;

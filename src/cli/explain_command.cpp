@@ -1,19 +1,25 @@
 // quatray explain: every node's rotation, locally and in the world, in the three
-// forms a lecturer checks on a slide. The layout is fixed so scripts can read it.
+// forms a lecturer checks on a slide, then each label's text at that moment. Two fixed
+// layouts, so scripts can read it: text (six decimals) and, with --json, one JSON
+// object holding every number in full.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/json_text.hpp"
 #include "cli/render_setup.hpp"
 #include "load/loader.hpp"
 #include "scene/diagnostics.hpp"
-#include "scene/pose.hpp"
+#include "scene/label_text.hpp"
+#include "scene/node_report.hpp"
 
 namespace quatray {
 
 namespace {
+
+// The text layout.
 
 std::string number(double x) {
   if (std::abs(x) < 5e-7) x = 0.0;  // never print -0.000000
@@ -33,45 +39,74 @@ std::string list(T... values) {
   return out + "]";
 }
 
-void print_rotation(const char* frame, const Quat& q, const Mat3& m) {
-  const AxisAngle aa = axis_angle(q);
+void print_rotation(const char* frame, const RotationReport& r) {
+  const Quat& q = r.q;
+  const Mat3& m = r.matrix;
   std::printf("  %s q = %s\n", frame, list(q.w, q.x, q.y, q.z).c_str());
-  std::printf("  %s axis = %s angle = %s\n", frame, list(aa.axis.x, aa.axis.y, aa.axis.z).c_str(),
-              number(degrees_from_radians(aa.radians)).c_str());
+  std::printf("  %s axis = %s angle = %s\n", frame, list(r.axis.x, r.axis.y, r.axis.z).c_str(),
+              number(r.degrees).c_str());
   std::printf("  %s matrix = [%s, %s, %s]\n", frame, list(m[0][0], m[1][0], m[2][0]).c_str(),
               list(m[0][1], m[1][1], m[2][1]).c_str(), list(m[0][2], m[1][2], m[2][2]).c_str());
 }
 
-void print_entry(const std::string& name, const Quat& local, const Mat3& parent_from_local_rotation,
-                 const Quat& world, const Mat4& world_from_local) {
-  std::printf("%s\n", name.c_str());
-  print_rotation("local", local, parent_from_local_rotation);
-  print_rotation("world", world, rotation_matrix(world));
-  const glm::dvec4 origin = world_from_local[3];
-  std::printf("  world position = %s\n", list(origin.x, origin.y, origin.z).c_str());
+void print_text(const NodeReport& r) {
+  std::printf("%s\n", r.name.c_str());
+  print_rotation("local", r.local);
+  print_rotation("world", r.world);
+  std::printf("  world position = %s\n", list(r.position.x, r.position.y, r.position.z).c_str());
 }
 
-/// Copy k of a scatter or instances node is "<node name>[k]"; its local rotation is
-/// its own, in the node's frame.
-void print_copies(const Scene& scene, const Node& node, const PosedNode& p, double t) {
-  const InstanceSet& set = scene.instance_sets[node.instance_set];
-  for (std::size_t k = 0; k < set.size(); ++k) {
-    const Quat local = copy_rotation(set, k, t);
-    print_entry(node.name + "[" + std::to_string(k) + "]", local, rotation_matrix(local),
-                p.world_rotation * local, p.world_from_local * node_from_copy(set, k, t));
-  }
+// The JSON layout: the same numbers, in full, in the same order.
+
+template <typename... T>
+std::string json_list(T... values) {
+  std::string out = "[";
+  for (double v : {static_cast<double>(values)...})
+    out += (out.size() > 1 ? ", " : "") + json_number(v);
+  return out + "]";
+}
+
+/// {"q": .., "axis": .., "angle": .., "matrix": [rows]}, without the closing brace.
+std::string json_rotation(const RotationReport& r) {
+  const Quat& q = r.q;
+  const Mat3& m = r.matrix;
+  return "{\"q\": " + json_list(q.w, q.x, q.y, q.z) +
+         ", \"axis\": " + json_list(r.axis.x, r.axis.y, r.axis.z) +
+         ", \"angle\": " + json_number(r.degrees) + ", \"matrix\": [" +
+         json_list(m[0][0], m[1][0], m[2][0]) + ", " + json_list(m[0][1], m[1][1], m[2][1]) + ", " +
+         json_list(m[0][2], m[1][2], m[2][2]) + "]";
+}
+
+std::string json_node(const NodeReport& r) {
+  return "{\"name\": " + json_string(r.name) + ", \"local\": " + json_rotation(r.local) +
+         "}, \"world\": " + json_rotation(r.world) +
+         ", \"position\": " + json_list(r.position.x, r.position.y, r.position.z) + "}}";
 }
 
 int explain(const Options& o) {
   const Scene scene = load_scene_or_model(o.scene, o);
   const double t = time_for(scene, o);
   const std::vector<PosedNode> posed = pose(scene, t);
-  for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
-    const PosedNode& p = posed[i];
-    print_entry(scene.nodes[i].name, p.local_rotation, p.parent_from_local_rotation, p.world_rotation,
-                p.world_from_local);
-    if (scene.nodes[i].instance_set >= 0) print_copies(scene, scene.nodes[i], p, t);
+  // Label values first: one that is not finite is an error before anything is printed.
+  const std::vector<std::string> texts = label_texts(scene, posed, t, fps_for(scene, o));
+  if (!o.json) {
+    for_each_report(scene, posed, t, print_text);
+    for (std::size_t k = 0; k < texts.size(); ++k)
+      std::printf("labels[%zu] = %s\n", k, json_string(texts[k]).c_str());
+    return kExitOk;
   }
+  // One node a line: a scene of many copies prints as it goes, never whole in memory.
+  std::printf("{\"time\": %s, \"nodes\": [", json_number(t).c_str());
+  bool first = true;
+  for_each_report(scene, posed, t, [&](const NodeReport& r) {
+    std::printf("%s\n  %s", first ? "" : ",", json_node(r).c_str());
+    first = false;
+  });
+  std::printf("%s], \"labels\": [", first ? "" : "\n");
+  for (std::size_t k = 0; k < texts.size(); ++k)
+    std::printf("%s\n  {\"index\": %zu, \"text\": %s}", k ? "," : "", k,
+                json_string(texts[k]).c_str());
+  std::printf("%s]}\n", texts.empty() ? "" : "\n");
   return kExitOk;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cli/version.hpp"
+#include "scene/label_template.hpp"
 
 namespace quatray {
 
@@ -45,6 +46,21 @@ CLI::Validator finite_number(bool positive) {
 }
 const CLI::Validator kPositive = finite_number(true);
 const CLI::Validator kNonNegative = finite_number(false);
+
+/// --lang CODE: on every command that draws or explains labels.
+void add_lang_option(CLI::App& command, Options& o) {
+  command
+      .add_option("--lang", o.lang,
+                  "Language of the labels whose text is a map of languages (default: the "
+                  "scene's output.lang, else each label's first)")
+      ->check(CLI::Validator(
+          [](std::string& code) -> std::string {
+            return is_language_code(code)
+                       ? ""
+                       : std::string("not a language code (") + kLanguageCodeForm + "): " + code;
+          },
+          "CODE"));
+}
 
 void add_scene_argument(CLI::App& command, Options& o) {
   command.add_option("SCENE", o.scene, "Scene file (.yaml, .yml or .json)")->required();
@@ -169,10 +185,12 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
                      "Image file; the extension picks the format (png, jpg, tif, exr)");
   add_moment_options(*render, o);
   add_image_options(*render, o);
+  add_lang_option(*render, o);
   CLI::App* animate = app.add_subcommand("animate", "Render the frames of an animation");
   add_scene_argument(*animate, o);
   add_animate_options(*animate, o);
   add_image_options(*animate, o);
+  add_lang_option(*animate, o);
   CLI::App* assemble = app.add_subcommand(
       "assemble",
       "Check that every frame of an animation is there and whole, then make its GIF and MP4");
@@ -182,6 +200,9 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
       "explain", "Print every node's local and world rotation (quaternion, axis-angle, matrix)");
   add_scene_argument(*explain, o);
   add_moment_options(*explain, o);
+  add_lang_option(*explain, o);
+  explain->add_flag("--json", o.json,
+                    "Print one JSON object (time, nodes, labels) with every number in full");
   CLI::App* export_ = app.add_subcommand(
       "export", "Write the scene at one moment as one triangle mesh in world space (PLY or OBJ)");
   add_scene_argument(*export_, o);
@@ -190,6 +211,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
                    "Mesh file: .ply (binary, float x y z, int indices) or .obj")
       ->required();
   add_moment_options(*export_, o);
+  add_lang_option(*export_, o);
   CLI::App* compare =
       app.add_subcommand("compare", "Compare two images (exit 0 same, 1 different, 2 unreadable)");
   compare->add_option("A", o.inputs, "Two images")->required()->expected(2);
@@ -199,6 +221,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   CLI::App* check =
       app.add_subcommand("check", "Render scenes small and compare them with golden images");
   add_check_options(*check, o);
+  add_lang_option(*check, o);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -13,6 +13,7 @@
 #include "load/model_scene.hpp"
 #include "overlay/labels.hpp"
 #include "scene/diagnostics.hpp"
+#include "scene/label_text.hpp"
 #include "scene/machine.hpp"
 #include "scene/moment.hpp"
 
@@ -105,17 +106,20 @@ double time_for(const Scene& scene, const Options& o) {
   return scene.output.time;
 }
 
-void pose_instances(InstancedScene& instances, const Scene& scene, double t, double fps) {
+std::vector<PosedNode> pose_instances(InstancedScene& instances, const Scene& scene, double t,
+                                      double fps) {
+  std::vector<PosedNode> posed = pose(scene, t);
   if (scene.camera.shutter > 0 && instances.moving_count() > 0) {
-    instances.update_shutter([&](double at) { return pose(scene, at); }, t,
+    instances.update_shutter([&](double at) { return at == t ? posed : pose(scene, at); }, t,
                              t + scene.camera.shutter / fps);
   } else {
-    instances.update(pose(scene, t), t);
+    instances.update(posed, t);
   }
+  return posed;
 }
 
 LoadOptions load_options(const Options& o) {
-  return LoadOptions{o.allow_paths, o.sets, o.fps};
+  return LoadOptions{o.allow_paths, o.sets, o.fps, o.lang};
 }
 
 View view_at(const Scene& scene, double t) {
@@ -145,7 +149,8 @@ Scene load_scene_for_images(const std::string& path, const Options& o) {
 Image render_moment(const Scene& scene, const RenderSettings& settings, double t, double fps,
                     const Options& o, RenderStats& stats, const ProgressCallback& progress) {
   Device device(embree_config(o));
-  InstancedScene instances(device, scene, pose(scene, t), t);
+  const std::vector<PosedNode> posed = pose(scene, t);
+  InstancedScene instances(device, scene, posed, t);
   if (scene.camera.shutter > 0) pose_instances(instances, scene, t, fps);
   const View view = view_at(scene, t);
   RenderSettings at_moment = settings;
@@ -153,7 +158,9 @@ Image render_moment(const Scene& scene, const RenderSettings& settings, double t
   at_moment.lights = &view.lights;
   Image image = render(scene, instances, at_moment, stats, progress);
   if (!o.no_labels)
-    for (const std::string& w : draw_labels(scene, t, image)) std::cerr << w << '\n';
+    for (const std::string& w :
+         draw_labels(scene, t, posed, label_texts(scene, posed, t, fps), image))
+      std::cerr << w << '\n';
   return image;
 }
 

@@ -62,8 +62,9 @@ double fps_for(const Scene& scene, const Options& options);
 double time_for(const Scene& scene, const Options& options);
 
 /// Moves the instances to the moment t; with a camera shutter, over the interval
-/// [t, t + shutter / fps] (motion blur).
-void pose_instances(InstancedScene& instances, const Scene& scene, double t, double fps);
+/// [t, t + shutter / fps] (motion blur). Returns the scene posed at t (what labels read).
+std::vector<PosedNode> pose_instances(InstancedScene& instances, const Scene& scene, double t,
+                                      double fps);
 
 /// Renders the scene at moment t (with motion blur when the camera has a shutter).
 /// `progress`, if given, hears of finished tiles.

@@ -2,6 +2,8 @@
 // later, by the overlay stage that knows Pango; here only the keys and their types.
 #include "load/loader_context.hpp"
 
+#include <unordered_map>
+
 namespace quatray::loading {
 
 namespace {
@@ -17,6 +19,30 @@ std::optional<glm::dvec2> read_point(Context& cx, const std::string& what, const
   return glm::dvec2((*v)[0], (*v)[1]);
 }
 
+bool read_text(Context& cx, Label& label, const std::string& what) {
+  auto v = cx.in.string(what);
+  if (v) label.text = *v;
+  return v.has_value();
+}
+
+/// `text` as a map from language code to text; the language is chosen once the whole
+/// scene is read (its `output.lang` may come later).
+bool read_translations(Context& cx, Label& label, const std::string& what) {
+  label.translations_loc = cx.in.loc();
+  int entries = 0;
+  cx.in.mapping(what, [&](const std::string& language, SourceLoc loc) {
+    ++entries;
+    if (!is_language_code(language))
+      cx.diag.error(loc, "language " + in_quotes(language) + " in " + what +
+                             " is not a language code (" + kLanguageCodeForm + ")");
+    const SourceLoc text_loc = cx.in.loc();
+    if (auto v = cx.in.string(in_quotes(language) + " of " + what))
+      label.translations.push_back({language, *v, text_loc});
+  });
+  if (entries == 0) cx.diag.error(label.translations_loc, what + " has no language in it");
+  return !label.translations.empty();
+}
+
 void read_label(Context& cx, std::size_t index) {
   Label label;
   label.loc = cx.in.loc();
@@ -29,7 +55,8 @@ void read_label(Context& cx, std::size_t index) {
     const std::string what = in_quotes(key) + " in " + where;
     if (key == "text") {
       label.text_loc = cx.in.loc();
-      if (auto v = cx.in.string(what)) label.text = *v, has_text = true;
+      has_text =
+          cx.in.at_mapping() ? read_translations(cx, label, what) : read_text(cx, label, what);
     } else if (key == "at") {
       at_loc = loc, has_at = true;  // even when bad: one error, not two
       if (auto v = read_point(cx, what, where + ".at", label.at_expr)) label.at = *v;
@@ -79,6 +106,98 @@ void read_label(Context& cx, std::size_t index) {
 void read_labels(Context& cx) {
   cx.scene.labels.clear();
   cx.in.sequence("labels", [&](std::size_t i) { read_label(cx, i); });
+}
+
+}  // namespace quatray::loading
+
+namespace quatray::loading {
+
+namespace {
+
+/// Finds the nodes label values name: a node by its name, or copy k of a node with
+/// copies as "<name>[k]".
+class NodeNames {
+ public:
+  explicit NodeNames(const Scene& scene) : scene_(scene) {
+    for (std::size_t i = 0; i < scene.nodes.size(); ++i)
+      index_.emplace(scene.nodes[i].name, static_cast<int>(i));
+  }
+
+  std::optional<NodeRef> operator()(const std::string& name) const {
+    if (const auto found = index_.find(name); found != index_.end()) return NodeRef{found->second};
+    const std::size_t open = name.rfind('[');
+    if (open == std::string::npos || name.back() != ']' || open + 2 >= name.size()) return {};
+    const auto node = index_.find(name.substr(0, open));
+    if (node == index_.end() || scene_.nodes[node->second].instance_set < 0) return {};
+    long k = 0;
+    for (std::size_t i = open + 1; i + 1 < name.size(); ++i) {
+      if (name[i] < '0' || name[i] > '9' || k > 100000000) return {};
+      k = 10 * k + (name[i] - '0');
+    }
+    const InstanceSet& set = scene_.instance_sets[scene_.nodes[node->second].instance_set];
+    if (static_cast<std::size_t>(k) >= set.size()) return {};
+    return NodeRef{node->second, k};
+  }
+
+  std::vector<std::string> names() const {
+    std::vector<std::string> all;
+    for (const Node& n : scene_.nodes) all.push_back(n.name);
+    return all;
+  }
+
+ private:
+  const Scene& scene_;
+  std::unordered_map<std::string, int> index_;
+};
+
+std::string language_list(const Label& label) {
+  std::string list;
+  for (const LabelTranslation& t : label.translations)
+    list += (list.empty() ? "" : ", ") + in_quotes(t.language);
+  return list;
+}
+
+/// The language's text of a label written as a map, or false (reported) when it has none.
+bool choose_language(Context& cx, Label& label, const std::string& language,
+                     const std::string& where) {
+  if (label.translations.empty()) return true;
+  const LabelTranslation* chosen = language.empty() ? &label.translations.front() : nullptr;
+  for (const LabelTranslation& t : label.translations)
+    if (!chosen && t.language == language) chosen = &t;
+  if (!chosen) {
+    cx.diag.error(label.translations_loc, where + " has no text in the language " +
+                                              in_quotes(language) + " (it has " +
+                                              language_list(label) + ")");
+    return false;
+  }
+  label.text = chosen->text;
+  label.text_loc = chosen->loc;
+  return true;
+}
+
+}  // namespace
+
+void finish_labels(Context& cx, const std::string& language) {
+  Scene& scene = cx.scene;
+  if (scene.labels.empty()) return;
+  const std::string chosen = language.empty() ? scene.output.lang : language;
+  const expr::Names names = expression_names(scene.params);
+  const NodeNames nodes(scene);
+  for (std::size_t i = 0; i < scene.labels.size(); ++i) {
+    Label& label = scene.labels[i];
+    const std::string where = "labels[" + std::to_string(i) + "]";
+    if (!choose_language(cx, label, chosen, where)) continue;
+    try {
+      label.text_template = parse_label_template(label.text, names, std::cref(nodes));
+    } catch (const LabelTemplateError& e) {
+      std::string guess;
+      if (!e.unknown_node.empty()) guess = closest_match(e.unknown_node, nodes.names());
+      if (!e.unknown_name.empty()) guess = closest_match(e.unknown_name, names.all());
+      const std::string hint = !guess.empty() ? "did you mean " + in_quotes(guess) + "?" : e.hint;
+      cx.diag.error(label.text_loc, e.what() + (" in " + in_quotes("text") + " of " + where) +
+                                        (hint.empty() ? "" : " (" + hint + ")"));
+    }
+  }
 }
 
 }  // namespace quatray::loading

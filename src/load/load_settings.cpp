@@ -25,8 +25,8 @@ std::string writable(Context& cx, const std::string& path, SourceLoc loc, const 
 
 void read_output(Context& cx) {
   OutputSettings& o = cx.scene.output;
-  const std::vector<std::string> keys = {"width", "height", "samples", "max_depth",
-                                         "file",  "frames", "alpha",   "time"};
+  const std::vector<std::string> keys = {"width",  "height", "samples", "max_depth", "file",
+                                         "frames", "alpha",  "time",    "lang"};
   cx.in.mapping("output", [&](const std::string& key, SourceLoc loc) {
     const std::string what = in_quotes(key) + " in output";
     if (key == "width") {
@@ -46,6 +46,15 @@ void read_output(Context& cx) {
       if (auto v = cx.in.boolean(what)) o.alpha = *v;
     } else if (key == "time") {
       if (auto v = cx.in.non_negative(what)) o.time = *v;
+    } else if (key == "lang") {
+      const SourceLoc at = cx.in.loc();
+      if (auto v = cx.in.string(what)) {
+        if (is_language_code(*v))
+          o.lang = *v;
+        else
+          cx.diag.error(at, what + " must be a language code (" + kLanguageCodeForm + "), got " +
+                                in_quotes(*v));
+      }
     } else {
       cx.in.unknown_key(key, loc, "output", keys);
     }

@@ -266,8 +266,10 @@ struct Access {
 
 /// Reads one file's sections into `scene`: an included file's (fewer keys are allowed,
 /// its relative paths are relative to its own folder), or the scene's own.
+/// `language` is the labels' (--lang).
 void read_file(Scene& scene, std::string text, const std::string& path, Diagnostics& diag,
-               const ExpressionEnv& expressions, const Access& access, bool included) {
+               const ExpressionEnv& expressions, const Access& access, bool included,
+               const std::string& language = "") {
   YamlEvents events(std::move(text), diag);
   events.set_parameters(&scene.params);
   ValueReader in(events, diag);
@@ -280,6 +282,7 @@ void read_file(Scene& scene, std::string text, const std::string& path, Diagnost
   resolve_names(cx);
   check_tessellation_memory(cx);
   resolve_anchors(cx);
+  loading::finish_labels(cx, language);
 }
 
 }  // namespace
@@ -320,7 +323,7 @@ Scene load_scene_text(std::string text, const std::string& path, const LoadOptio
     read_file(scene, std::move(file.text), file.path, file.diag, expressions, access, true);
     for (std::string& m : file.diag.formatted()) messages.push_back(std::move(m));
   }
-  read_file(scene, std::move(text), path, diag, expressions, access, false);
+  read_file(scene, std::move(text), path, diag, expressions, access, false, options.language);
   if (options.fps) scene.animation.fps = *options.fps;
   for (std::string& m : diag.formatted()) messages.push_back(std::move(m));
   if (!messages.empty()) throw SceneError{std::move(messages)};

@@ -37,6 +37,8 @@ struct LoadOptions {
   std::vector<std::string> sets;
   /// --fps: the fps expressions see (default: the scene's animation.fps, else 24).
   std::optional<double> fps;
+  /// The labels' language (--lang); empty: the scene's output.lang, else each label's first.
+  std::string language;
 };
 
 /// Reads and checks a scene file. Throws UsageError for a --set the scene does not

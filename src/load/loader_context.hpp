@@ -45,6 +45,9 @@ void read_lights(Context& cx);
 void read_animation(Context& cx);
 void read_check(Context& cx);
 void read_labels(Context& cx);
+/// Once the whole scene is read: each label's text in `language` (--lang; empty: the
+/// scene's output.lang, else each label's first), parsed for its values.
+void finish_labels(Context& cx, const std::string& language);
 void read_materials(Context& cx);
 void read_shapes(Context& cx);
 void add_builtin_shapes(Scene& scene);

@@ -98,6 +98,29 @@ Quat quat_from_euler(const Vec3& radians, EulerOrder order) {
   return q;
 }
 
+Vec3 euler_from_quat(const Quat& q, EulerOrder order) {
+  // R = R_k R_j R_i for the turns i, j, k in the order applied (fixed axes). With s the
+  // parity of (i, j, k), row k of R is [.., -s sin θj, ..] at column i, and rows j, k
+  // and columns i give θi and θk (Shoemake, "Euler angle conversion", Graphics Gems IV).
+  const std::string_view name = euler_order_name(order);
+  const int i = name[0] - 'X', j = name[1] - 'X', k = name[2] - 'X';
+  const double s = (j - i + 3) % 3 == 1 ? 1.0 : -1.0;
+  const Mat3 m = rotation_matrix(unit_quaternion(q));
+  const auto r = [&](int row, int column) { return m[column][row]; };
+  const double cos_j = std::hypot(r(k, j), r(k, k));
+  Vec3 angles(0.0);
+  angles[j] = std::atan2(-s * r(k, i), cos_j);
+  if (cos_j > 1e-9) {
+    angles[i] = std::atan2(s * r(k, j), r(k, k));
+    angles[k] = std::atan2(s * r(j, i), r(i, i));
+  } else {
+    // Gimbal lock: the first and last turns are about the same axis; all of it goes to
+    // the first.
+    angles[i] = std::atan2(-s * r(j, k), r(j, j));
+  }
+  return angles;
+}
+
 Mat4 left_multiplication_matrix(const Quat& q) {
   const double s = q.w, a = q.x, b = q.y, c = q.z;
   const double rows[4][4] = {{s, -a, -b, -c}, {a, s, -c, b}, {b, c, s, -a}, {c, -b, a, s}};

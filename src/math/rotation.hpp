@@ -99,6 +99,10 @@ std::string_view euler_order_name(EulerOrder order);
 /// Turns by angles.x about X, angles.y about Y and angles.z about Z (radians), applied in
 /// the given order about fixed axes: XYZ gives q_Z q_Y q_X.
 Quat quat_from_euler(const Vec3& radians, EulerOrder order);
+/// The inverse of quat_from_euler: angles (radians) about X, Y and Z with
+/// quat_from_euler(angles, order) = ±q. The middle turn lies in [−π/2, π/2], the
+/// others in [−π, π]; at gimbal lock (middle turn ±π/2) the last turn is 0.
+Vec3 euler_from_quat(const Quat& q, EulerOrder order);
 
 /// The 4x4 real matrix of left multiplication by q = s + a i + b j + c k:
 /// [[s,−a,−b,−c],[a,s,−c,b],[b,c,s,−a],[c,−b,a,s]] acting on [w, x, y, z] columns

@@ -1,28 +1,28 @@
 #include "overlay/labels.hpp"
 
 #include <pango/pangocairo.h>
-#include <pango/pangofc-font.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <utility>
 
+#include "overlay/pango_text.hpp"
 #include "render/camera.hpp"
 #include "render/srgb.hpp"
 #include "scene/diagnostics.hpp"
+#include "scene/label_text.hpp"
 #include "scene/moment.hpp"
 #include "scene/pose.hpp"
 
 namespace quatray {
 
+using namespace pango_text;
+
 namespace {
 
-constexpr const char* kDefaultFont = "DejaVu Sans";
 /// Pango measures in ints of 1/1024 pixel: far beyond any image, but a text size past
 /// this would overflow them.
 constexpr double kMaxLabelPixels = 100000;
@@ -30,132 +30,13 @@ constexpr double kMaxLabelPixels = 100000;
 /// wider or taller than 32767 pixels, and a tile this size is 16 MiB.
 constexpr int kMaskTile = 4096;
 
-template <typename T, void (*Free)(T*)>
-struct Deleter {
-  void operator()(T* p) const { Free(p); }
-};
-using Surface = std::unique_ptr<cairo_surface_t, Deleter<cairo_surface_t, cairo_surface_destroy>>;
-using Cairo = std::unique_ptr<cairo_t, Deleter<cairo_t, cairo_destroy>>;
-using FontDescription = std::unique_ptr<PangoFontDescription,
-                                        Deleter<PangoFontDescription, pango_font_description_free>>;
-void unref(PangoLayout* p) {
-  g_object_unref(p);
-}
-using Layout = std::unique_ptr<PangoLayout, Deleter<PangoLayout, unref>>;
-
-/// What Cairo says went wrong, or nothing (a failed surface or context does nothing and
-/// returns no data, so every one is checked before it is used).
-std::optional<std::string> cairo_problem(cairo_surface_t* surface, cairo_t* cr) {
-  cairo_status_t status = cairo_surface_status(surface);
-  if (status == CAIRO_STATUS_SUCCESS && cr) status = cairo_status(cr);
-  if (status == CAIRO_STATUS_SUCCESS) return std::nullopt;
-  return std::string(cairo_status_to_string(status));
-}
-
-/// An A8 surface and a context on it; throws std::runtime_error when Cairo cannot make them.
-std::pair<Surface, Cairo> make_canvas(int width, int height) {
-  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_A8, width, height));
-  Cairo cr(cairo_create(surface.get()));
-  if (auto problem = cairo_problem(surface.get(), cr.get()))
-    throw std::runtime_error("Cairo cannot make a " + std::to_string(width) + "x" +
-                             std::to_string(height) + " surface: " + *problem);
-  return {std::move(surface), std::move(cr)};
-}
-
-std::string lowercase(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-/// The font families fontconfig knows on this machine.
-std::vector<std::string> installed_families() {
-  PangoFontFamily** families = nullptr;
-  int count = 0;
-  pango_font_map_list_families(pango_cairo_font_map_get_default(), &families, &count);
-  std::vector<std::string> names;
-  for (int i = 0; i < count; ++i) names.emplace_back(pango_font_family_get_name(families[i]));
-  g_free(families);
-  return names;
-}
-
-/// GLib's message without its "Error on line 1 char 16: " (counted in the markup
-/// Pango wraps the text in, not in the scene file).
-std::string markup_problem(const GError* error) {
-  std::string message = error ? error->message : "unknown error";
-  const std::size_t colon = message.find(": ");
-  if (message.rfind("Error on line ", 0) == 0 && colon != std::string::npos)
-    message.erase(0, colon + 2);
-  return message;
-}
-
-std::string family_of(const Label& label) {
-  return label.font.empty() ? kDefaultFont : label.font;
-}
-
-/// A Pango layout of the label's text on `cr`, with hinting off so that text lands
-/// where its metrics say at any size (and the same way at every position).
-Layout make_layout(cairo_t* cr, const Label& label) {
-  Layout layout(pango_cairo_create_layout(cr));
-  cairo_font_options_t* options = cairo_font_options_create();
-  cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
-  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
-  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
-  pango_cairo_context_set_font_options(pango_layout_get_context(layout.get()), options);
-  cairo_font_options_destroy(options);
-  FontDescription font(pango_font_description_new());
-  pango_font_description_set_family(font.get(), family_of(label).c_str());
-  pango_font_description_set_absolute_size(font.get(), label.size * PANGO_SCALE);
-  pango_layout_set_font_description(layout.get(), font.get());
-  pango_layout_set_markup(layout.get(), label.text.c_str(), -1);
-  // Lines of a several-line label line up the way the label does.
-  pango_layout_set_alignment(layout.get(), label.align == LabelAlign::Center  ? PANGO_ALIGN_CENTER
-                                           : label.align == LabelAlign::Right ? PANGO_ALIGN_RIGHT
-                                                                              : PANGO_ALIGN_LEFT);
-  return layout;
-}
-
-/// The logical size of the label's text, in pixels.
-glm::dvec2 text_size(const Label& label) {
+/// The logical size of `text` at `size` pixels, in pixels.
+glm::dvec2 text_size(const Label& label, const std::string& text, double size) {
   const auto [surface, cr] = make_canvas(1, 1);
-  const Layout layout = make_layout(cr.get(), label);
+  const Layout layout = make_layout(cr.get(), label, text, size);
   PangoRectangle logical;
   pango_layout_get_extents(layout.get(), nullptr, &logical);
   return {logical.width / double(PANGO_SCALE), logical.height / double(PANGO_SCALE)};
-}
-
-/// The faces the label's text asks for that no installed font has, so that fontconfig
-/// would fake them (slanting the upright face for <i>, emboldening it for <b>): a
-/// rendering that then depends on which fonts a machine happens to have. One entry
-/// per faked face, e.g. "DejaVu Sans Oblique".
-std::vector<std::string> faked_faces(const Label& label) {
-  const auto [surface, cr] = make_canvas(1, 1);
-  // The faces fontconfig picks do not depend on the size: laid out at a modest one, so
-  // that a size too large to draw (refused elsewhere) never reaches Pango here.
-  Label modest = label;
-  modest.size = 24;
-  const Layout layout = make_layout(cr.get(), modest);
-  std::vector<std::string> faked;
-  PangoLayoutIter* iter = pango_layout_get_iter(layout.get());
-  do {
-    const PangoGlyphItem* run = pango_layout_iter_get_run_readonly(iter);
-    if (!run || !PANGO_IS_FC_FONT(run->item->analysis.font)) continue;
-    PangoFont* font = run->item->analysis.font;
-    FcPattern* pattern = pango_fc_font_get_pattern(PANGO_FC_FONT(font));
-    FcMatrix* matrix = nullptr;
-    FcBool embolden = FcFalse;
-    const bool slanted = FcPatternGetMatrix(pattern, FC_MATRIX, 0, &matrix) == FcResultMatch &&
-                         matrix && matrix->xy != 0;
-    const bool bolder =
-        FcPatternGetBool(pattern, FC_EMBOLDEN, 0, &embolden) == FcResultMatch && embolden;
-    if (!slanted && !bolder) continue;
-    FontDescription wanted(pango_font_describe(font));
-    pango_font_description_unset_fields(wanted.get(), PANGO_FONT_MASK_SIZE);
-    char* name = pango_font_description_to_string(wanted.get());
-    if (std::find(faked.begin(), faked.end(), name) == faked.end()) faked.emplace_back(name);
-    g_free(name);
-  } while (pango_layout_iter_next_run(iter));
-  pango_layout_iter_free(iter);
-  return faked;
 }
 
 /// Text of coverage c over a premultiplied linear pixel, blended in sRGB.
@@ -170,14 +51,14 @@ void blend(glm::vec4& pixel, const glm::vec3& text_srgb, float c) {
   pixel.a = alpha;
 }
 
-/// Draws the label's text into the part of `image` it covers, tile by tile (so that no
-/// text, however large, needs a mask wider than Cairo allows). Throws
-/// std::runtime_error with Cairo's words when Cairo fails.
-void draw_label(const Label& label, const LabelBox& box, Image& image) {
+/// Draws `text` (the label's at the moment drawn) into the part of `image` it covers, at
+/// box.size, tile by tile (so that no text, however large, needs a mask wider than Cairo
+/// allows). Throws std::runtime_error with Cairo's words when Cairo fails.
+void draw_label(const Label& label, const std::string& text, const LabelBox& box, Image& image) {
   // One layout: measured on a 1x1 surface first (the mask's size depends on it), then
   // moved to each tile's context.
   const auto [probe, probe_cr] = make_canvas(1, 1);
-  const Layout layout = make_layout(probe_cr.get(), label);
+  const Layout layout = make_layout(probe_cr.get(), label, text, box.size);
   PangoRectangle ink, logical;
   pango_layout_get_extents(layout.get(), &ink, &logical);
   // Where the layout's origin goes so that its logical box's corner is at the box's.
@@ -227,72 +108,31 @@ SceneError label_error(const Scene& scene, std::size_t index, const std::string&
 
 }  // namespace
 
-void check_labels(const Scene& scene) {
-  if (scene.labels.empty()) return;
-  Diagnostics diag(scene.source_path);
-  const std::vector<std::string> families = installed_families();
-  std::vector<std::string> known;
-  for (const auto& f : families) known.push_back(lowercase(f));
-  for (std::size_t i = 0; i < scene.labels.size(); ++i) {
-    const Label& label = scene.labels[i];
-    const std::string where = "labels[" + std::to_string(i) + "]";
-    GError* error = nullptr;
-    const bool markup_ok =
-        pango_parse_markup(label.text.c_str(), -1, 0, nullptr, nullptr, nullptr, &error);
-    if (!markup_ok) {
-      diag.error(label.text_loc, "bad markup in " + in_quotes("text") + " of " + where + ": " +
-                                     markup_problem(error));
-      g_clear_error(&error);
-    }
-    const std::string family = family_of(label);
-    if (std::find(known.begin(), known.end(), lowercase(family)) != known.end()) {
-      if (!markup_ok) continue;  // reported already
-      for (const std::string& face : faked_faces(label))
-        diag.error(label.text_loc, where + " needs the face " + in_quotes(face) +
-                                       ", which is not installed: it would be faked from "
-                                       "another face of the family (for DejaVu on Debian: "
-                                       "apt-get install fonts-dejavu-extra)");
-      continue;
-    }
-    if (families.empty()) {
-      diag.error(label.loc, "no fonts are installed to draw " + where +
-                                " (on Debian: apt-get install fonts-dejavu-core)");
-    } else if (label.font.empty()) {
-      diag.error(label.loc, where + " uses the font " + in_quotes(kDefaultFont) +
-                                ", which is not installed (on Debian: apt-get install "
-                                "fonts-dejavu-core), or name an installed one with font:");
-    } else {
-      const std::string guess = closest_match(label.font, families);
-      diag.error(label.font_loc,
-                 "font " + in_quotes(label.font) + " of " + where + " is not installed" +
-                     (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
-    }
-  }
-  if (!diag.empty()) throw SceneError{diag.formatted()};
-}
-
-std::vector<LabelBox> place_labels(const Scene& scene, double time, int width, int height) {
+std::vector<LabelBox> place_labels(const Scene& scene, double time,
+                                   const std::vector<PosedNode>& posed,
+                                   const std::vector<std::string>& texts, int width, int height) {
   std::vector<LabelBox> boxes;
   if (scene.labels.empty()) return boxes;
-  const bool anchored = std::any_of(scene.labels.begin(), scene.labels.end(),
-                                    [](const Label& l) { return l.anchor_node >= 0; });
-  const bool follows = scene.camera.look_at_node >= 0;
-  const std::vector<PosedNode> posed =
-      anchored || follows ? pose(scene, time) : std::vector<PosedNode>{};
   const CameraModel camera(camera_at(scene, time, posed), width, height);
   // Positions and sizes are pixels of the image the scene's `output` describes; an
   // image made at another size (--width, check) gets them scaled to match.
   const glm::dvec2 scale(double(width) / scene.output.width, double(height) / scene.output.height);
   for (std::size_t i = 0; i < scene.labels.size(); ++i) {
     const Label label = label_at(scene, scene.labels[i], time);
-    Label scaled = label;
-    scaled.size = label.size * scale.y;
-    if (!(scaled.size <= kMaxLabelPixels)) {
+    const double size = label.size * scale.y;
+    if (!(size <= kMaxLabelPixels)) {
       char text[96];
-      std::snprintf(text, sizeof text, "its size is %g pixels, more than %g", scaled.size,
+      std::snprintf(text, sizeof text, "its size is %g pixels, more than %g", size,
                     kMaxLabelPixels);
       throw label_error(scene, i, text);
     }
+    // Checked at t = 0 when the scene loaded; a value may still make bad markup later
+    // (in an attribute), and Pango would then draw nothing.
+    if (label.text_template.has_values())
+      if (auto problem = markup_error(texts[i]))
+        throw scene_error_at(scene, label.text_loc,
+                             "bad markup in " + in_quotes("text") + " of labels[" +
+                                 std::to_string(i) + "] with its values filled in: " + *problem);
     LabelBox box;
     glm::dvec2 point = label.at * scale;
     box.visible = true;
@@ -302,17 +142,17 @@ std::vector<LabelBox> place_labels(const Scene& scene, double time, int width, i
       box.visible = projected.has_value();
       if (projected) point = *projected;
     }
-    glm::dvec2 size;
+    glm::dvec2 extent;
     try {
-      size = text_size(scaled);
+      extent = text_size(label, texts[i], size);
     } catch (const std::runtime_error& e) {
       throw label_error(scene, i, e.what());
     }
     point += label.offset * scale;
-    if (label.align == LabelAlign::Center) point.x -= size.x / 2;
-    if (label.align == LabelAlign::Right) point.x -= size.x;
-    box.x = point.x, box.y = point.y, box.width = size.x, box.height = size.y;
-    box.size = scaled.size;
+    if (label.align == LabelAlign::Center) point.x -= extent.x / 2;
+    if (label.align == LabelAlign::Right) point.x -= extent.x;
+    box.x = point.x, box.y = point.y, box.width = extent.x, box.height = extent.y;
+    box.size = size;
     boxes.push_back(box);
   }
   return boxes;
@@ -338,25 +178,55 @@ std::vector<std::string> warnings_for(const Scene& scene, const std::vector<Labe
   }
   return warnings;
 }
+
+/// The scene posed at `time` and its labels' texts then, at the scene's fps.
+struct LabelMoment {
+  std::vector<PosedNode> posed;
+  std::vector<std::string> texts;
+};
+LabelMoment moment_at(const Scene& scene, double time) {
+  LabelMoment m{pose(scene, time), {}};
+  m.texts = label_texts(scene, m.posed, time, scene.animation.fps);
+  return m;
+}
 }  // namespace
 
-std::vector<std::string> label_warnings(const Scene& scene, double time, int width, int height) {
-  return warnings_for(scene, place_labels(scene, time, width, height), width, height);
+std::vector<std::string> label_warnings(const Scene& scene, double time,
+                                        const std::vector<PosedNode>& posed,
+                                        const std::vector<std::string>& texts, int width,
+                                        int height) {
+  return warnings_for(scene, place_labels(scene, time, posed, texts, width, height), width, height);
 }
 
-std::vector<std::string> draw_labels(const Scene& scene, double time, Image& image) {
-  const std::vector<LabelBox> boxes = place_labels(scene, time, image.width, image.height);
+std::vector<std::string> draw_labels(const Scene& scene, double time,
+                                     const std::vector<PosedNode>& posed,
+                                     const std::vector<std::string>& texts, Image& image) {
+  const std::vector<LabelBox> boxes =
+      place_labels(scene, time, posed, texts, image.width, image.height);
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     if (!boxes[i].visible) continue;
-    Label scaled = scene.labels[i];
-    scaled.size = boxes[i].size;
     try {
-      draw_label(scaled, boxes[i], image);
+      draw_label(scene.labels[i], texts[i], boxes[i], image);
     } catch (const std::runtime_error& e) {
       throw label_error(scene, i, e.what());
     }
   }
   return warnings_for(scene, boxes, image.width, image.height);
+}
+
+std::vector<LabelBox> place_labels(const Scene& scene, double time, int width, int height) {
+  const LabelMoment m = moment_at(scene, time);
+  return place_labels(scene, time, m.posed, m.texts, width, height);
+}
+
+std::vector<std::string> label_warnings(const Scene& scene, double time, int width, int height) {
+  const LabelMoment m = moment_at(scene, time);
+  return label_warnings(scene, time, m.posed, m.texts, width, height);
+}
+
+std::vector<std::string> draw_labels(const Scene& scene, double time, Image& image) {
+  const LabelMoment m = moment_at(scene, time);
+  return draw_labels(scene, time, m.posed, m.texts, image);
 }
 
 }  // namespace quatray

@@ -8,13 +8,17 @@
 #include <vector>
 
 #include "render/image.hpp"
-#include "scene/scene.hpp"
+#include "scene/pose.hpp"
 
 namespace quatray {
 
 /// Checks every label's markup and font before anything renders; throws SceneError
 /// (FILE:LINE:COL: error: ...) naming the label, like any other scene error.
 void check_labels(const Scene& scene);
+
+/// How many characters of `text`, in the label's font, no installed font has a glyph for
+/// (Pango draws each as a box with its code inside).
+int unknown_glyphs(const Label& label, const std::string& text);
 
 /// A label's box on the image: the text's logical rectangle, in pixels.
 struct LabelBox {
@@ -23,19 +27,33 @@ struct LabelBox {
   bool visible = false;  ///< false: the anchor is behind the camera
 };
 
-/// Where each of the scene's labels lands at moment `time` in a width x height image.
-std::vector<LabelBox> place_labels(const Scene& scene, double time, int width, int height);
+/// Where each of the scene's labels lands in a width x height image at moment `time`:
+/// `posed` is the scene posed then, `texts` the labels' texts then (scene/label_text.hpp,
+/// label_texts).
+std::vector<LabelBox> place_labels(const Scene& scene, double time,
+                                   const std::vector<PosedNode>& posed,
+                                   const std::vector<std::string>& texts, int width, int height);
 
-/// Labels that would not show at moment `time` in a width x height image (behind
-/// the camera, or wholly outside the image), one line each, compiler style:
+/// Labels that would not show at that moment in a width x height image (behind the
+/// camera, or wholly outside the image), one line each, compiler style:
 /// "FILE:LINE:COL: warning: labels[2] ...".
-std::vector<std::string> label_warnings(const Scene& scene, double time, int width, int height);
+std::vector<std::string> label_warnings(const Scene& scene, double time,
+                                        const std::vector<PosedNode>& posed,
+                                        const std::vector<std::string>& texts, int width,
+                                        int height);
 
-/// Draws the scene's labels at moment `time` over `image`: blended over the
-/// sRGB-encoded pixels as a drawing program would, so text looks as its font intends;
-/// alpha becomes text over image (a transparent background gets opaque text).
-/// Returns the warnings (as label_warnings) for the labels it could not draw, from
-/// the same placement.
+/// Draws the scene's labels at that moment over `image`: blended over the sRGB-encoded
+/// pixels as a drawing program would, so text looks as its font intends; alpha becomes
+/// text over image (a transparent background gets opaque text). Returns the warnings (as
+/// label_warnings) for the labels it could not draw, from the same placement.
+std::vector<std::string> draw_labels(const Scene& scene, double time,
+                                     const std::vector<PosedNode>& posed,
+                                     const std::vector<std::string>& texts, Image& image);
+
+/// The same at `time` seconds, for a caller without the scene posed at hand: it is
+/// posed here, and values are filled in at the scene's own fps.
+std::vector<LabelBox> place_labels(const Scene& scene, double time, int width, int height);
+std::vector<std::string> label_warnings(const Scene& scene, double time, int width, int height);
 std::vector<std::string> draw_labels(const Scene& scene, double time, Image& image);
 
 }  // namespace quatray

@@ -12,6 +12,7 @@
 
 #include "math/interpolation.hpp"
 #include "math/transform.hpp"
+#include "scene/label_template.hpp"
 #include "scene/parameters.hpp"
 #include "scene/source_loc.hpp"
 
@@ -29,6 +30,7 @@ struct OutputSettings {
   SourceLoc frames_loc;
   bool alpha = false;  ///< background pixels get alpha 0
   double time = 0.0;   ///< extension: the moment a still shows without --time or --frame
+  std::string lang;    ///< the labels' language without --lang; empty: each label's first
 };
 
 struct Background {
@@ -204,6 +206,13 @@ struct CheckSettings {
 
 enum class LabelAlign { Left, Center, Right };
 
+/// One language's text of a label whose `text` is a map from language code to text.
+struct LabelTranslation {
+  std::string language;
+  std::string text;
+  SourceLoc loc;  ///< the text
+};
+
 /// Text drawn over the image (spec: Labels). `text` is Pango markup.
 struct Label {
   std::string text;
@@ -218,6 +227,13 @@ struct Label {
   std::array<int, 2> at_expr{-1, -1}, offset_expr{-1, -1};  ///< expressions of t (-1: none)
   int size_expr = -1;
   SourceLoc loc, text_loc, anchor_loc, font_loc;
+  /// `text` parsed once: its literal pieces and the values filled in at each moment drawn
+  /// (scene/label_text.hpp). For a map of languages, `text` is the chosen language's.
+  LabelTemplate text_template;
+  /// `text` as a map of languages, in file order (else empty); text_loc is then the
+  /// chosen language's string, translations_loc the map.
+  std::vector<LabelTranslation> translations;
+  SourceLoc translations_loc;
 };
 
 struct Scene {

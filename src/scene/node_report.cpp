@@ -1,0 +1,40 @@
+#include "scene/node_report.hpp"
+
+namespace quatray {
+
+RotationReport rotation_report(const Quat& q, const Mat3& m) {
+  const AxisAngle aa = axis_angle(q);
+  return {q, aa.axis, degrees_from_radians(aa.radians), m};
+}
+
+NodeReport node_report(const Scene& scene, const std::vector<PosedNode>& posed, int node) {
+  const PosedNode& p = posed[node];
+  return {scene.nodes[node].name, rotation_report(p.local_rotation, p.parent_from_local_rotation),
+          rotation_report(p.world_rotation, rotation_matrix(p.world_rotation)),
+          Vec3(p.world_from_local[3])};
+}
+
+NodeReport copy_report(const Scene& scene, const std::vector<PosedNode>& posed, int node,
+                       std::size_t k, double time) {
+  const Node& n = scene.nodes[node];
+  const InstanceSet& set = scene.instance_sets[n.instance_set];
+  const PosedNode& p = posed[node];
+  const Quat local = copy_rotation(set, k, time);
+  const Quat world = p.world_rotation * local;
+  const Mat4 world_from_copy = p.world_from_local * node_from_copy(set, k, time);
+  return {n.name + "[" + std::to_string(k) + "]", rotation_report(local, rotation_matrix(local)),
+          rotation_report(world, rotation_matrix(world)), Vec3(world_from_copy[3])};
+}
+
+void for_each_report(const Scene& scene, const std::vector<PosedNode>& posed, double time,
+                     const std::function<void(const NodeReport&)>& report) {
+  for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
+    const int node = static_cast<int>(i);
+    report(node_report(scene, posed, node));
+    if (scene.nodes[i].instance_set < 0) continue;
+    const std::size_t copies = scene.instance_sets[scene.nodes[i].instance_set].size();
+    for (std::size_t k = 0; k < copies; ++k) report(copy_report(scene, posed, node, k, time));
+  }
+}
+
+}  // namespace quatray
