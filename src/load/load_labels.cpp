@@ -26,7 +26,7 @@ bool read_text(Context& cx, Label& label, const std::string& what) {
 }
 
 /// `text` as a map from language code to text; the language is chosen once the whole
-/// scene is read (its `output.lang` may come later).
+/// scene is read (its `output.lang` may come later). True: the text was given.
 bool read_translations(Context& cx, Label& label, const std::string& what) {
   label.translations_loc = cx.in.loc();
   int entries = 0;
@@ -40,7 +40,7 @@ bool read_translations(Context& cx, Label& label, const std::string& what) {
       label.translations.push_back({language, *v, text_loc});
   });
   if (entries == 0) cx.diag.error(label.translations_loc, what + " has no language in it");
-  return !label.translations.empty();
+  return true;  // given, even when bad: one error, not two
 }
 
 void read_label(Context& cx, std::size_t index) {
@@ -139,10 +139,22 @@ class NodeNames {
     return NodeRef{node->second, k};
   }
 
-  std::vector<std::string> names() const {
+  /// What to say about a name that is no node: the closest node name, or how many
+  /// copies the node it names a copy of has.
+  std::string hint(const std::string& name) const {
+    const std::size_t open = name.rfind('[');
+    const auto node = open == std::string::npos ? index_.end() : index_.find(name.substr(0, open));
+    if (node != index_.end()) {
+      const Node& n = scene_.nodes[node->second];
+      if (n.instance_set < 0) return in_quotes(n.name) + " has no copies";
+      const std::size_t count = scene_.instance_sets[n.instance_set].size();
+      return in_quotes(n.name) + " has " + std::to_string(count) + " copies, " + n.name +
+             "[0] to " + n.name + "[" + std::to_string(count - 1) + "]";
+    }
     std::vector<std::string> all;
     for (const Node& n : scene_.nodes) all.push_back(n.name);
-    return all;
+    const std::string guess = closest_match(name, all);
+    return guess.empty() ? "" : "did you mean " + in_quotes(guess) + "?";
   }
 
  private:
@@ -190,10 +202,12 @@ void finish_labels(Context& cx, const std::string& language) {
     try {
       label.text_template = parse_label_template(label.text, names, std::cref(nodes));
     } catch (const LabelTemplateError& e) {
-      std::string guess;
-      if (!e.unknown_node.empty()) guess = closest_match(e.unknown_node, nodes.names());
-      if (!e.unknown_name.empty()) guess = closest_match(e.unknown_name, names.all());
-      const std::string hint = !guess.empty() ? "did you mean " + in_quotes(guess) + "?" : e.hint;
+      std::string hint = e.hint;
+      if (!e.unknown_node.empty()) hint = nodes.hint(e.unknown_node);
+      if (!e.unknown_name.empty()) {
+        const std::string guess = closest_match(e.unknown_name, names.all());
+        if (!guess.empty()) hint = "did you mean " + in_quotes(guess) + "?";
+      }
       cx.diag.error(label.text_loc, e.what() + (" in " + in_quotes("text") + " of " + where) +
                                         (hint.empty() ? "" : " (" + hint + ")"));
     }
