@@ -24,6 +24,9 @@ add_executable(unit_tests
   unit/test_cli_assemble.cpp
   unit/test_compare.cpp
   unit/test_labels.cpp
+  unit/test_label_values.cpp
+  unit/test_label_languages.cpp
+  unit/test_explain.cpp
   unit/test_gltf.cpp
   unit/test_limits.cpp
   unit/test_yaml_events.cpp
