@@ -15,6 +15,7 @@
 //                                    keys, camera, lights, labels: per-frame work before tracing)
 //   quatray_bench --scaling          each stage's time and the peak memory as N grows by 10x,
 //                                    as the pixels grow by 4x, and on 1 and 2 threads
+//   quatray_bench --labels SCENE...  filling in the scenes' label values at a moment
 //
 // Frame times are the best of three runs (quatray and the bare loop alternating).
 #include <sys/resource.h>
@@ -38,6 +39,7 @@
 #include "bare_loop.hpp"
 #include "bench_scene.hpp"
 #include "image/image_file.hpp"
+#include "label_bench.hpp"
 #include "load/loader.hpp"
 #include "moment_bench.hpp"
 #include "scene/pose.hpp"
@@ -236,6 +238,8 @@ int main(int argc, char** argv) {
   if (args.size() == 1 && args[0] == "--scaling") return run_scaling(argv[0]);
   if (args.size() >= 2 && args[0] == "--moment")
     return quatray::bench::run_moments({args.begin() + 1, args.end()});
+  if (args.size() >= 2 && args[0] == "--labels")
+    return quatray::bench::run_labels({args.begin() + 1, args.end()});
   if (args.size() == 5 && args[0] == "--stages")
     return run_stages(std::stol(args[1]), std::stoi(args[2]), std::stoi(args[3]),
                       std::stoi(args[4]));
