@@ -46,7 +46,34 @@ foreach(command IN LISTS commands)
   help_of(text ${command})
   string(APPEND page ".SS ${command}\n.nf\n${text}.fi\n")
 endforeach()
-string(APPEND page ".SH EXIT STATUS
+string(APPEND page ".SH LABELS
+A label's text may show values of the moment drawn:
+.B {t:.2f}
+(an expression of t, frame, fps and the scene's parameters, here with 2 decimals) or a
+node query:
+.BR q(NODE) ,
+.BR local_q(NODE) ,
+.BR angle(NODE) ,
+.BR axis(NODE) ,
+.BR euler(NODE,\\ XYZ) ,
+.BR matrix(NODE) ,
+.BR pos(NODE) ;
+.B {{
+and
+.B }}
+are literal braces. A text may be a map of languages,
+.BR \"{en:\\ ...,\\ uk:\\ ...}\" ;
+.B --lang CODE
+picks one (default: the scene's output.lang, else each label's first).
+.PP
+.B quatray explain
+prints each node's rotations, then one line per label,
+.BR labels[K]\\ =\\ \"TEXT\" ;
+with
+.B --json
+it prints one JSON object, {\"time\", \"nodes\", \"labels\"}, every number with 17
+significant digits.
+.SH EXIT STATUS
 .TP
 .B 0
 success
