@@ -212,6 +212,22 @@ TEST_CASE("Expression values at the moment drawn", "[labels]") {
   CHECK(text_of(plain) == "<i>q</i><sub>2</sub> ≠ \"[1, 2]\"");
 }
 
+TEST_CASE("Label values use the scene's parameters, after --set", "[labels]") {
+  test::TempDir dir;
+  const std::string scene = dir.write(
+      "p.yaml", "params: {phi: 45, axis: [0, 0, 1], turn: {value: 10, min: 0, max: 90}}\n" +
+                    kScene + "labels:\n  - {text: \"{2*phi:.1f} {turn+t:.2f}\", at: [0, 0]}\n");
+  const test::Run r = test::quatray_cli("explain " + scene + " --time 0.5", dir);
+  CHECK(r.out.find("\nlabels[0] = \"90.0 10.50\"\n") != std::string::npos);
+  const test::Run set = test::quatray_cli("explain " + scene + " --set phi=30 --set turn=20", dir);
+  CHECK(set.out.find("\nlabels[0] = \"60.0 20.00\"\n") != std::string::npos);
+  CHECK(test::first_error("params: {phi: 45}\n" + kScene +
+                          "labels:\n  - {text: \"{2*ph}\", at: [0, 0]}\n") ==
+        "test.yaml:" + std::to_string(kLabelsLine + 2) +
+            ":12: error: unknown name ph in {2*ph} in \"text\" of labels[0] (did you mean "
+            "\"phi\"?)");
+}
+
 TEST_CASE("A value that is not finite at the moment drawn is an error then", "[labels][errors]") {
   const Scene s = with_labels("  - {text: \"v = {1/(t-1)}\", at: [0, 0]}\n");
   CHECK(texts_at(s, 0).front() == "v = -1.000");
