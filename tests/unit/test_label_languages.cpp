@@ -66,6 +66,16 @@ TEST_CASE("A label's language: --lang, else output.lang, else its first", "[labe
   CHECK(s.labels[0].text_loc.column == 33);  // the Ukrainian string
 }
 
+TEST_CASE("output.lang may come from an included file; the scene's own wins", "[labels]") {
+  test::TempDir dir;
+  dir.write("common.yaml", "output: {lang: uk}\n");
+  const std::string scene = dir.write("s.yaml", "include: [common.yaml]\n" + kScene + kLabels);
+  CHECK(texts_of(load_scene(scene)).front() == "Поворот 90°");
+  const std::string own =
+      dir.write("own.yaml", "include: [common.yaml]\noutput: {lang: en}\n" + kScene + kLabels);
+  CHECK(texts_of(load_scene(own)).front() == "Rotation");
+}
+
 TEST_CASE("Language errors name the label and the language", "[labels][errors]") {
   CHECK(first_error_in(kScene + kLabels, "de") ==
         "test.yaml:5:12: error: labels[0] has no text in the language \"de\" (it has \"en\", "
