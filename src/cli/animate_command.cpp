@@ -1,4 +1,5 @@
 // quatray animate: every frame of an animation, written while the next renders.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -59,14 +60,18 @@ std::optional<GifSettings> gif_settings(const AnimationPlan& plan) {
 /// Expressions are evaluated at every frame first, so that a value that is not finite at
 /// some frame stops the run before any frame is written (when the frames are few enough
 /// for that to take a moment: a moment costs microseconds, bench --moment).
-void check_moments(const Scene& scene, const AnimationPlan& plan) {
+void check_moments(const Scene& scene, const AnimationPlan& plan, bool labels) {
   constexpr std::size_t kMaxChecked = 100000;
-  if (scene.expressions.empty() || plan.frames.size() > kMaxChecked) return;
+  const bool values =
+      labels && std::any_of(scene.labels.begin(), scene.labels.end(),
+                            [](const Label& l) { return l.text_template.has_values(); });
+  if ((scene.expressions.empty() && !values) || plan.frames.size() > kMaxChecked) return;
   for (int f : plan.frames) {
     const double t = f / plan.fps;
     view_at(scene, t);  // poses the nodes too when the camera follows one
-    pose(scene, t);
+    const std::vector<PosedNode> posed = pose(scene, t);
     for (const Label& label : scene.labels) label_at(scene, label, t);
+    if (values) label_texts(scene, posed, t, plan.fps);  // a label value not finite then
   }
 }
 
@@ -84,7 +89,7 @@ int animate(const Options& o) {
   if (plan.pattern && !plan.frames.empty()) check_writable(plan.pattern->path(plan.frames.front()));
   if (!plan.gif.empty()) check_writable(plan.gif);
 
-  check_moments(scene, plan);
+  check_moments(scene, plan, !o.no_labels);
   Device device(embree_config(o));
   const double first_time = plan.frames.empty() ? 0 : plan.frames.front() / plan.fps;
   InstancedScene instances(device, scene, pose(scene, first_time), first_time, /*sequence=*/true);

@@ -1,6 +1,7 @@
 // Label values: templates parsed once ({EXPR}, {EXPR:.Nf}, node queries, {{ and }}),
 // filled in at the moment drawn with the numbers explain prints, and their errors.
 #include <cmath>
+#include <filesystem>
 #include <random>
 #include <sstream>
 
@@ -240,6 +241,17 @@ TEST_CASE("A value that is not finite at the moment drawn is an error then", "[l
                                ":12: error: {1/(t-1)} in \"text\" of labels[0] is not finite at "
                                "t = 1");
   }
+  // animate fills every frame's values in before it writes the first.
+  test::TempDir dir;
+  const std::string scene = dir.write(
+      "a.yaml", test::spinner_scene(1) + "labels: [{text: \"{1/(t-0.5)}\", at: [0, 0]}]\n");
+  const test::Run r = test::quatray_cli("animate " + scene + " -o " + dir.file("f_####.png"), dir);
+  CHECK(r.status == 2);
+  CHECK(r.err.find(":6:17: error: {1/(t-0.5)} in \"text\" of labels[0] is not finite at t = "
+                   "0.5\n") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir.file("f_0000.png")));
+  CHECK(test::quatray_cli("animate " + scene + " --no-labels -o " + dir.file("f_####.png"), dir)
+            .status == 0);
   // Checking the markup before rendering fills values in at t = 0 and does not mind one
   // that is not finite there.
   CHECK_NOTHROW(check_labels(with_labels("  - {text: \"<b>{1/t}</b>\", at: [0, 0]}\n")));
