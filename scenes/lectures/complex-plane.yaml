@@ -107,7 +107,7 @@ nodes:
 
 labels:
   - {text: "Multiplying by <i>e</i><sup><i>iφ</i></sup> turns the plane by φ", at: [24, 16], size: 30, color: [0, 0, 0], font: DejaVu Serif}
-  - {text: "φ = 50°:  <i>z</i> ↦ <i>e</i><sup><i>iφ</i></sup><i>z</i>", at: [24, 62], size: 22, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: "φ = {phi:.0f}°:  <i>z</i> ↦ <i>e</i><sup><i>iφ</i></sup><i>z</i>", at: [24, 62], size: 22, color: [0, 0, 0], font: DejaVu Serif}
   - {text: "In space, for <i>v</i> ⟂ <b>k</b>:\n<i>q v q</i><sup>−1</sup> = <i>e</i><sup><b>k</b>φ</sup><i>v</i>,  <i>q</i> = <i>e</i><sup><b>k</b>φ/2</sup>\nthe same turn, as a quaternion", at: [936, 410], align: right, size: 20, color: [0.02, 0.02, 0.03], font: DejaVu Serif}
   - {text: "Re", anchor: real_tip, offset: [-14, 8], size: 20, color: [0, 0, 0], font: DejaVu Serif}
   - {text: "Im", anchor: imaginary_tip, offset: [10, -4], size: 20, color: [0, 0, 0], font: DejaVu Serif}

@@ -70,10 +70,10 @@ nodes:
 labels:
   - {text: "<i>q</i><sub>B</sub><i>q</i><sub>A</sub> ≠ <i>q</i><sub>A</sub><i>q</i><sub>B</sub>",
      at: [480, 16], align: center, size: 40, color: [0, 0, 0], font: DejaVu Serif}
-  - {text: "<i>A</i> = 90° about <i>x</i>,   <i>B</i> = 90° about <i>y</i>   (world axes)",
+  - {text: "<i>A</i> = {a:.0f}° about <i>x</i>,   <i>B</i> = {b:.0f}° about <i>y</i>   (world axes)",
      at: [480, 70], align: center, size: 20, color: [0.03, 0.03, 0.04], font: DejaVu Serif}
-  - {text: "<i>A</i>, then <i>B</i>:  <i>q</i><sub>B</sub><i>q</i><sub>A</sub>", anchor: left_caption,
+  - {text: "<i>A</i>, then <i>B</i>:  <i>q</i><sub>B</sub><i>q</i><sub>A</sub>\n= {q(a_then_b):.2f}", anchor: left_caption,
      align: center, offset: [0, 8], size: 24, color: [0, 0, 0], font: DejaVu Serif}
   - {text: "start", anchor: middle_caption, align: center, offset: [0, 8], size: 22, color: [0.05, 0.05, 0.06]}
-  - {text: "<i>B</i>, then <i>A</i>:  <i>q</i><sub>A</sub><i>q</i><sub>B</sub>", anchor: right_caption,
+  - {text: "<i>B</i>, then <i>A</i>:  <i>q</i><sub>A</sub><i>q</i><sub>B</sub>\n= {q(b_then_a):.2f}", anchor: right_caption,
      align: center, offset: [0, 8], size: 24, color: [0, 0, 0], font: DejaVu Serif}

@@ -127,8 +127,8 @@ nodes:
 
 labels:
   - {text: "<i>q</i> and −<i>q</i>: one rotation, two quaternions, two paths", at: [480, 14], align: center, size: 30, color: [0, 0, 0]}
-  - {text: "<i>q</i> = [0.707, 0, 0, 0.707]", at: [145, 108], align: center, size: 15, color: [0, 0, 0], font: DejaVu Serif}
-  - {text: "−<i>q</i> = [−0.707, 0, 0, −0.707]", at: [145, 292], align: center, size: 15, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: "<i>q</i> = [{cosd(theta/2):.3f}, 0, 0, {sind(theta/2):.3f}]", at: [145, 108], align: center, size: 15, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: "−<i>q</i> = [−{cosd(theta/2):.3f}, 0, 0, −{sind(theta/2):.3f}]", at: [145, 292], align: center, size: 15, color: [0, 0, 0], font: DejaVu Serif}
   - {text: "same\norientation", at: [145, 226], align: center, size: 14, color: [0.1, 0.1, 0.12]}
-  - {text: "1 → −<i>q</i>, shorter arc (via <i>q</i>)\n90° counter-clockwise", anchor: short_caption, align: center, size: 19, color: [0, 0.12, 0.02]}
-  - {text: "1 → −<i>q</i> as written\n270° clockwise, the long way", anchor: long_caption, align: center, size: 19, color: [0.3, 0.02, 0.01]}
+  - {text: "1 → −<i>q</i>, shorter arc (via <i>q</i>)\n{theta:.0f}° counter-clockwise", anchor: short_caption, align: center, size: 19, color: [0, 0.12, 0.02]}
+  - {text: "1 → −<i>q</i> as written\n{360 - theta:.0f}° clockwise, the long way", anchor: long_caption, align: center, size: 19, color: [0.3, 0.02, 0.01]}

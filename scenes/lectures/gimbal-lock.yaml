@@ -91,9 +91,10 @@ nodes:
     animate:
       keys:
         - {time: 0, rotate: {quaternion: [1, 0, 0, 0]}}
-        - {time: 3, rotate: [{axis: [0, 0, 1], angle: $roll}, {axis: [1, 0, 0], angle: $pitch}, {axis: [0, 1, 0], angle: $yaw}]}
+        - {time: 3, rotate: &end [{axis: [0, 0, 1], angle: $roll}, {axis: [1, 0, 0], angle: $pitch}, {axis: [0, 1, 0], angle: $yaw}]}
       ease: smooth
     children: [{material: body, children: [{shape: frame}, {shape: wing}]}]
+  - {name: slerp_end, rotate: *end}          # that orientation, still: its axis and angle for the caption
   - {name: slerp_stand, shape: stand, material: steel, translate: [3.3, 0.75, 0], scale: [1, 1.5, 1]}
 
   - {name: left_caption, translate: [-2.9, 0, 2.2]}
@@ -104,7 +105,7 @@ labels:
      size: 32, color: [0, 0, 0]}
   - {text: "(90°, 90°, 90°) is the same orientation as (0°, 90°, 0°):  <i>R</i><sub><i>x</i></sub>(90°) <i>R</i><sub><i>z</i></sub>(<i>b</i>) = <i>R</i><sub><i>y</i></sub>(−<i>b</i>) <i>R</i><sub><i>x</i></sub>(90°)",
      at: [480, 60], align: center, size: 19, color: [0.03, 0.03, 0.04], font: DejaVu Serif}
-  - {text: "Euler angles lerped\n(yaw, pitch, roll): (0°, 0°, 0°) → (90°, 90°, 90°)", anchor: left_caption,
+  - {text: "Euler angles lerped\n(yaw, pitch, roll): (0°, 0°, 0°) → ({yaw:.0f}°, {pitch:.0f}°, {roll:.0f}°)", anchor: left_caption,
      align: center, size: 18, color: [0, 0, 0]}
-  - {text: "slerp between the same two orientations\none turn of 90° about <i>x</i>", anchor: right_caption,
+  - {text: "slerp between the same two orientations:\none turn of {angle(slerp_end):.0f}° about {axis(slerp_end):.2f}, now at {angle(slerped):.0f}°", anchor: right_caption,
      align: center, size: 18, color: [0, 0, 0]}

@@ -13,7 +13,8 @@
 # Still:     quatray render scenes/lectures/hierarchy.yaml
 # Animation: quatray animate scenes/lectures/hierarchy.yaml --gif out/hierarchy.gif
 #
-# Knobs: --set elbow=30 (the elbow's bend at rest, 0 to 100 degrees) and
+# Knobs: --set shoulder=40 (how far the arm is raised, 0 to 90 degrees about −z),
+#        --set elbow=30 (the elbow's bend at rest, 0 to 100 degrees) and
 #        --set bend=60 (how much further it bends as the arm swings, 0 to 60 degrees),
 #        --set wave=60 (the wrist's wave, ± 0 to 80 degrees),
 #        --set orbit=30 (the planet's orbit about the sun, −360 to 360 degrees per
@@ -21,6 +22,7 @@
 format: 1
 
 params:
+  shoulder: {value: 55, min: 0, max: 90, step: 1, label: "shoulder raised by (degrees about −z)"}
   elbow: {value: 60, min: 0, max: 100, step: 1, label: "elbow bent at rest (degrees)"}
   bend: {value: 35, min: 0, max: 60, step: 1, label: "elbow bends further by (degrees)"}
   wave: {value: 35, min: 0, max: 80, step: 1, label: "wrist waves by ± (degrees)"}
@@ -68,12 +70,12 @@ nodes:
       - name: shoulder                  # raised sideways, swinging a little
         translate: [0, 0.15, 0]
         animate:
-          keys:
-            - {time: 0, rotate: {quaternion: [0.8870, 0, 0, -0.4617]}}    # 55° about −z
-            - {time: 1.5, rotate: {quaternion: [0.84415, -0.08944, 0.14885, -0.50722]}}   # 62° about −z, then 20° about y
-            - {time: 3, rotate: {quaternion: [0.8870, 0, 0, -0.4617]}}
-            - {time: 4.5, rotate: {quaternion: [0.84415, -0.08944, 0.14885, -0.50722]}}   # 62° about −z, then 20° about y
-            - {time: 6, rotate: {quaternion: [0.8870, 0, 0, -0.4617]}}
+          keys:                         # raised about −z; at the swing 7° more, then 20° about y
+            - {time: 0, rotate: {axis: [0, 0, -1], angle: $shoulder}}
+            - {time: 1.5, rotate: [{axis: [0, 0, -1], angle: "=shoulder + 7"}, {axis: [0, 1, 0], angle: 20}]}
+            - {time: 3, rotate: {axis: [0, 0, -1], angle: $shoulder}}
+            - {time: 4.5, rotate: [{axis: [0, 0, -1], angle: "=shoulder + 7"}, {axis: [0, 1, 0], angle: 20}]}
+            - {time: 6, rotate: {axis: [0, 0, -1], angle: $shoulder}}
           ease: smooth
         children:
           - {name: shoulder_ball, shape: ball, material: joint}
@@ -138,7 +140,7 @@ nodes:
 
 labels:
   - {text: "World pose = parent's world pose · local pose", at: [480, 14], align: center, size: 30, color: [0, 0, 0]}
-  - {text: "<i>q</i><sub>hand</sub> = <i>q</i><sub>shoulder</sub> <i>q</i><sub>elbow</sub> <i>q</i><sub>wrist</sub>",
+  - {text: "<i>q</i><sub>hand</sub> = <i>q</i><sub>shoulder</sub> <i>q</i><sub>elbow</sub> <i>q</i><sub>wrist</sub>\n= {q(hand_tip):.3f}",
      at: [40, 68], size: 24, color: [0, 0, 0], font: DejaVu Serif}
   - {text: "moon = sun · planet's orbit · planet · moon's orbit", at: [940, 74], align: right, size: 18, color: [0.03, 0.03, 0.04]}
   - {text: "shoulder", anchor: shoulder, offset: [-100, -10], size: 18, color: [0.02, 0.02, 0.02]}

@@ -91,10 +91,10 @@ nodes:
 
 labels:
   - {text: "One object, the same keys, five interpolations", at: [480, 16], align: center, size: 32, color: [0, 0, 0]}
-  - {text: "keys: 0 s none,  2 s euler [150°, 0°, 90°],  4 s euler [90°, 90°, 0°]", at: [480, 60],
+  - {text: "keys: 0 s none,  2 s euler [{x2:.0f}°, {y2:.0f}°, {z2:.0f}°],  4 s euler [{x4:.0f}°, {y4:.0f}°, {z4:.0f}°]", at: [480, 60],
      align: center, size: 19, color: [0.03, 0.03, 0.04]}
-  - {text: "<b>slerp</b>\nshortest arc,\nconstant speed", anchor: slerp_caption, align: center, size: 17, color: [0, 0, 0]}
-  - {text: "<b>squad</b>\nsmooth through\nthe keys", anchor: squad_caption, align: center, size: 17, color: [0, 0, 0]}
-  - {text: "<b>nlerp</b>\nslerp's path,\nuneven speed", anchor: nlerp_caption, align: center, size: 17, color: [0, 0, 0]}
-  - {text: "<b>euler</b>\nangles lerped:\nanother path", anchor: euler_caption, align: center, size: 17, color: [0, 0, 0]}
+  - {text: "<b>slerp</b>\nshortest arc,\nconstant speed\nturned {angle(slerp):.0f}°", anchor: slerp_caption, align: center, size: 17, color: [0, 0, 0]}
+  - {text: "<b>squad</b>\nsmooth through\nthe keys\nturned {angle(squad):.0f}°", anchor: squad_caption, align: center, size: 17, color: [0, 0, 0]}
+  - {text: "<b>nlerp</b>\nslerp's path,\nuneven speed\nturned {angle(nlerp):.0f}°", anchor: nlerp_caption, align: center, size: 17, color: [0, 0, 0]}
+  - {text: "<b>euler</b>\nangles lerped:\nanother path\nturned {angle(euler):.0f}°", anchor: euler_caption, align: center, size: 17, color: [0, 0, 0]}
   - {text: "<b>matrix</b>\nentries lerped:\nit shrinks!", anchor: matrix_caption, align: center, size: 17, color: [0, 0, 0]}

@@ -113,7 +113,7 @@ nodes:
 labels:
   - {text: "<b>V</b>′ = <i>e</i><sup><b>U</b>φ</sup> <b>V</b> <i>e</i><sup>−<b>U</b>φ</sup> turns <b>V</b> about <b>U</b> by 2φ, not φ",
      at: [24, 18], size: 30, color: [0.05, 0.05, 0.08], font: DejaVu Serif}
-  - {text: "φ = 45°:  <i>q</i> = cos φ + <b>U</b> sin φ = [0.707, 0, 0.707, 0]  turns <b>V</b> by 90°.   <b>V</b> = <b>V</b><sub>∥</sub> + <b>V</b><sub>⊥</sub>: only <b>V</b><sub>⊥</sub> turns",
+  - {text: "φ = {phi*smoothstep(t/ease):.0f}°:  <i>q</i> = cos φ + <b>U</b> sin φ = [{cosd(phi*smoothstep(t/ease)):.3f}, 0, {sind(phi*smoothstep(t/ease)):.3f}, 0]  turns <b>V</b> by {2*round(phi*smoothstep(t/ease)):.0f}°.   <b>V</b> = <b>V</b><sub>∥</sub> + <b>V</b><sub>⊥</sub>: only <b>V</b><sub>⊥</sub> turns",
      at: [24, 62], size: 19, color: [0.03, 0.03, 0.04], font: DejaVu Serif}
   - {text: "<b>U</b>", anchor: U_tip, offset: [10, -14], size: 26, color: [0.0, 0.0, 0.0], font: DejaVu Serif}
   - {text: "<b>V</b>", anchor: V_tip, offset: [10, -26], size: 26, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
@@ -121,4 +121,4 @@ labels:
   - {text: "<b>V</b><sub>∥</sub>", anchor: V_par_mid, offset: [-46, -10], size: 24, color: [0.01, 0.18, 0.03], font: DejaVu Serif}
   - {text: "<b>V</b><sub>⊥</sub>", anchor: V_perp_mid, offset: [-34, 6], size: 24, color: [0.45, 0.17, 0.0], font: DejaVu Serif}
   - {text: "turned by φ", anchor: ghost_tip, offset: [6, -30], size: 17, color: [0.12, 0.12, 0.14]}
-  - {text: "2φ = 90°", anchor: arc_mid_bead, offset: [16, 2], size: 20, color: [0.01, 0.05, 0.4], font: DejaVu Serif}
+  - {text: "2φ = {2*phi:.0f}°", anchor: arc_mid_bead, offset: [16, 2], size: 20, color: [0.01, 0.05, 0.4], font: DejaVu Serif}
