@@ -48,6 +48,10 @@ find_package(GIF REQUIRED)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)  # PNG files are deflated in parallel pieces (image/png_file.cpp)
 find_package(TinyGLTF REQUIRED)
+# serve's HTTP server. Debian builds cpp-httplib as a library (libcpp-httplib.so.0.11,
+# with OpenSSL, zlib and brotli); its .pc file gives the defines that match that build.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib>=0.11)
+find_package(Threads REQUIRED)
 add_subdirectory(src)
 
 include(CTest)

@@ -32,7 +32,8 @@ add_custom_target(quatray_manpage ALL DEPENDS ${QUATRAY_MANPAGE})
 install(FILES ${QUATRAY_MANPAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
 # The .deb: its Depends come from dpkg-shlibdeps on what is installed (the program and
-# the module), plus the fonts the labels need at run time and what the farm scripts call.
+# the module; libcpp-httplib0.11, serve's HTTP server, comes this way), plus the fonts
+# the labels need at run time and what the farm scripts call.
 set(CPACK_PACKAGE_NAME quatray)
 set(CPACK_PACKAGE_VENDOR "the quatray developers")
 set(CPACK_PACKAGE_CONTACT "quatray developers <quatray@localhost>")

@@ -1,7 +1,7 @@
 # Run at build time (cmake -P) after the program is built: writes the man page quatray.1
 # from the program's own --help texts, so the page lists exactly the options it takes.
 #   -DQUATRAY=<program> -DOUT=<quatray.1> -DVERSION=<x.y.z>
-set(commands render animate assemble explain export compare check)
+set(commands render animate assemble explain export compare check serve)
 
 function(help_of out)
   execute_process(COMMAND "${QUATRAY}" ${ARGN} --help OUTPUT_VARIABLE text RESULT_VARIABLE rc)
@@ -101,6 +101,16 @@ the memory budget scenes are checked against before building (default: the machi
 .SH SIGNALS
 SIGINT or SIGTERM stops a render between tiles (an export between instances); finished
 frames stay and nothing partial is written. A second one ends the process at once.
+.SH SERVE
+.B quatray serve SCENE
+listens on 127.0.0.1:8642 (\\-\\-host, \\-\\-port; 0 picks a free port), prints its URL and
+answers GET /, /render.png?t=T&width=W&height=H&samples=N&set.NAME=VALUE (the PNG
+.B render
+writes), /explain.json?t=T&set.NAME=VALUE (what
+.B explain \\-\\-json
+prints), /api/params and /events (Server-Sent Events: changed, error). Bad queries get
+400, a scene that does not load 422, other paths 404. SIGINT or SIGTERM stops it with
+status 0 (share/doc/quatray/serve.md).
 .SH SEE ALSO
 .B quatray-farm submit --help
 for rendering an animation as a Slurm job array (share/doc/quatray/render-farm.md).

@@ -8,7 +8,7 @@ packages=(
   libembree-dev libopenimageio-dev libglm-dev libtbb-dev libyaml-dev
   libtinyobjloader-dev libcli11-dev catch2
   libpango1.0-dev libcairo2-dev fonts-dejavu-core fonts-dejavu-extra libgif-dev libpng-dev zlib1g-dev
-  libtinygltf-dev
+  libtinygltf-dev libcpp-httplib-dev
 )
 case ${1:-} in
   --tests) packages+=(slurm-wlm munge ffmpeg) ;;

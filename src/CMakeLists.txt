@@ -65,12 +65,27 @@ else()
 endif()
 target_include_directories(quatray_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
+# serve's HTTP side: routes, queries, file watching, the page compiled in (serve/server.hpp).
+file(GLOB ui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/serve/ui/*)
+list(SORT ui_sources)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/ui_files.cpp
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/serve/ui
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/ui_files.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${ui_sources} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Compiling the explorer page in")
+add_library(quatray_serve STATIC serve/query.cpp serve/watch.cpp serve/server.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/ui_files.cpp)
+target_include_directories(quatray_serve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(quatray_serve PRIVATE PkgConfig::HTTPLIB Threads::Threads)
+
 add_library(quatray_cli STATIC cli/options.cpp cli/render_setup.cpp cli/frame_plan.cpp cli/animation_plan.cpp
   cli/assemble_command.cpp
   cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp cli/json_text.cpp
   cli/progress.cpp cli/compare_command.cpp cli/check_command.cpp cli/export_command.cpp
-  cli/interrupt.cpp cli/version.cpp)
-target_link_libraries(quatray_cli PUBLIC quatray_image quatray_overlay CLI11::CLI11
+  cli/interrupt.cpp cli/version.cpp cli/serve_command.cpp)
+target_link_libraries(quatray_cli PUBLIC quatray_image quatray_overlay quatray_serve CLI11::CLI11
   PRIVATE embree TBB::tbb PkgConfig::YAML PkgConfig::PANGOCAIRO)
 target_compile_definitions(quatray_cli PRIVATE QUATRAY_VERSION="${PROJECT_VERSION}")
 # The commit `--version` names, refreshed at every build (cmake/git_commit.cmake).

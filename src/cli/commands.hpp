@@ -1,6 +1,9 @@
 #pragma once
 // One function per subcommand; each returns the process exit status.
 
+#include <functional>
+#include <string>
+
 #include "cli/options.hpp"
 #include "image/compare.hpp"
 #include "scene/scene.hpp"
@@ -14,6 +17,11 @@ int run_assemble(const Options& options);
 int run_compare(const Options& options);
 int run_check(const Options& options);
 int run_export(const Options& options);
+int run_serve(const Options& options);
+
+/// What `explain --json` prints for these options, piece by piece to `out` (a scene of
+/// many copies is never whole in memory); `serve`'s /explain.json. Throws as loading does.
+void explain_json(const Options& options, const std::function<void(const std::string&)>& out);
 
 /// Thresholds: the command line, then the scene's `check` block, then the defaults.
 CompareThresholds thresholds_for(const Options& options, const CheckSettings* scene);

@@ -4,6 +4,7 @@
 // object holding every number in full.
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <string>
 
@@ -83,34 +84,49 @@ std::string json_node(const NodeReport& r) {
          ", \"position\": " + json_list(r.position.x, r.position.y, r.position.z) + "}}";
 }
 
+/// The JSON layout of a loaded scene at t, piece by piece to `out`.
+void write_json(const Scene& scene, const std::vector<PosedNode>& posed, double t,
+                const std::vector<std::string>& texts,
+                const std::function<void(const std::string&)>& out) {
+  // One node a line: a scene of many copies prints as it goes, never whole in memory.
+  out("{\"time\": " + json_number(t) + ", \"nodes\": [");
+  bool first = true;
+  for_each_report(scene, posed, t, [&](const NodeReport& r) {
+    out((first ? "\n  " : ",\n  ") + json_node(r));
+    first = false;
+  });
+  out(std::string(first ? "" : "\n") + "], \"labels\": [");
+  for (std::size_t k = 0; k < texts.size(); ++k)
+    out(std::string(k ? "," : "") + "\n  {\"index\": " + std::to_string(k) +
+        ", \"text\": " + json_string(texts[k]) + "}");
+  out(std::string(texts.empty() ? "" : "\n") + "]}\n");
+}
+
 int explain(const Options& o) {
+  if (o.json) {
+    explain_json(o, [](const std::string& piece) { std::fputs(piece.c_str(), stdout); });
+    return kExitOk;
+  }
   const Scene scene = load_scene_or_model(o.scene, o);
   const double t = time_for(scene, o);
   const std::vector<PosedNode> posed = pose(scene, t);
   // Label values first: one that is not finite is an error before anything is printed.
   const std::vector<std::string> texts = label_texts(scene, posed, t, fps_for(scene, o));
-  if (!o.json) {
-    for_each_report(scene, posed, t, print_text);
-    for (std::size_t k = 0; k < texts.size(); ++k)
-      std::printf("labels[%zu] = %s\n", k, json_string(texts[k]).c_str());
-    return kExitOk;
-  }
-  // One node a line: a scene of many copies prints as it goes, never whole in memory.
-  std::printf("{\"time\": %s, \"nodes\": [", json_number(t).c_str());
-  bool first = true;
-  for_each_report(scene, posed, t, [&](const NodeReport& r) {
-    std::printf("%s\n  %s", first ? "" : ",", json_node(r).c_str());
-    first = false;
-  });
-  std::printf("%s], \"labels\": [", first ? "" : "\n");
+  for_each_report(scene, posed, t, print_text);
   for (std::size_t k = 0; k < texts.size(); ++k)
-    std::printf("%s\n  {\"index\": %zu, \"text\": %s}", k ? "," : "", k,
-                json_string(texts[k]).c_str());
-  std::printf("%s]}\n", texts.empty() ? "" : "\n");
+    std::printf("labels[%zu] = %s\n", k, json_string(texts[k]).c_str());
   return kExitOk;
 }
 
 }  // namespace
+
+void explain_json(const Options& o, const std::function<void(const std::string&)>& out) {
+  const Scene scene = load_scene_or_model(o.scene, o);
+  const double t = time_for(scene, o);
+  const std::vector<PosedNode> posed = pose(scene, t);
+  // Label values first: one that is not finite is an error before anything is printed.
+  write_json(scene, posed, t, label_texts(scene, posed, t, fps_for(scene, o)), out);
+}
 
 int run_explain(const Options& o) {
   return exit_status_of([&] { return explain(o); });

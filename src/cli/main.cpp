@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
       return quatray::run_compare(options);
     case quatray::Command::Check:
       return quatray::run_check(options);
+    case quatray::Command::Serve:
+      return quatray::run_serve(options);
     case quatray::Command::Explain:
       return quatray::run_explain(options);
     case quatray::Command::Export:

@@ -222,6 +222,16 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
       app.add_subcommand("check", "Render scenes small and compare them with golden images");
   add_check_options(*check, o);
   add_lang_option(*check, o);
+  CLI::App* serve = app.add_subcommand(
+      "serve",
+      "Serve an interactive explorer of the scene in the browser, live while it is edited");
+  add_scene_argument(*serve, o);
+  serve->add_option("--port", o.port, "TCP port (default 8642; 0: any free port)")
+      ->check(CLI::Range(0, 65535));
+  serve->add_option("--host", o.host,
+                    "Address to listen on (default 127.0.0.1: this machine only; another "
+                    "address lets anyone who reaches it render)");
+  add_lang_option(*serve, o);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -240,6 +250,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
               : compare->parsed()  ? Command::Compare
               : check->parsed()    ? Command::Check
               : export_->parsed()  ? Command::Export
+              : serve->parsed()    ? Command::Serve
                                    : Command::Explain;
   return std::nullopt;
 }

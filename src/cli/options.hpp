@@ -10,7 +10,7 @@ namespace quatray {
 
 enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitUsage = 2 };
 
-enum class Command { None, Render, Explain, Animate, Assemble, Compare, Check, Export };
+enum class Command { None, Render, Explain, Animate, Assemble, Compare, Check, Export, Serve };
 
 struct Options {
   Command command = Command::None;
@@ -44,6 +44,9 @@ struct Options {
   std::string golden = "tests/golden";
   std::string check_out = "out/check";
   bool update = false;
+  // serve
+  int port = 8642;                 ///< 0: any free port (the URL printed names it)
+  std::string host = "127.0.0.1";  ///< loopback unless asked
 };
 
 /// Parses argv. Returns an exit code when the program should stop at once (after

@@ -85,11 +85,7 @@ void write_bytes(const std::string& file, const std::vector<unsigned char>& byte
 /// any other format through the OpenImageIO module.
 void write_pixels(const Image& image, const std::string& path, const std::string& file, bool alpha,
                   Encoding encoding) {
-  if (is_png_name(path)) {
-    const int channels = alpha ? 4 : 3;
-    return write_bytes(file, encode_png(image.width, image.height, channels,
-                                        encode_srgb8(image, channels, encoding)));
-  }
+  if (is_png_name(path)) return write_bytes(file, png_bytes(image, alpha, encoding));
   const oiio::Api& codecs = oiio::api();
   const oiio::WriteFormat format = codecs.write_format(path);
   if (!format.problem.empty()) throw ImageWriteError(format.problem);
@@ -156,6 +152,11 @@ std::vector<unsigned char> read_rgb8(const std::string& path, int width, int hei
 
 std::string image_format_problem(const std::string& path) {
   return is_png_name(path) ? "" : oiio::api().write_format(path).problem;
+}
+
+std::vector<unsigned char> png_bytes(const Image& image, bool alpha, Encoding encoding) {
+  const int channels = alpha ? 4 : 3;
+  return encode_png(image.width, image.height, channels, encode_srgb8(image, channels, encoding));
 }
 
 void write_image(const Image& image, const std::string& path, bool alpha, Encoding encoding) {

@@ -36,6 +36,10 @@ std::vector<unsigned char> read_rgb8(const std::string& path, int width, int hei
 void write_image(const Image& image, const std::string& path, bool alpha,
                  Encoding encoding = Encoding::Srgb);
 
+/// The bytes write_image puts in a .png file for `image` (what `serve` answers with).
+std::vector<unsigned char> png_bytes(const Image& image, bool alpha,
+                                     Encoding encoding = Encoding::Srgb);
+
 /// 8-bit values, `channels` (3 or 4) per pixel; with 4 the colour is unassociated.
 std::vector<unsigned char> encode_srgb8(const Image& image, int channels,
                                         Encoding encoding = Encoding::Srgb);

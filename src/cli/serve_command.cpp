@@ -1,0 +1,208 @@
+// quatray serve: the interactive explorer. The HTTP side is serve/server.hpp; here is
+// what its scene endpoints answer, made by the functions `render` and `explain --json`
+// run, so /render.png and /explain.json are what those commands write, byte for byte.
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
+#include "cli/json_text.hpp"
+#include "cli/render_setup.hpp"
+#include "image/image_file.hpp"
+#include "scene/label_template.hpp"
+#include "serve/server.hpp"
+#include "serve/watch.hpp"
+
+namespace quatray {
+
+namespace {
+
+using serve::MomentQuery;
+using serve::Reply;
+using serve::text_reply;
+
+/// The options `render` or `explain` would get for this query: serve's own --set
+/// values, then the query's (a later value wins); a missing t is 0, not output.time.
+Options options_for(const Options& served, const MomentQuery& q) {
+  Options o = served;
+  o.sets.insert(o.sets.end(), q.sets.begin(), q.sets.end());
+  o.time = q.t.value_or(0.0);
+  o.width = q.width;
+  o.height = q.height;
+  o.samples = q.samples;
+  if (!q.lang.empty()) {
+    if (!is_language_code(q.lang))
+      throw UsageError{"lang: not a language code (" + std::string(kLanguageCodeForm) +
+                       "): " + q.lang};
+    o.lang = q.lang;
+  }
+  return o;
+}
+
+std::string lines_of(const std::vector<std::string>& messages) {
+  std::string out;
+  for (const std::string& m : messages) out += (out.empty() ? "" : "\n") + m;
+  return out;
+}
+
+/// Runs `make`, turning what loading and rendering throw into answers: 400 for a query
+/// the scene does not take, 422 while the scene does not load.
+Reply answer(const std::function<Reply()>& make) {
+  try {
+    return make();
+  } catch (const UsageError& e) {
+    return text_reply(400, e.message);
+  } catch (const SceneError& e) {
+    return text_reply(422, lines_of(e.messages));
+  } catch (const Interrupted&) {
+    throw serve::Superseded{};
+  } catch (const std::exception& e) {
+    return text_reply(500, e.what());
+  }
+}
+
+Reply render_png(const Options& served, const MomentQuery& q, const std::atomic<bool>& cancel) {
+  return answer([&] {
+    const Options o = options_for(served, q);
+    const Scene scene = load_scene_for_images(o.scene, o);
+    RenderSettings settings = settings_for(scene, o);
+    settings.stop = &cancel;
+    RenderStats stats;
+    const Image image =
+        render_moment(scene, settings, time_for(scene, o), fps_for(scene, o), o, stats);
+    const std::vector<unsigned char> png = png_bytes(image, settings.alpha);
+    return Reply{200, "image/png", std::string(png.begin(), png.end())};
+  });
+}
+
+Reply explain_reply(const Options& served, const MomentQuery& q) {
+  return answer([&] {
+    std::string json;
+    explain_json(options_for(served, q), [&](const std::string& piece) { json += piece; });
+    return Reply{200, "application/json", json};
+  });
+}
+
+std::string optional_number(const std::optional<double>& x) {
+  return x ? json_number(*x) : "null";
+}
+
+/// {"params": [{name, value, min, max, step, label, kind}], "fps", "duration", "width",
+/// "height", "samples"}: what the page needs for its sliders.
+Reply params_reply(const Options& served) {
+  return answer([&] {
+    const Scene scene = load_scene_or_model(served.scene, served);
+    std::string out = "{\"params\": [";
+    for (std::size_t i = 0; i < scene.params.size(); ++i) {
+      const Param& p = scene.params[i];
+      std::string value;
+      for (double v : p.value) value += (value.empty() ? "" : ", ") + json_number(v);
+      out += std::string(i ? ",\n  " : "\n  ") + "{\"name\": " + json_string(p.name) +
+             ", \"value\": " + (p.vector ? "[" + value + "]" : value) +
+             ", \"min\": " + optional_number(p.min) + ", \"max\": " + optional_number(p.max) +
+             ", \"step\": " + optional_number(p.step) +
+             ", \"label\": " + json_string(p.label.empty() ? p.name : p.label) +
+             ", \"kind\": " + (p.vector ? "\"vector\"" : "\"number\"") + "}";
+    }
+    out += "], \"fps\": " + json_number(fps_for(scene, served)) +
+           ", \"duration\": " + json_number(scene.animation.duration) +
+           ", \"width\": " + std::to_string(scene.output.width) +
+           ", \"height\": " + std::to_string(scene.output.height) +
+           ", \"samples\": " + std::to_string(scene.output.samples) + "}\n";
+    return Reply{200, "application/json", out};
+  });
+}
+
+bool is_loopback(const std::string& host) {
+  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+}
+
+/// Reloads the scene after a change on disk and tells the page: `changed` always,
+/// then `error` with the messages when it no longer loads.
+void on_disk_change(const Options& served, serve::Server& server, serve::FileWatcher& watcher) {
+  std::vector<std::string> files{served.scene};
+  std::string problem;
+  try {
+    const Scene scene = load_scene_for_images(served.scene, served);
+    files.insert(files.end(), scene.input_files.begin(), scene.input_files.end());
+  } catch (const SceneError& e) {
+    problem = lines_of(e.messages);
+  } catch (const UsageError& e) {
+    problem = "quatray: error: " + e.message;
+  }
+  // Still loadable: watch what it reads now. Broken: keep watching what it read.
+  if (problem.empty()) watcher.watch(files);
+  server.set_greeting(problem.empty() ? "" : serve::sse_event("error", problem));
+  server.broadcast("changed", served.scene);
+  if (!problem.empty()) {
+    server.broadcast("error", problem);
+    std::fprintf(stderr, "%s\n", problem.c_str());
+  } else {
+    std::fprintf(stderr, "quatray: %s changed\n", served.scene.c_str());
+  }
+}
+
+int serve_scene(const Options& o) {
+  const std::atomic<bool>& interrupted = interrupt_flag();
+  // A client that goes away mid-answer makes the next write fail (EPIPE), which the
+  // server handles; the default action of SIGPIPE would end the process.
+  std::signal(SIGPIPE, SIG_IGN);
+  if (!std::filesystem::is_regular_file(o.scene)) throw UsageError{"no scene file " + o.scene};
+  std::vector<std::string> files{o.scene};
+  std::string problem;
+  try {
+    const Scene scene = load_scene_for_images(o.scene, o);
+    files.insert(files.end(), scene.input_files.begin(), scene.input_files.end());
+  } catch (const SceneError& e) {  // served anyway: the page shows the messages until fixed
+    problem = lines_of(e.messages);
+    std::fprintf(stderr, "%s\n", problem.c_str());
+  }
+  serve::Server server({[&](const MomentQuery& q, const std::atomic<bool>& cancel) {
+                          return render_png(o, q, cancel);
+                        },
+                        [&](const MomentQuery& q) { return explain_reply(o, q); },
+                        [&] { return params_reply(o); }});
+  if (!problem.empty()) server.set_greeting(serve::sse_event("error", problem));
+  const int port = server.bind(o.host, o.port);
+  if (!is_loopback(o.host))
+    std::fprintf(stderr,
+                 "quatray: warning: listening on %s, not only this machine: anyone who can "
+                 "reach it can make it render\n",
+                 o.host.c_str());
+  const bool v6 = o.host.find(':') != std::string::npos;
+  const std::string url =
+      "http://" + (v6 ? "[" + o.host + "]" : o.host) + ":" + std::to_string(port) + "/";
+  std::printf("%s\n", url.c_str());
+  std::fflush(stdout);
+  std::fprintf(stderr, "quatray: serving %s at %s (Ctrl-C stops)\n", o.scene.c_str(), url.c_str());
+  std::atomic<bool> finished{false};
+  std::thread http([&] {
+    server.run();
+    finished = true;
+  });
+  {
+    serve::FileWatcher watcher([&] { on_disk_change(o, server, watcher); });
+    watcher.watch(files);
+    while (!interrupted.load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  // stop() before the server thread is listening would be lost: repeat until it ends.
+  while (!finished) {
+    server.stop();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  http.join();
+  std::fprintf(stderr, "quatray: stopped serving\n");
+  return kExitOk;
+}
+
+}  // namespace
+
+int run_serve(const Options& o) {
+  return exit_status_of([&] { return serve_scene(o); });
+}
+
+}  // namespace quatray

@@ -1,0 +1,219 @@
+#include "serve/server.hpp"
+
+#include <httplib.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <stdexcept>
+#include <vector>
+
+#include "serve/ui_files.hpp"
+
+namespace quatray::serve {
+
+namespace {
+
+/// Requests are GETs with short URLs: anything bigger is refused before it is read.
+constexpr std::size_t kMaxBody = 1024;
+/// Threads that answer requests. An /events stream holds one while it is open, so
+/// streams are capped below it and the rest stay free for renders and the page.
+constexpr std::size_t kThreads = 24;
+constexpr std::size_t kMaxStreams = 16;
+/// Events a stream holds for a client that does not read before it drops the oldest.
+constexpr std::size_t kMaxQueued = 32;
+/// A comment line this often keeps proxies and browsers from closing a quiet stream,
+/// and lets a stream notice that its client went away.
+constexpr auto kKeepAlive = std::chrono::seconds(10);
+
+void send(httplib::Response& res, const Reply& reply) {
+  res.status = reply.status;
+  res.set_content(reply.body, reply.content_type);
+  res.set_header("Cache-Control", "no-store");
+}
+
+}  // namespace
+
+Reply text_reply(int status, const std::string& message) {
+  return {status, "text/plain; charset=utf-8", message + "\n"};
+}
+
+std::string sse_event(const std::string& name, const std::string& data) {
+  std::string out = "event: " + name + "\n";
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t end = data.find('\n', start);
+    out += "data: " + data.substr(start, end - start) + "\n";
+    if (end == std::string::npos || end + 1 == data.size()) break;
+    start = end + 1;
+  }
+  return out + "\n";
+}
+
+Reply LatestWins::run(const std::function<Reply(const std::atomic<bool>&)>& job) {
+  auto mine = std::make_shared<std::atomic<bool>>(false);
+  {
+    std::lock_guard<std::mutex> lock(state_);
+    if (latest_) latest_->store(true);
+    latest_ = mine;
+    if (closed_) mine->store(true);
+  }
+  const Reply superseded = text_reply(503, "superseded by a newer render request");
+  std::lock_guard<std::mutex> working(work_);
+  if (mine->load()) return superseded;
+  try {
+    Reply reply = job(*mine);
+    return mine->load() ? superseded : reply;
+  } catch (const Superseded&) {
+    return superseded;
+  }
+}
+
+void LatestWins::cancel_all() {
+  std::lock_guard<std::mutex> lock(state_);
+  closed_ = true;
+  if (latest_) latest_->store(true);
+}
+
+/// The open /events streams, each with its queue of events not yet sent.
+struct Server::Events {
+  struct Stream {
+    std::deque<std::string> queue;
+  };
+  std::mutex mutex;
+  std::condition_variable wake;
+  std::vector<std::shared_ptr<Stream>> streams;
+  std::string greeting;
+  bool stopping = false;
+};
+
+Server::Server(Handlers handlers)
+    : handlers_(std::move(handlers)),
+      events_(std::make_unique<Events>()),
+      http_(std::make_unique<httplib::Server>()) {
+  http_->new_task_queue = [] { return new httplib::ThreadPool(kThreads); };
+  http_->set_payload_max_length(kMaxBody);
+  http_->set_read_timeout(5);
+  http_->set_write_timeout(5);
+  http_->set_keep_alive_max_count(100);
+  // An idle kept-alive connection holds a thread until this runs out, and stop() waits.
+  http_->set_keep_alive_timeout(1);
+  add_routes();
+}
+
+Server::~Server() = default;
+
+int Server::bind(const std::string& host, int port) {
+  const int bound = port == 0                         ? http_->bind_to_any_port(host)
+                    : http_->bind_to_port(host, port) ? port
+                                                      : -1;
+  if (bound < 0)
+    throw std::runtime_error("cannot listen on " + host + ":" + std::to_string(port) +
+                             " (in use, or not an address of this machine)");
+  return bound;
+}
+
+void Server::run() {
+  http_->listen_after_bind();
+}
+
+void Server::stop() {
+  renders_.cancel_all();
+  {
+    std::lock_guard<std::mutex> lock(events_->mutex);
+    events_->stopping = true;
+  }
+  events_->wake.notify_all();
+  http_->stop();
+}
+
+void Server::set_greeting(const std::string& event) {
+  std::lock_guard<std::mutex> lock(events_->mutex);
+  events_->greeting = event;
+}
+
+void Server::broadcast(const std::string& name, const std::string& data) {
+  const std::string event = sse_event(name, data);
+  {
+    std::lock_guard<std::mutex> lock(events_->mutex);
+    for (auto& stream : events_->streams) {
+      if (stream->queue.size() >= kMaxQueued) stream->queue.pop_front();
+      stream->queue.push_back(event);
+    }
+  }
+  events_->wake.notify_all();
+}
+
+void Server::add_routes() {
+  httplib::Server& http = *http_;
+  http.Get("/render.png", [this](const httplib::Request& req, httplib::Response& res) {
+    try {
+      const MomentQuery query = parse_moment_query(req.params, QueryFor::Render);
+      send(res, renders_.run([&](const std::atomic<bool>& cancel) {
+        return handlers_.render_png(query, cancel);
+      }));
+    } catch (const BadQuery& e) {
+      send(res, text_reply(400, e.message));
+    }
+  });
+  http.Get("/explain.json", [this](const httplib::Request& req, httplib::Response& res) {
+    try {
+      send(res, handlers_.explain_json(parse_moment_query(req.params, QueryFor::Explain)));
+    } catch (const BadQuery& e) {
+      send(res, text_reply(400, e.message));
+    }
+  });
+  http.Get("/api/params", [this](const httplib::Request&, httplib::Response& res) {
+    send(res, handlers_.params_json());
+  });
+  http.Get("/events", [this](const httplib::Request&, httplib::Response& res) {
+    auto stream = std::make_shared<Events::Stream>();
+    {
+      std::lock_guard<std::mutex> lock(events_->mutex);
+      if (events_->streams.size() >= kMaxStreams)
+        return send(res, text_reply(503, "too many open event streams"));
+      // A comment first, so the client sees the stream open at once.
+      stream->queue.push_back(": quatray\nretry: 1000\n\n" + events_->greeting);
+      events_->streams.push_back(stream);
+    }
+    res.set_header("Cache-Control", "no-store");
+    res.set_chunked_content_provider(
+        "text/event-stream",
+        [this, stream](std::size_t, httplib::DataSink& sink) {
+          std::unique_lock<std::mutex> lock(events_->mutex);
+          events_->wake.wait_for(lock, kKeepAlive,
+                                 [&] { return events_->stopping || !stream->queue.empty(); });
+          if (events_->stopping) return false;
+          std::string out;
+          for (const std::string& event : stream->queue) out += event;
+          stream->queue.clear();
+          lock.unlock();
+          if (out.empty()) out = ": keep-alive\n\n";
+          return sink.write(out.data(), out.size());
+        },
+        [this, stream](bool) {
+          std::lock_guard<std::mutex> lock(events_->mutex);
+          auto& all = events_->streams;
+          for (auto it = all.begin(); it != all.end(); ++it)
+            if (*it == stream) {
+              all.erase(it);
+              break;
+            }
+        });
+  });
+  http.Get("/", [](const httplib::Request&, httplib::Response& res) {
+    const UiFile* page = find_ui_file("index.html");
+    if (!page) return send(res, text_reply(404, "this build has no explorer page"));
+    res.set_content(std::string(page->body), std::string(page->type));
+  });
+  http.Get(R"(/ui/([A-Za-z0-9_.-]+))", [](const httplib::Request& req, httplib::Response& res) {
+    const UiFile* file = find_ui_file(req.matches[1].str());
+    if (!file) return send(res, text_reply(404, "not found: " + req.path));
+    res.set_content(std::string(file->body), std::string(file->type));
+  });
+  http.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
+    if (res.status == 404) send(res, text_reply(404, "not found: " + req.path));
+  });
+}
+
+}  // namespace quatray::serve

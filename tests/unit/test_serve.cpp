@@ -1,0 +1,230 @@
+// quatray serve, through its HTTP surface as the scene format pins it: the PNG and the
+// JSON of the render and explain commands byte for byte, 400/404/422, events when the
+// scene file changes, and a clean stop on SIGTERM. The server runs as a child process on
+// a port it picks itself (--port 0; it prints its URL); curl asks it.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <regex>
+#include <thread>
+
+#include "cli_support.hpp"
+
+using namespace quatray;
+using test::quatray_cli;
+using test::Run;
+using test::slurp;
+using test::TempDir;
+
+namespace {
+
+const std::string kScene =
+    "params:\n"
+    "  phi: {value: 30, min: 0, max: 90, step: 1, label: \"φ\"}\n"
+    "animation: {duration: 2, fps: 4}\n"
+    "output: {width: 40, height: 24, samples: 2}\n"
+    "camera: {position: [0, 0, 6]}\n"
+    "nodes:\n"
+    "  - name: bar\n"
+    "    shape: box\n"
+    "    scale: [2, 0.3, 0.3]\n"
+    "    rotate: {axis: [0, 0, 1], angle: \"=phi\"}\n"
+    "    animate: {spin: {axis: [0, 1, 0], speed: 90}}\n"
+    "labels:\n"
+    "  - {text: \"phi = {phi:.1f}\", at: [0.05, 0.1]}\n";
+
+bool eventually(const std::function<bool()>& done, int seconds = 60) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    if (done()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return done();
+}
+
+/// `quatray serve SCENE --port 0 ARGS` as a child; SIGTERM and a wait when it goes.
+class ServeProcess {
+ public:
+  ServeProcess(const TempDir& dir, const std::string& scene, const std::string& args = "")
+      : dir_(dir) {
+    const std::string out = dir.file("serve.out"), err = dir.file("serve.err");
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      const std::string command = "exec " + test::quatray_binary() + " serve " + scene +
+                                  " --port 0 " + args + " >" + out + " 2>" + err;
+      ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    const std::regex url_line("(http://[^ \n]+/)\n");
+    eventually([&] {
+      std::smatch m;
+      const std::string text = slurp(out);
+      if (std::regex_search(text, m, url_line)) url_ = m[1];
+      return !url_.empty();
+    });
+  }
+  ~ServeProcess() {
+    if (pid_ > 0 && status_ < 0) stop();
+  }
+  const std::string& url() const { return url_; }
+
+  /// SIGTERM; the exit status (or -1 when it did not end by itself).
+  int stop() {
+    ::kill(pid_, SIGTERM);
+    int raw = 0;
+    if (!eventually([&] { return ::waitpid(pid_, &raw, WNOHANG) == pid_; })) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, &raw, 0);
+      return status_ = -1;
+    }
+    return status_ = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  }
+
+  /// GET path; the status code, the body in `body_file`.
+  int get(const std::string& path, const std::string& body_file) const {
+    const std::string command = "curl -s -g --max-time 120 -o " + body_file +
+                                " -w '%{http_code}' '" + url_ + path.substr(1) + "' >" +
+                                dir_.file("code.txt");
+    std::system(command.c_str());
+    return std::atoi(slurp(dir_.file("code.txt")).c_str());
+  }
+
+ private:
+  const TempDir& dir_;
+  pid_t pid_ = -1;
+  int status_ = -1;
+  std::string url_;
+};
+
+}  // namespace
+
+TEST_CASE("serve answers /render.png with the bytes render writes", "[serve]") {
+  TempDir dir;
+  const std::string scene = dir.write("scene.yaml", kScene);
+  ServeProcess server(dir, scene);
+  REQUIRE(!server.url().empty());
+  CHECK(server.url().rfind("http://127.0.0.1:", 0) == 0);
+
+  struct Case {
+    std::string query, args;
+  };
+  const Case cases[] = {
+      {"", "--time 0"},
+      {"?t=0.75&width=33&height=20&samples=3&set.phi=60",
+       "--time 0.75 --width 33 --height 20 --samples 3 --set phi=60"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.query);
+    REQUIRE(server.get("/render.png" + c.query, dir.file("served.png")) == 200);
+    const Run r = quatray_cli("render " + scene + " " + c.args + " -o " + dir.file("cli.png"), dir);
+    REQUIRE(r.status == 0);
+    const std::string served = slurp(dir.file("served.png")), written = slurp(dir.file("cli.png"));
+    CHECK(served.size() > 8);
+    CHECK(served == written);
+  }
+}
+
+TEST_CASE("serve answers /explain.json with what explain --json prints", "[serve]") {
+  TempDir dir;
+  const std::string scene = dir.write("scene.yaml", kScene);
+  ServeProcess server(dir, scene);
+  REQUIRE(!server.url().empty());
+  REQUIRE(server.get("/explain.json?t=1.5&set.phi=45", dir.file("served.json")) == 200);
+  const Run r = quatray_cli("explain " + scene + " --time 1.5 --set phi=45 --json", dir);
+  REQUIRE(r.status == 0);
+  CHECK(slurp(dir.file("served.json")) == r.out);
+  // Missing t is 0 (not output.time).
+  REQUIRE(server.get("/explain.json", dir.file("zero.json")) == 200);
+  CHECK(slurp(dir.file("zero.json")) ==
+        quatray_cli("explain " + scene + " --time 0 --json", dir).out);
+  REQUIRE(server.get("/api/params", dir.file("params.json")) == 200);
+  CHECK(slurp(dir.file("params.json"))
+            .find("\"name\": \"phi\", \"value\": 30, \"min\": 0, "
+                  "\"max\": 90, \"step\": 1, \"label\": \"φ\", "
+                  "\"kind\": \"number\"") != std::string::npos);
+}
+
+TEST_CASE("serve answers 400 for a bad query and 404 for another path", "[serve]") {
+  TempDir dir;
+  const std::string scene = dir.write("scene.yaml", kScene);
+  ServeProcess server(dir, scene);
+  REQUIRE(!server.url().empty());
+  struct Case {
+    std::string path, message;
+  };
+  const Case bad[] = {
+      {"/render.png?bogus=1", "unknown query key \"bogus\""},
+      {"/render.png?t=abc", "t: not a number: \"abc\""},
+      {"/render.png?t=nan", "t: must be a finite number"},
+      {"/render.png?t=-1", "t: must be zero or more"},
+      {"/render.png?width=0", "width: 0 is not in [1, 32768]"},
+      {"/render.png?height=40000", "height: 40000 is not in [1, 32768]"},
+      {"/render.png?width=32768&height=32768", "a 32768x32768 image needs"},
+      {"/render.png?samples=1.5", "samples: not a whole number"},
+      {"/render.png?set.nope=1", "no parameter \"nope\""},
+      {"/render.png?set.phi=120", "phi"},
+      {"/render.png?set.phi=[1,2]", "phi"},
+      {"/explain.json?width=10", "unknown query key \"width\""},
+      {"/explain.json?t=1&t=2", "\"t\" given more than once"},
+      {"/explain.json?set.phi=x", "phi"},
+  };
+  for (const Case& c : bad) {
+    INFO(c.path);
+    CHECK(server.get(c.path, dir.file("body.txt")) == 400);
+    CHECK(slurp(dir.file("body.txt")).find(c.message) != std::string::npos);
+  }
+  for (const char* path : {"/nothing", "/render.jpg", "/ui/none.js", "/etc/passwd", "/../x"})
+    CHECK(server.get(path, dir.file("body.txt")) == 404);
+  CHECK(server.get("/", dir.file("page.html")) == 200);
+  CHECK(slurp(dir.file("page.html")).find("/ui/explorer.js") != std::string::npos);
+  CHECK(server.get("/ui/explorer.js", dir.file("page.js")) == 200);
+}
+
+TEST_CASE("serve answers 422 with the messages while the scene does not load", "[serve]") {
+  TempDir dir;
+  const std::string scene =
+      dir.write("scene.yaml", "camera: {}\nnodes:\n  - {name: a, shap: box}\n");
+  ServeProcess server(dir, scene);
+  REQUIRE(!server.url().empty());
+  for (const char* path : {"/render.png", "/explain.json?t=1"}) {
+    INFO(path);
+    CHECK(server.get(path, dir.file("body.txt")) == 422);
+    CHECK(slurp(dir.file("body.txt")).find(scene + ":3:") != std::string::npos);
+  }
+}
+
+TEST_CASE("serve sends events when the scene file changes, and stops cleanly on SIGTERM",
+          "[serve]") {
+  TempDir dir;
+  const std::string scene = dir.write("scene.yaml", kScene);
+  ServeProcess server(dir, scene);
+  REQUIRE(!server.url().empty());
+  const std::string events = dir.file("events.txt");
+  std::system(("curl -sN --max-time 120 " + server.url() + "events >" + events + " &").c_str());
+  REQUIRE(eventually([&] { return slurp(events).find(": quatray") != std::string::npos; }));
+
+  // A save that writes a new file and renames it over the scene, as editors do.
+  dir.write("scene.yaml.new", kScene + "  - {text: \"two\", at: [0.5, 0.5]}\n");
+  std::rename(dir.file("scene.yaml.new").c_str(), scene.c_str());
+  CHECK(eventually(
+      [&] { return slurp(events).find("event: changed\ndata: ") != std::string::npos; }));
+
+  dir.write("scene.yaml", "camera: {}\nnodes: [{name: a, shap: box}]\n");
+  CHECK(eventually([&] {
+    return slurp(events).find("event: error\ndata: " + scene + ":2:") != std::string::npos;
+  }));
+  CHECK(server.get("/render.png", dir.file("body.txt")) == 422);
+
+  // Fixed again: it renders again.
+  dir.write("scene.yaml", kScene);
+  CHECK(eventually([&] {
+    const std::string text = slurp(events);
+    return text.rfind("event: changed") > text.rfind("event: error");
+  }));
+  CHECK(server.get("/render.png", dir.file("body.png")) == 200);
+
+  // serve's normal end: exit 0, not 128 + 15 (nothing was cut short).
+  CHECK(server.stop() == 0);
+}
