@@ -228,3 +228,56 @@ TEST_CASE("serve sends events when the scene file changes, and stops cleanly on 
   // serve's normal end: exit 0, not 128 + 15 (nothing was cut short).
   CHECK(server.stop() == 0);
 }
+
+TEST_CASE("serve: renders racing each other all answer, the newest with its picture", "[serve]") {
+  TempDir dir;
+  const std::string scene = dir.write("scene.yaml", kScene);
+  ServeProcess server(dir, scene);
+  REQUIRE(!server.url().empty());
+  // Six at once: each may be superseded (503) by a newer one, but the newest is not.
+  std::string script;
+  for (int i = 0; i < 6; ++i)
+    script += "curl -s -o /dev/null -w '%{http_code}\\n' '" + server.url() +
+              "render.png?width=320&height=200&samples=16&t=" + std::to_string(i) + "' >>" +
+              dir.file("codes.txt") + " &\n";
+  std::system((script + "wait\n").c_str());
+  const std::string codes = slurp(dir.file("codes.txt"));
+  std::size_t ok = 0, superseded = 0, lines = 0;
+  for (std::size_t at = 0; (at = codes.find('\n', at)) != std::string::npos; ++at) ++lines;
+  for (std::size_t at = 0; (at = codes.find("200", at)) != std::string::npos; ++at) ++ok;
+  for (std::size_t at = 0; (at = codes.find("503", at)) != std::string::npos; ++at) ++superseded;
+  INFO(codes);
+  CHECK(lines == 6);
+  CHECK(ok >= 1);
+  CHECK(ok + superseded == 6);
+  CHECK(server.get("/render.png", dir.file("after.png")) == 200);
+}
+
+TEST_CASE("serve survives a hundred malformed requests and an oversized one", "[serve]") {
+  TempDir dir;
+  const std::string scene = dir.write("scene.yaml", kScene);
+  ServeProcess server(dir, scene);
+  REQUIRE(!server.url().empty());
+  const std::string port = server.url().substr(server.url().rfind(':') + 1,
+                                               server.url().size() - server.url().rfind(':') - 2);
+  const std::string script =
+      dir.write("garbage.sh",
+                "for i in $(seq 1 100); do\n"
+                "  case $((i % 4)) in\n"
+                "    0) printf 'NONSENSE\\r\\n\\r\\n' ;;\n"
+                "    1) printf 'GET /render.png?t=%%%%zz HTTP/1.1\\r\\nHost: x\\r\\n\\r\\n' ;;\n"
+                "    2) printf 'GET /explain.json?t=1 HTTP/1.1\\r\\nContent-Length: "
+                "99999999\\r\\n\\r\\nxx' ;;\n"
+                "    3) head -c 20000 /dev/zero | tr '\\\\0' a ;;\n"
+                "  esac | timeout 10 bash -c 'cat > /dev/tcp/127.0.0.1/" +
+                    port +
+                    "' 2>/dev/null\n"
+                    "done\n");
+  std::system(("bash " + script).c_str());
+  const std::string huge = "/render.png?t=" + std::string(20000, '1');
+  const int code = server.get(huge, dir.file("huge.txt"));
+  CHECK(code >= 400);
+  CHECK(code < 500);
+  CHECK(server.get("/render.png?t=0.5", dir.file("after.png")) == 200);
+  CHECK(server.get("/explain.json", dir.file("after.json")) == 200);
+}
