@@ -91,8 +91,8 @@ std::string optional_number(const std::optional<double>& x) {
   return x ? json_number(*x) : "null";
 }
 
-/// {"params": [{name, value, min, max, step, label, kind}], "fps", "duration", "width",
-/// "height", "samples"}: what the page needs for its sliders.
+/// {"params": [{name, value, min, max, step, label, kind}], "scene", "fps", "duration",
+/// "width", "height", "samples"}: what the page needs for its sliders and command line.
 Reply params_reply(const Options& served) {
   return answer([&] {
     const Scene scene = load_scene_or_model(served.scene, served);
@@ -108,7 +108,8 @@ Reply params_reply(const Options& served) {
              ", \"label\": " + json_string(p.label.empty() ? p.name : p.label) +
              ", \"kind\": " + (p.vector ? "\"vector\"" : "\"number\"") + "}";
     }
-    out += "], \"fps\": " + json_number(fps_for(scene, served)) +
+    out += "], \"scene\": " + json_string(served.scene) +
+           ", \"fps\": " + json_number(fps_for(scene, served)) +
            ", \"duration\": " + json_number(scene.animation.duration) +
            ", \"width\": " + std::to_string(scene.output.width) +
            ", \"height\": " + std::to_string(scene.output.height) +

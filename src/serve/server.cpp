@@ -4,10 +4,13 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdio>
 #include <deque>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
+#include "serve/peer.hpp"
 #include "serve/ui_files.hpp"
 
 namespace quatray::serve {
@@ -25,6 +28,8 @@ constexpr std::size_t kMaxQueued = 32;
 /// A comment line this often keeps proxies and browsers from closing a quiet stream,
 /// and lets a stream notice that its client went away.
 constexpr auto kKeepAlive = std::chrono::seconds(10);
+/// How often a render asks whether its client is still there.
+constexpr auto kClientCheck = std::chrono::milliseconds(20);
 
 void send(httplib::Response& res, const Reply& reply) {
   res.status = reply.status;
@@ -50,7 +55,8 @@ std::string sse_event(const std::string& name, const std::string& data) {
   return out + "\n";
 }
 
-Reply LatestWins::run(const std::function<Reply(const std::atomic<bool>&)>& job) {
+Reply LatestWins::run(const std::function<Reply(const std::atomic<bool>&)>& job,
+                      const std::function<bool()>& client_gone) {
   auto mine = std::make_shared<std::atomic<bool>>(false);
   {
     std::lock_guard<std::mutex> lock(state_);
@@ -61,11 +67,33 @@ Reply LatestWins::run(const std::function<Reply(const std::atomic<bool>&)>& job)
   const Reply superseded = text_reply(503, "superseded by a newer render request");
   std::lock_guard<std::mutex> working(work_);
   if (mine->load()) return superseded;
+  std::atomic<bool> done{false};
+  std::thread watchdog;
+  if (client_gone)
+    watchdog = std::thread([&] {
+      while (!done.load()) {
+        std::this_thread::sleep_for(kClientCheck);
+        if (!done.load() && client_gone()) {
+          std::fprintf(stderr, "quatray: a render stopped: its client went away\n");
+          mine->store(true);
+          return;
+        }
+      }
+    });
+  const auto finish = [&] {
+    done = true;
+    if (watchdog.joinable()) watchdog.join();
+  };
   try {
     Reply reply = job(*mine);
+    finish();
     return mine->load() ? superseded : reply;
   } catch (const Superseded&) {
+    finish();
     return superseded;
+  } catch (...) {
+    finish();
+    throw;
   }
 }
 
@@ -149,9 +177,16 @@ void Server::add_routes() {
   http.Get("/render.png", [this](const httplib::Request& req, httplib::Response& res) {
     try {
       const MomentQuery query = parse_moment_query(req.params, QueryFor::Render);
-      send(res, renders_.run([&](const std::atomic<bool>& cancel) {
-        return handlers_.render_png(query, cancel);
-      }));
+      int socket = -1;  // looked for at the first check: most renders end before it
+      const auto gone = [&] {
+        if (socket < 0)
+          socket = connection_socket(req.remote_addr, req.remote_port, req.local_port);
+        return socket >= 0 && peer_closed(socket);
+      };
+      send(res,
+           renders_.run(
+               [&](const std::atomic<bool>& cancel) { return handlers_.render_png(query, cancel); },
+               gone));
     } catch (const BadQuery& e) {
       send(res, text_reply(400, e.message));
     }

@@ -50,7 +50,10 @@ struct Handlers {
 class LatestWins {
  public:
   /// Runs `job` once every earlier job has finished; 503 when a newer one superseded it.
-  Reply run(const std::function<Reply(const std::atomic<bool>&)>& job);
+  /// `client_gone`, if given, is asked now and then while the job runs: true raises its
+  /// flag too (nobody is waiting for the answer).
+  Reply run(const std::function<Reply(const std::atomic<bool>&)>& job,
+            const std::function<bool()>& client_gone = {});
   /// Raises every flag (the server is stopping).
   void cancel_all();
 

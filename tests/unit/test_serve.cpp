@@ -281,3 +281,18 @@ TEST_CASE("serve survives a hundred malformed requests and an oversized one", "[
   CHECK(server.get("/render.png?t=0.5", dir.file("after.png")) == 200);
   CHECK(server.get("/explain.json", dir.file("after.json")) == 200);
 }
+
+TEST_CASE("serve stops a render whose client went away", "[serve]") {
+  TempDir dir;
+  const std::string scene = dir.write("scene.yaml", kScene);
+  ServeProcess server(dir, scene);
+  REQUIRE(!server.url().empty());
+  // Minutes of work; the client gives up after a second.
+  std::system(("curl -s -o /dev/null --max-time 1 '" + server.url() +
+               "render.png?width=2000&height=2000&samples=1024'")
+                  .c_str());
+  CHECK(eventually([&] {
+    return slurp(dir.file("serve.err")).find("its client went away") != std::string::npos;
+  }));
+  CHECK(server.get("/render.png", dir.file("after.png")) == 200);
+}

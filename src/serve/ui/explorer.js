@@ -2,13 +2,14 @@
 // chosen, a small quick picture first and then the full one; redraws on /events.
 "use strict";
 
-const state = { t: 0, sets: {}, info: null, playing: false, generation: 0 };
+const state = { t: 0, sets: {}, lang: "", info: null, playing: false, generation: 0 };
 const $ = (id) => document.getElementById(id);
 
 function query(extra) {
   const q = new URLSearchParams();
   q.set("t", state.t.toFixed(6));
   for (const [name, value] of Object.entries(state.sets)) q.set("set." + name, value);
+  if (state.lang) q.set("lang", state.lang);
   for (const [k, v] of Object.entries(extra || {})) q.set(k, v);
   return q.toString();
 }
@@ -57,6 +58,24 @@ function cell(text) {
   return td;
 }
 
+/// Angles (degrees) about X, Y and Z that turned in `order` about the fixed axes give the
+/// rotation matrix (rows): the inverse quatray's euler(NODE, ORDER) uses (math/rotation.cpp).
+function euler(matrix, order) {
+  const i = order.charCodeAt(0) - 88, j = order.charCodeAt(1) - 88, k = order.charCodeAt(2) - 88;
+  const s = (j - i + 3) % 3 === 1 ? 1 : -1;
+  const r = (row, column) => matrix[row][column];
+  const cosJ = Math.hypot(r(k, j), r(k, k));
+  const angles = [0, 0, 0];
+  angles[j] = Math.atan2(-s * r(k, i), cosJ);
+  if (cosJ > 1e-9) {
+    angles[i] = Math.atan2(s * r(k, j), r(k, k));
+    angles[k] = Math.atan2(s * r(j, i), r(i, i));
+  } else {
+    angles[i] = Math.atan2(-s * r(j, k), r(j, j));
+  }
+  return angles.map((a) => a * 180 / Math.PI);
+}
+
 const fixed = (v) => Array.isArray(v) ? "[" + v.map((x) => x.toFixed(4)).join(", ") + "]" : v.toFixed(3);
 
 async function refreshNodes(generation) {
@@ -68,7 +87,9 @@ async function refreshNodes(generation) {
   for (const node of explain.nodes) {
     const tr = document.createElement("tr");
     tr.append(cell(node.name), cell(fixed(node.world.q)), cell(fixed(node.world.axis)),
-      cell(fixed(node.world.angle)), cell(fixed(node.local.q)), cell(fixed(node.world.position)));
+      cell(fixed(node.world.angle)),
+      cell("[" + euler(node.world.matrix, $("order").value).map((a) => a.toFixed(2)).join(", ") + "]"),
+      cell(fixed(node.local.q)), cell(fixed(node.world.position)));
     body.append(tr);
   }
   $("labels").replaceChildren(...explain.labels.map((l) => {
@@ -79,8 +100,10 @@ async function refreshNodes(generation) {
 }
 
 function updateCommand() {
-  let command = "quatray render SCENE --time " + state.t.toFixed(6);
+  const scene = state.info ? state.info.scene : "SCENE";
+  let command = "quatray render " + scene + " --time " + state.t.toFixed(6);
   for (const [name, value] of Object.entries(state.sets)) command += " --set " + name + "=" + value;
+  if (state.lang) command += " --lang " + state.lang;
   $("command").textContent = command;
 }
 
@@ -146,6 +169,11 @@ function play() {
 
 function start() {
   $("time").addEventListener("input", () => setTime(Number($("time").value)));
+  $("order").addEventListener("change", () => refreshNodes(state.generation));
+  $("lang").addEventListener("change", () => {
+    state.lang = $("lang").value.trim();
+    refresh();
+  });
   $("play").addEventListener("click", () => {
     state.playing = !state.playing;
     $("play").textContent = state.playing ? "⏸" : "▶";
