@@ -101,6 +101,11 @@ the memory budget scenes are checked against before building (default: the machi
 .SH SIGNALS
 SIGINT or SIGTERM stops a render between tiles (an export between instances); finished
 frames stay and nothing partial is written. A second one ends the process at once.
+.SH SLIDES
+.B quatray render SCENE \\-o figure.pdf
+(or .svg) writes a page of the image's size in pixels: the picture, embedded losslessly,
+with the labels as vector text; \\-\\-labels\\-only FILE.pdf|FILE.svg writes the label layer
+alone on a transparent page.
 .SH SERVE
 .B quatray serve SCENE
 listens on 127.0.0.1:8642 (\\-\\-host, \\-\\-port; 0 picks a free port), prints its URL and

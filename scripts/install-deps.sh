@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs everything quatray needs on Debian 12 (bookworm): compiler, CMake and libraries.
 #   --tests   also what the test suite runs beside quatray: Slurm and munge (the render
-#             farm's integration test starts a single-node cluster) and ffmpeg (MP4s)
+#             farm's integration test starts a single-node cluster), ffmpeg (MP4s), and
+#             poppler-utils and librsvg2-bin (the slide tests draw the PDFs and SVGs)
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config file clang libclang-rt-14-dev
@@ -11,7 +12,7 @@ packages=(
   libtinygltf-dev libcpp-httplib-dev
 )
 case ${1:-} in
-  --tests) packages+=(slurm-wlm munge ffmpeg) ;;
+  --tests) packages+=(slurm-wlm munge ffmpeg poppler-utils librsvg2-bin) ;;
   "") ;;
   *) echo "usage: $0 [--tests]" >&2; exit 2 ;;
 esac

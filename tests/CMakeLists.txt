@@ -8,6 +8,7 @@ add_executable(unit_tests
   unit/test_loader_errors.cpp
   unit/test_params.cpp
   unit/test_includes.cpp
+  unit/test_slides.cpp
   unit/test_loader_hardening.cpp
   unit/test_render.cpp
   unit/test_shapes.cpp

@@ -182,7 +182,18 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   CLI::App* render = app.add_subcommand("render", "Render a still image of a scene");
   add_scene_argument(*render, o);
   render->add_option("-o,--output", o.output,
-                     "Image file; the extension picks the format (png, jpg, tif, exr)");
+                     "Image file; the extension picks the format (png, jpg, tif, exr; pdf and "
+                     "svg for slides: the picture with the labels as vector text)");
+  render
+      ->add_option("--labels-only", o.labels_only,
+                   "Write only the label layer, on a transparent page (.pdf or .svg), for a "
+                   "slide that puts its own picture under it")
+      ->check([](const std::string& v) {
+        const std::string lower = v.size() > 4 ? v.substr(v.size() - 4) : v;
+        return lower == ".pdf" || lower == ".svg" || lower == ".PDF" || lower == ".SVG"
+                   ? std::string()
+                   : "must name a .pdf or .svg file, got " + v;
+      });
   add_moment_options(*render, o);
   add_image_options(*render, o);
   add_lang_option(*render, o);

@@ -19,6 +19,7 @@ struct Options {
   std::optional<int> width, height, samples, max_depth, threads;
   std::optional<bool> alpha;
   bool no_labels = false;      ///< leave the scene's labels off the image
+  std::string labels_only;     ///< render: write the label layer alone to this .pdf/.svg
   std::optional<double> time;  ///< seconds (render, explain, export)
   std::optional<int> frame;    ///< render/explain the moment frame / fps
   std::string isa;             ///< force an Embree code path: sse2, sse4.2, avx, avx2, avx512

@@ -1,6 +1,7 @@
 // quatray render: scene file → posed instances → Embree → pixels → image file.
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "accel/instances.hpp"
@@ -9,7 +10,10 @@
 #include "cli/render_setup.hpp"
 #include "image/image_file.hpp"
 #include "load/loader.hpp"
+#include "overlay/vector_page.hpp"
 #include "scene/diagnostics.hpp"
+#include "scene/label_text.hpp"
+#include "scene/pose.hpp"
 
 namespace quatray {
 
@@ -34,20 +38,67 @@ void print_summary(const std::string& path, const RenderSettings& s, const Rende
                mega(static_cast<double>(stats.rays.reflection)).c_str(), stats.seconds);
 }
 
+/// A slide's page (.pdf, .svg): the picture, if any, with the labels as vector text,
+/// written to a temporary name and renamed into place.
+void write_page(const Scene& scene, const Options& o, const RenderSettings& s,
+                const std::string& path, const Image* image) {
+  const double t = time_for(scene, o);
+  const std::vector<PosedNode> posed = pose(scene, t);
+  const std::vector<std::string> texts = o.no_labels
+                                             ? std::vector<std::string>(scene.labels.size())
+                                             : label_texts(scene, posed, t, fps_for(scene, o));
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (!folder.empty()) std::filesystem::create_directories(folder);
+  const std::string temporary = temporary_path_for(path);
+  try {
+    if (o.no_labels)  // a scene without labels: the picture alone
+      write_vector_page(temporary, Scene{}, t, {}, {}, s.width, s.height, image);
+    else
+      write_vector_page(temporary, scene, t, posed, texts, s.width, s.height, image);
+    std::filesystem::rename(temporary, path);
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(temporary, ec);
+    throw;
+  }
+}
+
+int render_labels_only(const Options& o) {
+  const Scene scene = load_scene_for_images(o.scene, o);
+  const RenderSettings settings = settings_for(scene, o);
+  check_not_an_input(scene, o.labels_only);
+  check_folder_writable(o.labels_only);
+  write_page(scene, o, settings, o.labels_only, nullptr);
+  std::fprintf(stderr, "quatray: wrote %s: the labels of a %dx%d image\n", o.labels_only.c_str(),
+               settings.width, settings.height);
+  return kExitOk;
+}
+
 int render_still(const Options& o) {
+  if (!o.labels_only.empty() && o.output.empty()) return render_labels_only(o);
+  if (!o.labels_only.empty()) render_labels_only(o);
   const auto start = std::chrono::steady_clock::now();
   const Scene scene = load_scene_for_images(o.scene, o);
   const RenderSettings settings = settings_for(scene, o);
   const std::string path = output_path(scene, o);
+  const bool page = is_vector_page_path(path);
   check_not_an_input(scene, path);
-  check_writable(path);
+  if (page)
+    check_folder_writable(path);
+  else
+    check_writable(path);
   Progress progress("render");
   RenderStats stats;
+  Options picture_only = o;
+  picture_only.no_labels = o.no_labels || page;  // a page draws them as vector text
   const Image image =
-      render_moment(scene, settings, time_for(scene, o), fps_for(scene, o), o, stats,
+      render_moment(scene, settings, time_for(scene, o), fps_for(scene, o), picture_only, stats,
                     [&](int done, int total) { progress.update(done, total); });
   progress.finish();
-  write_image(image, path, settings.alpha);
+  if (page)
+    write_page(scene, o, settings, path, &image);
+  else
+    write_image(image, path, settings.alpha);
   print_summary(path, settings, stats,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return kExitOk;
