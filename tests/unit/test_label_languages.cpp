@@ -130,7 +130,7 @@ TEST_CASE("A Ukrainian label is drawn as Cyrillic text, not boxes", "[labels]") 
   CHECK(unknown_glyphs(uk.labels[0], "\U0010FFFD") == 1);  // the check sees a box
 }
 
-TEST_CASE("--lang on the commands that draw or explain", "[labels][cli]") {
+TEST_CASE("The option --lang on the commands that draw or explain", "[labels][cli]") {
   test::TempDir dir;
   const std::string scene =
       dir.write("s.yaml", "output: {width: 160, height: 90, samples: 1}\n" + kScene + kLabels);

@@ -82,7 +82,7 @@ TEST_CASE("The expression grammar of the spec, folded where no t is used", "[par
         1 + 2 + 8 + 1 + 4 + 1 + 2);
 }
 
-TEST_CASE("--set replaces parameter values before the scene is read", "[params]") {
+TEST_CASE("A --set replaces parameter values before the scene is read", "[params]") {
   const std::string yaml = std::string(kParams) +
                            "camera: {}\nnodes:\n  - {name: a, translate: [\"=phi\", 0, 0], "
                            "rotate: {axis: $axis, angle: 90}, scale: \"=turn/30\"}\n";

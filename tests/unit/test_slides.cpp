@@ -75,7 +75,7 @@ TEST_CASE("A PDF or SVG figure holds the same picture as the PNG, its labels as 
   CHECK(text_of(dir.file("f.svg")).find("glyph") != std::string::npos);
 }
 
-TEST_CASE("--labels-only writes the label layer alone on a transparent page", "[slides]") {
+TEST_CASE("The option --labels-only writes the label layer alone on a transparent page", "[slides]") {
   REQUIRE(run("command -v rsvg-convert >/dev/null") == 0);
   TempDir dir;
   const std::string scene = dir.write("fig.yaml", kScene);
