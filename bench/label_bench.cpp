@@ -1,5 +1,7 @@
 #include "label_bench.hpp"
 
+#include "moment_bench.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -53,13 +55,9 @@ int run_labels(const std::vector<std::string>& scenes) {
   std::printf("%-24s %6s %6s %12s %14s %12s\n", "scene", "nodes", "labels", "texts us",
               "+9 queries us", "pose us");
   for (const std::string& path : scenes) {
-    Scene scene;
-    try {
-      scene = load_scene(path);
-    } catch (const SceneError& e) {
-      for (const auto& m : e.messages) std::fprintf(stderr, "%s\n", m.c_str());
-      return 2;
-    }
+    const std::optional<Scene> loaded = load_or_report(path);
+    if (!loaded) return 2;
+    const Scene& scene = *loaded;
     const double t = scene.output.time;
     const auto pose_start = Clock::now();
     const std::vector<PosedNode> posed = pose(scene, t);

@@ -68,8 +68,8 @@ void check_moments(const Scene& scene, const AnimationPlan& plan, bool labels) {
   if ((scene.expressions.empty() && !values) || plan.frames.size() > kMaxChecked) return;
   for (int f : plan.frames) {
     const double t = f / plan.fps;
-    view_at(scene, t);  // poses the nodes too when the camera follows one
     const std::vector<PosedNode> posed = pose(scene, t);
+    view_at(scene, t, posed);
     for (const Label& label : scene.labels) label_at(scene, label, t);
     if (values) label_texts(scene, posed, t, plan.fps);  // a label value not finite then
   }

@@ -122,12 +122,14 @@ LoadOptions load_options(const Options& o) {
   return LoadOptions{o.allow_paths, o.sets, o.fps, o.lang};
 }
 
+View view_at(const Scene& scene, double t, const std::vector<PosedNode>& posed) {
+  return View{camera_at(scene, t, posed), lights_at(scene, t)};
+}
+
 View view_at(const Scene& scene, double t) {
-  View view{scene.camera, lights_at(scene, t)};
-  if (camera_is_animated(scene))
-    view.camera = camera_at(
-        scene, t, scene.camera.look_at_node >= 0 ? pose(scene, t) : std::vector<PosedNode>{});
-  return view;
+  // Posed only for a camera that follows a node: the one thing here that needs the nodes.
+  return view_at(scene, t,
+                 scene.camera.look_at_node >= 0 ? pose(scene, t) : std::vector<PosedNode>{});
 }
 
 Scene load_scene_or_model(const std::string& path, const Options& o) {
@@ -152,7 +154,7 @@ Image render_moment(const Scene& scene, const RenderSettings& settings, double t
   const std::vector<PosedNode> posed = pose(scene, t);
   InstancedScene instances(device, scene, posed, t);
   if (scene.camera.shutter > 0) pose_instances(instances, scene, t, fps);
-  const View view = view_at(scene, t);
+  const View view = view_at(scene, t, posed);
   RenderSettings at_moment = settings;
   at_moment.camera = &view.camera;
   at_moment.lights = &view.lights;

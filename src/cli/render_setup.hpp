@@ -49,6 +49,8 @@ struct View {
   Camera camera;
   std::vector<Light> lights;
 };
+View view_at(const Scene& scene, double t, const std::vector<PosedNode>& posed);
+/// The same, posing the scene itself when the camera follows a node.
 View view_at(const Scene& scene, double t);
 
 /// Throws UsageError when an output path is a file the scene reads (the scene file, a
