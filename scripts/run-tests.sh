@@ -4,6 +4,9 @@
 #      the render farm on a single-node Slurm cluster: label slurm, needs root);
 #   2. the same tests built with AddressSanitizer + UndefinedBehaviorSanitizer (the
 #      `debug` preset): any report fails its test, so fails this script. All but the
+#      reruns through Embree's other code paths (label isa: Debian's Embree is not
+#      instrumented, so under the sanitizers they run our same instrumented code a
+#      second and third time: 7 of the stage's 20 minutes of test time), the
 #      Slurm test, which would take 3.4 minutes more under the sanitizers: the quatray
 #      commands it runs (animate shards, assemble) are unit-tested here already; and the
 #      install tests (label install: a sanitizer build links OpenImageIO in, so it has no
@@ -18,6 +21,6 @@ step() { printf '\n=== %s\n' "$*"; }
 step "release build and tests"
 cmake --preset release && cmake --build --preset release -j"$jobs" && ctest --preset release -j"$jobs"
 step "the same tests under AddressSanitizer + UndefinedBehaviorSanitizer"
-cmake --preset debug && cmake --build --preset debug -j"$jobs" && ctest --preset debug -j"$jobs" -LE 'slurm|install'
+cmake --preset debug && cmake --build --preset debug -j"$jobs" && ctest --preset debug -j"$jobs" -LE 'slurm|install|isa'
 step "fuzzing, ${QUATRAY_FUZZ_SECONDS:-20} s a fuzzer"
 fuzz/run.sh "${QUATRAY_FUZZ_SECONDS:-20}"

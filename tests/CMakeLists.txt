@@ -79,17 +79,18 @@ foreach(isa avx2 sse4.2)
            COMMAND quatray check --isa ${isa} --golden ${PROJECT_SOURCE_DIR}/tests/golden
                    --out ${CMAKE_CURRENT_BINARY_DIR}/check-${isa}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(golden.isa.${isa} PROPERTIES LABELS golden)
+  set_tests_properties(golden.isa.${isa} PROPERTIES LABELS "golden;isa")
   add_test(NAME golden.lectures.isa.${isa}
            COMMAND quatray check --isa ${isa} ${lecture_scenes}
                    --golden ${PROJECT_SOURCE_DIR}/tests/golden/lectures
                    --out ${CMAKE_CURRENT_BINARY_DIR}/check-lectures-${isa})
-  set_tests_properties(golden.lectures.isa.${isa} PROPERTIES LABELS golden)
+  set_tests_properties(golden.lectures.isa.${isa} PROPERTIES LABELS "golden;isa")
 endforeach()
 
 # The unit tests once more through Embree's SSE4.2 path (packets, motion blur, CLI).
 add_test(NAME unit_tests.isa.sse4.2 COMMAND unit_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(unit_tests.isa.sse4.2 PROPERTIES ENVIRONMENT "QUATRAY_EMBREE_CONFIG=isa=sse4.2")
+set_tests_properties(unit_tests.isa.sse4.2 PROPERTIES LABELS isa
+                     ENVIRONMENT "QUATRAY_EMBREE_CONFIG=isa=sse4.2")
 
 # The render farm on a real single-node Slurm cluster (root, slurm-wlm, munge, ffmpeg:
 # scripts/install-deps.sh --tests). Serial: its timing (a task cancelled mid-way)
