@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs everything quatray needs on Debian 12 (bookworm): compiler, CMake and libraries.
 #   --tests   also what the test suite runs beside quatray: Slurm and munge (the render
-#             farm's integration test starts a single-node cluster), ffmpeg (MP4s), and
+#             farm's integration test starts a single-node cluster), ffmpeg (MP4s),
 #             poppler-utils and librsvg2-bin (the slide tests draw the PDFs and SVGs)
+#             and curl (the serve tests' HTTP client)
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config file clang libclang-rt-14-dev
@@ -12,7 +13,7 @@ packages=(
   libtinygltf-dev libcpp-httplib-dev
 )
 case ${1:-} in
-  --tests) packages+=(slurm-wlm munge ffmpeg poppler-utils librsvg2-bin) ;;
+  --tests) packages+=(slurm-wlm munge ffmpeg poppler-utils librsvg2-bin curl) ;;
   "") ;;
   *) echo "usage: $0 [--tests]" >&2; exit 2 ;;
 esac
