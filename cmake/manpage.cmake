@@ -99,8 +99,10 @@ appended to Embree's device configuration (e.g. isa=avx2)
 .B QUATRAY_MEMORY_BYTES
 the memory budget scenes are checked against before building (default: the machine's)
 .SH SIGNALS
-SIGINT or SIGTERM stops a render between tiles (an export between instances); finished
-frames stay and nothing partial is written. A second one ends the process at once.
+SIGINT or SIGTERM stops a still, and the loading and building of any command, at once
+(nothing is written before then); an animation between tiles (an export between
+instances): finished frames stay and nothing partial is written. A second one ends the
+process at once.
 .SH SLIDES
 .B quatray render SCENE \\-o figure.pdf
 (or .svg) writes a page of the image's size in pixels: the picture, embedded losslessly,

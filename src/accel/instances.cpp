@@ -146,7 +146,10 @@ bool InstancedScene::traceable(const InstanceInfo& info, const Mat4& m, double t
                              (std::isfinite(reach) ? text : " has a transform that is not finite"));
   }
   // |det| / |L|² is at most the smallest singular value: a lower bound on the scale.
-  return std::abs(glm::determinant(linear)) >= kMinTraceScale * frobenius2;
+  // A zero scale makes both sides 0 (as does one whose determinant underflows), so the
+  // determinant must be positive too.
+  const double det = std::abs(glm::determinant(linear));
+  return det > 0 && det >= kMinTraceScale * frobenius2;
 }
 
 void InstancedScene::set_hidden(unsigned id, bool hidden) {

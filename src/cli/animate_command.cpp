@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <set>
 
 #include "accel/instances.hpp"
@@ -77,6 +78,7 @@ void check_moments(const Scene& scene, const AnimationPlan& plan, bool labels) {
 
 int animate(const Options& o) {
   const auto start = Clock::now();
+  std::optional<StopAtOnce> preparing(std::in_place);  // until the first frame is written
   const Scene scene = load_scene_for_images(o.scene, o);
   const AnimationPlan plan = plan_animation(scene, o);
   check_gif_and_shard(plan);
@@ -93,6 +95,7 @@ int animate(const Options& o) {
   Device device(embree_config(o));
   const double first_time = plan.frames.empty() ? 0 : plan.frames.front() / plan.fps;
   InstancedScene instances(device, scene, pose(scene, first_time), first_time, /*sequence=*/true);
+  preparing.reset();
   FrameWriter writer(base.width, base.height, base.alpha, gif_settings(plan));
   Progress progress("animate", /*quiet_lines=*/true);
   Timings t;

@@ -2,6 +2,7 @@
 // OBJ), for other programs: scene file → posed instances → world triangles → file.
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
@@ -27,7 +28,7 @@ int export_mesh(const Options& o) {
   if (!format)
     throw UsageError{"cannot export to " + o.output +
                      ": the file name must end in .ply or .obj (the format)"};
-  interrupt_flag();  // the handlers: a stop leaves no partial file
+  std::optional<StopAtOnce> preparing(std::in_place);  // until the file is opened
   const Scene scene = load_scene_or_model(o.scene, o);
   check_not_an_input(scene, o.output);
   check_folder_writable(o.output);
@@ -39,6 +40,7 @@ int export_mesh(const Options& o) {
                      std::to_string(kMaxPlyVertices) + "); write .obj"};
   const std::string comment = comment_for(scene, t);
   check_free_space(o.output, minimum_file_bytes(mesh, *format, comment));
+  preparing.reset();
   OutputFile file(o.output);
   write_mesh(mesh, *format, comment,
              [&](const char* data, std::size_t size) { file.write(data, size); });

@@ -10,7 +10,11 @@ namespace quatray {
 
 namespace {
 std::atomic<bool> raised{false};
+std::atomic<int> at_once_scopes{0};
 volatile std::sig_atomic_t which = 0;
+
+const char kStopMessage[] =
+    "quatray: interrupted; finished frames are kept, nothing partial was written\n";
 
 /// A second signal ends the process at once: the first one's clean stop waits for the
 /// tile in hand, and a user (or a scheduler's KillWait) pressing again means now.
@@ -22,10 +26,27 @@ extern "C" void on_signal(int signal) {
     std::raise(signal);
     return;
   }
+  if (at_once_scopes.load() > 0) {
+    (void)!write(STDERR_FILENO, kStopMessage, sizeof kStopMessage - 1);
+    _exit(128 + signal);
+  }
   which = signal;
   raised.store(true);
 }
 }  // namespace
+
+StopAtOnce::StopAtOnce() {
+  if (interrupt_flag().load()) throw Interrupted();
+  ++at_once_scopes;
+}
+
+StopAtOnce::~StopAtOnce() {
+  --at_once_scopes;
+}
+
+const char* stop_message() {
+  return kStopMessage;
+}
 
 const std::atomic<bool>& interrupt_flag() {
   static const bool installed = [] {

@@ -3,9 +3,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "accel/instances.hpp"
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/progress.hpp"
 #include "cli/render_setup.hpp"
 #include "image/image_file.hpp"
@@ -78,6 +80,7 @@ int render_still(const Options& o) {
   if (!o.labels_only.empty() && o.output.empty()) return render_labels_only(o);
   if (!o.labels_only.empty()) render_labels_only(o);
   const auto start = std::chrono::steady_clock::now();
+  std::optional<StopAtOnce> preparing(std::in_place);  // until the first byte is written
   const Scene scene = load_scene_for_images(o.scene, o);
   const RenderSettings settings = settings_for(scene, o);
   const std::string path = output_path(scene, o);
@@ -94,6 +97,7 @@ int render_still(const Options& o) {
   const Image image =
       render_moment(scene, settings, time_for(scene, o), fps_for(scene, o), picture_only, stats,
                     [&](int done, int total) { progress.update(done, total); });
+  preparing.reset();
   progress.finish();
   if (page)
     write_page(scene, o, settings, path, &image);

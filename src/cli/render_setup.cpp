@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -23,7 +24,7 @@ int exit_status_of(const std::function<int()>& command) {
   try {
     return command();
   } catch (const Interrupted&) {  // a render between tiles, or a build
-    std::cerr << "quatray: interrupted; finished frames are kept, nothing partial was written\n";
+    std::cerr << stop_message();
     return 128 + (interrupt_signal() ? interrupt_signal() : 2);
   } catch (const UsageError& e) {
     std::cerr << "quatray: error: " << e.message << '\n';
@@ -102,8 +103,20 @@ double fps_for(const Scene& scene, const Options& o) {
 
 double time_for(const Scene& scene, const Options& o) {
   if (o.time) return *o.time;
-  if (o.frame) return *o.frame / fps_for(scene, o);
-  return scene.output.time;
+  if (!o.frame) return scene.output.time;
+  // Both are finite and in range, but a frame over a tiny rate (--fps 1e-310) is not;
+  // nor is the shutter's end then.
+  const double fps = fps_for(scene, o);
+  const double time = *o.frame / fps;
+  if (!std::isfinite(time) || !std::isfinite(time + scene.camera.shutter / fps)) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "--frame %d at %.17g frames per second is a moment beyond any time quatray "
+                  "can pose (give a larger --fps or --time)",
+                  *o.frame, fps);
+    throw UsageError{text};
+  }
+  return time;
 }
 
 std::vector<PosedNode> pose_instances(InstancedScene& instances, const Scene& scene, double t,

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "load/gltf_json_integers.hpp"
 #include "math/rotation.hpp"
 #include "math/transform.hpp"
 
@@ -27,10 +28,22 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
   return true;
 }
 
+/// The first line of tinygltf's message, short and printable: it can quote a whole
+/// data URI (megabytes) or bytes of a file that is not glTF.
 std::string first_line(std::string text) {
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
-  const auto end = text.find('\n');
-  return end == std::string::npos ? text : text.substr(0, end);
+  text = text.substr(0, text.find('\n'));
+  constexpr std::size_t kLongest = 160;
+  const bool cut = text.size() > kLongest;
+  if (cut) {
+    text.resize(kLongest);
+    while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xc0) == 0x80)
+      text.pop_back();  // not inside a UTF-8 character: drop its start too
+    if (!text.empty() && static_cast<unsigned char>(text.back()) >= 0xc0) text.pop_back();
+  }
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return cut ? text + "..." : text;
 }
 
 const char* type_name(int type) {
@@ -228,6 +241,8 @@ Document::Document(std::string path, const ReadAccess& access)
   const auto [json, json_size] =
       binary ? glb_json(bytes) : std::make_pair(bytes.data(), bytes.size());
   check_json_depth(*this, json, json_size);
+  if (const std::string problem = oversized_integer(json, json_size); !problem.empty())
+    fail(problem);
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
@@ -246,6 +261,10 @@ Document::Document(std::string path, const ReadAccess& access)
   if (!ok && !reading.refused.empty() && error.find(reading.refused) != std::string::npos)
     fail("buffers[" + std::to_string(model_->buffers.size()) + "]: its uri names " +
          reading.refused + ": " + reading.why);
+  if (!ok && error.find("File not found") != std::string::npos)
+    fail("buffers[" + std::to_string(model_->buffers.size()) + "]: " + first_line(error) +
+         " (a uri is relative to the glTF file's folder, and must stay within the folders the "
+         "scene may read)");
   if (!ok) fail(error.empty() ? "not a glTF 2.0 file" : first_line(error));
   check_required_extensions(*this);
   check_trees(*this);

@@ -214,12 +214,15 @@ void read_shape(Context& cx, ShapeDesc& s) {
 
 }  // namespace
 
-double tessellation_bytes(const ShapeDesc& s) {
+double tessellation_bytes(const ShapeDesc& s, bool sphere_as_mesh) {
   // Triangles the tessellation makes (geometry/tessellate.cpp), over-counted a little.
   const double around = s.segments[0] > 0 ? s.segments[0] : 128;
   const double across = s.segments[1] > 0 ? s.segments[1] : 64;
   double triangles = 0;
   switch (s.type) {
+    case ShapeType::Sphere:
+      if (sphere_as_mesh) triangles = 2 * around * across;
+      break;
     case ShapeType::Torus:
       triangles = 2 * around * across;
       break;

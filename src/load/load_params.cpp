@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <unordered_map>
 
 #include "load/value_reader.hpp"
 
@@ -136,13 +137,17 @@ void read_includes(ValueReader& in, Preamble& preamble) {
 }  // namespace
 
 void merge_params(std::vector<Param>& params, const std::vector<Param>& later) {
+  // Indexed by name: a file may declare tens of thousands, and a scan per one was
+  // quadratic (80 000 took 35 s).
+  std::unordered_map<std::string, std::size_t> index;
+  index.reserve(params.size() + later.size());
+  for (std::size_t i = 0; i < params.size(); ++i) index.emplace(params[i].name, i);
   for (const Param& p : later) {
-    auto same = std::find_if(params.begin(), params.end(),
-                             [&](const Param& q) { return q.name == p.name; });
-    if (same != params.end())
-      *same = p;
-    else
+    const auto [at, added] = index.emplace(p.name, params.size());
+    if (added)
       params.push_back(p);
+    else
+      params[at->second] = p;
   }
 }
 

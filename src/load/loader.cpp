@@ -160,20 +160,30 @@ void resolve_names(Context& cx) {
   }
 }
 
-/// The shapes nodes use are each tessellated once: together they must fit too.
+/// The shapes nodes use are each tessellated once, and once more for every node that
+/// skins one (each deforms its own copy, spheres as meshes): together they must fit.
 void check_tessellation_memory(Context& cx) {
   std::vector<bool> used(cx.scene.shapes.size(), false);
-  for (const Node& node : cx.scene.nodes)
-    if (node.shape >= 0) used[node.shape] = true;
+  std::vector<int> skinned(cx.scene.shapes.size(), 0);
+  for (const Node& node : cx.scene.nodes) {
+    if (node.shape < 0) continue;
+    if (node.skin >= 0)
+      ++skinned[node.shape];
+    else
+      used[node.shape] = true;
+  }
   double total = 0, largest = 0;
   const ShapeDesc* biggest = nullptr;
   for (std::size_t i = 0; i < used.size(); ++i) {
-    if (!used[i]) continue;
-    const double bytes = loading::tessellation_bytes(cx.scene.shapes[i]);
+    const ShapeDesc& shape = cx.scene.shapes[i];
+    const double bytes = (used[i] ? loading::tessellation_bytes(shape) : 0.0) +
+                         skinned[i] * loading::tessellation_bytes(shape, true);
     total += bytes;
-    if (bytes > largest) largest = bytes, biggest = &cx.scene.shapes[i];
+    if (bytes > largest) largest = bytes, biggest = &shape;
   }
-  if (!biggest || loading::tessellation_memory_problem(largest).size()) return;  // reported
+  if (!biggest) return;
+  // One shape's own tessellation too big is reported at its segments already.
+  if (!loading::tessellation_memory_problem(loading::tessellation_bytes(*biggest)).empty()) return;
   if (const std::string problem = loading::tessellation_memory_problem(total); !problem.empty())
     cx.diag.error(
         biggest->segments_loc.line ? biggest->segments_loc : biggest->loc,
@@ -322,8 +332,8 @@ void read_file(Scene& scene, std::string text, const std::string& path, Diagnost
   read_top_level(cx, included);
   if (included || events.failed()) return;
   resolve_names(cx);
-  check_tessellation_memory(cx);
   resolve_anchors(cx);
+  check_tessellation_memory(cx);  // after the skins are resolved: each costs a copy
   loading::finish_labels(cx, language);
 }
 

@@ -60,8 +60,9 @@ void finish_labels(Context& cx, const std::string& language);
 void read_materials(Context& cx);
 void read_shapes(Context& cx);
 void add_builtin_shapes(Scene& scene);
-/// About how many bytes a built-in shape's tessellation takes, with Embree's BVH.
-double tessellation_bytes(const ShapeDesc& shape);
+/// About how many bytes a built-in shape's tessellation takes, with Embree's BVH. A
+/// sphere takes none (Embree's analytic sphere) unless `sphere_as_mesh` (a skinned one).
+double tessellation_bytes(const ShapeDesc& shape, bool sphere_as_mesh = false);
 /// Empty, or why meshes of `bytes` in all could not fit in this machine's memory.
 std::string tessellation_memory_problem(double bytes);
 void read_nodes(Context& cx);

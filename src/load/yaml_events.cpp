@@ -185,10 +185,16 @@ bool is_parameter_reference(const std::string& value) {
   return true;
 }
 
+void YamlEvents::set_parameters(const std::vector<Param>* params) {
+  params_ = params;
+  param_index_.clear();
+  if (params)
+    for (std::size_t i = 0; i < params->size(); ++i) param_index_.emplace((*params)[i].name, i);
+}
+
 void YamlEvents::substitute(const std::string& reference, SourceLoc loc) {
-  const std::string name = reference.substr(1);
-  for (const Param& p : *params_) {
-    if (p.name != name) continue;
+  if (const auto found = param_index_.find(reference.substr(1)); found != param_index_.end()) {
+    const Param& p = (*params_)[found->second];
     if (p.vector) produce({YamlEventKind::SequenceStart, {}, false, loc});
     for (double v : p.value) {
       char text[32];

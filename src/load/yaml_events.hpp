@@ -13,6 +13,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "scene/diagnostics.hpp"
@@ -43,7 +44,7 @@ class YamlEvents {
   YamlEvent next();
   /// From now on a scalar "$NAME" stands for parameter NAME's value (a number, or a
   /// list of numbers), and names no parameter is an error.
-  void set_parameters(const std::vector<Param>* params) { params_ = params; }
+  void set_parameters(const std::vector<Param>* params);
   /// True once a syntax error was reported (the rest of the file was not read).
   bool failed() const { return failed_; }
 
@@ -80,6 +81,7 @@ class YamlEvents {
   std::vector<Recording> recordings_;
   std::map<std::string, std::vector<YamlEvent>> anchors_;
   const std::vector<Param>* params_ = nullptr;
+  std::unordered_map<std::string, std::size_t> param_index_;  ///< of *params_, by name
 };
 
 /// True for "$NAME" with NAME a possible parameter name.

@@ -95,13 +95,14 @@ bool is_digit(char c) {
 
 int Names::add(const std::string& name) {
   names_.push_back(name);
-  return static_cast<int>(names_.size()) - 1;
+  const int slot = static_cast<int>(names_.size()) - 1;
+  slots_.emplace(name, slot);  // the first binding of a name wins, as a scan would find
+  return slot;
 }
 
 int Names::slot(std::string_view name) const {
-  for (std::size_t i = 0; i < names_.size(); ++i)
-    if (names_[i] == name) return static_cast<int>(i);
-  return -1;
+  const auto found = slots_.find(std::string(name));
+  return found == slots_.end() ? -1 : found->second;
 }
 
 bool is_function_name(std::string_view name) {

@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -41,6 +42,7 @@ class Names {
 
  private:
   std::vector<std::string> names_;
+  std::unordered_map<std::string, int> slots_;  ///< a scene may declare thousands
 };
 
 /// True for the names of the functions above (which parameters may not take).

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "test_support.hpp"
@@ -219,57 +220,100 @@ TEST_CASE("PNG needs no OpenImageIO; other formats load its module or say why no
   CHECK(std::filesystem::exists(dir.file("b.exr")));
 }
 
-TEST_CASE("A second SIGTERM ends a render at once; the first waits for the tile in hand",
+TEST_CASE("A second SIGTERM ends an animation at once; the first waits for the tile in hand",
           "[cli][signal]") {
   // Four 32x32 tiles at 65 536 samples: seconds of work each, which the first signal
-  // cannot cut short (the renderer looks at it between tiles). The signals go only
-  // once quatray has used 3 s of CPU, well past loading (under 1 s even with the
-  // sanitizers), so that a tile is surely in hand.
+  // cannot cut short (the renderer looks at it between tiles, as an animation keeps the
+  // frames it finished). The signals go only once quatray has used 3 s of CPU, well
+  // past loading (under 1 s even with the sanitizers), so that a tile is surely in hand.
   quatray::test::TempDir dir;
   const std::string scene = dir.write("slow.yaml",
                                       "output: {width: 128, height: 32, samples: 65536}\n"
                                       "camera: {position: [0, 0, 6]}\n"
                                       "nodes:\n  - {name: ball, shape: sphere}\n");
-  const std::string script =
-      dir.write("run.sh", "\"" + std::string(QUATRAY_BINARY) + "\" render " + scene + " -o " +
-                              dir.file("slow.png") + " --threads 2 2>" + dir.file("err.txt") +
-                              " &\npid=$!\n" + quatray::test::wait_for_cpu_seconds(3) +
-                              "kill -TERM $pid\nsleep 0.05\nkill -TERM $pid\n"
-                              "wait $pid\necho $? > " +
-                              dir.file("status") + "\n");
+  const std::string script = dir.write(
+      "run.sh", "\"" + std::string(QUATRAY_BINARY) + "\" animate " + scene + " --frames 0 -o " +
+                    dir.file("slow_#.png") + " --threads 2 2>" + dir.file("err.txt") +
+                    " &\npid=$!\n" + quatray::test::wait_for_cpu_seconds(3) +
+                    "kill -TERM $pid\nsleep 0.05\nkill -TERM $pid\n"
+                    "wait $pid\necho $? > " +
+                    dir.file("status") + "\n");
   REQUIRE(std::system(("bash " + script).c_str()) == 0);
   CHECK(quatray::test::slurp(dir.file("status")) == "143\n");
   CHECK(quatray::test::slurp(dir.file("err.txt")).find("interrupted again: stopping at once") !=
         std::string::npos);
-  CHECK_FALSE(std::filesystem::exists(dir.file("slow.png")));
+  CHECK_FALSE(std::filesystem::exists(dir.file("slow_0.png")));
 }
+
+namespace {
+
+/// Renders `scene` (written as `name` in `dir`, beside its other files), sends one
+/// SIGTERM once quatray has used `cpu_seconds` of CPU and checks the clean stop: 143 and
+/// its message within 3 s (else the script kills it: 137, which fails), no image.
+void check_stops_at_once(quatray::test::TempDir& dir, const std::string& name,
+                         const std::string& scene_text, int cpu_seconds) {
+  const std::string scene = dir.write(name, scene_text);
+  const std::string script = dir.write(
+      "run.sh", "\"" + std::string(QUATRAY_BINARY) + "\" render " + scene + " -o " +
+                    dir.file("out.png") + " --threads 2 2>" + dir.file("err.txt") + " &\npid=$!\n" +
+                    quatray::test::wait_for_cpu_seconds(cpu_seconds) +
+                    "kill -TERM $pid\n"
+                    "for i in $(seq 1 30); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done\n"
+                    "kill -KILL $pid 2>/dev/null\n"
+                    "wait $pid\necho $? > " +
+                    dir.file("status") + "\n");
+  REQUIRE(std::system(("bash " + script).c_str()) == 0);
+  INFO(name << " after " << cpu_seconds
+            << " s of CPU: " << quatray::test::slurp(dir.file("err.txt")));
+  CHECK(quatray::test::slurp(dir.file("status")) == "143\n");
+  CHECK(quatray::test::slurp(dir.file("err.txt")).find("quatray: interrupted;") !=
+        std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir.file("out.png")));
+}
+
+const std::string kTinyImage =
+    "output: {width: 32, height: 32, samples: 1}\ncamera: {position: [0, 0, 6]}\n";
+
+}  // namespace
 
 TEST_CASE("A stop during a long tessellation or BVH build answers at once", "[cli][signal]") {
   // A torus of 4 million quads: some 30 s of tessellation and BVH build before the first
-  // tile. One SIGTERM once quatray has used 1 s and then 4 s of CPU (tessellating, then
-  // building): it must end cleanly (143, the clean-stop message) within a second or so;
-  // the script kills it after 3 s if not (137), which fails the test.
+  // tile, signalled once quatray has used 1 s and then 4 s of CPU (tessellating, then
+  // building).
   for (int cpu_seconds : {1, 4}) {
     quatray::test::TempDir dir;
-    const std::string scene = dir.write(
-        "fine.yaml",
-        "output: {width: 32, height: 32, samples: 1}\ncamera: {position: [0, 0, 6]}\n"
-        "shapes: {fine: {type: torus, segments: [2048, 2048]}}\nnodes: [{shape: fine}]\n");
-    const std::string script = dir.write(
-        "run.sh",
-        "\"" + std::string(QUATRAY_BINARY) + "\" render " + scene + " -o " + dir.file("fine.png") +
-            " --threads 2 2>" + dir.file("err.txt") + " &\npid=$!\n" +
-            quatray::test::wait_for_cpu_seconds(cpu_seconds) +
-            "kill -TERM $pid\n"
-            "for i in $(seq 1 30); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done\n"
-            "kill -KILL $pid 2>/dev/null\n"
-            "wait $pid\necho $? > " +
-            dir.file("status") + "\n");
-    REQUIRE(std::system(("bash " + script).c_str()) == 0);
-    INFO("after " << cpu_seconds << " s of CPU: " << quatray::test::slurp(dir.file("err.txt")));
-    CHECK(quatray::test::slurp(dir.file("status")) == "143\n");
-    CHECK(quatray::test::slurp(dir.file("err.txt")).find("quatray: interrupted;") !=
-          std::string::npos);
-    CHECK_FALSE(std::filesystem::exists(dir.file("fine.png")));
+    check_stops_at_once(dir, "fine.yaml",
+                        kTinyImage +
+                            "shapes: {fine: {type: torus, segments: [2048, 2048]}}\n"
+                            "nodes: [{shape: fine}]\n",
+                        cpu_seconds);
   }
+}
+
+TEST_CASE("A stop while a large mesh is parsed or many copies are instanced answers at once",
+          "[cli][signal]") {
+  // Work that cannot poll a flag: tinyobjloader parsing a big OBJ, Embree creating three
+  // million instances one by one. Before anything is written a signal ends at once.
+  quatray::test::TempDir dir;
+  {
+    std::ofstream obj(dir.file("grid.obj"));
+    constexpr int kSide = 1000;
+    for (int y = 0; y < kSide; ++y)
+      for (int x = 0; x < kSide; ++x) obj << "v " << x << ' ' << y << " 0\n";
+    for (int y = 0; y + 1 < kSide; ++y)
+      for (int x = 0; x + 1 < kSide; ++x) {
+        const int a = y * kSide + x + 1;
+        obj << "f " << a << ' ' << a + 1 << ' ' << a + kSide + 1 << ' ' << a + kSide << '\n';
+      }
+  }
+  check_stops_at_once(dir, "mesh.yaml",
+                      kTinyImage +
+                          "shapes: {grid: {type: mesh, file: grid.obj}}\n"
+                          "nodes: [{shape: grid, scale: 0.001}]\n",
+                      1);
+  check_stops_at_once(dir, "many.yaml",
+                      kTinyImage +
+                          "nodes: [{shape: box, scale: 0.001, scatter: {count: 3000000, seed: 1, "
+                          "within: [[-1, -1, -1], [1, 1, 1]]}}]\n",
+                      1);
 }

@@ -58,7 +58,8 @@ TEST_CASE("The alias budget grows with the text", "[yaml][limits]") {
   for (int i = 0; i < 20000; ++i) text += "  - {name: n" + std::to_string(i) + ", rotate: *r}\n";
   const Scene s = test::load(text);
   CHECK(s.nodes.size() == 20001);
-  CHECK(same_rotation(s.nodes.back().parent_from_local.rotation, quat_from_axis_angle(z_axis(), kPi / 6)));
+  CHECK(same_rotation(s.nodes.back().parent_from_local.rotation,
+                      quat_from_axis_angle(z_axis(), kPi / 6)));
 }
 
 TEST_CASE("Duplicate keys in a long mapping are found in linear time", "[errors][limits]") {
@@ -74,6 +75,24 @@ TEST_CASE("Duplicate keys in a long mapping are found in linear time", "[errors]
   // Short mappings keep the same message.
   CHECK(first_error("camera: {fov: 30, fov: 40}\nnodes: []\n") ==
         "test.yaml:1:19: error: duplicate key \"fov\" in camera");
+}
+
+TEST_CASE("Many parameters, and many uses of them, load in linear time", "[errors][limits]") {
+  // 100 000 params, each used by $NAME and in an expression, the last declared twice:
+  // merging them, substituting and binding names scanned every parameter per one
+  // (80 000 took 35 s). As above, the time shows in CTest's report, not in a check.
+  constexpr int kCount = 100000;
+  std::string text = "params:\n";
+  for (int i = 0; i < kCount; ++i)
+    text += "  p" + std::to_string(i) + ": " + std::to_string(i) + "\n";
+  text += "  p5: 1\ncamera: {}\nnodes:\n";
+  for (int i = 0; i < kCount; i += 1000)
+    text +=
+        "  - {translate: [$p" + std::to_string(i) + ", \"=p" + std::to_string(i + 1) + "\", 0]}\n";
+  const auto errors = errors_of(text);
+  REQUIRE(errors.size() == 1);
+  CHECK(errors[0] ==
+        "test.yaml:" + std::to_string(kCount + 2) + ":3: error: duplicate key \"p5\" in \"params\"");
 }
 
 TEST_CASE("A duplicate node made through an alias is reported at the alias", "[errors][yaml]") {
@@ -239,4 +258,57 @@ TEST_CASE("Keys from q to -q without the shorter arc ask for a key between them"
   std::string step = keys;
   step.replace(step.find("INTERP"), 6, "interpolation: step");
   CHECK(errors_of(step).empty());
+}
+
+namespace {
+
+/// The messages of a scene importing `gltf` (written as m.gltf beside it); empty: loads.
+std::vector<std::string> import_errors(const test::TempDir& dir, const std::string& gltf) {
+  dir.write("m.gltf", gltf);
+  try {
+    load_scene(dir.write("i.yaml", "camera: {}\nnodes: [{import: m.gltf}]\n"));
+  } catch (const SceneError& e) {
+    return e.messages;
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("glTF indices past an int are refused, not wrapped", "[gltf][limits]") {
+  // tinygltf reads indices into an int: 4294967297 became child 1, 4294967296 root 0.
+  test::TempDir dir;
+  const std::string head = R"({"asset": {"version": "2.0"}, )";
+  for (
+      const auto& [body, quoted] : std::vector<std::pair<std::string, std::string>>{
+          {R"("nodes": [{"children": [4294967297]}, {}], "scenes": [{"nodes": [0]}]})",
+           "the integer 4294967297 of \"children\" (line 1, column 55)"},
+          {R"("nodes": [{}], "scenes": [{"nodes": [4294967296]}]})",
+           "the integer 4294967296 of \"nodes\""},
+          {R"("nodes": [{"mesh": -2147483649}]})", "the integer -2147483649 of \"mesh\""},
+          {R"("meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1099511627776}]}]})",
+           "the integer 1099511627776 of \"indices\""},
+          {R"("bufferViews": [{"buffer": 0, "byteLength": 4, "byteStride": 1099511627776}]})",
+           "the integer 1099511627776 of \"byteStride\""}}) {
+    INFO(body);
+    const auto errors = import_errors(dir, head + body);
+    REQUIRE(errors.size() == 2);  // the error, and a note at the node importing the file
+    CHECK(errors[0].find("m.gltf: error: " + quoted) != std::string::npos);
+  }
+  // An application's own numbers under extras are not glTF's: a millisecond time stamp.
+  CHECK(import_errors(dir, head + R"("extras": {"created": 1702900000000, "list": [[5e12]]},
+      "nodes": [{"name": "n", "extras": 1702900000000}], "scenes": [{"nodes": [0]}]})")
+            .empty());
+}
+
+TEST_CASE("A glTF error quotes a short, printable excerpt of the file", "[gltf][limits]") {
+  // tinygltf's message for a bad data URI quoted all of it (here 160 kB).
+  test::TempDir dir;
+  const std::string uri = "data:application/octet-stream;base64," + std::string(160000, 'U');
+  const auto errors = import_errors(
+      dir, R"({"asset": {"version": "2.0"}, "buffers": [{"uri": ")" + uri +
+               "\x01\", \"byteLength\": 10}], \"nodes\": [{}], \"scenes\": [{\"nodes\": [0]}]}");
+  REQUIRE(errors.size() == 2);
+  CHECK(errors[0].size() < 400);
+  CHECK(errors[0].find('\x01') == std::string::npos);
 }

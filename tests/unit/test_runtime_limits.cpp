@@ -39,7 +39,12 @@ TEST_CASE("zero-size instances are not drawn, and Embree never sees them", "[h18
            "camera: {position: [0, 0, 6]}\nnodes: [{shape: box, scale: 1e-18}]\n",
            "camera: {position: [0, 0, 6]}\nnodes: [{shape: box, instances: {file: c.csv}}]\n",
            "camera: {position: [0, 0, 6]}\nnodes:\n  - shape: box\n" + keys,
-           "camera: {position: [0, 0, 6], shutter: 0.5}\nnodes:\n  - shape: box\n" + keys}) {
+           "camera: {position: [0, 0, 6], shutter: 0.5}\nnodes:\n  - shape: box\n" + keys,
+           // A uniform scale keyed through 0: exactly 0 at t = 1 (24 fps lands there).
+           "camera: {position: [0, 0, 6]}\nnodes:\n  - shape: sphere\n    animate:\n"
+           "      keys: [{time: 0, scale: 1}, {time: 2, scale: -1}]\n",
+           "camera: {position: [0, 0, 6]}\nnodes:\n  - shape: box\n    animate:\n"
+           "      keys: [{time: 0, scale: 1}, {time: 2, scale: -1}]\n"}) {
     INFO(scene);
     const Run r = render(dir, scene, "--time 1");
     CHECK(r.status == 0);
@@ -156,6 +161,28 @@ TEST_CASE("a torus tessellated beyond the memory budget is refused at its segmen
   CHECK(has(r.err, scene + ":3:33: error: \"segments\" in shape \"fine\" makes a mesh"));
 }
 
+TEST_CASE("each skinned copy of a shape counts against the memory budget", "[h18][limits]") {
+  TempDir dir;
+  // One sphere of 1024 x 1024 segments as a mesh is some 0.3 GiB: one skin fits in
+  // 1 GB, five do not (each skinned node deforms a copy of its own).
+  auto scene = [&](int skins) {
+    std::string nodes = "nodes:\n  - {name: j0}\n";
+    for (int k = 0; k < skins; ++k)
+      nodes += "  - {name: s" + std::to_string(k) + ", shape: ball, skin: {joints: [j0]}}\n";
+    return dir.write("k.yaml",
+                     "camera: {}\nshapes:\n  ball: {type: sphere, segments: [1024, "
+                     "1024]}\n" +
+                         nodes);
+  };
+  const std::string env = "QUATRAY_MEMORY_BYTES=1400000000";
+  Run r = quatray_cli("explain " + scene(5), dir, env);
+  CHECK(r.status == 2);
+  CHECK(has(r.err, dir.file("k.yaml") + ":3:34: error: the shapes the nodes use, the largest "
+                                        "\"ball\", makes a mesh"));
+  r = quatray_cli("explain " + scene(1), dir, env);
+  CHECK(r.status == 0);
+}
+
 TEST_CASE("outputs that name an input are refused, and nothing is written", "[h18][inputs]") {
   TempDir dir;
   const std::string scene = dir.write("a.yaml", quatray::test::spinner_scene(1));
@@ -215,4 +242,40 @@ TEST_CASE("numeric options must be finite numbers in range", "[h18][cli]") {
     CHECK(r.status == 2);
     CHECK(!fs::exists(png));
   }
+  // Finite and in range each, but the frame's time (or the shutter's end) is not.
+  for (const std::string& args :
+       {"explain " + scene + " --frame 5 --fps 1e-310",
+        "render " + scene + " -o " + png + " --frame 2000000000 --fps 1e-300"}) {
+    INFO(args);
+    const Run r = quatray_cli(args, dir);
+    CHECK(r.status == 2);
+    CHECK(has(r.err, "quatray: error: --frame "));
+    CHECK(!has(r.err, "nan"));
+    CHECK(!fs::exists(png));
+  }
+}
+
+TEST_CASE("errors come stage by stage, as docs/scene-format.md lists them", "[h18][errors]") {
+  TempDir dir;
+  dir.write("bad1.obj", "v 0 0 0\nv 1 0 0\nf 1 2 9\n");
+  dir.write("bad2.obj", "v 0 0 0\nv 1 0 0\nf 1 2 x\n");
+  const std::string meshes =
+      "camera: {}\nshapes: {m1: {type: mesh, file: bad1.obj}, m2: {type: mesh, file: bad2.obj}}\n"
+      "nodes: [{shape: m1}, {shape: m2}, {shape: box, translate: [1e20, 0, 0]}]\n";
+  const std::string labels =
+      "labels: [{text: \"<b>x\", at: [0, 0]}, {text: \"<i>y\", at: [0, 0]}]\n";
+  // 2 before 3: both labels' markup, and no mesh yet; explain skips labels and geometry.
+  Run r = render(dir, meshes + labels);
+  CHECK(r.status == 2);
+  CHECK(has(r.err, "s.yaml:5:17: error: bad markup"));
+  CHECK(has(r.err, "s.yaml:5:45: error: bad markup"));
+  CHECK(!has(r.err, "bad1.obj"));
+  CHECK(quatray_cli("explain " + dir.file("s.yaml"), dir).status == 0);
+  // 3 stops at its first problem: the first mesh, not the second, nor the transform.
+  r = render(dir, meshes);
+  CHECK(r.status == 2);
+  CHECK(has(r.err, "bad1.obj: a face refers to vertex 9 of 2"));
+  CHECK(!has(r.err, "bad2.obj"));
+  CHECK(!has(r.err, "single precision"));
+  CHECK(!fs::exists(dir.file("s.png")));
 }
