@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# Renders the lecture gallery (scenes/lectures) into out/gallery: a PNG still of each
-# scene at its own size and quality, and an animated GIF of each scene that moves.
+# Renders the lecture gallery (scenes/lectures) into out/gallery, in English and in
+# Ukrainian (NAME.png and NAME.uk.png): a PNG still and a PDF page (for slides: the
+# labels as vector text) of each scene, and an animated GIF of each scene that moves.
 #
-#   scripts/render-gallery.sh            full size (960x540; GIFs at 8 samples), into out/gallery/
-#   scripts/render-gallery.sh --docs     the small versions docs/gallery.md shows,
-#                                        into docs/images/ (PNG 640 wide, GIF 480 wide)
+#   scripts/render-gallery.sh            full size (960x540, GIFs at 8 samples), into out/gallery/
+#   scripts/render-gallery.sh --docs     the small versions docs/gallery.md shows, into
+#                                        docs/images/ (PNG and GIF 640 wide, so that the
+#                                        labels, 24 px and more at 960, stay 16 px and more;
+#                                        no PDFs)
 #
 # Needs a build (cmake --preset release && cmake --build --preset release).
 set -euo pipefail
@@ -12,19 +15,25 @@ cd "$(dirname "$0")/.."
 quatray=${QUATRAY:-build/release/src/quatray}
 [ -x "$quatray" ] || { echo "render-gallery: no $quatray; build first" >&2; exit 1; }
 
-out=out/gallery still_size=() gif_size=(--samples 8)
+out=out/gallery still_size=() gif_size=(--samples 8) pdf=1
 if [ "${1:-}" = "--docs" ]; then
-  out=docs/images still_size=(--width 640 --height 360) gif_size=(--width 480 --height 270 --samples 6)
+  out=docs/images still_size=(--width 640 --height 360) gif_size=(--width 640 --height 360 --samples 3) pdf=0
 fi
 mkdir -p "$out"
 
 start=$SECONDS
 for scene in scenes/lectures/*.yaml; do
   name=$(basename "$scene" .yaml)
-  "$quatray" render "$scene" -o "$out/$name.png" "${still_size[@]}"
-  if grep -q '^animation:' "$scene"; then
-    "$quatray" animate "$scene" -o "$out/$name.gif" "${gif_size[@]}"
-  fi
+  for lang in en uk; do
+    suffix=$([ "$lang" = en ] && echo "" || echo ".$lang")
+    "$quatray" render "$scene" --lang "$lang" -o "$out/$name$suffix.png" "${still_size[@]}"
+    if [ "$pdf" = 1 ]; then
+      "$quatray" render "$scene" --lang "$lang" -o "$out/$name$suffix.pdf" "${still_size[@]}"
+    fi
+    if grep -q '^animation:' "$scene"; then
+      "$quatray" animate "$scene" --lang "$lang" -o "$out/$name$suffix.gif" "${gif_size[@]}"
+    fi
+  done
 done
-echo "render-gallery: $(ls "$out"/*.png | wc -l) stills and $(ls "$out"/*.gif 2>/dev/null | wc -l)" \
-     "animations in $out/ ($((SECONDS - start)) s)"
+echo "render-gallery: $(ls "$out"/*.png | wc -l) stills, $(ls "$out"/*.gif 2>/dev/null | wc -l)" \
+     "animations and $(ls "$out"/*.pdf 2>/dev/null | wc -l) PDF pages in $out/ ($((SECONDS - start)) s)"

@@ -27,6 +27,7 @@ add_executable(unit_tests
   unit/test_labels.cpp
   unit/test_label_values.cpp
   unit/test_label_languages.cpp
+  unit/test_lecture_captions.cpp
   unit/test_explain.cpp
   unit/test_gltf.cpp
   unit/test_limits.cpp
@@ -69,6 +70,13 @@ foreach(scene IN LISTS lecture_scenes)
            COMMAND quatray check ${scene} --golden ${PROJECT_SOURCE_DIR}/tests/golden/lectures
                    --out ${CMAKE_CURRENT_BINARY_DIR}/check-lectures/${name})
   set_tests_properties(golden.lectures.${name} PROPERTIES LABELS golden)
+  # The same figure in Ukrainian (--lang uk), 320 wide: under half the English
+  # checks' pixels; what differs is the labels' text.
+  add_test(NAME golden.lectures.uk.${name}
+           COMMAND quatray check ${scene} --lang uk --width 320
+                   --golden ${PROJECT_SOURCE_DIR}/tests/golden/lectures/uk
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/check-lectures-uk/${name})
+  set_tests_properties(golden.lectures.uk.${name} PROPERTIES LABELS golden)
 endforeach()
 
 # The same goldens through Embree's other code paths (this machine picks AVX-512 by

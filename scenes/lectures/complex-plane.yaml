@@ -19,6 +19,7 @@
 #        --set ease=4 (seconds φ takes to grow from 0 to its value; the still, 1 s
 #        later, and the animation's length follow it).
 format: 1
+include: [common/style.yaml]
 
 params:
   phi: {value: 50, min: -180, max: 180, step: 1, label: "φ (degrees)"}
@@ -39,11 +40,6 @@ materials:
   plane: {color: [0.96, 0.96, 0.97], color2: [0.89, 0.9, 0.93], pattern: checker, scale: 1}
   axis: {color: [0.2, 0.2, 0.24]}
   circle: {color: [0.45, 0.47, 0.52]}
-  z: {color: [0.85, 0.2, 0.15], specular: 0.3}
-  turned: {color: [0.12, 0.35, 0.85], specular: 0.3}
-  ghost: {color: [0.8, 0.8, 0.82]}
-  letter: {color: [0.95, 0.6, 0.1], specular: 0.3}
-  arc: {color: [0.12, 0.35, 0.85]}
 
 shapes:
   grid: {type: box, size: [7.6, 7.6, 0.02]}
@@ -52,24 +48,24 @@ shapes:
   z: {type: arrow, length: 2.4, radius: 0.045}
   bar: {type: box, size: [1, 1, 0.06]}
   bead: {type: sphere, radius: 0.04}
+  grid_line: {type: box, size: [4.8, 0.025, 0.01]}
 
 nodes:
   - {name: grid, shape: grid, material: plane, translate: [0, 0, -0.08]}
-  - {name: real_axis, shape: axis, material: axis, translate: [-3.3, 0, 0], rotate: {axis: [0, 0, 1], angle: -90}, scale: [1, 2, 1],
+  - {name: real_axis, shape: axis, material: axis_x, translate: [-3.3, 0, 0], rotate: {axis: [0, 0, 1], angle: -90}, scale: [1, 2, 1],
      children: [{name: real_tip, translate: [0, 3.3, 0]}]}
-  - {name: imaginary_axis, shape: axis, material: axis, translate: [0, -3.3, 0], scale: [1, 2, 1],
+  - {name: imaginary_axis, shape: axis, material: axis_y, translate: [0, -3.3, 0], scale: [1, 2, 1],
      children: [{name: imaginary_tip, translate: [0, 3.3, 0]}]}
   - {name: circle, shape: unit_circle, material: circle, rotate: {axis: [1, 0, 0], angle: 90}}
 
   # z = e^(i arg z) (the arrow, along +y, tipped by arg z − 90°) and an F, before the
   # turn (pale) ...
   - name: before
-    material: ghost
+    material: before
     children:
-      - {name: z_arrow, shape: z, material: z, rotate: {axis: [0, 0, 1], angle: "=arg - 90"}, children: [{name: z_tip, translate: [0, 2.4, 0]}]}
+      - {name: z_arrow, shape: z, rotate: {axis: [0, 0, 1], angle: "=arg - 90"}, children: [{name: z_tip, translate: [0, 2.4, 0]}]}
       - name: letter_F
         translate: [-2.0, -0.3, 0]
-        material: letter
         children:
           - {shape: bar, translate: [0, 0, 0], scale: [0.22, 1.3, 1]}       # the stem
           - {shape: bar, translate: [0.35, 0.54, 0], scale: [0.7, 0.22, 1]} # the top arm
@@ -80,37 +76,49 @@ nodes:
   - name: after
     rotate: {quaternion: ["=cosd(phi/2*smoothstep(t/ease))", 0, 0, "=sind(phi/2*smoothstep(t/ease))"]}
     translate: [0, 0, 0.02]
+    material: after
     children:
-      - {name: turned_z, shape: z, material: turned, rotate: {axis: [0, 0, 1], angle: "=arg - 90"}, children: [{name: turned_tip, translate: [0, 2.4, 0]}]}
+      # The plane itself turns: the square |Re|, |Im| ≤ 1 as grid lines half a unit apart.
+      - {shape: grid_line, translate: [0, -2.4, -0.05]}
+      - {shape: grid_line, translate: [0, -1.2, -0.05]}
+      - {shape: grid_line, translate: [0, 1.2, -0.05]}
+      - {shape: grid_line, translate: [0, 2.4, -0.05]}
+      - {shape: grid_line, translate: [-2.4, 0, -0.05], rotate: {axis: [0, 0, 1], angle: 90}}
+      - {shape: grid_line, translate: [-1.2, 0, -0.05], rotate: {axis: [0, 0, 1], angle: 90}}
+      - {shape: grid_line, translate: [1.2, 0, -0.05], rotate: {axis: [0, 0, 1], angle: 90}}
+      - {shape: grid_line, translate: [2.4, 0, -0.05], rotate: {axis: [0, 0, 1], angle: 90}}
+      - {name: turned_z, shape: z, rotate: {axis: [0, 0, 1], angle: "=arg - 90"}, children: [{name: turned_tip, translate: [0, 2.4, 0]}]}
       - name: turned_F
         translate: [-2.0, -0.3, 0]
-        material: turned
         children:
           - {shape: bar, translate: [0, 0, 0], scale: [0.22, 1.3, 1]}
           - {shape: bar, translate: [0.35, 0.54, 0], scale: [0.7, 0.22, 1]}
           - {shape: bar, translate: [0.25, 0.05, 0], scale: [0.5, 0.2, 1]}
 
-  # The arc z's tip sweeps: arg z to arg z + φ, a bead every φ/10.
+  # The arc z's tip has swept so far: arg z to arg z + φ, a bead every φ/10.
   - name: arc
-    material: arc
+    material: after
     children:
-      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*1/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*2/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*3/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*4/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*5/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*6/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*7/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*8/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*9/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
-  - {name: arc_label_at, rotate: {axis: [0, 0, 1], angle: "=arg + phi/2"}, children: [{name: arc_mid, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*smoothstep(t/ease)*1/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*smoothstep(t/ease)*2/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*smoothstep(t/ease)*3/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*smoothstep(t/ease)*4/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*smoothstep(t/ease)*5/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*smoothstep(t/ease)*6/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*smoothstep(t/ease)*7/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*smoothstep(t/ease)*8/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+      - {rotate: {axis: [0, 0, 1], angle: "=arg + phi*smoothstep(t/ease)*9/10"}, children: [{shape: bead, translate: [2.4, 0, 0]}]}
+  - {name: arc_label_at, rotate: {axis: [0, 0, 1], angle: "=arg + phi*smoothstep(t/ease)/2"}, children: [{name: arc_mid, translate: [2.4, 0, 0]}]}
 
 labels:
-  - {text: "Multiplying by <i>e</i><sup><i>iφ</i></sup> turns the plane by φ", at: [24, 16], size: 30, color: [0, 0, 0], font: DejaVu Serif}
-  - {text: "φ = {phi:.0f}°:  <i>z</i> ↦ <i>e</i><sup><i>iφ</i></sup><i>z</i>", at: [24, 62], size: 22, color: [0, 0, 0], font: DejaVu Serif}
-  - {text: "In space, for <i>v</i> ⟂ <b>k</b>:\n<i>q v q</i><sup>−1</sup> = <i>e</i><sup><b>k</b>φ</sup><i>v</i>,  <i>q</i> = <i>e</i><sup><b>k</b>φ/2</sup>\nthe same turn, as a quaternion", at: [936, 410], align: right, size: 20, color: [0.02, 0.02, 0.03], font: DejaVu Serif}
-  - {text: "Re", anchor: real_tip, offset: [-14, 8], size: 20, color: [0, 0, 0], font: DejaVu Serif}
-  - {text: "Im", anchor: imaginary_tip, offset: [10, -4], size: 20, color: [0, 0, 0], font: DejaVu Serif}
-  - {text: "<i>z</i>", anchor: z_tip, offset: [10, -12], size: 24, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
-  - {text: "<i>e</i><sup><i>iφ</i></sup><i>z</i>", anchor: turned_tip, offset: [-30, -36], size: 24, color: [0.01, 0.06, 0.4], font: DejaVu Serif}
-  - {text: "φ", anchor: arc_mid, offset: [8, -8], size: 22, color: [0.01, 0.06, 0.4], font: DejaVu Serif}
+  - {text: {en: "Multiplying by <i>e</i><sup><i>iφ</i></sup> turns the whole plane by φ", uk: "Множення на <i>e</i><sup><i>iφ</i></sup> повертає всю площину на φ"},
+     at: [24, 12], size: 30, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: "φ = {phi*smoothstep(t/ease):.0f}°:  <i>z</i> ↦ <i>e</i><sup><i>iφ</i></sup><i>z</i>", at: [24, 56], size: 26, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: {en: "In space, for <i>v</i> ⟂ <b>k</b>:\n<i>q v q</i><sup>−1</sup> = <i>e</i><sup><b>k</b>φ</sup><i>v</i>,  <i>q</i> = <i>e</i><sup><b>k</b>φ/2</sup>\n= [{cosd(phi*smoothstep(t/ease)/2):.3f}, 0, 0, {sind(phi*smoothstep(t/ease)/2):.3f}]",
+            uk: "У просторі, для <i>v</i> ⟂ <b>k</b>:\n<i>q v q</i><sup>−1</sup> = <i>e</i><sup><b>k</b>φ</sup><i>v</i>,  <i>q</i> = <i>e</i><sup><b>k</b>φ/2</sup>\n= [{cosd(phi*smoothstep(t/ease)/2):.3f}, 0, 0, {sind(phi*smoothstep(t/ease)/2):.3f}]"},
+     at: [940, 400], align: right, size: 24, color: [0.02, 0.02, 0.03], font: DejaVu Serif}
+  - {text: "Re", anchor: real_tip, offset: [-20, 8], size: 24, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
+  - {text: "Im", anchor: imaginary_tip, offset: [10, -4], size: 24, color: [0.02, 0.25, 0.03], font: DejaVu Serif}
+  - {text: "<i>z</i>", anchor: z_tip, offset: [10, -12], size: 28, color: [0.5, 0.2, 0.0], font: DejaVu Serif}
+  - {text: "<i>e</i><sup><i>iφ</i></sup><i>z</i>", anchor: turned_tip, offset: [-34, -40], size: 28, color: [0.22, 0.03, 0.4], font: DejaVu Serif}
+  - {text: "φ", anchor: arc_mid, offset: [8, -8], size: 26, color: [0.22, 0.03, 0.4], font: DejaVu Serif}

@@ -15,6 +15,7 @@
 # Knobs: --set a=45 (the angle of A about x, −180 to 180 degrees) and
 #        --set b=45 (the angle of B about y, −180 to 180 degrees).
 format: 1
+include: [common/style.yaml]
 
 params:
   a: {value: 90, min: -180, max: 180, step: 1, label: "A: degrees about x"}
@@ -33,7 +34,7 @@ lights:
 
 materials:
   floor: {color: [0.9, 0.9, 0.92], color2: [0.8, 0.82, 0.86], pattern: checker, scale: 1}
-  body: {color: [0.95, 0.93, 0.88], color2: [0.85, 0.3, 0.2], pattern: checker, scale: 1.5, specular: 0.3}
+  body: {color: [0.95, 0.93, 0.88], color2: [0.95, 0.45, 0.03], pattern: checker, scale: 1.5, specular: 0.3}
   start: {color: [0.8, 0.8, 0.8], color2: [0.45, 0.45, 0.5], pattern: checker, scale: 1.5}
 
 shapes:
@@ -45,9 +46,12 @@ nodes:
 
   - name: start
     translate: [0, 0, 0]
-    children: &object
+    children:
       - {shape: body, material: body}
       - {shape: frame}
+      - {name: start_x, translate: [1.35, 0, 0]}
+      - {name: start_y, translate: [0, 1.35, 0]}
+      - {name: start_z, translate: [0, 0, 1.35]}
 
   # Each turn is applied a smooth fraction at a time: A during the first second, B
   # during the next. A list of rotations is applied first to last, so the left one is
@@ -55,7 +59,9 @@ nodes:
   - name: a_then_b                # q_B q_A: A about x first, then B about y
     translate: [-3.4, 0, 0]
     rotate: [{axis: [1, 0, 0], angle: "=a*smoothstep(t)"}, {axis: [0, 1, 0], angle: "=b*smoothstep(t - 1)"}]
-    children: *object
+    children: &object
+      - {shape: body, material: body}
+      - {shape: frame}
 
   - name: b_then_a                # q_A q_B: B about y first, then A about x
     translate: [3.4, 0, 0]
@@ -68,12 +74,16 @@ nodes:
   - {name: right_caption, translate: [3.4, -1.7, 1.2]}
 
 labels:
-  - {text: "<i>q</i><sub>B</sub><i>q</i><sub>A</sub> ≠ <i>q</i><sub>A</sub><i>q</i><sub>B</sub>",
-     at: [480, 16], align: center, size: 40, color: [0, 0, 0], font: DejaVu Serif}
-  - {text: "<i>A</i> = {a:.0f}° about <i>x</i>,   <i>B</i> = {b:.0f}° about <i>y</i>   (world axes)",
-     at: [480, 70], align: center, size: 20, color: [0.03, 0.03, 0.04], font: DejaVu Serif}
-  - {text: "<i>A</i>, then <i>B</i>:  <i>q</i><sub>B</sub><i>q</i><sub>A</sub>\n= {q(a_then_b):.2f}", anchor: left_caption,
+  - {text: "<i>e</i><sup><b>j</b>β/2</sup> <i>e</i><sup><b>i</b>α/2</sup> ≠ <i>e</i><sup><b>i</b>α/2</sup> <i>e</i><sup><b>j</b>β/2</sup>",
+     at: [480, 8], align: center, size: 40, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: {en: "<i>A</i> = α = {a:.0f}° about <i>x</i> (<b>U</b><sub>1</sub> = <b>i</b>),  <i>B</i> = β = {b:.0f}° about <i>y</i> (<b>U</b><sub>2</sub> = <b>j</b>)\nboth turns: <b>V</b> ↦ <i>e</i><sup><b>U</b><sub>2</sub>β/2</sup> <i>e</i><sup><b>U</b><sub>1</sub>α/2</sup> <b>V</b> <i>e</i><sup>−<b>U</b><sub>1</sub>α/2</sup> <i>e</i><sup>−<b>U</b><sub>2</sub>β/2</sup>",
+            uk: "<i>A</i> = α = {a:.0f}° навколо <i>x</i> (<b>U</b><sub>1</sub> = <b>i</b>),  <i>B</i> = β = {b:.0f}° навколо <i>y</i> (<b>U</b><sub>2</sub> = <b>j</b>)\nобидва повороти: <b>V</b> ↦ <i>e</i><sup><b>U</b><sub>2</sub>β/2</sup> <i>e</i><sup><b>U</b><sub>1</sub>α/2</sup> <b>V</b> <i>e</i><sup>−<b>U</b><sub>1</sub>α/2</sup> <i>e</i><sup>−<b>U</b><sub>2</sub>β/2</sup>"},
+     at: [480, 64], align: center, size: 24, color: [0.03, 0.03, 0.04], font: DejaVu Serif}
+  - {text: "<i>x</i>", anchor: start_x, offset: [4, -30], size: 26, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
+  - {text: "<i>y</i>", anchor: start_y, offset: [8, -20], size: 26, color: [0.02, 0.25, 0.03], font: DejaVu Serif}
+  - {text: "<i>z</i>", anchor: start_z, offset: [-26, -8], size: 26, color: [0.01, 0.06, 0.45], font: DejaVu Serif}
+  - {text: {en: "<i>A</i>, then <i>B</i>:  <i>q</i><sub>B</sub><i>q</i><sub>A</sub>\n= {q(a_then_b):.2f}", uk: "<i>A</i>, потім <i>B</i>:  <i>q</i><sub>B</sub><i>q</i><sub>A</sub>\n= {q(a_then_b):.2f}"}, anchor: left_caption,
      align: center, offset: [0, 8], size: 24, color: [0, 0, 0], font: DejaVu Serif}
-  - {text: "start", anchor: middle_caption, align: center, offset: [0, 8], size: 22, color: [0.05, 0.05, 0.06]}
-  - {text: "<i>B</i>, then <i>A</i>:  <i>q</i><sub>A</sub><i>q</i><sub>B</sub>\n= {q(b_then_a):.2f}", anchor: right_caption,
+  - {text: {en: "start", uk: "початок"}, anchor: middle_caption, align: center, offset: [0, 8], size: 24, color: [0.05, 0.05, 0.06]}
+  - {text: {en: "<i>B</i>, then <i>A</i>:  <i>q</i><sub>A</sub><i>q</i><sub>B</sub>\n= {q(b_then_a):.2f}", uk: "<i>B</i>, потім <i>A</i>:  <i>q</i><sub>A</sub><i>q</i><sub>B</sub>\n= {q(b_then_a):.2f}"}, anchor: right_caption,
      align: center, offset: [0, 8], size: 24, color: [0, 0, 0], font: DejaVu Serif}

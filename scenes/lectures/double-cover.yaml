@@ -19,6 +19,7 @@
 #        turns θ counter-clockwise, −q as written 360° − θ clockwise; from 180° on
 #        −q is itself the nearer one and the two paths would be the same).
 format: 1
+include: [common/style.yaml]
 
 params:
   theta: {value: 90, min: 0, max: 175, step: 5, label: "θ: the turn of q (degrees)"}
@@ -126,9 +127,9 @@ nodes:
       - {name: long_caption, translate: [0, -1.75, 0]}
 
 labels:
-  - {text: "<i>q</i> and −<i>q</i>: one rotation, two quaternions, two paths", at: [480, 14], align: center, size: 30, color: [0, 0, 0]}
-  - {text: "<i>q</i> = [{cosd(theta/2):.3f}, 0, 0, {sind(theta/2):.3f}]", at: [145, 108], align: center, size: 15, color: [0, 0, 0], font: DejaVu Serif}
-  - {text: "−<i>q</i> = [−{cosd(theta/2):.3f}, 0, 0, −{sind(theta/2):.3f}]", at: [145, 292], align: center, size: 15, color: [0, 0, 0], font: DejaVu Serif}
-  - {text: "same\norientation", at: [145, 226], align: center, size: 14, color: [0.1, 0.1, 0.12]}
-  - {text: "1 → −<i>q</i>, shorter arc (via <i>q</i>)\n{theta:.0f}° counter-clockwise", anchor: short_caption, align: center, size: 19, color: [0, 0.12, 0.02]}
-  - {text: "1 → −<i>q</i> as written\n{360 - theta:.0f}° clockwise, the long way", anchor: long_caption, align: center, size: 19, color: [0.3, 0.02, 0.01]}
+  - {text: {en: "<i>q</i> and −<i>q</i>: one rotation, two quaternions, two paths", uk: "<i>q</i> і −<i>q</i>: один поворот, два кватерніони, два шляхи"}, at: [480, 10], align: center, size: 30, color: [0, 0, 0]}
+  - {text: "<i>q</i> =\n[{cosd(theta/2):.3f}, 0, 0, {sind(theta/2):.3f}]", at: [150, 66], align: center, size: 24, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: "−<i>q</i> =\n[−{cosd(theta/2):.3f}, 0, 0, −{sind(theta/2):.3f}]", at: [150, 262], align: center, size: 24, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: {en: "same\norientation", uk: "та сама\nорієнтація"}, at: [150, 200], align: center, size: 24, color: [0.1, 0.1, 0.12]}
+  - {text: {en: "1 → −<i>q</i>, shorter arc (via <i>q</i>)\n{theta:.0f}° counter-clockwise", uk: "1 → −<i>q</i>, коротша дуга\n(через <i>q</i>): {theta:.0f}°\nпроти годинникової"}, anchor: short_caption, align: center, size: 24, color: [0, 0.12, 0.02]}
+  - {text: {en: "1 → −<i>q</i> as written:\n{360 - theta:.0f}° clockwise,\nthe long way", uk: "1 → −<i>q</i> як записано:\n{360 - theta:.0f}° за годинниковою,\nдовгий шлях"}, anchor: long_caption, align: center, size: 24, color: [0.3, 0.02, 0.01]}

@@ -9,6 +9,9 @@
 # lines up with the yaw axis: one degree of freedom is gone. (90°, 90°, 90°) is then
 # just 90° about x, the same as (0°, 90°, 0°), since R_x(90°) R_z(b) = R_y(−b) R_x(90°).
 #
+# The ring colours are the axes they turn about: yaw green (y), pitch red (x), roll blue
+# (z), as in every lecture figure (common/style.yaml); the object is the orange wing.
+#
 # Right: the same object slerped between the same two orientations, identity and
 # 90° about x: one steady turn about one axis, no rings, no lock.
 #
@@ -19,6 +22,7 @@
 #        from ±90° the rings do not lock, and the end pose is no longer a turn about
 #        x alone), --set roll=30.
 format: 1
+include: [common/style.yaml]
 
 params:
   yaw: {value: 90, min: -180, max: 180, step: 1, label: "yaw at the end (degrees about y)"}
@@ -30,7 +34,6 @@ animation: {duration: 4, fps: 12}
 check: {width: 480, frames: [0, 18, 36]}
 
 camera: {position: [4.5, 4.4, 12], look_at: [0.1, 1.9, 0], fov: 36}
-background: {top: [0.97, 0.97, 0.99], bottom: [0.83, 0.86, 0.9]}
 ambient: 0.18
 lights:
   - {type: directional, direction: [-1, -2, -1.5], intensity: 0.9}
@@ -38,11 +41,11 @@ lights:
 
 materials:
   floor: {color: [0.9, 0.9, 0.92], color2: [0.8, 0.82, 0.86], pattern: checker, scale: 1}
-  yaw: {color: [0.85, 0.25, 0.2], specular: 0.5, shininess: 64}
-  pitch: {color: [0.95, 0.75, 0.2], specular: 0.5, shininess: 64}
-  roll: {color: [0.2, 0.55, 0.9], specular: 0.5, shininess: 64}
+  yaw: {color: [0.08, 0.55, 0.12], specular: 0.5, shininess: 64}     # about y: axis_y's green
+  pitch: {color: [0.8, 0.08, 0.06], specular: 0.5, shininess: 64}    # about x: axis_x's red
+  roll: {color: [0.06, 0.2, 0.85], specular: 0.5, shininess: 64}     # about z: axis_z's blue
   steel: {color: [0.6, 0.62, 0.66], specular: 0.8, shininess: 128}
-  body: {color: [0.95, 0.95, 0.95], specular: 0.5, shininess: 64}
+  body: {color: [0.95, 0.45, 0.03], specular: 0.5, shininess: 64}   # the object: style's before
 
 shapes:
   ring_outer: {type: torus, major: 2.0, minor: 0.07}
@@ -93,7 +96,10 @@ nodes:
         - {time: 0, rotate: {quaternion: [1, 0, 0, 0]}}
         - {time: 3, rotate: &end [{axis: [0, 0, 1], angle: $roll}, {axis: [1, 0, 0], angle: $pitch}, {axis: [0, 1, 0], angle: $yaw}]}
       ease: smooth
-    children: [{material: body, children: [{shape: frame}, {shape: wing}]}]
+    children:
+      - material: body
+        children: [{shape: frame}, {shape: wing}, {name: x_tip, translate: [1.05, 0, 0]},
+                   {name: y_tip, translate: [0, 1.05, 0]}, {name: z_tip, translate: [0, 0, 1.05]}]
   - {name: slerp_end, rotate: *end}          # that orientation, still: its axis and angle for the caption
   - {name: slerp_stand, shape: stand, material: steel, translate: [3.3, 0.75, 0], scale: [1, 1.5, 1]}
 
@@ -101,11 +107,19 @@ nodes:
   - {name: right_caption, translate: [3.3, 0, 0.9]}
 
 labels:
-  - {text: "Gimbal lock: at pitch 90° the yaw and roll axes line up", at: [480, 14], align: center,
-     size: 32, color: [0, 0, 0]}
-  - {text: "(90°, 90°, 90°) is the same orientation as (0°, 90°, 0°):  <i>R</i><sub><i>x</i></sub>(90°) <i>R</i><sub><i>z</i></sub>(<i>b</i>) = <i>R</i><sub><i>y</i></sub>(−<i>b</i>) <i>R</i><sub><i>x</i></sub>(90°)",
-     at: [480, 60], align: center, size: 19, color: [0.03, 0.03, 0.04], font: DejaVu Serif}
-  - {text: "Euler angles lerped\n(yaw, pitch, roll): (0°, 0°, 0°) → ({yaw:.0f}°, {pitch:.0f}°, {roll:.0f}°)", anchor: left_caption,
-     align: center, size: 18, color: [0, 0, 0]}
-  - {text: "slerp between the same two orientations:\none turn of {angle(slerp_end):.0f}° about {axis(slerp_end):.2f}, now at {angle(slerped):.0f}°", anchor: right_caption,
-     align: center, size: 18, color: [0, 0, 0]}
+  - {text: {en: "Gimbal lock at pitch 90°", uk: "Блокування кардана при тангажі 90°"},
+     at: [480, 8], align: center, size: 32, color: [0, 0, 0]}
+  - {text: {en: "(90°, 90°, 90°) is the same orientation as (0°, 90°, 0°):\n<i>R</i><sub><i>x</i></sub>(90°) <i>R</i><sub><i>z</i></sub>(<i>b</i>) = <i>R</i><sub><i>y</i></sub>(−<i>b</i>) <i>R</i><sub><i>x</i></sub>(90°)",
+            uk: "(90°, 90°, 90°) — та сама орієнтація, що й (0°, 90°, 0°):\n<i>R</i><sub><i>x</i></sub>(90°) <i>R</i><sub><i>z</i></sub>(<i>b</i>) = <i>R</i><sub><i>y</i></sub>(−<i>b</i>) <i>R</i><sub><i>x</i></sub>(90°)"},
+     at: [940, 56], align: right, size: 24, color: [0.03, 0.03, 0.04], font: DejaVu Serif}
+  - {text: {en: "rings about", uk: "кільця:"}, at: [16, 190], size: 24, color: [0, 0, 0]}
+  - {text: {en: "yaw: <i>y</i>", uk: "рискання: <i>y</i>"}, at: [16, 222], size: 24, color: [0.02, 0.25, 0.03]}
+  - {text: {en: "pitch: <i>x</i>", uk: "тангаж: <i>x</i>"}, at: [16, 254], size: 24, color: [0.45, 0.02, 0.01]}
+  - {text: {en: "roll: <i>z</i>", uk: "крен: <i>z</i>"}, at: [16, 286], size: 24, color: [0.01, 0.06, 0.45]}
+  - {text: "<i>x</i>", anchor: x_tip, offset: [6, -16], size: 26, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
+  - {text: "<i>y</i>", anchor: y_tip, offset: [8, -20], size: 26, color: [0.02, 0.25, 0.03], font: DejaVu Serif}
+  - {text: "<i>z</i>", anchor: z_tip, offset: [-24, -6], size: 26, color: [0.01, 0.06, 0.45], font: DejaVu Serif}
+  - {text: {en: "Euler angles lerped\n(0°, 0°, 0°) → ({yaw:.0f}°, {pitch:.0f}°, {roll:.0f}°)", uk: "кути Ейлера, лінійно\n(0°, 0°, 0°) → ({yaw:.0f}°, {pitch:.0f}°, {roll:.0f}°)"}, anchor: left_caption,
+     align: center, size: 24, color: [0, 0, 0]}
+  - {text: {en: "slerp: one turn of {angle(slerp_end):.0f}°\nabout {axis(slerp_end):.2f}, now at {angle(slerped):.0f}°", uk: "slerp: один поворот на {angle(slerp_end):.0f}°\nнавколо {axis(slerp_end):.2f}, зараз {angle(slerped):.0f}°"}, anchor: right_caption,
+     align: center, size: 24, color: [0, 0, 0]}

@@ -20,6 +20,7 @@
 #        --set orbit=30 (the planet's orbit about the sun, −360 to 360 degrees per
 #        second) and --set moon=120 (the moon's orbit about the planet, likewise).
 format: 1
+include: [common/style.yaml]
 
 params:
   shoulder: {value: 55, min: 0, max: 90, step: 1, label: "shoulder raised by (degrees about −z)"}
@@ -139,12 +140,14 @@ nodes:
                 children: [{name: moon, shape: sphere, material: moon, translate: [0.75, 0, 0], scale: 0.1}]
 
 labels:
-  - {text: "World pose = parent's world pose · local pose", at: [480, 14], align: center, size: 30, color: [0, 0, 0]}
-  - {text: "<i>q</i><sub>hand</sub> = <i>q</i><sub>shoulder</sub> <i>q</i><sub>elbow</sub> <i>q</i><sub>wrist</sub>\n= {q(hand_tip):.3f}",
-     at: [40, 68], size: 24, color: [0, 0, 0], font: DejaVu Serif}
-  - {text: "moon = sun · planet's orbit · planet · moon's orbit", at: [940, 74], align: right, size: 18, color: [0.03, 0.03, 0.04]}
-  - {text: "shoulder", anchor: shoulder, offset: [-100, -10], size: 18, color: [0.02, 0.02, 0.02]}
-  - {text: "elbow", anchor: elbow, offset: [14, -6], size: 18, color: [0.02, 0.02, 0.02]}
-  - {text: "wrist", anchor: wrist, offset: [14, -6], size: 18, color: [0.02, 0.02, 0.02]}
-  - {text: "sun", anchor: sun, offset: [0, -66], align: center, size: 18, color: [0.02, 0.02, 0.02]}
-  - {text: "planet", anchor: planet, offset: [0, 24], align: center, size: 16, color: [0.02, 0.02, 0.02]}
+  - {text: {en: "World pose = parent's world pose · local pose", uk: "Світова поза = світова поза батька · локальна поза"}, at: [480, 10], align: center, size: 30, color: [0, 0, 0]}
+  - {text: {en: "<i>q</i><sub>hand</sub> = <i>q</i><sub>shoulder</sub> <i>q</i><sub>elbow</sub> <i>q</i><sub>wrist</sub>\n= {q(hand_tip):.3f}",
+            uk: "<i>q</i><sub>кисть</sub> = <i>q</i><sub>плече</sub> <i>q</i><sub>лікоть</sub> <i>q</i><sub>зап'ясток</sub>\n= {q(hand_tip):.3f}"},
+     at: [30, 60], size: 26, color: [0, 0, 0], font: DejaVu Serif}
+  - {text: {en: "moon = sun · planet's orbit\n· planet · moon's orbit", uk: "місяць = сонце · орбіта планети\n· планета · орбіта місяця"}, at: [940, 60], align: right, size: 24, color: [0.03, 0.03, 0.04]}
+  - {text: {en: "shoulder", uk: "плече"}, anchor: shoulder, offset: [-24, -14], align: right, size: 24, color: [0.02, 0.02, 0.02]}
+  - {text: {en: "elbow", uk: "лікоть"}, anchor: elbow, offset: [14, -8], size: 24, color: [0.02, 0.02, 0.02]}
+  - {text: {en: "wrist", uk: "зап'ясток"}, anchor: wrist, offset: [14, -8], size: 24, color: [0.02, 0.02, 0.02]}
+  - {text: {en: "sun", uk: "сонце"}, anchor: sun, offset: [0, 46], align: center, size: 24, color: [0.02, 0.02, 0.02]}
+  - {text: {en: "planet", uk: "планета"}, anchor: planet, offset: [0, 22], align: center, size: 24, color: [0.02, 0.02, 0.02]}
+  - {text: {en: "moon", uk: "місяць"}, anchor: moon, offset: [0, -42], align: center, size: 24, color: [0.02, 0.02, 0.02]}

@@ -16,6 +16,7 @@
 #        --set z2=0 for the key at 2 s, and x4, y4, z4 for the key at 4 s
 #        (--set x4=-270: the same key for slerp, squad and nlerp, another path for euler).
 format: 1
+include: [common/style.yaml]
 
 params:
   x2: {value: 150, min: -360, max: 360, step: 5, label: "key at 2 s: degrees about x"}
@@ -90,11 +91,12 @@ nodes:
   - {name: matrix_caption, translate: [6, -1.8, 1.6]}
 
 labels:
-  - {text: "One object, the same keys, five interpolations", at: [480, 16], align: center, size: 32, color: [0, 0, 0]}
-  - {text: "keys: 0 s none,  2 s euler [{x2:.0f}°, {y2:.0f}°, {z2:.0f}°],  4 s euler [{x4:.0f}°, {y4:.0f}°, {z4:.0f}°]", at: [480, 60],
-     align: center, size: 19, color: [0.03, 0.03, 0.04]}
-  - {text: "<b>slerp</b>\nshortest arc,\nconstant speed\nturned {angle(slerp):.0f}°", anchor: slerp_caption, align: center, size: 17, color: [0, 0, 0]}
-  - {text: "<b>squad</b>\nsmooth through\nthe keys\nturned {angle(squad):.0f}°", anchor: squad_caption, align: center, size: 17, color: [0, 0, 0]}
-  - {text: "<b>nlerp</b>\nslerp's path,\nuneven speed\nturned {angle(nlerp):.0f}°", anchor: nlerp_caption, align: center, size: 17, color: [0, 0, 0]}
-  - {text: "<b>euler</b>\nangles lerped:\nanother path\nturned {angle(euler):.0f}°", anchor: euler_caption, align: center, size: 17, color: [0, 0, 0]}
-  - {text: "<b>matrix</b>\nentries lerped:\nit shrinks!", anchor: matrix_caption, align: center, size: 17, color: [0, 0, 0]}
+  - {text: {en: "One object, the same keys, five interpolations", uk: "Один об'єкт, ті самі ключі, п'ять інтерполяцій"}, at: [480, 10], align: center, size: 32, color: [0, 0, 0]}
+  - {text: {en: "keys: 0 s none,  2 s euler [{x2:.0f}°, {y2:.0f}°, {z2:.0f}°],  4 s euler [{x4:.0f}°, {y4:.0f}°, {z4:.0f}°]",
+            uk: "ключі: 0 с немає,  2 с euler [{x2:.0f}°, {y2:.0f}°, {z2:.0f}°],  4 с euler [{x4:.0f}°, {y4:.0f}°, {z4:.0f}°]"}, at: [480, 54],
+     align: center, size: 24, color: [0.03, 0.03, 0.04]}
+  - {text: {en: "<b>slerp</b>\nshortest\narc, even\nturned {angle(slerp):.0f}°", uk: "<b>slerp</b>\nнайкоротша\nдуга, рівно\nповорот {angle(slerp):.0f}°"}, anchor: slerp_caption, align: center, size: 24, color: [0, 0, 0]}
+  - {text: {en: "<b>squad</b>\nsmooth through\nthe keys\nturned {angle(squad):.0f}°", uk: "<b>squad</b>\nплавно\nчерез ключі\nповорот {angle(squad):.0f}°"}, anchor: squad_caption, align: center, size: 24, color: [0, 0, 0]}
+  - {text: {en: "<b>nlerp</b>\nslerp's path,\nuneven speed\nturned {angle(nlerp):.0f}°", uk: "<b>nlerp</b>\nшлях slerp,\nнерівно\nповорот {angle(nlerp):.0f}°"}, anchor: nlerp_caption, align: center, size: 24, color: [0, 0, 0]}
+  - {text: {en: "<b>euler</b>\nangles lerped:\nanother path\nturned {angle(euler):.0f}°", uk: "<b>euler</b>\nкути лінійно:\nінший шлях\nповорот {angle(euler):.0f}°"}, anchor: euler_caption, align: center, size: 24, color: [0, 0, 0]}
+  - {text: {en: "<b>matrix</b>\nentries\nlerped:\nit shrinks!", uk: "<b>matrix</b>\nелементи\nлінійно:\nсплющено!"}, anchor: matrix_caption, align: center, size: 24, color: [0, 0, 0]}

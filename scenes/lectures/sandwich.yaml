@@ -15,6 +15,7 @@
 #        --set ease=2 (seconds φ takes to grow from 0 to its value; the still, 1 s
 #        later, and the animation's length follow it).
 format: 1
+include: [common/style.yaml]
 
 params:
   phi: {value: 45, min: 0, max: 90, step: 1, label: "φ (degrees)"}
@@ -25,22 +26,13 @@ animation: {duration: "=ease + 1.5", fps: 12}
 check: {width: 480, frames: [12, 24, 48]}
 
 camera: {position: [3.3, 3.6, 5.4], look_at: [0.25, 1.35, -0.6], fov: 36}
-background: {top: [0.97, 0.97, 0.99], bottom: [0.83, 0.86, 0.9]}
 ambient: 0.25
 lights:
   - {type: directional, direction: [-0.6, -2, -1.2], intensity: 0.8, shadows: false}
   - {type: point, position: [3, 6, 4], intensity: 14, shadows: false}
 
 materials:
-  floor: {color: [0.92, 0.92, 0.92], color2: [0.84, 0.85, 0.88], pattern: checker, scale: 2}
-  axis: {color: [0.15, 0.15, 0.2], specular: 0.3}
-  vector: {color: [0.85, 0.18, 0.12], specular: 0.4}
-  image: {color: [0.12, 0.32, 0.85], specular: 0.4}
-  parallel: {color: [0.15, 0.6, 0.25], specular: 0.4}
-  perpendicular: {color: [0.95, 0.6, 0.08], specular: 0.4}
-  ghost: {color: [0.45, 0.45, 0.48]}
   circle: {color: [0.55, 0.55, 0.6]}
-  arc: {color: [0.12, 0.32, 0.85]}
 
 shapes:
   floor: {type: plane, size: 9}
@@ -56,12 +48,12 @@ nodes:
   - {name: floor, shape: floor, material: floor}
 
   # U, the unit axis (drawn 2.5 long): straight up.
-  - {name: U, shape: axis_u, material: axis, children: [{name: U_tip, translate: [0, 2.5, 0]}]}
+  - {name: U, shape: axis_u, material: axis_u, children: [{name: U_tip, translate: [0, 2.5, 0]}]}
 
   # V = (1.6, 1.2, 0): the arrow (along +Y) tipped 53.13° about −Z points along it.
   - name: V
     shape: v
-    material: vector
+    material: before
     rotate: {axis: [0, 0, -1], angle: 53.130102}
     children: [{name: V_tip, translate: [0, 2, 0]}]
   - {name: V_parallel, shape: v_par, material: parallel, children: [{name: V_par_mid, translate: [0, 0.6, 0]}]}
@@ -81,7 +73,7 @@ nodes:
     children:
       - name: V_image
         shape: v
-        material: image
+        material: after
         rotate: {axis: [0, 0, -1], angle: 53.130102}
         children: [{name: V_image_tip, translate: [0, 2, 0]}]
       - name: V_image_perpendicular
@@ -97,28 +89,35 @@ nodes:
       - {name: V_ghost, shape: ghost, material: ghost, rotate: {axis: [0, 0, -1], angle: 53.130102},
          children: [{name: ghost_tip, translate: [0, 2, 0]}]}
 
-  # The arc V's tip sweeps from V to V' (0 to 2φ about U), a bead every 2φ/8.
+  # The arc V's tip has swept from V to V' (0 to 2φ about U), a bead every 2φ/8.
   - name: arc
     translate: [0, 1.2, 0]
-    material: arc
+    material: after
     children:
-      - {rotate: {axis: [0, 1, 0], angle: "=2*phi/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
-      - {rotate: {axis: [0, 1, 0], angle: "=2*phi*2/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
-      - {rotate: {axis: [0, 1, 0], angle: "=2*phi*3/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
-      - {name: arc_middle, rotate: {axis: [0, 1, 0], angle: "=phi"}, children: [{name: arc_mid_bead, shape: bead, translate: [1.6, 0, 0]}]}
-      - {rotate: {axis: [0, 1, 0], angle: "=2*phi*5/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
-      - {rotate: {axis: [0, 1, 0], angle: "=2*phi*6/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
-      - {rotate: {axis: [0, 1, 0], angle: "=2*phi*7/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+      - {rotate: {axis: [0, 1, 0], angle: "=2*phi*smoothstep(t/ease)/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+      - {rotate: {axis: [0, 1, 0], angle: "=2*phi*smoothstep(t/ease)*2/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+      - {rotate: {axis: [0, 1, 0], angle: "=2*phi*smoothstep(t/ease)*3/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+      - {name: arc_middle, rotate: {axis: [0, 1, 0], angle: "=phi*smoothstep(t/ease)"}, children: [{name: arc_mid_bead, shape: bead, translate: [1.6, 0, 0]}]}
+      - {rotate: {axis: [0, 1, 0], angle: "=2*phi*smoothstep(t/ease)*5/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+      - {rotate: {axis: [0, 1, 0], angle: "=2*phi*smoothstep(t/ease)*6/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+      - {rotate: {axis: [0, 1, 0], angle: "=2*phi*smoothstep(t/ease)*7/8"}, children: [{shape: bead, translate: [1.6, 0, 0]}]}
+  # Where the arc's label hangs: outside the circle at 3/4 of the turn drawn so far, away
+  # from the grey arrow's tip (which is the arc's middle, φ).
+  - {name: arc_label_at, translate: [0, 1.2, 0], rotate: {axis: [0, 1, 0], angle: "=1.5*phi*smoothstep(t/ease)"},
+     children: [{name: arc_label, translate: [1.85, 0, 0]}]}
 
 labels:
-  - {text: "<b>V</b>′ = <i>e</i><sup><b>U</b>φ</sup> <b>V</b> <i>e</i><sup>−<b>U</b>φ</sup> turns <b>V</b> about <b>U</b> by 2φ, not φ",
-     at: [24, 18], size: 30, color: [0.05, 0.05, 0.08], font: DejaVu Serif}
-  - {text: "φ = {phi*smoothstep(t/ease):.0f}°:  <i>q</i> = cos φ + <b>U</b> sin φ = [{cosd(phi*smoothstep(t/ease)):.3f}, 0, {sind(phi*smoothstep(t/ease)):.3f}, 0]  turns <b>V</b> by {2*round(phi*smoothstep(t/ease)):.0f}°.   <b>V</b> = <b>V</b><sub>∥</sub> + <b>V</b><sub>⊥</sub>: only <b>V</b><sub>⊥</sub> turns",
-     at: [24, 62], size: 19, color: [0.03, 0.03, 0.04], font: DejaVu Serif}
-  - {text: "<b>U</b>", anchor: U_tip, offset: [10, -14], size: 26, color: [0.0, 0.0, 0.0], font: DejaVu Serif}
-  - {text: "<b>V</b>", anchor: V_tip, offset: [10, -26], size: 26, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
-  - {text: "<b>V</b>′", anchor: V_image_tip, offset: [-8, -40], size: 26, color: [0.01, 0.05, 0.4], font: DejaVu Serif}
-  - {text: "<b>V</b><sub>∥</sub>", anchor: V_par_mid, offset: [-46, -10], size: 24, color: [0.01, 0.18, 0.03], font: DejaVu Serif}
-  - {text: "<b>V</b><sub>⊥</sub>", anchor: V_perp_mid, offset: [-34, 6], size: 24, color: [0.45, 0.17, 0.0], font: DejaVu Serif}
-  - {text: "turned by φ", anchor: ghost_tip, offset: [6, -30], size: 17, color: [0.12, 0.12, 0.14]}
-  - {text: "2φ = {2*phi:.0f}°", anchor: arc_mid_bead, offset: [16, 2], size: 20, color: [0.01, 0.05, 0.4], font: DejaVu Serif}
+  - {text: {en: "<b>V</b>′ = <i>e</i><sup><b>U</b>φ</sup> <b>V</b> <i>e</i><sup>−<b>U</b>φ</sup> turns <b>V</b> about <b>U</b> by 2φ, not φ",
+            uk: "<b>V</b>′ = <i>e</i><sup><b>U</b>φ</sup> <b>V</b> <i>e</i><sup>−<b>U</b>φ</sup> повертає <b>V</b> навколо <b>U</b> на 2φ, а не на φ"},
+     at: [24, 12], size: 30, color: [0.05, 0.05, 0.08], font: DejaVu Serif}
+  - {text: {en: "<i>q</i> = cos φ + <b>U</b> sin φ = [{cosd(phi*smoothstep(t/ease)):.3f}, 0, {sind(phi*smoothstep(t/ease)):.3f}, 0]\n<b>V</b> = <b>V</b><sub>∥</sub> + <b>V</b><sub>⊥</sub>: only <b>V</b><sub>⊥</sub> turns",
+            uk: "<i>q</i> = cos φ + <b>U</b> sin φ = [{cosd(phi*smoothstep(t/ease)):.3f}, 0, {sind(phi*smoothstep(t/ease)):.3f}, 0]\n<b>V</b> = <b>V</b><sub>∥</sub> + <b>V</b><sub>⊥</sub>: повертається лише <b>V</b><sub>⊥</sub>"},
+     at: [24, 56], size: 24, color: [0.03, 0.03, 0.04], font: DejaVu Serif}
+  - {text: "<b>U</b>", anchor: U_tip, offset: [10, -14], size: 28, color: [0.0, 0.0, 0.0], font: DejaVu Serif}
+  - {text: "<b>V</b>", anchor: V_tip, offset: [14, -10], size: 28, color: [0.5, 0.2, 0.0], font: DejaVu Serif}
+  - {text: "<b>V</b>′", anchor: V_image_tip, offset: [-44, -44], size: 28, color: [0.22, 0.03, 0.4], font: DejaVu Serif}
+  - {text: "<b>V</b><sub>∥</sub>", anchor: V_par_mid, offset: [-50, -10], size: 26, color: [0.0, 0.22, 0.22], font: DejaVu Serif}
+  - {text: "<b>V</b><sub>⊥</sub>", anchor: V_perp_mid, offset: [-34, 6], size: 26, color: [0.4, 0.02, 0.2], font: DejaVu Serif}
+  - {text: {en: "φ = {phi*smoothstep(t/ease):.0f}°", uk: "φ = {phi*smoothstep(t/ease):.0f}°"}, anchor: ghost_tip, offset: [16, 12], size: 24, color: [0.15, 0.15, 0.17], font: DejaVu Serif}
+  - {text: "2φ = {2*phi*smoothstep(t/ease):.0f}°", anchor: arc_label, offset: [-10, -40], size: 26, color: [0.22, 0.03, 0.4], font: DejaVu Serif}
+  - {text: {en: "grey: <b>V</b> turned by φ only", uk: "сіра: <b>V</b>, повернутий лише на φ"}, at: [936, 496], align: right, size: 24, color: [0.15, 0.15, 0.17], font: DejaVu Serif}
