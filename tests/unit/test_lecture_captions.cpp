@@ -90,4 +90,69 @@ TEST_CASE("uniform-random: the ring holds the tips its caption expects, naive on
   }
 }
 
+TEST_CASE("hamilton: the captions print Hamilton's products ij = k, ji = -k, ii = -1",
+          "[lectures][captions]") {
+  const Scene s = load_scene(lecture("hamilton"));
+  const double t = s.output.time;
+  const auto posed = pose(s, t);
+  const Quat i(0, 1, 0, 0), j(0, 0, 1, 0);  // glm: (w, x, y, z)
+  const auto near = [](const Quat& a, const Quat& b) { return glm::length(a - b) < 1e-9; };
+  CHECK(near(posed[test::index_named(s, "j_then_i")].world_rotation, i * j));
+  CHECK(near(i * j, Quat(0, 0, 0, 1)));
+  CHECK(near(posed[test::index_named(s, "i_then_j")].world_rotation, j * i));
+  CHECK(near(j * i, Quat(0, 0, 0, -1)));
+  CHECK(near(posed[test::index_named(s, "i_then_i")].world_rotation, Quat(-1, 0, 0, 0)));
+  const auto text = texts(s, t);
+  CHECK(contains(text[6], "[0.0, 0.0, 0.0, 1.0]"));
+  CHECK(contains(text[7], "[0.0, 0.0, 0.0, -1.0]"));
+  CHECK(contains(text[8], "[-1.0, 0.0, 0.0, 0.0]"));
+}
+
+TEST_CASE("conjugate: q V q-bar is |q|^2 times as long as V, q V q^-1 as long", "[lectures][captions]") {
+  const Scene s = load_scene(lecture("conjugate"));
+  const double t = s.output.time;
+  const auto posed = pose(s, t);
+  const auto tip = [&](const char* name) {
+    return Vec3(posed[test::index_named(s, name)].world_from_local[3]) -
+           Vec3(posed[test::index_named(s, "origin")].world_from_local[3]);
+  };
+  const double v = glm::length(tip("V_tip"));
+  const double norm2 = std::pow(param(s, "s"), 2) + std::pow(param(s, "a"), 2) +
+                       std::pow(param(s, "b"), 2) + std::pow(param(s, "c"), 2);
+  CHECK(glm::length(tip("stretched_tip")) == Approx(norm2 * v));
+  CHECK(glm::length(tip("turned_tip")) == Approx(v));
+  CHECK(glm::length(tip("stretched_tip") - norm2 * tip("turned_tip")) < 1e-9);
+  char factor[16];
+  std::snprintf(factor, sizeof factor, "%.2f", norm2);
+  CHECK(contains(texts(s, t)[2], factor));
+}
+
+TEST_CASE("matrix-form: the printed L(q) is left multiplication by the object's q, L(q-bar) its transpose",
+          "[lectures][captions]") {
+  const Scene s = load_scene(lecture("matrix-form"));
+  const double t = s.output.time;
+  const auto posed = pose(s, t);
+  const Quat q = posed[test::index_named(s, "object")].world_rotation;
+  const Quat units[4] = {Quat(1, 0, 0, 0), Quat(0, 1, 0, 0), Quat(0, 0, 1, 0), Quat(0, 0, 0, 1)};
+  const auto text = texts(s, t);
+  // Labels 6-9 are L(q)'s columns and 12-15 L(q-bar)'s, between their brackets.
+  for (int col = 0; col < 4; ++col) {
+    const Quat image = q * units[col];  // column col of L(q): q times the col-th unit
+    const Quat conj_image = glm::conjugate(q) * units[col];
+    std::string expected, expected_conj;
+    const double entries[4] = {image.w, image.x, image.y, image.z};
+    const double conj_entries[4] = {conj_image.w, conj_image.x, conj_image.y, conj_image.z};
+    for (int row = 0; row < 4; ++row) {
+      expected += (row ? "\n" : "") + fixed(entries[row], 2);
+      expected_conj += (row ? "\n" : "") + fixed(conj_entries[row], 2);
+      // transposition: L(q-bar)[row][col] = L(q)[col][row]
+      const Quat other = q * units[row];
+      const double transposed[4] = {other.w, other.x, other.y, other.z};
+      CHECK(conj_entries[row] == Approx(transposed[col]).margin(1e-12));
+    }
+    CHECK(text[6 + col] == expected);
+    CHECK(text[12 + col] == expected_conj);
+  }
+}
+
 }  // namespace quatray
