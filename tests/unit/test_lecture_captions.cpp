@@ -155,4 +155,44 @@ TEST_CASE("matrix-form: the printed L(q) is left multiplication by the object's 
   }
 }
 
+TEST_CASE("oblique-sandwich: the proof's V' is the renderer's turn, at every frame checked",
+          "[lectures][captions]") {
+  const Scene s = load_scene(lecture("oblique-sandwich"));
+  const Vec3 u = glm::normalize(Vec3(param(s, "ux"), param(s, "uy"), param(s, "uz")));
+  const Vec3 v(param(s, "vx"), param(s, "vy"), param(s, "vz"));
+  const Vec3 parallel = u * glm::dot(u, v), perpendicular = v - parallel, cross = glm::cross(u, v);
+  CHECK(std::abs(glm::dot(perpendicular, u)) < 1e-12);
+  CHECK(std::abs(glm::dot(perpendicular, cross)) < 1e-12);
+  CHECK(glm::length(cross) == Approx(glm::length(perpendicular)));
+  for (const int frame : s.check.frames) {
+    const double t = frame / s.animation.fps;
+    const auto posed = pose(s, t);
+    const double ease = param(s, "ease"), x = std::min(std::max(t / ease, 0.0), 1.0);
+    const double two_phi = 2 * param(s, "phi") * (3 * x * x - 2 * x * x * x) * kPi / 180;
+    const Vec3 proof = std::cos(two_phi) * perpendicular + std::sin(two_phi) * cross + parallel;
+    const Vec3 rendered(posed[test::index_named(s, "V_image_tip")].world_from_local[3]);
+    CHECK(glm::length(proof - rendered) < 1e-9);
+    // The caption's two lines print the same three numbers.
+    const std::string text = texts(s, t)[1];
+    const std::string numbers = fixed(proof.x, 2) + ", " + fixed(proof.y, 2) + ", " + fixed(proof.z, 2);
+    CHECK(contains(text, "(" + numbers + ")"));
+    CHECK(contains(text, "[" + numbers + "]"));
+  }
+}
+
+TEST_CASE("skeleton-matrix: the printed M_upper M_forearm is the renderer's world matrix",
+          "[lectures][captions]") {
+  const Scene s = load_scene(lecture("skeleton-matrix"));
+  for (const double t : {0.5, 1.5, s.output.time}) {
+    const auto posed = pose(s, t);
+    const Mat4& m = posed[test::index_named(s, "fore")].world_from_local;
+    const auto text = texts(s, t);
+    for (int col = 0; col < 4; ++col) {  // labels 6-9 are the matrix's columns
+      std::string expected;
+      for (int row = 0; row < 4; ++row) expected += (row ? "\n" : "") + fixed(m[col][row], 2);
+      CHECK(text[6 + col] == expected);
+    }
+  }
+}
+
 }  // namespace quatray
