@@ -195,4 +195,23 @@ TEST_CASE("skeleton-matrix: the printed M_upper M_forearm is the renderer's worl
   }
 }
 
+TEST_CASE("quaternion-sum: v2 moved to v1's tip ends where the printed v1 + v2 does",
+          "[lectures][captions]") {
+  const Scene s = load_scene(lecture("quaternion-sum"));
+  const double t = s.output.time, unit = 1.4;  // scene units per unit, as the scene draws
+  const auto posed = pose(s, t);
+  const auto at = [&](const char* name) {
+    return Vec3(posed[test::index_named(s, name)].world_from_local[3]);
+  };
+  const Vec3 sum(param(s, "a1") + param(s, "a2"), param(s, "b1") + param(s, "b2"),
+                 param(s, "c1") + param(s, "c2"));
+  CHECK(glm::length(at("v_sum_tip") - unit * sum) < 1e-9);
+  CHECK(glm::length(at("v2_tip") - unit * sum) < 1e-9);
+  const Vec3 v1(param(s, "a1"), param(s, "b1"), param(s, "c1"));
+  CHECK(glm::length(at("lam_v1_tip") - unit * param(s, "lam") * v1) < 1e-9);
+  CHECK(contains(texts(s, t)[1], "[" + fixed(param(s, "s1") + param(s, "s2"), 2) + ", " +
+                                     fixed(sum.x, 2) + ", " + fixed(sum.y, 2) + ", " +
+                                     fixed(sum.z, 2) + "]"));
+}
+
 }  // namespace quatray
