@@ -31,7 +31,7 @@ output: {width: 960, height: 540, samples: 16, time: 3.5}
 animation: {duration: 4, fps: 12}
 check: {width: 480, frames: [12, 30, 42]}
 
-camera: {position: [2.2, 3.3, 9.8], look_at: [0.3, 0.8, 0], fov: 36}
+camera: {position: [2.2, 3.3, 9.8], look_at: [0.3, 1.15, 0], fov: 37}
 ambient: 0.25
 lights:
   - {type: directional, direction: [-0.6, -2, -1.2], intensity: 0.8, shadows: false}
@@ -43,7 +43,7 @@ shapes:
   tick: {type: box, size: [0.5, 0.02, 0.02]}
   bar: {type: box, size: [0.14, 1, 0.14]}
   v: {type: arrow, length: 1, radius: 0.018}
-  ghost_v: {type: arrow, length: 1, radius: 0.012}
+  ghost_v: {type: arrow, length: 1, radius: 0.007}   # inside v1 where they overlap (equal radii would z-fight)
 
 nodes:
   - {name: floor, shape: plane, material: floor, translate: [0, -2.1, 0]}
@@ -91,7 +91,7 @@ nodes:
 labels:
   - {text: "<i>Q</i><sub>1</sub> + <i>Q</i><sub>2</sub> = (<i>s</i><sub>1</sub> + <i>s</i><sub>2</sub>) + (<b>v</b><sub>1</sub> + <b>v</b><sub>2</sub>),   λ<i>Q</i><sub>1</sub> = λ<i>s</i><sub>1</sub> + λ<b>v</b><sub>1</sub>",
      at: [24, 8], size: 30, color: [0, 0, 0], font: DejaVu Serif}
-  - {text: "<i>Q</i><sub>1</sub> = [{s1:.2f}, {a1:.2f}, {b1:.2f}, {c1:.2f}],  <i>Q</i><sub>2</sub> = [{s2:.2f}, {a2:.2f}, {b2:.2f}, {c2:.2f}]\n<i>Q</i><sub>1</sub> + <i>Q</i><sub>2</sub> = [{s1 + s2:.2f}, {a1 + a2:.2f}, {b1 + b2:.2f}, {c1 + c2:.2f}],  λ = {lerp(1, lam, smoothstep(t - 2)):.2f}:  λ<i>Q</i><sub>1</sub> = [{lerp(1, lam, smoothstep(t - 2))*s1:.2f}, {lerp(1, lam, smoothstep(t - 2))*a1:.2f}, {lerp(1, lam, smoothstep(t - 2))*b1:.2f}, {lerp(1, lam, smoothstep(t - 2))*c1:.2f}]",
+  - {text: "<i>Q</i><sub>1</sub> = [{s1:.2f}, {a1:.2f}, {b1:.2f}, {c1:.2f}],  <i>Q</i><sub>2</sub> = [{s2:.2f}, {a2:.2f}, {b2:.2f}, {c2:.2f}]\n<i>Q</i><sub>1</sub> + <i>Q</i><sub>2</sub> = [{s1 + s2:.2f}, {a1 + a2:.2f}, {b1 + b2:.2f}, {c1 + c2:.2f}]\nλ = {lerp(1, lam, smoothstep(t - 2)):.2f}:  λ<i>Q</i><sub>1</sub> = [{lerp(1, lam, smoothstep(t - 2))*s1:.2f}, {lerp(1, lam, smoothstep(t - 2))*a1:.2f}, {lerp(1, lam, smoothstep(t - 2))*b1:.2f}, {lerp(1, lam, smoothstep(t - 2))*c1:.2f}]",
      at: [24, 52], size: 24, color: [0.03, 0.03, 0.04], font: DejaVu Serif}
   - {text: {en: "part by part: scalars to scalars, vectors to vectors", uk: "по частинах: скаляри до скалярів, вектори до векторів"},
      at: [480, 490], align: center, size: 26, color: [0.03, 0.03, 0.04], font: DejaVu Serif}
