@@ -16,7 +16,8 @@ add_library(quatray_load STATIC
   load/yaml_events.cpp load/value_reader.cpp
   load/load_settings.cpp load/load_library.cpp load/load_nodes.cpp load/load_motion.cpp
   load/load_many.cpp load/load_labels.cpp load/load_import.cpp
-  load/gltf_document.cpp load/model_scene.cpp load/input_file.cpp load/instances_csv.cpp
+  load/gltf_document.cpp load/gltf_accessors.cpp load/gltf_skin.cpp
+  load/model_scene.cpp load/input_file.cpp load/instances_csv.cpp
   load/load_params.cpp load/includes.cpp load/loader.cpp load/load_skin.cpp)
 target_link_libraries(quatray_load PUBLIC quatray_scene TinyGLTF::TinyGLTF PRIVATE PkgConfig::YAML)
 

@@ -29,6 +29,7 @@ add_executable(unit_tests
   unit/test_label_languages.cpp
   unit/test_explain.cpp
   unit/test_gltf.cpp
+  unit/test_gltf_skin.cpp
   unit/test_limits.cpp
   unit/test_yaml_events.cpp
   unit/test_expression.cpp

@@ -193,13 +193,21 @@ int InstancedScene::add_skinned_prototype(int node, const std::vector<PosedNode>
 }
 
 void InstancedScene::deform_skins(const std::vector<PosedNode>& posed) {
+  deform_skins_over({posed});
+}
+
+void InstancedScene::deform_skins_over(const std::vector<std::vector<PosedNode>>& poses) {
   for (std::size_t s = 0; s < skins_.size(); ++s) {
     SkinnedShape& skin = skins_[s];
-    skin.set_pose(posed);
-    prototypes_[skin_prototypes_[s]].deform(
-        [&](unsigned part, glm::vec3* positions, glm::vec3* normals) {
-          skin.deform(part, positions, normals);
-        });
+    Prototype& prototype = prototypes_[skin_prototypes_[s]];
+    prototype.set_time_steps(static_cast<unsigned>(poses.size()));
+    for (unsigned step = 0; step < poses.size(); ++step) {
+      skin.set_pose(poses[step]);
+      prototype.deform(step, [&](unsigned part, glm::vec3* positions, glm::vec3* normals) {
+        skin.deform(part, positions, normals);
+      });
+    }
+    prototype.recommit();
   }
   device_.check("deform a skinned mesh");
 }

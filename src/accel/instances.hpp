@@ -66,8 +66,8 @@ class InstancedScene {
   /// Motion blur: gives every moving instance time steps over the shutter interval
   /// [open, close] as quaternion decompositions, so Embree sweeps rotations along
   /// their true arcs (see motion.cpp). `posed_at(t)` poses the whole scene at time t.
-  /// Rays then carry a time in [0, 1]. Skinned meshes are deformed as at `open`: their
-  /// deformation is not blurred (yet).
+  /// Rays then carry a time in [0, 1]. Skinned meshes get vertex buffers at the same
+  /// time steps (spaced by their joints' turns too), so a deformation blurs along its arc.
   void update_shutter(const std::function<std::vector<PosedNode>(double)>& posed_at, double open,
                       double close);
 
@@ -110,6 +110,8 @@ class InstancedScene {
   int add_skinned_prototype(int node, const std::vector<PosedNode>& bind);
   /// Deforms every skinned prototype to `posed` and re-commits it (before the top level).
   void deform_skins(const std::vector<PosedNode>& posed);
+  /// The same with one Embree time step per pose, evenly over the shutter.
+  void deform_skins_over(const std::vector<std::vector<PosedNode>>& poses);
 
   const Device& device_;
   const Scene& scene_;

@@ -52,10 +52,12 @@ RTCQuaternionDecomposition decomposition(const Mat4& m, const Vec3& pivot, Quat&
 
 void InstancedScene::update_shutter(const std::function<std::vector<PosedNode>(double)>& posed_at,
                                     double open, double close) {
-  // How far does the fastest moving instance turn during the shutter?
-  std::vector<double> travelled(moving_.size(), 0.0);
+  // How far does the fastest moving instance, or skin joint, turn during the shutter?
+  std::vector<int> joints;
+  for (const SkinnedShape& skin : skins_)
+    for (int j : scene_.skins[scene_.nodes[skin.node()].skin].joints) joints.push_back(j);
+  std::vector<double> travelled(moving_.size() + joints.size(), 0.0);
   std::vector<PosedNode> previous = posed_at(open);
-  deform_skins(previous);  // a skin's deformation is not blurred: it stays as at the opening
   for (int k = 1; k <= kProbeSteps; ++k) {
     const double t0 = open + (close - open) * (k - 1) / kProbeSteps;
     const double t1 = open + (close - open) * k / kProbeSteps;
@@ -65,6 +67,9 @@ void InstancedScene::update_shutter(const std::function<std::vector<PosedNode>(d
       travelled[m] +=
           rotation_angle(world_rotation(info, previous, t0), world_rotation(info, now, t1));
     }
+    for (std::size_t j = 0; j < joints.size(); ++j)
+      travelled[moving_.size() + j] +=
+          rotation_angle(previous[joints[j]].world_rotation, now[joints[j]].world_rotation);
     previous = std::move(now);
   }
   double most = 0;
@@ -77,6 +82,8 @@ void InstancedScene::update_shutter(const std::function<std::vector<PosedNode>(d
     times.push_back(open + (close - open) * k / (steps - 1));
     poses.push_back(posed_at(times.back()));
   }
+  // Skins first: the top level's commit needs its prototypes committed.
+  if (!skins_.empty()) deform_skins_over(poses);
   for (unsigned id : moving_) set_motion_steps(id, poses, times);
   time_steps_ = steps;
   commit_top_level();

@@ -1,5 +1,6 @@
 #include "accel/prototypes.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace quatray {
@@ -47,7 +48,8 @@ Prototype::Prototype(const Device& device, const ShapeGeometry& geometry, bool d
       rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_REFIT);
       writable = static_cast<glm::vec3*>(rtcGetGeometryBufferData(g, RTC_BUFFER_TYPE_VERTEX, 0));
     }
-    vertex_buffers_.push_back(writable);
+    vertex_buffers_.emplace_back();
+    if (writable) vertex_buffers_.back().push_back(writable);
     rtcCommitGeometry(g);
     rtcAttachGeometry(scene_, g);  // ids count up from 0, matching parts_
     rtcReleaseGeometry(g);
@@ -81,28 +83,59 @@ Prototype::Prototype(Prototype&& other) noexcept
     : scene_(other.scene_),
       parts_(std::move(other.parts_)),
       vertex_buffers_(std::move(other.vertex_buffers_)),
+      time_steps_(other.time_steps_),
       triangle_count_(other.triangle_count_) {
   other.scene_ = nullptr;
 }
 
+void Prototype::set_time_steps(unsigned steps) {
+  if (steps == time_steps_) return;
+  for (unsigned g = 0; g < parts_.size(); ++g) {
+    if (vertex_buffers_[g].empty()) continue;
+    PrototypePart& p = parts_[g];
+    const std::size_t n = p.rest_positions.size();
+    RTCGeometry geometry = rtcGetGeometry(scene_, g);
+    rtcSetGeometryTimeStepCount(geometry, steps);
+    // Embree keeps the buffers of the steps it still has; each slot is set anew anyway,
+    // since the caller writes every step before the next commit.
+    vertex_buffers_[g].resize(steps);
+    for (unsigned k = 0; k < steps; ++k)
+      vertex_buffers_[g][k] = static_cast<glm::vec3*>(rtcSetNewGeometryBuffer(
+          geometry, RTC_BUFFER_TYPE_VERTEX, k, RTC_FORMAT_FLOAT3, 3 * sizeof(float), n));
+    if (!p.normals.empty()) p.normals.resize(n * steps);
+    p.normal_steps = steps;
+  }
+  time_steps_ = steps;
+}
+
 void Prototype::recommit() {
   for (unsigned g = 0; g < parts_.size(); ++g) {
-    if (!vertex_buffers_[g]) continue;
+    if (vertex_buffers_[g].empty()) continue;
     RTCGeometry geometry = rtcGetGeometry(scene_, g);
-    // Embree reads the buffer again only when told it changed, and the geometry and
+    // Embree reads a buffer again only when told it changed, and the geometry and
     // then its scene must be committed, or rays meet the old triangles.
-    rtcUpdateGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0);
+    for (unsigned k = 0; k < time_steps_; ++k)
+      rtcUpdateGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, k);
     rtcCommitGeometry(geometry);
   }
   commit_or_stop(scene_);
 }
 
 glm::vec3 Prototype::shading_normal(unsigned geom_id, unsigned prim_id, float u, float v,
-                                    const glm::vec3& geometric_normal) const {
+                                    const glm::vec3& geometric_normal, float time) const {
   const PrototypePart& p = parts_[geom_id];
   if (p.normals.empty()) return geometric_normal;
   const glm::uvec3 t = p.triangles[prim_id];
-  return (1.0f - u - v) * p.normals[t.x] + u * p.normals[t.y] + v * p.normals[t.z];
+  const auto at = [&](std::size_t step) {
+    const glm::vec3* n = p.normals.data() + step * p.rest_positions.size();
+    return (1.0f - u - v) * n[t.x] + u * n[t.y] + v * n[t.z];
+  };
+  if (p.normal_steps == 1) return at(0);
+  // Embree interpolates the vertices linearly between steps: the normals likewise.
+  const float f = std::clamp(time, 0.0f, 1.0f) * float(p.normal_steps - 1);
+  const std::size_t k = std::min<std::size_t>(std::size_t(f), p.normal_steps - 2);
+  const float along = f - float(k);
+  return (1.0f - along) * at(k) + along * at(k + 1);
 }
 
 }  // namespace quatray

@@ -12,7 +12,10 @@ namespace quatray {
 struct PrototypePart {
   ShapePart::Kind kind = ShapePart::Kind::Triangles;
   std::vector<glm::uvec3> triangles;  ///< kept when there are vertex normals or rest positions
-  std::vector<glm::vec3> normals;     ///< per vertex; empty: face normals
+  /// Per vertex (empty: face normals); a deformable part with time steps has one set
+  /// per step, step after step.
+  std::vector<glm::vec3> normals;
+  unsigned normal_steps = 1;
   /// Deformable parts: each vertex where the shape has it, so that a pattern sticks to a
   /// skin instead of sliding over it (empty: patterns use the hit point).
   std::vector<glm::vec3> rest_positions;
@@ -35,17 +38,25 @@ class Prototype {
   std::size_t triangle_count() const { return triangle_count_; }
   std::size_t part_count() const { return parts_.size(); }
 
+  /// Deformable prototypes: Embree time steps over a shutter, each with its own vertex
+  /// buffers (1: none). Allocates only when the count changes.
+  void set_time_steps(unsigned steps);
+  unsigned time_steps() const { return time_steps_; }
+
   /// Deformable prototypes: calls write(part, positions, normals) for each triangle part,
-  /// positions pointing into Embree's vertex buffer and normals into the shading normals
-  /// (null when the part has none), then has Embree refit the prototype's BVH.
+  /// positions pointing into Embree's vertex buffer of time step `step` and normals into
+  /// that step's shading normals (null when the part has none). Then recommit().
   template <typename Write>
-  void deform(Write&& write) {
+  void deform(unsigned step, Write&& write) {
     for (unsigned g = 0; g < parts_.size(); ++g) {
-      if (!vertex_buffers_[g]) continue;
-      write(g, vertex_buffers_[g], parts_[g].normals.empty() ? nullptr : parts_[g].normals.data());
+      if (vertex_buffers_[g].empty()) continue;
+      PrototypePart& p = parts_[g];
+      write(g, vertex_buffers_[g][step],
+            p.normals.empty() ? nullptr : p.normals.data() + step * p.rest_positions.size());
     }
-    recommit();
   }
+  /// After deform(): has Embree refit the prototype's BVH to the new vertices.
+  void recommit();
 
   /// A deformable part's hit point at rest (u, v: Embree's barycentrics).
   glm::vec3 rest_point(unsigned geom_id, unsigned prim_id, float u, float v) const {
@@ -55,16 +66,17 @@ class Prototype {
            v * p.rest_positions[t.z];
   }
 
-  /// The object-space shading normal at a hit (unnormalised), or Ng where the part has none.
+  /// The object-space shading normal at a hit (unnormalised), or Ng where the part has
+  /// none; with time steps, blended between the two steps around the ray's `time`.
   glm::vec3 shading_normal(unsigned geom_id, unsigned prim_id, float u, float v,
-                           const glm::vec3& geometric_normal) const;
+                           const glm::vec3& geometric_normal, float time = 0.0f) const;
 
  private:
-  void recommit();
-
   RTCScene scene_ = nullptr;
   std::vector<PrototypePart> parts_;
-  std::vector<glm::vec3*> vertex_buffers_;  ///< per part; null unless deformable triangles
+  /// Per part, per time step; empty unless deformable triangles.
+  std::vector<std::vector<glm::vec3*>> vertex_buffers_;
+  unsigned time_steps_ = 1;
   std::size_t triangle_count_ = 0;
 };
 

@@ -4,8 +4,9 @@
 #include <functional>
 
 #include "geometry/shape_geometry.hpp"
-#include "math/transform.hpp"
 #include "load/gltf_document.hpp"
+#include "load/gltf_skin.hpp"
+#include "math/transform.hpp"
 
 namespace quatray {
 
@@ -30,7 +31,7 @@ std::vector<glm::uvec3> triangles_of(const tinygltf::Primitive& p, std::vector<u
 }
 
 ShapePart primitive_part(const gltf::Document& doc, int mesh, std::size_t prim,
-                         const Mat4& transform) {
+                         const Mat4& transform, bool skinned) {
   const tinygltf::Model& m = doc.model();
   const tinygltf::Primitive& p = m.meshes[mesh].primitives[prim];
   const std::string where =
@@ -80,27 +81,34 @@ ShapePart primitive_part(const gltf::Document& doc, int mesh, std::size_t prim,
     const std::vector<double>& c = m.materials[p.material].pbrMetallicRoughness.baseColorFactor;
     if (c.size() >= 3) part.fixed_color = Color(c[0], c[1], c[2]);  // linear, as ours
   }
+  if (skinned) {  // the importer checked the joints against its skin's
+    gltf::Influences influences = gltf::read_influences(doc, mesh, prim, 1u << 16);
+    part.influences = influences.count;
+    part.joints = std::move(influences.joints);
+    part.weights = std::move(influences.weights);
+  }
   return part;
 }
 
-void add_mesh(const gltf::Document& doc, int mesh, const Mat4& transform, ShapeGeometry& out) {
+void add_mesh(const gltf::Document& doc, int mesh, const Mat4& transform, ShapeGeometry& out,
+              bool skinned = false) {
   if (mesh < 0 || std::size_t(mesh) >= doc.model().meshes.size())
     doc.fail("meshes[" + std::to_string(mesh) + "] does not exist (the file has " +
              std::to_string(doc.model().meshes.size()) + " meshes)");
   for (std::size_t p = 0; p < doc.model().meshes[mesh].primitives.size(); ++p) {
-    ShapePart part = primitive_part(doc, mesh, p, transform);
+    ShapePart part = primitive_part(doc, mesh, p, transform, skinned);
     if (!part.mesh.triangles.empty()) out.parts.push_back(std::move(part));
   }
 }
 
 }  // namespace
 
-ShapeGeometry load_gltf(const std::string& path, int mesh) {
+ShapeGeometry load_gltf(const std::string& path, int mesh, bool skinned) {
   try {
     const gltf::Document doc(path);
     ShapeGeometry geometry;
     if (mesh >= 0) {
-      add_mesh(doc, mesh, Mat4(1.0), geometry);
+      add_mesh(doc, mesh, Mat4(1.0), geometry, skinned);
     } else {
       // The whole file as one shape: every mesh of its scene where its node puts it.
       doc.for_each_node_at_rest([&](int n, const Mat4& world) {

@@ -4,6 +4,7 @@
 //
 // Depends on scene/ (ShapeDesc, SceneError) only; knows nothing about Embree.
 
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -26,6 +27,11 @@ struct ShapePart {
   TriangleMesh mesh;                 ///< Triangles
   float sphere_radius = 1.0f;        ///< Sphere, centred at the origin
   std::optional<Color> fixed_color;  ///< overrides the material's colour
+  /// A glTF skinned mesh's influences per vertex (JOINTS_n/WEIGHTS_n, weights summing
+  /// to 1); influences 0: none.
+  int influences = 0;
+  std::vector<std::uint16_t> joints;
+  std::vector<float> weights;
 };
 
 struct ShapeGeometry {
@@ -68,8 +74,9 @@ TriangleMesh load_ply(const std::string& path);
 /// Reads an STL file (ASCII or binary); faces shade flat (ply_stl.cpp).
 TriangleMesh load_stl(const std::string& path);
 /// The triangles of a glTF file's meshes[mesh] in its own space, one part per primitive
-/// (coloured by its material's base colour); mesh -1: every mesh of the file's scene,
-/// placed where its nodes put it at rest (gltf_mesh.cpp).
-ShapeGeometry load_gltf(const std::string& path, int mesh);
+/// (coloured by its material's base colour), with its skin influences when `skinned`;
+/// mesh -1: every mesh of the file's scene, placed where its nodes put it at rest
+/// (gltf_mesh.cpp).
+ShapeGeometry load_gltf(const std::string& path, int mesh, bool skinned = false);
 
 }  // namespace quatray

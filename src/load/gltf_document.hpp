@@ -4,8 +4,8 @@
 // offset and size checked, so that a bad file gives a message naming the element
 // ("accessors[3]: ...") instead of reading out of bounds.
 //
-// Used by the scene loader (import: nodes, animations, materials) and by the
-// geometry stage (mesh triangles).
+// Used by the scene loader (import: nodes, animations, materials, skins) and by the
+// geometry stage (mesh triangles, skin weights). Accessors: gltf_accessors.cpp.
 
 #include <functional>
 #include <memory>
@@ -53,8 +53,9 @@ class Document {
   /// What an accessor is read for, which decides the integer component types it may
   /// hold besides floats: glTF 2.0 allows normalized (unsigned) bytes and shorts for
   /// rotation keys, KHR_mesh_quantization (when the file uses it) any bytes and shorts
-  /// for positions and normalized signed ones for normals.
-  enum class Use { Floats, RotationKeys, Positions, Normals };
+  /// for positions and normalized signed ones for normals; skin weights may be
+  /// normalized unsigned bytes or shorts.
+  enum class Use { Floats, RotationKeys, Positions, Normals, Weights };
   /// The values of an accessor of `components` (1, 2, 3, 4 or 16) per element as floats
   /// (normalized integers by glTF's formulas, e.g. max(c / 127, -1) for a byte), `what`
   /// naming its use in messages.
@@ -62,6 +63,8 @@ class Document {
                             Use use = Use::Floats) const;
   /// The values of an index accessor (unsigned byte, short or int scalars).
   std::vector<uint32_t> indices(int accessor, const std::string& what) const;
+  /// The values of a JOINTS_n accessor: VEC4 of unsigned bytes or shorts.
+  std::vector<uint16_t> joint_indices(int accessor, const std::string& what) const;
 
   /// The nodes of the scene the file shows (its default, else its first; a file without
   /// scenes shows every node no other node has as a child), roots first.

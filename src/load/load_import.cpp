@@ -1,15 +1,18 @@
 // `import: file.gltf` on a node: the file's node hierarchy becomes the node's
 // children, with its names, TRS (glTF's [x, y, z, w] quaternions turned scalar
 // first), one prototype per glTF mesh however many nodes use it, and the file's
-// animations as sampled tracks with glTF's own interpolation.
+// animations as sampled tracks with glTF's own interpolation, and its skins: each
+// skinned node's mesh deforms with the imported joint nodes.
 #include <tiny_gltf.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "load/gltf_document.hpp"
+#include "load/gltf_skin.hpp"
 #include "load/loader_context.hpp"
 
 namespace quatray::loading {
@@ -29,6 +32,34 @@ class Importer {
     int depth = 0;
     for (int n = owner_; n >= 0; n = cx_.scene.nodes[n].parent) ++depth;
     for (int root : doc_.root_nodes()) add_node(root, owner_, depth + 1);
+  }
+
+  /// Every imported node with a mesh and a skin gets a Skin of the imported joints.
+  void skins(SkinMethod method) {
+    for (std::size_t g = 0; g < m_.nodes.size(); ++g) {  // in file order: deterministic
+      const tinygltf::Node& source = m_.nodes[g];
+      const auto imported = scene_node_of_.find(int(g));
+      if (imported == scene_node_of_.end()) continue;
+      if (source.skin < 0 || source.mesh < 0) continue;  // a skin without a mesh moves nothing
+      const int index = imported->second;
+      const std::string where = "nodes[" + std::to_string(g) + "]";
+      if (std::size_t(source.skin) >= m_.skins.size())
+        doc_.fail(where + " refers to skins[" + std::to_string(source.skin) +
+                  "], but the file has " + std::to_string(m_.skins.size()) + " skins");
+      Skin skin = skin_of(source.skin);
+      skin.method = method;
+      check_weights(source.mesh, skin.joints.size(), where);
+      cx_.scene.shapes[cx_.scene.nodes[index].shape].gltf_skinned = true;
+      cx_.scene.skins.push_back(std::move(skin));
+      cx_.scene.nodes[index].skin = int(cx_.scene.skins.size() - 1);
+    }
+    for (std::size_t mesh = 0; mesh < m_.meshes.size(); ++mesh)
+      for (const tinygltf::Primitive& p : m_.meshes[mesh].primitives)
+        if (!p.targets.empty() && shape_of_mesh_.count(int(mesh))) {
+          warn("meshes[" + std::to_string(mesh) + "]" + mesh_name(mesh) +
+               " has morph targets, which quatray does not draw (it shows the base mesh)");
+          return;  // once per file
+        }
   }
 
   void animations(const std::string& only, SourceLoc only_loc) {
@@ -68,7 +99,8 @@ class Importer {
     node.name = unique_name(source.name.empty() ? where : source.name, g);
     node.parent = parent;
     node.loc = cx_.scene.nodes[owner_].loc;
-    doc_.node_trs(g, node.parent_from_local.translation, node.parent_from_local.rotation, node.parent_from_local.scale);
+    doc_.node_trs(g, node.parent_from_local.translation, node.parent_from_local.rotation,
+                  node.parent_from_local.scale);
     if (source.mesh >= 0) node.shape = shape_for_mesh(source.mesh, where);
     const int index = int(cx_.scene.nodes.size());
     scene_node_of_[g] = index;
@@ -193,6 +225,60 @@ class Importer {
     return track;
   }
 
+  /// A warning about the file on stderr ("FILE: warning: ..."): it still loads.
+  void warn(const std::string& what) const {
+    std::fprintf(stderr, "%s: warning: %s\n", doc_.path().c_str(), what.c_str());
+  }
+
+  std::string mesh_name(std::size_t mesh) const {
+    return m_.meshes[mesh].name.empty() ? "" : " (" + in_quotes(m_.meshes[mesh].name) + ")";
+  }
+
+  /// skins[s] with its joints as the scene nodes imported for them.
+  Skin skin_of(int s) {
+    const tinygltf::Skin& source = m_.skins[s];
+    const std::string where = "skins[" + std::to_string(s) + "]";
+    if (source.joints.empty()) doc_.fail(where + " has no joints");
+    if (source.joints.size() > (1u << 16))
+      doc_.fail(where + " has " + std::to_string(source.joints.size()) +
+                " joints; quatray reads skins of up to 65536");
+    Skin skin;
+    skin.loc = cx_.scene.nodes[owner_].loc;
+    for (std::size_t j = 0; j < source.joints.size(); ++j) {
+      const int g = source.joints[j];
+      const std::string joint = where + ".joints[" + std::to_string(j) + "]";
+      if (g < 0 || std::size_t(g) >= m_.nodes.size())
+        doc_.fail(joint + " refers to nodes[" + std::to_string(g) + "], but the file has " +
+                  std::to_string(m_.nodes.size()) + " nodes");
+      const auto found = scene_node_of_.find(g);
+      if (found == scene_node_of_.end())
+        doc_.fail(joint + " is nodes[" + std::to_string(g) +
+                  "], which is not a node of the scene the file shows");
+      skin.joints.push_back(found->second);
+    }
+    for (const glm::dmat4& m : gltf::inverse_bind_matrices(doc_, s)) skin.inverse_bind.push_back(m);
+    return skin;
+  }
+
+  /// Every primitive of a skinned mesh has weights naming joints of its skin; a mesh
+  /// whose weights do not sum to 1 is warned about once.
+  void check_weights(int mesh, std::size_t joints, const std::string& node) {
+    for (std::size_t p = 0; p < m_.meshes[mesh].primitives.size(); ++p) {
+      const gltf::Influences in = gltf::read_influences(doc_, mesh, p, joints);
+      const std::string where =
+          "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(p) + "]";
+      if (in.count == 0)
+        doc_.fail(where + " has no JOINTS_0 and WEIGHTS_0, but " + node + " skins it");
+      if (in.unnormalised == 0 || !warned_meshes_.insert(mesh).second) continue;
+      char sum[32];
+      std::snprintf(sum, sizeof sum, "%.6g", in.first_sum);
+      warn(where + mesh_name(std::size_t(mesh)) + ": the skin weights of " +
+           std::to_string(in.unnormalised) + " of " + std::to_string(in.weights.size() / in.count) +
+           " vertices do not sum to 1 (vertex " + std::to_string(in.first_unnormalised) + ": " +
+           sum + "); each is divided by its sum");
+    }
+  }
+
   Context& cx_;
   const gltf::Document& doc_;
   const tinygltf::Model& m_;
@@ -202,11 +288,20 @@ class Importer {
   std::unordered_map<int, int> shape_of_mesh_;  ///< glTF mesh → prototype
   std::unordered_set<int> visiting_;
   std::unordered_set<std::string> used_names_;
+  std::unordered_set<int> warned_meshes_;
 };
 
 }  // namespace
 
-void expand_import(Context& cx, int owner, const NameRef& file, const NameRef& animation) {
+void expand_import(Context& cx, int owner, const NameRef& file, const NameRef& animation,
+                   const NameRef& skin_method) {
+  SkinMethod method = SkinMethod::Linear;
+  if (skin_method.name == "dual_quaternion")
+    method = SkinMethod::DualQuaternion;
+  else if (!skin_method.name.empty() && skin_method.name != "linear")
+    cx.diag.error(skin_method.loc,
+                  in_quotes("skin_method") + " of node " + in_quotes(cx.scene.nodes[owner].name) +
+                      " must be linear or dual_quaternion, got " + in_quotes(skin_method.name));
   const std::string who = "node " + in_quotes(cx.scene.nodes[owner].name);
   if (!gltf::is_gltf_path(file.name)) {
     cx.diag.error(file.loc, "import of " + who + " must be a glTF file (.gltf or .glb), got " +
@@ -218,17 +313,19 @@ void expand_import(Context& cx, int owner, const NameRef& file, const NameRef& a
   const std::string resolved = *path;
   cx.scene.input_files.push_back(resolved);
   const std::size_t nodes_before = cx.scene.nodes.size(), shapes_before = cx.scene.shapes.size();
-  const std::size_t motions_before = cx.scene.motions.size();
+  const std::size_t motions_before = cx.scene.motions.size(), skins_before = cx.scene.skins.size();
   try {
     const gltf::Document doc(resolved, cx.access);
     Importer importer(cx, doc, owner);
     importer.nodes();
+    importer.skins(method);
     importer.animations(animation.name, animation.loc);
   } catch (const gltf::GltfError& e) {
     // Leave nothing half-imported behind: the scene fails to load anyway, but later
     // checks should not trip over a partial hierarchy.
     cx.scene.nodes.resize(nodes_before), cx.node_drafts.resize(nodes_before);
     cx.scene.shapes.resize(shapes_before), cx.scene.motions.resize(motions_before);
+    cx.scene.skins.resize(skins_before);
     cx.diag.error_in_file(file.loc, e.file, e.problem, "imported by " + who + " here");
   }
 }

@@ -384,13 +384,17 @@ void read_node_key(Context& cx, int index, const std::string& path, const std::s
   } else if (key == "skin") {
     static const Phrase skin_where = "skin of " + where;
     read_skin(cx, draft, key_loc, skin_where);
-  } else if (key == "import" || key == "animation") {
+  } else if (key == "import" || key == "animation" || key == "skin_method") {
     const SourceLoc at = cx.in.loc();
-    if (auto v = cx.in.string(what)) (key == "import" ? draft.import : draft.animation) = {*v, at};
+    if (auto v = cx.in.string(what))
+      (key == "import"      ? draft.import
+       : key == "animation" ? draft.animation
+                            : draft.skin_method) = {*v, at};
   } else {
-    cx.in.unknown_key(key, key_loc, where,
-                      {"name", "shape", "material", "translate", "rotate", "scale", "animate",
-                       "children", "scatter", "instances", "import", "animation", "skin"});
+    cx.in.unknown_key(
+        key, key_loc, where,
+        {"name", "shape", "material", "translate", "rotate", "scale", "animate", "children",
+         "scatter", "instances", "import", "animation", "skin", "skin_method"});
   }
 }
 
@@ -423,8 +427,12 @@ void read_node(Context& cx, int parent, const std::string& path) {
   attach_channels(cx, index);
   const NodeDraft draft = cx.node_drafts[index];  // a copy: importing adds drafts
   if (!draft.import.name.empty())
-    expand_import(cx, index, draft.import, draft.animation);
-  else if (!draft.animation.name.empty())
+    expand_import(cx, index, draft.import, draft.animation, draft.skin_method);
+  else if (!draft.skin_method.name.empty())
+    cx.diag.error(draft.skin_method.loc,
+                  in_quotes("skin_method") + " in node " + in_quotes(cx.scene.nodes[index].name) +
+                      " is for the skins of an " + in_quotes("import") + ", and the node has none");
+  if (draft.import.name.empty() && !draft.animation.name.empty())
     cx.diag.error(draft.animation.loc, in_quotes("animation") + " in node " +
                                            in_quotes(cx.scene.nodes[index].name) +
                                            " chooses among the animations of an " +

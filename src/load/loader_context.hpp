@@ -31,6 +31,7 @@ struct NodeDraft {
   SourceLoc many_loc;                          ///< where scatter or instances was given
   NameRef import;                              ///< a glTF file whose nodes become children
   NameRef animation;                           ///< which of its animations (empty name: all)
+  NameRef skin_method;                         ///< how its skins deform (empty name: linear)
   std::optional<ExpressionChannels> channels;  ///< its own rotate/translate/scale of t
   std::optional<SkinDraft> skin;
 };
@@ -95,7 +96,9 @@ std::optional<std::string> readable_path(Context& cx, const std::string& written
 std::string cx_number(double value);
 /// Expands a node's `import` (load_import.cpp): the glTF file's nodes, meshes and
 /// animations become the node's children, prototypes and motions.
-void expand_import(Context& cx, int owner, const NameRef& file, const NameRef& animation);
+/// `skin_method` (linear or dual_quaternion) is how the file's skins deform.
+void expand_import(Context& cx, int owner, const NameRef& file, const NameRef& animation,
+                   const NameRef& skin_method);
 
 /// A node's "animate" mapping; returns an index into scene.motions.
 std::optional<int> read_motion(Context& cx, const Phrase& where);

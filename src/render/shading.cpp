@@ -147,7 +147,8 @@ void Tracer::gather_frames(const HitLanes& hits, SurfaceLanes& s, Lanes3& raw_sh
     // the geometric normal bit for bit, and the loop there has no branch.
     const glm::vec3 ng = hits.local_normal[i];
     s.part[i] = &proto.part(hits.geom[i]);
-    raw_shading.set(i, proto.shading_normal(hits.geom[i], hits.prim[i], hits.u[i], hits.v[i], ng));
+    raw_shading.set(i, proto.shading_normal(hits.geom[i], hits.prim[i], hits.u[i], hits.v[i], ng,
+                                            hits.time[i]));
   }
 }
 

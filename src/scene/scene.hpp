@@ -117,6 +117,7 @@ struct ShapeDesc {
   std::array<int, 2> segments{0, 0};  ///< tessellation [around, across]; 0 = default
   std::string file;                   ///< mesh: path resolved against the scene file's folder
   int gltf_mesh = -1;  ///< a glTF file's meshes[gltf_mesh] (-1: all its meshes, in rest pose)
+  bool gltf_skinned = false;  ///< a node skins it: read its JOINTS_n/WEIGHTS_n too
   SourceLoc loc;
   SourceLoc file_loc;      ///< where the mesh file was named
   SourceLoc segments_loc;  ///< where segments was given
@@ -180,12 +181,18 @@ struct InstanceSet {
 
 enum class SkinMethod { Linear, DualQuaternion };
 
-/// A node's `skin`: its shape's mesh deforms with a chain of joint nodes (spec: Skins).
-/// Weights come from the bind pose, the scene at t = 0 (scene/skin_weights.hpp).
+/// A node's `skin`: its shape's mesh deforms with joint nodes (spec: Skins). A scene
+/// skin's joints are a chain whose weights come from the bind pose, the scene at t = 0
+/// (scene/skin_weights.hpp); a glTF skin's weights are its mesh's JOINTS_n/WEIGHTS_n
+/// and its bind pose is in its inverse bind matrices.
 struct Skin {
-  std::vector<int> joints;  ///< indices into Scene::nodes, in chain order; at least one
+  std::vector<int> joints;  ///< indices into Scene::nodes (a scene skin: in chain order)
   SkinMethod method = SkinMethod::Linear;
   double blend = 0.2;  ///< blend region around an inner joint: ± blend · L / 2, in [0, 1]
+  /// glTF skins: per joint, its inverse bind matrix (the mesh's frame to the joint's at
+  /// bind time); empty for a scene skin.
+  std::vector<Mat4> inverse_bind;
+  bool from_gltf() const { return !inverse_bind.empty(); }
   SourceLoc loc;
 };
 

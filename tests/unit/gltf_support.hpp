@@ -12,10 +12,14 @@ namespace quatray::test {
 
 class GltfBuilder {
  public:
-  /// An accessor of floats ("SCALAR", "VEC3", "VEC4"); returns its index. min/max are
+  /// An accessor of floats ("SCALAR", "VEC3", "VEC4", "MAT4"); returns its index. min/max are
   /// written for VEC3 (glTF requires them for POSITION).
   int floats(const std::vector<float>& values, const std::string& type) {
-    const int components = type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : 4;
+    const int components = type == "SCALAR" ? 1
+                           : type == "VEC2" ? 2
+                           : type == "VEC3" ? 3
+                           : type == "MAT4" ? 16
+                                            : 4;
     std::string bounds;
     if (type == "VEC3" || type == "SCALAR") {
       std::vector<float> low(components, 1e30f), high(components, -1e30f);

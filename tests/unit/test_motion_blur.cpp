@@ -141,3 +141,25 @@ TEST_CASE("Blur steps count the turn of a copy as node · copy, not copy · node
   // No two steps more than 10° apart.
   CHECK((instances.time_steps() - 1) * 10.0 >= turned);
 }
+
+TEST_CASE("A blurred skin sweeps its joint's arc: vertex time steps, not the opening pose",
+          "[render][blur][skin]") {
+  // The lever's bar as a still node skinned rigidly to the turning hub: only its
+  // vertices move, so only Embree's vertex time steps can blur it.
+  const Image image = blurred(
+      "  - name: hub\n"
+      "    animate: {spin: {axis: [0, 0, 1], speed: 90}}\n"
+      "  - {name: bar, shape: box, material: w, translate: [2, 0, 0], scale: [0.6, 0.3, 0.3],\n"
+      "     skin: {joints: [hub]}}\n",
+      0.0, 1.0);
+  const double r = 2.0, c = std::cos(kPi / 4) * r;
+  const float on_arc = coverage_at(image, c, c);
+  CHECK(on_arc > 0.05f);
+  CHECK(on_arc < 0.3f);
+  CHECK(coverage_at(image, 1.0, 1.0) == 0.0f);   // the chord's middle: never swept
+  CHECK(coverage_at(image, -1.4, 1.4) == 0.0f);  // past the sweep's end
+  CHECK(coverage_at(image, 0.02, 2.0) > 0.01f);  // the end of the sweep
+  const float at_20 = coverage_at(image, r * std::cos(0.35), r * std::sin(0.35));
+  const float at_70 = coverage_at(image, r * std::cos(1.22), r * std::sin(1.22));
+  CHECK(std::abs(at_20 - at_70) < 0.1f);
+}
