@@ -152,9 +152,13 @@ ShapeGeometry axes(float length, float radius, int around) {
   ShapeGeometry g;
   const Quat to_x = quat_from_axis_angle({0, 0, 1}, -kPi / 2);
   const Quat to_z = quat_from_axis_angle({1, 0, 0}, kPi / 2);
-  g.parts.push_back({ShapePart::Kind::Triangles, rotated(y, to_x), 0, Color(0.85, 0.1, 0.1)});
-  g.parts.push_back({ShapePart::Kind::Triangles, y, 0, Color(0.1, 0.75, 0.1)});
-  g.parts.push_back({ShapePart::Kind::Triangles, rotated(y, to_z), 0, Color(0.1, 0.25, 0.9)});
+  for (const auto& [mesh, color] :
+       {std::pair{rotated(y, to_x), Color(0.85, 0.1, 0.1)}, std::pair{y, Color(0.1, 0.75, 0.1)},
+        std::pair{rotated(y, to_z), Color(0.1, 0.25, 0.9)}}) {
+    ShapePart& part = g.parts.emplace_back();
+    part.mesh = mesh;
+    part.fixed_color = color;
+  }
   return g;
 }
 
@@ -170,7 +174,7 @@ TriangleMesh flat(TriangleMesh mesh) {
 
 ShapeGeometry single(TriangleMesh mesh) {
   ShapeGeometry g;
-  g.parts.push_back({ShapePart::Kind::Triangles, std::move(mesh), 0, std::nullopt});
+  g.parts.emplace_back().mesh = std::move(mesh);
   return g;
 }
 
@@ -215,7 +219,9 @@ ShapeGeometry build_shape(const ShapeDesc& s) {
   switch (s.type) {
     case ShapeType::Sphere: {
       ShapeGeometry g;
-      g.parts.push_back({ShapePart::Kind::Sphere, {}, or_default(s.radius, 1.0), std::nullopt});
+      ShapePart& sphere = g.parts.emplace_back();
+      sphere.kind = ShapePart::Kind::Sphere;
+      sphere.sphere_radius = or_default(s.radius, 1.0);
       return g;
     }
     case ShapeType::Box:
