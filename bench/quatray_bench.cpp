@@ -14,6 +14,8 @@
 //   quatray_bench --moment SCENE...  the time to evaluate each scene at a moment (expressions,
 //                                    keys, camera, lights, labels: per-frame work before tracing)
 //   quatray_bench --skinning N       ms a frame to skin N vertices of 4 influences, each method
+//   quatray_bench --model FILE [F]   a skinned model's animation, F frames (default 60) at
+//                                    1280x720, 1 spp: pose, skin + refit, trace ms and frames/s
 //   quatray_bench --scaling          each stage's time and the peak memory as N grows by 10x,
 //                                    as the pixels grow by 4x, and on 1 and 2 threads
 //   quatray_bench --labels SCENE...  filling in the scenes' label values at a moment
@@ -42,6 +44,7 @@
 #include "image/image_file.hpp"
 #include "label_bench.hpp"
 #include "load/loader.hpp"
+#include "model_bench.hpp"
 #include "moment_bench.hpp"
 #include "scene/pose.hpp"
 #include "skinning_bench.hpp"
@@ -240,6 +243,8 @@ int main(int argc, char** argv) {
   if (args.size() == 1 && args[0] == "--scaling") return run_scaling(argv[0]);
   if (args.size() == 2 && args[0] == "--skinning")
     return quatray::bench::run_skinning(std::stol(args[1]));
+  if ((args.size() == 2 || args.size() == 3) && args[0] == "--model")
+    return quatray::bench::run_model(args[1], args.size() == 3 ? std::stoi(args[2]) : 60);
   if (args.size() >= 2 && args[0] == "--moment")
     return quatray::bench::run_moments({args.begin() + 1, args.end()});
   if (args.size() >= 2 && args[0] == "--labels")

@@ -1,10 +1,12 @@
 // Skins (spec: Skins): chain weights, linear blend and dual-quaternion skinning, the
 // deformed prototype in Embree, and bad input.
 #include <cmath>
+#include <cstdio>
 
 #include "geometry/skinned_shape.hpp"
 #include "geometry/world_mesh.hpp"
 #include "render_support.hpp"
+#include "scene/label_text.hpp"
 #include "scene/skin_weights.hpp"
 
 using namespace quatray;
@@ -285,4 +287,38 @@ nodes:
     }
   });
   CHECK(instances == 2);
+}
+
+TEST_CASE("candy-wrapper's captions print the waist radii the posed tubes have", "[skin][labels]") {
+  // The lecture's labels compute r · |cos(θ/2)| (linear) and r (dual quaternion); the
+  // tubes' vertices at the waist (y = 0, half the base's and half the waist's) are
+  // measured here at moments across the turn, as the still and the GIF draw them.
+  const Scene scene =
+      load_scene(std::string(QUATRAY_SOURCE_DIR) + "/scenes/lectures/candy-wrapper.yaml");
+  const auto measured = [&](const std::string& tube, double t, double centre_x) {
+    const Posed p = skinned(scene, tube, t);
+    double low = 1e30, high = 0;
+    for (const Vec3& v : p.positions) {
+      if (std::abs(v.y) > 1e-4) continue;
+      const double r = std::hypot(v.x - centre_x, v.z);
+      low = std::min(low, r), high = std::max(high, r);
+    }
+    return std::pair{low, high};
+  };
+  for (const double t : {0.0, 0.5, 1.0, 1.5, 2.0, 2.5}) {
+    const std::vector<PosedNode> posed = pose(scene, t);
+    const std::vector<std::string> texts = label_texts(scene, posed, t, scene.animation.fps);
+    const double theta = radians_from_degrees(180 * std::min(t / 2, 1.0));
+    const auto [linear_low, linear_high] = measured("linear_tube", t, -2.8);
+    const auto [dual_low, dual_high] = measured("dual_tube", t, 2.8);
+    INFO("t = " << t << ": " << texts[0] << " / " << texts[1]);
+    CHECK(linear_low == Approx(0.5 * std::abs(std::cos(theta / 2))).margin(1e-5));
+    CHECK(linear_high == Approx(linear_low).margin(1e-5));  // the waist stays round
+    CHECK(dual_low == Approx(0.5).margin(1e-5));
+    CHECK(dual_high == Approx(0.5).margin(1e-5));
+    char linear[64];
+    std::snprintf(linear, sizeof linear, "waist radius %.3f", linear_low + 0.0);
+    CHECK_THAT(texts[0], Contains(linear));
+    CHECK_THAT(texts[1], Contains("waist radius 0.500"));
+  }
 }
