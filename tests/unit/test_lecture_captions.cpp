@@ -108,7 +108,8 @@ TEST_CASE("hamilton: the captions print Hamilton's products ij = k, ji = -k, ii 
   CHECK(contains(text[8], "[-1.0, 0.0, 0.0, 0.0]"));
 }
 
-TEST_CASE("conjugate: q V q-bar is |q|^2 times as long as V, q V q^-1 as long", "[lectures][captions]") {
+TEST_CASE("conjugate: q V q-bar is |q|^2 times as long as V, q V q^-1 as long",
+          "[lectures][captions]") {
   const Scene s = load_scene(lecture("conjugate"));
   const double t = s.output.time;
   const auto posed = pose(s, t);
@@ -127,8 +128,10 @@ TEST_CASE("conjugate: q V q-bar is |q|^2 times as long as V, q V q^-1 as long", 
   CHECK(contains(texts(s, t)[2], factor));
 }
 
-TEST_CASE("matrix-form: the printed L(q) is left multiplication by the object's q, L(q-bar) its transpose",
-          "[lectures][captions]") {
+TEST_CASE(
+    "matrix-form: the printed L(q) is left multiplication by the object's q, L(q-bar) its "
+    "transpose",
+    "[lectures][captions]") {
   const Scene s = load_scene(lecture("matrix-form"));
   const double t = s.output.time;
   const auto posed = pose(s, t);
@@ -174,7 +177,8 @@ TEST_CASE("oblique-sandwich: the proof's V' is the renderer's turn, at every fra
     CHECK(glm::length(proof - rendered) < 1e-9);
     // The caption's two lines print the same three numbers.
     const std::string text = texts(s, t)[1];
-    const std::string numbers = fixed(proof.x, 2) + ", " + fixed(proof.y, 2) + ", " + fixed(proof.z, 2);
+    const std::string numbers =
+        fixed(proof.x, 2) + ", " + fixed(proof.y, 2) + ", " + fixed(proof.z, 2);
     CHECK(contains(text, "(" + numbers + ")"));
     CHECK(contains(text, "[" + numbers + "]"));
   }
@@ -212,6 +216,84 @@ TEST_CASE("quaternion-sum: v2 moved to v1's tip ends where the printed v1 + v2 d
   CHECK(contains(texts(s, t)[1], "[" + fixed(param(s, "s1") + param(s, "s2"), 2) + ", " +
                                      fixed(sum.x, 2) + ", " + fixed(sum.y, 2) + ", " +
                                      fixed(sum.z, 2) + "]"));
+}
+
+TEST_CASE("sandwich: V' is V turned by the 2φ its label prints, the grey arrow by φ",
+          "[lectures][captions]") {
+  const Scene s = load_scene(lecture("sandwich"));
+  for (const int frame : s.check.frames) {
+    const double t = frame / s.animation.fps;
+    const auto posed = pose(s, t);
+    const auto direction = [&](const char* name) {
+      return Vec3(posed[test::index_named(s, name)].world_from_local[3]);
+    };
+    // About U = +y: the signed turn from V's horizontal part to another's.
+    const auto turn = [&](const char* name) {
+      const Vec3 a = direction("V_tip"), b = direction(name);
+      return std::atan2(a.z * b.x - a.x * b.z, a.x * b.x + a.z * b.z) * 180 / kPi;
+    };
+    const auto text = texts(s, t);
+    INFO("frame " << frame << ": " << text[7] << ", " << text[8]);
+    CHECK(contains(text[8], "2φ = " + fixed(turn("V_image_tip"), 0) + "°"));
+    CHECK(contains(text[7], "φ = " + fixed(turn("ghost_tip"), 0) + "°"));
+    CHECK(turn("V_image_tip") == Approx(2 * turn("ghost_tip")));
+    CHECK(direction("V_image_tip").y == Approx(direction("V_tip").y));  // V∥ stays
+  }
+}
+
+TEST_CASE("complex-plane: the printed q is the renderer's, and z turns by the printed φ",
+          "[lectures][captions]") {
+  const Scene s = load_scene(lecture("complex-plane"));
+  for (const int frame : s.check.frames) {
+    const double t = frame / s.animation.fps;
+    const auto posed = pose(s, t);
+    const Quat q = posed[test::index_named(s, "after")].world_rotation;
+    const Vec3 z(posed[test::index_named(s, "z_tip")].world_from_local[3]);
+    const Vec3 turned(posed[test::index_named(s, "turned_tip")].world_from_local[3]);
+    const double phi = std::atan2(z.x * turned.y - z.y * turned.x,
+                                  glm::dot(Vec3(z.x, z.y, 0), Vec3(turned.x, turned.y, 0)));
+    CHECK(q.w == Approx(std::cos(phi / 2)));
+    CHECK(q.z == Approx(std::sin(phi / 2)));
+    const auto text = texts(s, t);
+    CHECK(contains(text[1], "φ = " + fixed(phi * 180 / kPi, 0) + "°"));
+    CHECK(contains(text[2], "[" + fixed(q.w, 3) + ", 0, 0, " + fixed(q.z, 3) + "]"));
+  }
+}
+
+TEST_CASE("double-cover: the pointers turn the θ and 360° − θ their captions print",
+          "[lectures][captions]") {
+  const Scene s = load_scene(lecture("double-cover"));
+  const auto swept = [&](const char* node) {  // the pointer's signed turn about z, 0 to 3 s
+    double total = 0, last = 0;
+    for (int step = 0; step <= 600; ++step) {
+      const Quat q = pose(s, step * 3.0 / 600)[test::index_named(s, node)].world_rotation;
+      const Vec3 x = q * Vec3(1, 0, 0);
+      const double angle = std::atan2(x.y, x.x);
+      double d = angle - last;
+      d -= 2 * kPi * std::round(d / (2 * kPi));
+      total += step ? d : 0;
+      last = angle;
+    }
+    return total * 180 / kPi;
+  };
+  const double theta = param(s, "theta");
+  CHECK(swept("short_turn") == Approx(theta).margin(1e-6));
+  CHECK(swept("long_turn") == Approx(-(360 - theta)).margin(1e-6));
+  const auto text = texts(s, s.output.time);
+  CHECK(contains(text[4], fixed(theta, 0) + "° counter-clockwise"));
+  CHECK(contains(text[5], fixed(360 - theta, 0) + "° clockwise"));
+}
+
+TEST_CASE("gimbal-lock: (90°, 90°, 90°) ends as (0°, 90°, 0°), the slerp's one turn",
+          "[lectures][captions]") {
+  const Scene s = load_scene(lecture("gimbal-lock"));
+  const auto posed = pose(s, 3.0);
+  const Quat gimbal = posed[test::index_named(s, "euler_object")].world_rotation;
+  const Quat end = posed[test::index_named(s, "slerp_end")].world_rotation;
+  const Quat x90 = glm::angleAxis(kPi / 2, Vec3(1, 0, 0));
+  CHECK(std::abs(glm::dot(gimbal, x90)) == Approx(1.0));
+  CHECK(std::abs(glm::dot(end, x90)) == Approx(1.0));
+  CHECK(contains(texts(s, 3.0).back(), "one turn of 90°\nabout [1.00, 0.00, 0.00], now at 90°"));
 }
 
 }  // namespace quatray
