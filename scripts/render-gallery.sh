@@ -3,11 +3,15 @@
 # Ukrainian (NAME.png and NAME.uk.png): a PNG still and a PDF page (for slides: the
 # labels as vector text) of each scene, and an animated GIF of each scene that moves.
 #
-#   scripts/render-gallery.sh            full size (960x540, GIFs at 8 samples), into out/gallery/
+#   scripts/render-gallery.sh            stills and PDF pages full size (960x540, 16 samples),
+#                                        GIFs 640x360 at 4 samples, into out/gallery/
 #   scripts/render-gallery.sh --docs     the small versions docs/gallery.md shows, into
 #                                        docs/images/ (PNG and GIF 640 wide, so that the
 #                                        labels, 24 px and more at 960, stay 16 px and more;
 #                                        no PDFs)
+#
+# GIFs are 640 wide in both: a GIF's 256 colours gain nothing from more pixels or
+# samples, and the animations are most of the time (about 1 200 frames in all).
 #
 # Needs a build (cmake --preset release && cmake --build --preset release).
 set -euo pipefail
@@ -15,7 +19,7 @@ cd "$(dirname "$0")/.."
 quatray=${QUATRAY:-build/release/src/quatray}
 [ -x "$quatray" ] || { echo "render-gallery: no $quatray; build first" >&2; exit 1; }
 
-out=out/gallery still_size=() gif_size=(--samples 8) pdf=1
+out=out/gallery still_size=() gif_size=(--width 640 --height 360 --samples 4) pdf=1
 if [ "${1:-}" = "--docs" ]; then
   out=docs/images still_size=(--width 640 --height 360) gif_size=(--width 640 --height 360 --samples 3) pdf=0
 fi

@@ -29,7 +29,7 @@ output: {width: 960, height: 540, samples: 16, time: 3}
 animation: {duration: 3, fps: 12}
 check: {width: 480, frames: [6, 12, 30]}
 
-camera: {position: [6.2, 2.9, 4.6], look_at: [-0.6, 1.6, 0], fov: 40}
+camera: {position: [5.6, 2.9, 5.2], look_at: [-1.3, 1.7, 0.4], fov: 40}
 ambient: 0.25
 lights:
   - {type: directional, direction: [-0.6, -2, -1.2], intensity: 0.8, shadows: false}
@@ -92,5 +92,5 @@ labels:
   - {text: "<b>V</b>", anchor: V_tip, offset: [12, -10], size: 28, color: [0.5, 0.2, 0.0], font: DejaVu Serif}
   - {text: "<b>v</b>", anchor: q_vector_tip, offset: [10, -26], size: 26, color: [0, 0, 0], font: DejaVu Serif}
   - {text: "−<b>v</b>", anchor: conj_vector_tip, offset: [-10, 6], size: 26, color: [0.4, 0.28, 0.0], font: DejaVu Serif}
-  - {text: "<i>q</i> <b>V</b> <i>q̄</i>", anchor: stretched_tip, offset: [-20, -40], size: 26, color: [0.15, 0.15, 0.17], font: DejaVu Serif}
-  - {text: "<i>q</i> <b>V</b> <i>q</i><sup>−1</sup>", anchor: turned_tip, offset: [14, -8], size: 26, color: [0.22, 0.03, 0.4], font: DejaVu Serif}
+  - {text: "<i>q</i> <b>V</b> <i>q̄</i>", anchor: stretched_tip, offset: [14, -74], size: 26, color: [0.15, 0.15, 0.17], font: DejaVu Serif}
+  - {text: "<i>q</i> <b>V</b> <i>q</i><sup>−1</sup>", anchor: turned_tip, offset: [14, -38], size: 26, color: [0.22, 0.03, 0.4], font: DejaVu Serif}

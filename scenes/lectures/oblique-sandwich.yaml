@@ -118,5 +118,5 @@ labels:
   - {text: "<b>V</b>", anchor: V_tip, offset: [12, -8], size: 28, color: [0.5, 0.2, 0.0], font: DejaVu Serif}
   - {text: "<b>V</b>′", anchor: V_image_tip, offset: [-46, -20], size: 28, color: [0.22, 0.03, 0.4], font: DejaVu Serif}
   - {text: "<b>V</b><sub>∥</sub>", anchor: V_par_tip, offset: [-50, -14], size: 26, color: [0.0, 0.22, 0.22], font: DejaVu Serif}
-  - {text: "<b>V</b><sub>⊥</sub>", anchor: V_perp_tip, offset: [10, 10], size: 26, color: [0.4, 0.02, 0.2], font: DejaVu Serif}
+  - {text: "<b>V</b><sub>⊥</sub>", anchor: V_perp_tip, offset: [-44, 12], size: 26, color: [0.4, 0.02, 0.2], font: DejaVu Serif}
   - {text: "<b>U</b>×<b>V</b>", anchor: cross_tip, offset: [10, -10], size: 26, color: [0.3, 0.16, 0.02], font: DejaVu Serif}
