@@ -95,6 +95,12 @@ labels:
   - {text: {en: "keys: 0 s none,  2 s euler [{x2:.0f}°, {y2:.0f}°, {z2:.0f}°],  4 s euler [{x4:.0f}°, {y4:.0f}°, {z4:.0f}°]",
             uk: "ключі: 0 с немає,  2 с euler [{x2:.0f}°, {y2:.0f}°, {z2:.0f}°],  4 с euler [{x4:.0f}°, {y4:.0f}°, {z4:.0f}°]"}, at: [480, 54],
      align: center, size: 24, color: [0.03, 0.03, 0.04]}
+  # The axes legend: one label per letter, each in its axis's colour (label colours are
+  # linear, the style's axis colours darkened).
+  - {text: {en: "each object's axes:", uk: "осі кожного об'єкта:"}, at: [548, 90], align: right, size: 24, color: [0.03, 0.03, 0.04]}
+  - {text: "<b>x</b>", at: [560, 90], size: 24, color: [0.6, 0.0, 0.0]}
+  - {text: "<b>y</b>", at: [586, 90], size: 24, color: [0.0, 0.3, 0.02]}
+  - {text: "<b>z</b>", at: [612, 90], size: 24, color: [0.0, 0.05, 0.6]}
   - {text: {en: "<b>slerp</b>\nshortest\narc, even\nturned {angle(slerp):.0f}°", uk: "<b>slerp</b>\nнайкоротша\nдуга, рівно\nповорот {angle(slerp):.0f}°"}, anchor: slerp_caption, align: center, size: 24, color: [0, 0, 0]}
   - {text: {en: "<b>squad</b>\nsmooth through\nthe keys\nturned {angle(squad):.0f}°", uk: "<b>squad</b>\nплавно\nчерез ключі\nповорот {angle(squad):.0f}°"}, anchor: squad_caption, align: center, size: 24, color: [0, 0, 0]}
   - {text: {en: "<b>nlerp</b>\nslerp's path,\nuneven speed\nturned {angle(nlerp):.0f}°", uk: "<b>nlerp</b>\nшлях slerp,\nнерівно\nповорот {angle(nlerp):.0f}°"}, anchor: nlerp_caption, align: center, size: 24, color: [0, 0, 0]}
