@@ -34,7 +34,10 @@ other formats through OpenImageIO), animations, GIFs and MP4s, and meshes of a p
 scene (PLY, OBJ) for other programs.
 Quaternions are written scalar first, [w, x, y, z]; angles are degrees; a rotation by q
 maps v to q v q\\(ha-1, and \"A, then B\" is q_B q_A.
-A glTF model (.gltf, .glb) given instead of a scene is shown with a camera, lights and a floor.
+A glTF model (.gltf, .glb) given instead of a scene is shown with a camera, lights and a floor,
+playing its first animation, or the one
+.B --animation NAME
+names; its skins deform its meshes.
 .PP
 The scene format is described in
 .I /usr/share/doc/quatray/scene-format.md

@@ -64,6 +64,8 @@ void add_lang_option(CLI::App& command, Options& o) {
 
 void add_scene_argument(CLI::App& command, Options& o) {
   command.add_option("SCENE", o.scene, "Scene file (.yaml, .yml or .json)")->required();
+  command.add_option("--animation", o.animation,
+                     "A model file's animation to play (default: its first)");
   add_allow_path_option(command, o);
   add_set_option(command, o);
 }

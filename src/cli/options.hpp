@@ -25,6 +25,7 @@ struct Options {
   std::string isa;             ///< force an Embree code path: sse2, sse4.2, avx, avx2, avx512
   std::vector<std::string> allow_paths;  ///< folders besides its own a scene may read
   std::vector<std::string> sets;         ///< --set NAME=VALUE, in order
+  std::string animation;  ///< --animation NAME: the one a model file's quick look plays
   /// The labels' language (--lang); empty: the scene's output.lang, else each label's first.
   std::string lang;
   bool json = false;  ///< explain: one JSON object instead of the text layout

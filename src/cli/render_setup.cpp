@@ -137,8 +137,12 @@ Scene load_scene_or_model(const std::string& path, const Options& o) {
   if (gltf::is_gltf_path(path)) {
     if (!o.sets.empty())
       throw UsageError{"--set " + o.sets.front() + ": a model file has no parameters"};
-    return load_model_file(path);
+    return load_model_file(path, o.animation);
   }
+  if (!o.animation.empty())
+    throw UsageError{"--animation " + o.animation +
+                     ": only a model file (.gltf, .glb) is played by name; a scene picks with "
+                     "its import's \"animation\" key"};
   return load_scene(path, load_options(o));
 }
 

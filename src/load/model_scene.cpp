@@ -52,16 +52,20 @@ Bounds rest_bounds(const gltf::Document& doc) {
   return b;
 }
 
-/// The last key time of any animation: how long the quick look animates.
-double animation_length(const gltf::Document& doc) {
+/// animations[a]'s name as the importer knows it ("animations[a]" when it has none).
+std::string animation_name(const gltf::Document& doc, std::size_t a) {
+  const std::string& name = doc.model().animations[a].name;
+  return name.empty() ? "animations[" + std::to_string(a) + "]" : name;
+}
+
+/// The last key time of animations[a]: how long the quick look animates.
+double animation_length(const gltf::Document& doc, std::size_t a) {
   double end = 0;
-  for (const auto& animation : doc.model().animations)
-    for (const auto& sampler : animation.samplers) {
-      const auto& accessors = doc.model().accessors;
-      if (sampler.input >= 0 && std::size_t(sampler.input) < accessors.size() &&
-          accessors[sampler.input].maxValues.size() == 1)
-        end = std::max(end, accessors[sampler.input].maxValues[0]);
-    }
+  const auto& accessors = doc.model().accessors;
+  for (const auto& sampler : doc.model().animations[a].samplers)
+    if (sampler.input >= 0 && std::size_t(sampler.input) < accessors.size() &&
+        accessors[sampler.input].maxValues.size() == 1)
+      end = std::max(end, accessors[sampler.input].maxValues[0]);
   return end;
 }
 
@@ -83,21 +87,39 @@ std::string vec(const Vec3& v) {
 }  // namespace
 
 namespace {
-Scene model_scene(const std::string& path);
+Scene model_scene(const std::string& path, const std::string& animation);
 }
 
-Scene load_model_file(const std::string& path) {
+Scene load_model_file(const std::string& path, const std::string& animation) {
   try {
-    return model_scene(path);
+    return model_scene(path, animation);
   } catch (const gltf::GltfError& e) {
     throw SceneError{{e.what()}};
   }
 }
 
 namespace {
-Scene model_scene(const std::string& path) {
+/// The index of the animation the quick look plays: `wanted`, else the first; -1 for none.
+int chosen_animation(const gltf::Document& doc, const std::string& wanted) {
+  std::vector<std::string> names;
+  for (std::size_t a = 0; a < doc.model().animations.size(); ++a) {
+    names.push_back(animation_name(doc, a));
+    if (names.back() == wanted) return int(a);
+  }
+  if (wanted.empty()) return names.empty() ? -1 : 0;
+  const std::string guess = closest_match(wanted, names);
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + in_quotes(n);
+  doc.fail("no animation " + in_quotes(wanted) +
+           (names.empty()   ? " (the file has none)"
+            : guess.empty() ? " (it has " + known + ")"
+                            : " (did you mean " + in_quotes(guess) + "?)"));
+}
+
+Scene model_scene(const std::string& path, const std::string& wanted) {
   const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
   const gltf::Document doc(absolute);
+  const int animation = chosen_animation(doc, wanted);
   Bounds b = rest_bounds(doc);
   if (b.empty()) b.add(Vec3(-1)), b.add(Vec3(1));
   const Vec3 centre = 0.5 * (b.low + b.high);
@@ -106,7 +128,7 @@ Scene model_scene(const std::string& path) {
   // glTF faces +Z with +Y up: look from the front, a little right and above.
   const Vec3 direction = glm::normalize(Vec3(0.55, 0.45, 1.0));
   const Vec3 eye = centre + direction * (radius / std::sin(glm::radians(fov / 2)));
-  const double length = animation_length(doc);
+  const double length = animation >= 0 ? animation_length(doc, std::size_t(animation)) : 0.0;
   std::string text;
   text += "output: {width: 960, height: 540, samples: 16}\n";
   text += "camera: {position: " + vec(eye) + ", look_at: " + vec(centre) + ", fov: 35}\n";
@@ -122,7 +144,10 @@ Scene model_scene(const std::string& path) {
   text += "  - {name: floor, shape: plane, material: floor, translate: " +
           vec(Vec3(centre.x, b.low.y, centre.z)) + ", scale: " + std::to_string(radius) + "}\n";
   text += "  - {name: " + quoted(std::filesystem::path(path).stem().string()) +
-          ", import: " + quoted(absolute) + "}\n";
+          ", import: " + quoted(absolute) +
+          (animation >= 0 ? ", animation: " + quoted(animation_name(doc, std::size_t(animation)))
+                          : std::string()) +
+          "}\n";
   try {
     Scene scene = load_scene_text(text, path);
     scene.name = std::filesystem::path(path).stem().string();

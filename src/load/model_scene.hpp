@@ -8,8 +8,10 @@
 namespace quatray {
 
 /// A scene importing the glTF file at `path`, with a camera framing its rest-pose
-/// bounds, lights, a floor under it, and (when it has animations) an animation block
-/// as long as they are. Throws SceneError (glTF errors included).
-Scene load_model_file(const std::string& path);
+/// bounds, lights, a floor under it, and (when it has animations) the one named
+/// `animation` playing (default: the file's first, as glTF viewers do), with an
+/// animation block as long as it is. Throws SceneError (glTF errors included, and an
+/// animation name the file lacks).
+Scene load_model_file(const std::string& path, const std::string& animation = "");
 
 }  // namespace quatray

@@ -8,6 +8,7 @@
 #include "cli_support.hpp"
 #include "geometry/world_mesh.hpp"
 #include "gltf_support.hpp"
+#include "load/model_scene.hpp"
 #include "loader_support.hpp"
 
 using namespace quatray;
@@ -36,6 +37,7 @@ struct Bar {
   float poison = 0;           ///< added to vertex 2's first weight
   bool morph = false;
   bool drop_weights_1 = false;
+  bool flex = false;  ///< a second animation, "Flex": the elbow to −90° in 2 s
 };
 
 /// A weight as stored in `type` (normalized integers: rounded) and read back.
@@ -97,6 +99,12 @@ std::string write_bar(const TempDir& dir, const std::string& name, const Bar& o)
   const float s45 = float(std::sin(M_PI / 4)), c45 = float(std::cos(M_PI / 4));
   const int times = b.floats({0, 1}, "SCALAR");
   const int turns = b.floats({0, 0, 0, 1, 0, 0, s45, c45}, "VEC4");
+  const int flex_times = b.floats({0, 2}, "SCALAR");
+  const int flex_turns = b.floats({0, 0, 0, 1, 0, 0, -s45, c45}, "VEC4");
+  const std::string flex =
+      ", {\"name\": \"Flex\", \"samplers\": [{\"input\": " + std::to_string(flex_times) +
+      ", \"output\": " + std::to_string(flex_turns) +
+      "}], \"channels\": [{\"sampler\": 0, \"target\": {\"node\": 1, \"path\": \"rotation\"}}]}";
   const std::string morph =
       o.morph
           ? ", \"targets\": [{\"POSITION\": " + std::to_string(b.floats(positions, "VEC3")) + "}]"
@@ -115,7 +123,8 @@ std::string write_bar(const TempDir& dir, const std::string& name, const Bar& o)
       (o.inverse_bind ? ", \"inverseBindMatrices\": " + std::to_string(ibm) : std::string()) +
       "}], \"animations\": [{\"samplers\": [{\"input\": " + std::to_string(times) +
       ", \"output\": " + std::to_string(turns) +
-      "}], \"channels\": [{\"sampler\": 0, \"target\": {\"node\": 1, \"path\": \"rotation\"}}]}]";
+      "}], \"channels\": [{\"sampler\": 0, \"target\": {\"node\": 1, \"path\": \"rotation\"}}]}" +
+      (o.flex ? flex : std::string()) + "]";
   return b.write(dir.file(""), name, body);
 }
 
@@ -311,4 +320,32 @@ TEST_CASE("skin_method must be linear or dual_quaternion, on a node with an impo
   CHECK(r.status == 2);
   CHECK(r.err.find("\"skin_method\" in node \"m\" is for the skins of an \"import\"") !=
         std::string::npos);
+}
+
+TEST_CASE("The quick look plays a model's first animation, or the one --animation names",
+          "[gltf][skin][cli]") {
+  TempDir dir;
+  Bar o;
+  o.flex = true;
+  const std::string file = write_bar(dir, "bar", o);
+  const auto elbow_angle = [](const Scene& scene, double t) {
+    const std::vector<PosedNode> posed = pose(scene, t);
+    const Quat q = posed[std::size_t(test::index_named(scene, "bar/elbow"))].world_rotation;
+    return degrees_from_radians(2 * std::atan2(q.z, q.w));
+  };
+  const Scene first = load_model_file(file);  // the unnamed animations[0]: 90° in 1 s
+  CHECK(first.animation.duration == Approx(1.0));
+  CHECK(elbow_angle(first, 1.0) == Approx(90.0).margin(1e-4));
+  const Scene flex = load_model_file(file, "Flex");  // −90° in 2 s
+  CHECK(flex.animation.duration == Approx(2.0));
+  CHECK(elbow_angle(flex, 1.0) == Approx(-45.0).margin(1e-4));
+  auto r = quatray_cli("explain " + file + " --animation Flx", dir);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("bar.gltf: error: no animation \"Flx\" (did you mean \"Flex\"?)") !=
+        std::string::npos);
+  r = quatray_cli("explain " + file + " --animation Flex --time 2", dir);
+  CHECK(r.status == 0);
+  r = quatray_cli("explain " + scene_importing(dir, file, "") + " --animation Flex", dir);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("--animation Flex: only a model file") != std::string::npos);
 }
