@@ -29,8 +29,8 @@ target_link_libraries(quatray_geometry PUBLIC quatray_load PRIVATE tinyobjloader
 add_library(quatray_accel STATIC accel/device.cpp accel/prototypes.cpp accel/instances.cpp accel/motion.cpp)
 target_link_libraries(quatray_accel PUBLIC quatray_geometry embree)
 
-add_library(quatray_render STATIC render/camera.cpp render/sampler.cpp render/shading.cpp
-  render/renderer.cpp)
+add_library(quatray_render STATIC render/camera.cpp render/sampler.cpp render/tracer.cpp
+  render/shading.cpp render/renderer.cpp)
 target_link_libraries(quatray_render PUBLIC quatray_accel TBB::tbb)
 
 add_library(quatray_overlay STATIC overlay/labels.cpp overlay/vector_page.cpp overlay/label_check.cpp
@@ -106,7 +106,7 @@ target_link_libraries(quatray PRIVATE quatray_cli)
 # renderer's objects are linked in directly, so the library's are never pulled in.
 if(NOT QUATRAY_SANITIZE AND NOT QUATRAY_FUZZ)
   add_executable(quatray_baseline cli/main.cpp render/camera.cpp render/sampler.cpp
-    render/shading.cpp render/renderer.cpp)
+    render/tracer.cpp render/shading.cpp render/renderer.cpp)
   target_compile_definitions(quatray_baseline PRIVATE QUATRAY_NO_WIDE_LANES)
   target_link_libraries(quatray_baseline PRIVATE quatray_cli)
 endif()

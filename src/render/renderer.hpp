@@ -10,7 +10,7 @@
 
 #include "geometry/stop.hpp"
 #include "render/image.hpp"
-#include "render/shading.hpp"
+#include "render/tracer.hpp"
 
 namespace quatray {
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "render/embree_rays.hpp"
+
 namespace quatray {
 
 namespace {
@@ -25,78 +27,10 @@ glm::vec3 offset_origin(const glm::vec3& p, const glm::vec3& n) {
   return p + scale * n;
 }
 
-/// Sets lane k of a packet: a ray from `origin` along `direction` up to `tfar` when
-/// `active`, else parked (finite values, tnear > tfar: Embree's narrower code paths
-/// split a 16-packet and may look at every lane, so none may hold garbage). With
-/// selects rather than a branch, so that a loop over the lanes writes each field in
-/// whole vectors (see wide_lanes.hpp).
-template <typename Packet>
-void set_lane(Packet& ray, int k, bool active, const glm::vec3& origin, const glm::vec3& direction,
-              float tfar, float time) {
-  ray.org_x[k] = active ? origin.x : 0.0f;
-  ray.org_y[k] = active ? origin.y : 0.0f;
-  ray.org_z[k] = active ? origin.z : 0.0f;
-  ray.dir_x[k] = active ? direction.x : 0.0f;
-  ray.dir_y[k] = active ? direction.y : 0.0f;
-  ray.dir_z[k] = active ? direction.z : 1.0f;
-  ray.tnear[k] = active ? 0.0f : 1.0f;
-  ray.tfar[k] = active ? tfar : 0.0f;
-  ray.time[k] = active ? time : 0.0f;
-  ray.mask[k] = active ? ~0u : 0u;
-  ray.id[k] = 0, ray.flags[k] = 0;
-}
-
-RTCRayHit embree_ray(const Ray& ray, float tfar) {
-  RTCRayHit rh{};
-  rh.ray.org_x = ray.origin.x, rh.ray.org_y = ray.origin.y, rh.ray.org_z = ray.origin.z;
-  rh.ray.dir_x = ray.direction.x, rh.ray.dir_y = ray.direction.y, rh.ray.dir_z = ray.direction.z;
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = tfar;
-  rh.ray.time = ray.time;
-  rh.ray.mask = ~0u;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  return rh;
-}
-
-/// The nearest hit of a single ray (geomID RTC_INVALID_GEOMETRY_ID: none).
-RTCRayHit intersect_one(RTCScene scene, const Ray& ray) {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRayHit rh = embree_ray(ray, std::numeric_limits<float>::infinity());
-  rtcIntersect1(scene, &context, &rh);
-  return rh;
-}
-
 }  // namespace
 
-/// Rays that met geometry, and what Embree said of each, gathered in the first
-/// `count` lanes; `slot` says which result a lane is for.
-struct Tracer::HitLanes {
-  int count = 0;
-  int slot[kLanes];
-  Lanes3 origin, direction, local_normal;  ///< local_normal: Embree's Ng, object space
-  float time[kLanes], t[kLanes], u[kLanes], v[kLanes];
-  unsigned geom[kLanes], prim[kLanes], inst[kLanes];
-  /// Shadow rays as one packet per light (neighbouring camera rays' hits) or one by one.
-  bool packet_shadows = false;
-
-  void add(int result_slot, const Ray& ray, float distance, float hit_u, float hit_v,
-           const glm::vec3& ng, unsigned geom_id, unsigned prim_id, unsigned inst_id) {
-    const int i = count++;
-    slot[i] = result_slot;
-    origin.set(i, ray.origin), direction.set(i, ray.direction), local_normal.set(i, ng);
-    time[i] = ray.time, t[i] = distance, u[i] = hit_u, v[i] = hit_v;
-    geom[i] = geom_id, prim[i] = prim_id, inst[i] = inst_id;
-  }
-  void add(int result_slot, const Ray& ray, const RTCRayHit& rh) {
-    add(result_slot, ray, rh.ray.tfar, rh.hit.u, rh.hit.v, {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z},
-        rh.hit.geomID, rh.hit.primID, rh.hit.instID[0]);
-  }
-};
-
 /// The hits' surfaces in world space, and what shading needs of their materials.
-struct Tracer::SurfaceLanes {
+struct Shader::SurfaceLanes {
   Lanes3 point, geometric_normal, normal;  ///< normals unit, facing the ray
   Lanes3 frame[4];     ///< world_from_local's columns (linear part, then the origin)
   Lanes3 cofactor[3];  ///< of the linear part, by columns: its inverse is cofactorᵀ / det
@@ -107,11 +41,15 @@ struct Tracer::SurfaceLanes {
   float diffuse[kLanes], specular[kLanes], shininess[kLanes], reflect[kLanes];
 };
 
-Tracer::Tracer(const Scene& scene, const InstancedScene& instances, const glm::dvec3& camera_up,
-               int max_depth)
-    : Tracer(scene, instances, camera_up, max_depth, scene.lights) {}
+/// Where one light is seen from each hit, whether it lights the surface at all, and
+/// whether its shadow ray was blocked.
+struct Shader::LightLanes {
+  Lanes3 to_light;
+  float distance[kLanes], falloff[kLanes], lambert[kLanes];
+  int lit[kLanes], blocked[kLanes];  ///< 0 or 1: ints keep lane loops in one width
+};
 
-Tracer::Tracer(const Scene& scene, const InstancedScene& instances, const glm::dvec3& camera_up,
+Shader::Shader(const Scene& scene, const InstancedScene& instances, const glm::dvec3& camera_up,
                int max_depth, const std::vector<Light>& lights)
     : scene_(scene),
       instances_(instances),
@@ -129,7 +67,7 @@ Tracer::Tracer(const Scene& scene, const InstancedScene& instances, const glm::d
                           static_cast<float>(m.pattern_scale), m.pattern});
 }
 
-void Tracer::gather_frames(const HitLanes& hits, SurfaceLanes& s, Lanes3& raw_shading) const {
+void Shader::gather_frames(const HitLanes& hits, SurfaceLanes& s, Lanes3& raw_shading) const {
   for (int i = 0; i < hits.count; ++i) {
     const InstanceInfo& inst = instances_.instance(hits.inst[i]);
     const Prototype& proto = instances_.prototype(inst.prototype);
@@ -152,7 +90,7 @@ void Tracer::gather_frames(const HitLanes& hits, SurfaceLanes& s, Lanes3& raw_sh
   }
 }
 
-void Tracer::resolve(const HitLanes& hits, SurfaceLanes& s) const {
+void Shader::resolve(const HitLanes& hits, SurfaceLanes& s) const {
   Lanes3 raw_shading;
   gather_frames(hits, s, raw_shading);
   for (int i = 0; i < hits.count; ++i) {
@@ -177,7 +115,7 @@ void Tracer::resolve(const HitLanes& hits, SurfaceLanes& s) const {
   }
 }
 
-void Tracer::find_albedo(const HitLanes& hits, SurfaceLanes& s) const {
+void Shader::find_albedo(const HitLanes& hits, SurfaceLanes& s) const {
   for (int i = 0; i < hits.count; ++i) {
     const ShadingMaterial& m = *s.material[i];
     const PrototypePart& part = *s.part[i];
@@ -204,7 +142,7 @@ void Tracer::find_albedo(const HitLanes& hits, SurfaceLanes& s) const {
 /// The hit point in the shape's object space, read a hair below the visible surface so
 /// that a face lying exactly on a pattern cell boundary (a plane at y = 0) shows one
 /// cell instead of float noise. Only patterns need it.
-glm::vec3 Tracer::local_point(const HitLanes& hits, const SurfaceLanes& s, int i) {
+glm::vec3 Shader::local_point(const HitLanes& hits, const SurfaceLanes& s, int i) {
   const glm::mat3 cofactor(s.cofactor[0][i], s.cofactor[1][i], s.cofactor[2][i]);
   const glm::mat3 inverse =
       glm::transpose(cofactor) * (1.0f / glm::dot(s.frame[0][i], cofactor[0]));
@@ -215,7 +153,7 @@ glm::vec3 Tracer::local_point(const HitLanes& hits, const SurfaceLanes& s, int i
   return local + 1e-4f * inward;
 }
 
-void Tracer::sample_light(const ShadingLight& light, const SurfaceLanes& s, int count,
+void Shader::sample_light(const ShadingLight& light, const SurfaceLanes& s, int count,
                           LightLanes& ls) {
   if (light.directional) {
     for (int i = 0; i < count; ++i) {
@@ -240,7 +178,7 @@ void Tracer::sample_light(const ShadingLight& light, const SurfaceLanes& s, int 
   }
 }
 
-void Tracer::find_blocked(const HitLanes& hits, const SurfaceLanes& s, LightLanes& ls,
+void Shader::find_blocked(const HitLanes& hits, const SurfaceLanes& s, LightLanes& ls,
                           RayCounts& counts) const {
   for (int i = 0; i < hits.count; ++i) counts.shadow += ls.lit[i];
   if (!hits.packet_shadows) {
@@ -276,7 +214,7 @@ void Tracer::find_blocked(const HitLanes& hits, const SurfaceLanes& s, LightLane
     if (mask[k]) ls.blocked[k] = shadow.tfar[k] < 0.0f;
 }
 
-void Tracer::add_light(const ShadingLight& light, const HitLanes& hits, const SurfaceLanes& s,
+void Shader::add_light(const ShadingLight& light, const HitLanes& hits, const SurfaceLanes& s,
                        const LightLanes& ls, Lanes3& color) {
   int open[kLanes];  // lit and not in shadow
   Lanes3 radiance;
@@ -305,7 +243,7 @@ void Tracer::add_light(const ShadingLight& light, const HitLanes& hits, const Su
   }
 }
 
-void Tracer::add_reflections(const HitLanes& hits, const SurfaceLanes& s, int depth,
+void Shader::add_reflections(const HitLanes& hits, const SurfaceLanes& s, int depth,
                              RayCounts& counts, Lanes3& color) const {
   HitLanes mirrored_hits;
   glm::vec3 reflected[kLanes];
@@ -321,7 +259,7 @@ void Tracer::add_reflections(const HitLanes& hits, const SurfaceLanes& s, int de
   }
   if (mirrored_hits.count > 0) {
     glm::vec3 shaded[kLanes];
-    shade(mirrored_hits, depth + 1, counts, shaded);
+    shade_lanes(mirrored_hits, depth + 1, counts, shaded);
     for (int j = 0; j < mirrored_hits.count; ++j) reflected[mirrored_hits.slot[j]] = shaded[j];
   }
   for (int i = 0; i < hits.count; ++i) {
@@ -329,8 +267,12 @@ void Tracer::add_reflections(const HitLanes& hits, const SurfaceLanes& s, int de
   }
 }
 
-void Tracer::shade(const HitLanes& hits, int depth, RayCounts& counts,
-                   glm::vec3 (&colors)[kLanes]) const {
+void Shader::shade(const HitLanes& hits, RayCounts& counts, glm::vec3 (&colors)[kLanes]) const {
+  shade_lanes(hits, 0, counts, colors);
+}
+
+void Shader::shade_lanes(const HitLanes& hits, int depth, RayCounts& counts,
+                         glm::vec3 (&colors)[kLanes]) const {
   SurfaceLanes s;
   resolve(hits, s);
   find_albedo(hits, s);
@@ -348,71 +290,9 @@ void Tracer::shade(const HitLanes& hits, int depth, RayCounts& counts,
   for (int i = 0; i < hits.count; ++i) colors[i] = color[i] + s.emission[i];
 }
 
-glm::vec3 Tracer::background_along(const glm::vec3& direction) const {
+glm::vec3 Shader::background_along(const glm::vec3& direction) const {
   const float t = 0.5f * (1.0f + glm::clamp(glm::dot(direction, camera_up_), -1.0f, 1.0f));
   return glm::mix(glm::vec3(scene_.background.bottom), glm::vec3(scene_.background.top), t);
-}
-
-glm::vec3 Tracer::gradient(double image_v) const {
-  const auto t = static_cast<float>(glm::clamp(image_v, 0.0, 1.0));
-  return glm::mix(glm::vec3(scene_.background.top), glm::vec3(scene_.background.bottom), t);
-}
-
-TraceResult Tracer::trace_camera(const Ray& ray, double image_v, RayCounts& counts) const {
-  ++counts.camera;
-  const RTCRayHit rh = intersect_one(instances_.scene(), ray);
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {gradient(image_v), false};
-  HitLanes hits;
-  hits.add(0, ray, rh);
-  glm::vec3 color[kLanes];
-  shade(hits, 0, counts, color);
-  return {color[0], true};
-}
-
-void Tracer::trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
-                                 const double (&image_v)[16], TraceResult (&results)[16],
-                                 RayCounts& counts) const {
-  trace_packet(rays, valid, image_v, results, counts);
-}
-
-void Tracer::trace_packet(const Ray (&rays)[16], const bool (&valid)[16],
-                          const double (&image_v)[16], TraceResult (&results)[16],
-                          RayCounts& counts) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // samples of neighbouring pixels
-  alignas(64) RTCRayHit16 packet;
-  alignas(64) int mask[16];
-  for (int k = 0; k < 16; ++k) {
-    mask[k] = valid[k] ? -1 : 0;
-    set_lane(packet.ray, k, valid[k], rays[k].origin, rays[k].direction,
-             std::numeric_limits<float>::infinity(), rays[k].time);
-    packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-    packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-  }
-  rtcIntersect16(mask, instances_.scene(), &context, &packet);
-  HitLanes hits;
-  hits.packet_shadows = true;  // neighbouring points towards one light: coherent too
-  for (int k = 0; k < 16; ++k) {
-    if (!valid[k]) continue;
-    ++counts.camera;
-    if (packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
-      results[k] = {gradient(image_v[k]), false};
-      continue;
-    }
-    hits.add(k, rays[k], packet.ray.tfar[k], packet.hit.u[k], packet.hit.v[k],
-             {packet.hit.Ng_x[k], packet.hit.Ng_y[k], packet.hit.Ng_z[k]}, packet.hit.geomID[k],
-             packet.hit.primID[k], packet.hit.instID[0][k]);
-  }
-  if (hits.count == 0) return;
-  glm::vec3 color[kLanes];
-  shade(hits, 0, counts, color);
-  // Field by field: a whole-struct copy went through the stack and stalled on
-  // store forwarding (seen in perf).
-  for (int i = 0; i < hits.count; ++i) {
-    TraceResult& r = results[hits.slot[i]];
-    r.color = color[i], r.hit = true;
-  }
 }
 
 }  // namespace quatray

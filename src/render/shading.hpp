@@ -1,58 +1,65 @@
 #pragma once
 // Whitted-style shading: Blinn-Phong with directional and point lights, hard
 // shadows, constant ambient and mirror reflection, patterns in object space.
+// Private to render/: the tracer (render/tracer.hpp) hands it the hits of its rays.
 
-#include <cstdint>
-#include <limits>
+#include <embree3/rtcore.h>
+
+#include <vector>
 
 #include "accel/instances.hpp"
 #include "render/camera.hpp"
+#include "render/tracer.hpp"
 #include "render/wide_lanes.hpp"
 
 namespace quatray {
 
-struct RayCounts {
-  uint64_t camera = 0;
-  uint64_t shadow = 0;
-  uint64_t reflection = 0;
-  uint64_t total() const { return camera + shadow + reflection; }
-  RayCounts& operator+=(const RayCounts& o) {
-    camera += o.camera, shadow += o.shadow, reflection += o.reflection;
-    return *this;
+/// Shading works on up to this many hits at once, one array per quantity (loops over
+/// lanes then do 4 to 16 hits an instruction); a single ray is a batch of one.
+constexpr int kLanes = 16;
+
+struct Lanes3 {
+  float x[kLanes], y[kLanes], z[kLanes];
+  glm::vec3 operator[](int i) const { return {x[i], y[i], z[i]}; }
+  void set(int i, const glm::vec3& v) { x[i] = v.x, y[i] = v.y, z[i] = v.z; }
+};
+
+/// Rays that met geometry, and what Embree said of each, gathered in the first
+/// `count` lanes; `slot` says which result a lane is for.
+struct HitLanes {
+  int count = 0;
+  int slot[kLanes];
+  Lanes3 origin, direction, local_normal;  ///< local_normal: Embree's Ng, object space
+  float time[kLanes], t[kLanes], u[kLanes], v[kLanes];
+  unsigned geom[kLanes], prim[kLanes], inst[kLanes];
+  /// Shadow rays as one packet per light (neighbouring camera rays' hits) or one by one.
+  bool packet_shadows = false;
+
+  void add(int result_slot, const Ray& ray, float distance, float hit_u, float hit_v,
+           const glm::vec3& ng, unsigned geom_id, unsigned prim_id, unsigned inst_id) {
+    const int i = count++;
+    slot[i] = result_slot;
+    origin.set(i, ray.origin), direction.set(i, ray.direction), local_normal.set(i, ng);
+    time[i] = ray.time, t[i] = distance, u[i] = hit_u, v[i] = hit_v;
+    geom[i] = geom_id, prim[i] = prim_id, inst[i] = inst_id;
+  }
+  void add(int result_slot, const Ray& ray, const RTCRayHit& rh) {
+    add(result_slot, ray, rh.ray.tfar, rh.hit.u, rh.hit.v, {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z},
+        rh.hit.geomID, rh.hit.primID, rh.hit.instID[0]);
   }
 };
 
-struct TraceResult {
-  glm::vec3 color{0.0f};
-  bool hit = false;  ///< the ray met geometry (for alpha)
-};
-
-class Tracer {
+class Shader {
  public:
-  /// `up` (unit) orients the background gradient for rays that leave the scene.
-  /// `lights`: as they are at the moment drawn (the scene's own when not given).
-  Tracer(const Scene& scene, const InstancedScene& instances, const glm::dvec3& up, int max_depth);
-  Tracer(const Scene& scene, const InstancedScene& instances, const glm::dvec3& up, int max_depth,
-         const std::vector<Light>& lights);
+  /// `camera_up` (unit) orients the background that reflected rays leaving the scene see.
+  Shader(const Scene& scene, const InstancedScene& instances, const glm::dvec3& camera_up,
+         int max_depth, const std::vector<Light>& lights);
 
-  /// Traces a camera ray; `image_v` in [0, 1] (top to bottom) places it in the
-  /// background gradient if it misses.
-  TraceResult trace_camera(const Ray& ray, double image_v, RayCounts& counts) const;
-
-  /// The same for 16 camera rays traced as one Embree packet (samples of neighbouring
-  /// pixels, see PacketShape: coherent rays share traversal work); lanes not `valid`
-  /// are left alone.
-  void trace_camera_packet(const Ray (&rays)[16], const bool (&valid)[16],
-                           const double (&image_v)[16], TraceResult (&results)[16],
-                           RayCounts& counts) const;
+  /// Colours of the hits (emission, ambient, lights with shadows, reflections) of camera
+  /// rays.
+  void shade(const HitLanes& hits, RayCounts& counts, glm::vec3 (&colors)[kLanes]) const;
 
  private:
-  struct Hit;
-  /// trace_camera_packet's work, in wide and baseline copies (see wide_lanes.hpp; a
-  /// function called from other files cannot have them).
-  QUATRAY_WIDE_LANES void trace_packet(const Ray (&rays)[16], const bool (&valid)[16],
-                                       const double (&image_v)[16], TraceResult (&results)[16],
-                                       RayCounts& counts) const;
   /// Lights and materials in the float form shading uses, converted once.
   struct ShadingLight {
     bool directional;
@@ -66,28 +73,14 @@ class Tracer {
     float diffuse, specular, shininess, reflect, pattern_scale;
     Pattern pattern;
   };
-
-  /// Shading works on up to this many hits at once, one array per quantity (loops over
-  /// lanes then do 4 to 16 hits an instruction); a single ray is a batch of one.
-  static constexpr int kLanes = 16;
-  struct Lanes3 {
-    float x[kLanes], y[kLanes], z[kLanes];
-    glm::vec3 operator[](int i) const { return {x[i], y[i], z[i]}; }
-    void set(int i, const glm::vec3& v) { x[i] = v.x, y[i] = v.y, z[i] = v.z; }
-  };
-  struct HitLanes;
   struct SurfaceLanes;
-  /// Where one light is seen from each hit, whether it lights the surface at all, and
-  /// whether its shadow ray was blocked.
-  struct LightLanes {
-    Lanes3 to_light;
-    float distance[kLanes], falloff[kLanes], lambert[kLanes];
-    int lit[kLanes], blocked[kLanes];  ///< 0 or 1: ints keep lane loops in one width
-  };
+  struct LightLanes;
 
-  /// Colours of the hits (emission, ambient, lights with shadows, reflections).
-  QUATRAY_WIDE_LANES void shade(const HitLanes& hits, int depth, RayCounts& counts,
-                                glm::vec3 (&colors)[kLanes]) const;
+  /// shade's work, in wide and baseline copies (see wide_lanes.hpp; a function called
+  /// from other files cannot have them); `depth`: reflections followed to reach the hits.
+  QUATRAY_WIDE_LANES void shade_lanes(const HitLanes& hits, int depth, RayCounts& counts,
+                                      glm::vec3 (&colors)[kLanes]) const;
+
   /// Points, unit normals facing the rays (the shading one on the geometric one's
   /// side), frames, materials and shadow-ray origins of the hits.
   QUATRAY_WIDE_LANES void resolve(const HitLanes& hits, SurfaceLanes& s) const;
@@ -107,7 +100,6 @@ class Tracer {
   /// Mirrors: traces the reflected rays (to max_depth) and mixes in what they see.
   QUATRAY_WIDE_LANES void add_reflections(const HitLanes& hits, const SurfaceLanes& s, int depth,
                                           RayCounts& counts, Lanes3& color) const;
-  glm::vec3 gradient(double image_v) const;
   glm::vec3 background_along(const glm::vec3& direction) const;
 
   const Scene& scene_;
