@@ -7,8 +7,8 @@
 
 namespace quatray {
 
-/// A scene importing the glTF file at `path`, with a camera framing its rest-pose
-/// bounds, lights, a floor under it, and (when it has animations) the one named
+/// A scene importing the glTF file at `path`, with a camera framing the bounds its
+/// meshes reach over the animation played (skins posed), lights, a floor under it, and (when it has animations) the one named
 /// `animation` playing (default: the file's first, as glTF viewers do), with an
 /// animation block as long as it is. Throws SceneError (glTF errors included, and an
 /// animation name the file lacks).

@@ -349,3 +349,34 @@ TEST_CASE("The quick look plays a model's first animation, or the one --animatio
   CHECK(r.status == 2);
   CHECK(r.err.find("--animation Flex: only a model file") != std::string::npos);
 }
+
+TEST_CASE("The quick look frames where the model goes during its animation, not only at rest",
+          "[gltf][cli]") {
+  TempDir dir;
+  GltfBuilder b;
+  std::vector<float> corners;
+  for (int i = 0; i < 8; ++i)
+    corners.insert(corners.end(),
+                   {i & 1 ? 0.5f : -0.5f, i & 2 ? 0.5f : -0.5f, i & 4 ? 0.5f : -0.5f});
+  const int position = b.floats(corners, "VEC3");
+  const int index = b.indices({0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6});
+  const int times = b.floats({0, 1}, "SCALAR");
+  const int moves = b.floats({0, 0, 0, 10, 0, 0}, "VEC3");
+  const std::string file =
+      b.write(dir.file(""), "slide",
+              "\"nodes\": [{\"mesh\": 0}], \"meshes\": [{\"primitives\": [{\"attributes\": "
+              "{\"POSITION\": " +
+                  std::to_string(position) + "}, \"indices\": " + std::to_string(index) +
+                  "}]}], \"animations\": [{\"samplers\": [{\"input\": " + std::to_string(times) +
+                  ", \"output\": " + std::to_string(moves) +
+                  "}], \"channels\": [{\"sampler\": 0, \"target\": {\"node\": 0, \"path\": "
+                  "\"translation\"}}]}]");
+  // The cube slides from x = 0 to 10: its bounds over the animation are x in [-0.5, 10.5].
+  const Scene scene = load_model_file(file);
+  CHECK(scene.camera.look_at.x == Approx(5.0));
+  CHECK(scene.camera.look_at.y == Approx(0.0).margin(1e-9));
+  const Node& floor = scene.nodes[0];
+  CHECK(floor.name == "floor");
+  CHECK(floor.parent_from_local.translation.y == Approx(-0.5));
+  CHECK(floor.parent_from_local.scale.x == Approx(0.5 * std::sqrt(11.0 * 11 + 1 + 1)));
+}
