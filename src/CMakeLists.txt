@@ -81,12 +81,17 @@ add_library(quatray_serve STATIC serve/query.cpp serve/watch.cpp serve/server.cp
 target_include_directories(quatray_serve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatray_serve PRIVATE PkgConfig::HTTPLIB Threads::Threads)
 
+# What every front end calls (the command line, serve, the Python module), so that each
+# makes the same pixels and numbers (app/moment.hpp).
+add_library(quatray_app STATIC app/moment.cpp app/explain_json.cpp app/json_text.cpp)
+target_link_libraries(quatray_app PUBLIC quatray_image quatray_overlay)
+
 add_library(quatray_cli STATIC cli/options.cpp cli/render_setup.cpp cli/frame_plan.cpp cli/animation_plan.cpp
   cli/assemble_command.cpp
-  cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp cli/json_text.cpp
+  cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp
   cli/progress.cpp cli/compare_command.cpp cli/check_command.cpp cli/export_command.cpp
   cli/interrupt.cpp cli/version.cpp cli/serve_command.cpp)
-target_link_libraries(quatray_cli PUBLIC quatray_image quatray_overlay quatray_serve CLI11::CLI11
+target_link_libraries(quatray_cli PUBLIC quatray_app quatray_serve CLI11::CLI11
   PRIVATE embree TBB::tbb PkgConfig::YAML PkgConfig::PANGOCAIRO)
 target_compile_definitions(quatray_cli PRIVATE QUATRAY_VERSION="${PROJECT_VERSION}")
 # The commit `--version` names, refreshed at every build (cmake/git_commit.cmake).

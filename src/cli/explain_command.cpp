@@ -8,8 +8,9 @@
 #include <iostream>
 #include <string>
 
+#include "app/explain_json.hpp"
+#include "app/json_text.hpp"
 #include "cli/commands.hpp"
-#include "cli/json_text.hpp"
 #include "cli/render_setup.hpp"
 #include "load/loader.hpp"
 #include "scene/diagnostics.hpp"
@@ -57,51 +58,6 @@ void print_text(const NodeReport& r) {
   std::printf("  world position = %s\n", list(r.position.x, r.position.y, r.position.z).c_str());
 }
 
-// The JSON layout: the same numbers, in full, in the same order.
-
-template <typename... T>
-std::string json_list(T... values) {
-  std::string out = "[";
-  for (double v : {static_cast<double>(values)...})
-    out += (out.size() > 1 ? ", " : "") + json_number(v);
-  return out + "]";
-}
-
-/// {"q": .., "axis": .., "angle": .., "matrix": [rows]}, without the closing brace.
-std::string json_rotation(const RotationReport& r) {
-  const Quat& q = r.q;
-  const Mat3& m = r.matrix;
-  return "{\"q\": " + json_list(q.w, q.x, q.y, q.z) +
-         ", \"axis\": " + json_list(r.axis.x, r.axis.y, r.axis.z) +
-         ", \"angle\": " + json_number(r.degrees) + ", \"matrix\": [" +
-         json_list(m[0][0], m[1][0], m[2][0]) + ", " + json_list(m[0][1], m[1][1], m[2][1]) + ", " +
-         json_list(m[0][2], m[1][2], m[2][2]) + "]";
-}
-
-std::string json_node(const NodeReport& r) {
-  return "{\"name\": " + json_string(r.name) + ", \"local\": " + json_rotation(r.local) +
-         "}, \"world\": " + json_rotation(r.world) +
-         ", \"position\": " + json_list(r.position.x, r.position.y, r.position.z) + "}}";
-}
-
-/// The JSON layout of a loaded scene at t, piece by piece to `out`.
-void write_json(const Scene& scene, const std::vector<PosedNode>& posed, double t,
-                const std::vector<std::string>& texts,
-                const std::function<void(const std::string&)>& out) {
-  // One node a line: a scene of many copies prints as it goes, never whole in memory.
-  out("{\"time\": " + json_number(t) + ", \"nodes\": [");
-  bool first = true;
-  for_each_report(scene, posed, t, [&](const NodeReport& r) {
-    out((first ? "\n  " : ",\n  ") + json_node(r));
-    first = false;
-  });
-  out(std::string(first ? "" : "\n") + "], \"labels\": [");
-  for (std::size_t k = 0; k < texts.size(); ++k)
-    out(std::string(k ? "," : "") + "\n  {\"index\": " + std::to_string(k) +
-        ", \"text\": " + json_string(texts[k]) + "}");
-  out(std::string(texts.empty() ? "" : "\n") + "]}\n");
-}
-
 int explain(const Options& o) {
   if (o.json) {
     explain_json(o, [](const std::string& piece) { std::fputs(piece.c_str(), stdout); });
@@ -122,10 +78,7 @@ int explain(const Options& o) {
 
 void explain_json(const Options& o, const std::function<void(const std::string&)>& out) {
   const Scene scene = load_scene_or_model(o.scene, o);
-  const double t = time_for(scene, o);
-  const std::vector<PosedNode> posed = pose(scene, t);
-  // Label values first: one that is not finite is an error before anything is printed.
-  write_json(scene, posed, t, label_texts(scene, posed, t, fps_for(scene, o)), out);
+  write_explain_json(scene, time_for(scene, o), fps_for(scene, o), out);
 }
 
 int run_explain(const Options& o) {

@@ -8,14 +8,8 @@
 
 #include "cli/interrupt.hpp"
 #include "image/image_file.hpp"
-#include "load/gltf_document.hpp"
 #include "load/loader.hpp"
-#include "load/model_scene.hpp"
-#include "overlay/labels.hpp"
 #include "scene/diagnostics.hpp"
-#include "scene/label_text.hpp"
-#include "scene/machine.hpp"
-#include "scene/moment.hpp"
 
 namespace quatray {
 
@@ -38,16 +32,8 @@ int exit_status_of(const std::function<int()>& command) {
 }
 
 RenderSettings settings_for(const Scene& scene, const Options& o) {
-  RenderSettings s;
-  s.width = o.width.value_or(scene.output.width);
-  s.height = o.height.value_or(scene.output.height);
-  s.samples = o.samples.value_or(scene.output.samples);
-  s.max_depth = o.max_depth.value_or(scene.output.max_depth);
-  s.alpha = o.alpha.value_or(scene.output.alpha);
+  RenderSettings s = render_settings(scene, {o.width, o.height, o.samples, o.max_depth, o.alpha});
   s.stop = &interrupt_flag();
-  // Checked before anything is allocated, so a typo in --width fails at once and clearly.
-  const std::string problem = image_memory_problem(s.width, s.height, physical_memory());
-  if (!problem.empty()) throw UsageError{problem};
   return s;
 }
 
@@ -106,68 +92,23 @@ double time_for(const Scene& scene, const Options& o) {
   return scene.output.time;
 }
 
-std::vector<PosedNode> pose_instances(InstancedScene& instances, const Scene& scene, double t,
-                                      double fps) {
-  std::vector<PosedNode> posed = pose(scene, t);
-  if (scene.camera.shutter > 0 && instances.moving_count() > 0) {
-    instances.update_shutter([&](double at) { return at == t ? posed : pose(scene, at); }, t,
-                             t + scene.camera.shutter / fps);
-  } else {
-    instances.update(posed, t);
-  }
-  return posed;
-}
-
 LoadOptions load_options(const Options& o) {
   return LoadOptions{o.allow_paths, o.sets, o.fps, o.lang};
 }
 
-View view_at(const Scene& scene, double t, const std::vector<PosedNode>& posed) {
-  return View{camera_at(scene, t, posed), lights_at(scene, t)};
-}
-
-View view_at(const Scene& scene, double t) {
-  // Posed only for a camera that follows a node: the one thing here that needs the nodes.
-  return view_at(scene, t,
-                 scene.camera.look_at_node >= 0 ? pose(scene, t) : std::vector<PosedNode>{});
-}
-
 Scene load_scene_or_model(const std::string& path, const Options& o) {
-  // A glTF model where a scene is expected: the quick look, a scene made around it.
-  if (gltf::is_gltf_path(path)) {
-    if (!o.sets.empty())
-      throw UsageError{"--set " + o.sets.front() + ": a model file has no parameters"};
-    return load_model_file(path, o.animation);
-  }
-  if (!o.animation.empty())
-    throw UsageError{"--animation " + o.animation +
-                     ": only a model file (.gltf, .glb) is played by name; a scene picks with "
-                     "its import's \"animation\" key"};
-  return load_scene(path, load_options(o));
+  return load_scene_or_model(path, load_options(o), o.animation);
 }
 
 Scene load_scene_for_images(const std::string& path, const Options& o) {
-  Scene scene = load_scene_or_model(path, o);
-  check_labels(scene);
-  return scene;
+  return load_scene_for_images(path, load_options(o), o.animation);
 }
 
 Image render_moment(const Scene& scene, const RenderSettings& settings, double t, double fps,
                     const Options& o, RenderStats& stats, const ProgressCallback& progress) {
-  Device device(embree_config(o));
-  const std::vector<PosedNode> posed = pose(scene, t);
-  InstancedScene instances(device, scene, posed, t);
-  if (scene.camera.shutter > 0) pose_instances(instances, scene, t, fps);
-  const View view = view_at(scene, t, posed);
-  RenderSettings at_moment = settings;
-  at_moment.camera = &view.camera;
-  at_moment.lights = &view.lights;
-  Image image = render(scene, instances, at_moment, stats, progress);
-  if (!o.no_labels)
-    for (const std::string& w :
-         draw_labels(scene, t, posed, label_texts(scene, posed, t, fps), image))
-      std::cerr << w << '\n';
-  return image;
+  const MomentOptions moment{embree_config(o), !o.no_labels,
+                             [](const std::string& w) { std::cerr << w << '\n'; }};
+  return render_moment(scene, settings, t, fps, moment, stats, progress);
 }
 
 std::string mega(double x) {

@@ -8,7 +8,7 @@
 
 #include <tbb/global_control.h>
 
-#include "accel/instances.hpp"
+#include "app/moment.hpp"
 #include "cli/options.hpp"
 #include "load/loader.hpp"
 #include "render/renderer.hpp"
@@ -21,9 +21,7 @@ namespace quatray {
 /// 2 for scene and usage errors, 1 for render and I/O failures.
 int exit_status_of(const std::function<int()>& command);
 
-/// Loads a scene for making images: the scene file, then what later stages check
-/// before anything renders (the labels' markup and fonts). Throws SceneError.
-/// The scene file at `path`, or the quick-look scene around a glTF model (.gltf, .glb).
+/// The app layer's loading (app/moment.hpp) with the command line's --allow-path and --set.
 Scene load_scene_or_model(const std::string& path, const Options& o);
 /// The same, with its labels checked (for the commands that draw).
 Scene load_scene_for_images(const std::string& path, const Options& o);
@@ -44,15 +42,6 @@ void check_writable(const std::string& path);
 /// The same for a file of any kind (not only images): its folder can be made and written.
 void check_folder_writable(const std::string& path);
 
-/// The camera and lights at `t` (expressions of t, a camera following a node).
-struct View {
-  Camera camera;
-  std::vector<Light> lights;
-};
-View view_at(const Scene& scene, double t, const std::vector<PosedNode>& posed);
-/// The same, posing the scene itself when the camera follows a node.
-View view_at(const Scene& scene, double t);
-
 /// Throws UsageError when an output path is a file the scene reads (the scene file, a
 /// mesh, an instances CSV): a slip of -o must not destroy the input.
 void check_not_an_input(const Scene& scene, const std::string& output);
@@ -63,13 +52,8 @@ double fps_for(const Scene& scene, const Options& options);
 /// The moment --time or --frame asks for (by default the scene's output.time, 0 unless set).
 double time_for(const Scene& scene, const Options& options);
 
-/// Moves the instances to the moment t; with a camera shutter, over the interval
-/// [t, t + shutter / fps] (motion blur). Returns the scene posed at t (what labels read).
-std::vector<PosedNode> pose_instances(InstancedScene& instances, const Scene& scene, double t,
-                                      double fps);
-
-/// Renders the scene at moment t (with motion blur when the camera has a shutter).
-/// `progress`, if given, hears of finished tiles.
+/// app/moment.hpp's render_moment with --threads, --isa and --no-labels; label warnings
+/// go to stderr.
 Image render_moment(const Scene& scene, const RenderSettings& settings, double t, double fps,
                     const Options& options, RenderStats& stats,
                     const ProgressCallback& progress = {});

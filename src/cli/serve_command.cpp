@@ -10,7 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
-#include "cli/json_text.hpp"
+#include "app/json_text.hpp"
 #include "cli/render_setup.hpp"
 #include "image/image_file.hpp"
 #include "scene/label_template.hpp"

@@ -1,4 +1,4 @@
-#include "cli/json_text.hpp"
+#include "app/json_text.hpp"
 
 #include <cmath>
 #include <cstdio>

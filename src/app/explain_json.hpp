@@ -1,0 +1,21 @@
+#pragma once
+// explain's JSON layout, shared by `explain --json`, serve's /explain.json and the
+// Python module's Scene.explain(): every node's rotation, locally and in the world, as
+// a quaternion, an axis and angle and a matrix, its world position, then each label's
+// text, every number in full (%.17g).
+
+#include <functional>
+#include <string>
+
+#include "scene/scene.hpp"
+
+namespace quatray {
+
+/// The JSON of the scene at t, piece by piece to `out` (a scene of many copies is never
+/// whole in memory): {"time", "nodes": [{"name", "local", "world", "position"}],
+/// "labels": [{"index", "text"}]}. Label values (at `fps`) are worked out first, so one
+/// that is not finite throws SceneError before anything is written.
+void write_explain_json(const Scene& scene, double t, double fps,
+                        const std::function<void(const std::string&)>& out);
+
+}  // namespace quatray

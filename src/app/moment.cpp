@@ -1,0 +1,89 @@
+#include "app/moment.hpp"
+
+#include "load/gltf_document.hpp"
+#include "load/model_scene.hpp"
+#include "overlay/labels.hpp"
+#include "scene/diagnostics.hpp"
+#include "scene/label_text.hpp"
+#include "scene/machine.hpp"
+#include "scene/moment.hpp"
+
+namespace quatray {
+
+Scene load_scene_or_model(const std::string& path, const LoadOptions& options,
+                          const std::string& model_animation) {
+  // A glTF model where a scene is expected: the quick look, a scene made around it.
+  if (gltf::is_gltf_path(path)) {
+    if (!options.sets.empty())
+      throw UsageError{"--set " + options.sets.front() + ": a model file has no parameters"};
+    return load_model_file(path, model_animation);
+  }
+  if (!model_animation.empty())
+    throw UsageError{"--animation " + model_animation +
+                     ": only a model file (.gltf, .glb) is played by name; a scene picks with "
+                     "its import's \"animation\" key"};
+  return load_scene(path, options);
+}
+
+Scene load_scene_for_images(const std::string& path, const LoadOptions& options,
+                            const std::string& model_animation) {
+  Scene scene = load_scene_or_model(path, options, model_animation);
+  check_labels(scene);
+  return scene;
+}
+
+RenderSettings render_settings(const Scene& scene, const ImageRequest& request) {
+  RenderSettings s;
+  s.width = request.width.value_or(scene.output.width);
+  s.height = request.height.value_or(scene.output.height);
+  s.samples = request.samples.value_or(scene.output.samples);
+  s.max_depth = request.max_depth.value_or(scene.output.max_depth);
+  s.alpha = request.alpha.value_or(scene.output.alpha);
+  // Checked before anything is allocated, so a typo in a width fails at once and clearly.
+  const std::string problem = image_memory_problem(s.width, s.height, physical_memory());
+  if (!problem.empty()) throw UsageError{problem};
+  return s;
+}
+
+View view_at(const Scene& scene, double t, const std::vector<PosedNode>& posed) {
+  return View{camera_at(scene, t, posed), lights_at(scene, t)};
+}
+
+View view_at(const Scene& scene, double t) {
+  // Posed only for a camera that follows a node: the one thing here that needs the nodes.
+  return view_at(scene, t,
+                 scene.camera.look_at_node >= 0 ? pose(scene, t) : std::vector<PosedNode>{});
+}
+
+std::vector<PosedNode> pose_instances(InstancedScene& instances, const Scene& scene, double t,
+                                      double fps) {
+  std::vector<PosedNode> posed = pose(scene, t);
+  if (scene.camera.shutter > 0 && instances.moving_count() > 0) {
+    instances.update_shutter([&](double at) { return at == t ? posed : pose(scene, at); }, t,
+                             t + scene.camera.shutter / fps);
+  } else {
+    instances.update(posed, t);
+  }
+  return posed;
+}
+
+Image render_moment(const Scene& scene, const RenderSettings& settings, double t, double fps,
+                    const MomentOptions& options, RenderStats& stats,
+                    const ProgressCallback& progress) {
+  Device device(options.embree_config);
+  const std::vector<PosedNode> posed = pose(scene, t);
+  InstancedScene instances(device, scene, posed, t);
+  if (scene.camera.shutter > 0) pose_instances(instances, scene, t, fps);
+  const View view = view_at(scene, t, posed);
+  RenderSettings at_moment = settings;
+  at_moment.camera = &view.camera;
+  at_moment.lights = &view.lights;
+  Image image = render(scene, instances, at_moment, stats, progress);
+  if (options.labels)
+    for (const std::string& w :
+         draw_labels(scene, t, posed, label_texts(scene, posed, t, fps), image))
+      if (options.warn) options.warn(w);
+  return image;
+}
+
+}  // namespace quatray
