@@ -52,9 +52,13 @@ find_package(TinyGLTF REQUIRED)
 # with OpenSSL, zlib and brotli); its .pc file gives the defines that match that build.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib>=0.11)
 find_package(Threads REQUIRED)
+include(cmake/python.cmake)  # decides QUATRAY_PYTHON_MODULE, before the libraries exist
 add_subdirectory(src)
 
 include(CTest)
+if(QUATRAY_PYTHON_MODULE)
+  add_subdirectory(python)
+endif()
 if(BUILD_TESTING)
   find_package(Catch2 2 REQUIRED)
   add_subdirectory(tests)

@@ -2,8 +2,10 @@
 # Installs everything quatray needs on Debian 12 (bookworm): compiler, CMake and libraries.
 #   --tests   also what the test suite runs beside quatray: Slurm and munge (the render
 #             farm's integration test starts a single-node cluster), ffmpeg (MP4s),
-#             poppler-utils and librsvg2-bin (the slide tests draw the PDFs and SVGs)
-#             and curl (the serve tests' HTTP client)
+#             poppler-utils and librsvg2-bin (the slide tests draw the PDFs and SVGs),
+#             curl (the serve tests' HTTP client), and the Python module's tests and
+#             example: pytest, Pillow (reads the CLI's PNGs), SciPy (its Slerp beside
+#             quatray's) and matplotlib (headless plots)
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config file clang libclang-rt-14-dev
@@ -11,9 +13,11 @@ packages=(
   libtinyobjloader-dev libcli11-dev catch2
   libpango1.0-dev libcairo2-dev fonts-dejavu-core fonts-dejavu-extra libgif-dev libpng-dev zlib1g-dev
   libtinygltf-dev libcpp-httplib-dev
+  pybind11-dev python3-dev python3-numpy
 )
 case ${1:-} in
-  --tests) packages+=(slurm-wlm munge ffmpeg poppler-utils librsvg2-bin curl) ;;
+  --tests) packages+=(slurm-wlm munge ffmpeg poppler-utils librsvg2-bin curl
+                     python3-pytest python3-pil python3-scipy python3-matplotlib) ;;
   "") ;;
   *) echo "usage: $0 [--tests]" >&2; exit 2 ;;
 esac

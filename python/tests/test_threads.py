@@ -1,0 +1,77 @@
+"""A render lets other Python threads run (the GIL is released), Ctrl-C stops it between
+tiles as KeyboardInterrupt, and repeated renders do not grow the process."""
+
+import os
+import signal
+import threading
+import time
+
+import numpy as np
+
+import quatray
+from conftest import scene_path
+
+
+def test_gil_released_while_rendering():
+    scene = quatray.load(scene_path("lectures/hierarchy.yaml"))
+    counted = [0]
+    running = threading.Event()
+    done = threading.Event()
+
+    def count():
+        running.set()
+        while not done.is_set():
+            counted[0] += 1
+
+    other = threading.Thread(target=count)
+    other.start()
+    running.wait()
+    before = counted[0]
+    start = time.monotonic()
+    scene.render(width=480, height=270, samples=16)
+    elapsed = time.monotonic() - start
+    during = counted[0] - before
+    done.set()
+    other.join()
+    # Held for the whole render, the GIL would have let the counter run for at most a
+    # switch interval (5 ms) of the call.
+    assert elapsed > 0.1
+    assert during > 10000, f"the other thread counted {during} in {elapsed:.2f} s"
+
+
+def test_keyboard_interrupt_stops_between_tiles():
+    scene = quatray.load(scene_path("lectures/hierarchy.yaml"))
+    # Far more work than the test waits for: 1920x1080 at 256 samples takes minutes here.
+    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+    start = time.monotonic()
+    timer.start()
+    try:
+        scene.render(width=1920, height=1080, samples=256)
+        raised = False
+    except KeyboardInterrupt:
+        raised = True
+    elapsed = time.monotonic() - start
+    timer.join()
+    assert raised
+    assert elapsed < 5.0, f"stopped only after {elapsed:.2f} s"
+    # Nothing stays stopped: the next render is whole.
+    image = scene.render(width=64, height=36, samples=1)
+    assert image.shape == (36, 64, 4) and image[..., :3].std() > 5
+
+
+def resident_bytes():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+
+
+def test_memory_flat_over_200_renders():
+    scene = quatray.load(scene_path("hierarchy.yaml"))
+    first = scene.render(width=64, height=36, samples=1)
+    for _ in range(20):  # allocators and caches (fonts, TBB's threads) settle first
+        scene.render(width=64, height=36, samples=1)
+    before = resident_bytes()
+    for _ in range(200):
+        image = scene.render(width=64, height=36, samples=1)
+    grown = resident_bytes() - before
+    assert np.array_equal(image, first)
+    assert grown < 4 * 1024 * 1024, f"grew by {grown / 1e6:.1f} MB over 200 renders"
