@@ -33,9 +33,24 @@ if(BUILD_TESTING)
                COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test}
                WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
       set_tests_properties(python.${name} PROPERTIES LABELS python
-        ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};QUATRAY_BINARY=$<TARGET_FILE:quatray>;QUATRAY_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
+        ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};QUATRAY_BINARY=$<TARGET_FILE:quatray>;QUATRAY_SOURCE_DIR=${PROJECT_SOURCE_DIR};QUATRAY_BUILD_DIR=${PROJECT_BINARY_DIR};CMAKE_COMMAND=${CMAKE_COMMAND};MPLBACKEND=Agg")
     endforeach()
   else()
     message(STATUS "Python module: its tests need python3-pytest and python3-numpy")
   endif()
 endif()
+
+# Installed into the folder Debian's python3 reads packages from under the prefix:
+# lib/python3/dist-packages for /usr (where Debian's packages, and so the .deb, put
+# them), lib/python3.X/dist-packages under any other (on sys.path for /usr/local; for
+# another prefix, PYTHONPATH names it). Chosen when installing: --prefix may differ from
+# the prefix configured.
+install(CODE "
+  if(CMAKE_INSTALL_PREFIX STREQUAL \"/usr\")
+    set(quatray_site lib/python3/dist-packages)
+  else()
+    set(quatray_site lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages)
+  endif()
+  file(INSTALL DESTINATION \"\${CMAKE_INSTALL_PREFIX}/\${quatray_site}\" TYPE DIRECTORY
+       FILES \"${QUATRAY_PYTHON_PACKAGE}\" PATTERN __pycache__ EXCLUDE)
+")

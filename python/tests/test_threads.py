@@ -75,3 +75,20 @@ def test_memory_flat_over_200_renders():
     grown = resident_bytes() - before
     assert np.array_equal(image, first)
     assert grown < 4 * 1024 * 1024, f"grew by {grown / 1e6:.1f} MB over 200 renders"
+
+
+def test_two_threads_render_at_once():
+    scenes = [quatray.load(scene_path("hierarchy.yaml")),
+              quatray.load(scene_path("lectures/sandwich.yaml"))]
+    alone = [s.render(width=96, height=54, samples=2) for s in scenes]
+    together = [None, None]
+
+    def render(k):
+        together[k] = scenes[k].render(width=96, height=54, samples=2)
+
+    threads = [threading.Thread(target=render, args=(k,)) for k in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert all(np.array_equal(a, b) for a, b in zip(alone, together))
