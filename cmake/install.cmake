@@ -6,6 +6,8 @@
 #   P/share/doc/quatray/                    README, LICENSE, docs/
 #   P/share/man/man1/quatray.1              from the program's own --help texts
 #   P/share/bash-completion/completions/quatray
+#   P/lib/python3/dist-packages/quatray/  the Python module, when built (python/CMakeLists.txt;
+#                                         lib/python3.X/dist-packages under another prefix)
 include(GNUInstallDirs)
 
 install(TARGETS quatray RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -47,5 +49,14 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, fonts-dejavu-extra")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "ffmpeg, slurm-client")
+if(QUATRAY_PYTHON_MODULE)
+  # The module in /usr/lib/python3/dist-packages (python/CMakeLists.txt), built for one
+  # minor version of Python's ABI.
+  math(EXPR python_next_minor "${Python_VERSION_MINOR} + 1")
+  set(python_built "${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}")
+  set(python_next "${Python_VERSION_MAJOR}.${python_next_minor}")
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
+      "python3 (>= ${python_built}), python3 (<< ${python_next}), python3-numpy")
+endif()
 set(CPACK_STRIP_FILES ON)
 include(CPack)

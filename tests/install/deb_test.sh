@@ -16,6 +16,15 @@ for f in ./usr/bin/quatray ./usr/bin/quatray-farm ./usr/lib/quatray/libquatray_o
   ./usr/share/bash-completion/completions/quatray ./usr/share/doc/quatray/LICENSE; do
   grep -q " $f\$" <<<"$contents" || { echo "deb_test: $f is not in $(basename "$deb")" >&2; exit 1; }
 done
+# The Python module, when this build made it (configure says whether it did).
+if [ -d "$build/python/quatray" ]; then
+  for f in ./usr/lib/python3/dist-packages/quatray/__init__.py \
+    "./usr/lib/python3/dist-packages/quatray/$(cd "$build/python/quatray" && ls _quatray*.so)"; do
+    grep -q " $f\$" <<<"$contents" || { echo "deb_test: $f is not in $(basename "$deb")" >&2; exit 1; }
+  done
+  dpkg-deb -f "$deb" Recommends | grep -q python3-numpy ||
+    { echo "deb_test: Recommends lacks python3-numpy" >&2; exit 1; }
+fi
 depends=$(dpkg-deb -f "$deb" Depends)
 echo "Depends: $depends"
 for lib in libembree3-3 libopenimageio2.4 libtbb12 libyaml-0-2 libpango-1.0-0 fonts-dejavu-extra; do
