@@ -30,6 +30,14 @@ struct Rgb8Image {
   std::vector<unsigned char> rgb;
 };
 
+/// Every channel of an image file as floats, as OpenImageIO reads it (8-bit values as
+/// v / 255, a PNG's alpha associated), in rows from the top; (x, y) is where its data
+/// window starts.
+struct FloatImage {
+  int x = 0, y = 0, width = 0, height = 0, channels = 0;
+  std::vector<float> values;  ///< width · height · channels
+};
+
 /// How 8-bit files store values: sRGB-encoded (renders) or as they are (diagrams such
 /// as difference images).
 enum class Encoding { Srgb, Raw };

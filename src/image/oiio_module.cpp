@@ -3,9 +3,8 @@
 #include "image/oiio_module.hpp"
 
 #include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
-#include <algorithm>
 
 namespace quatray::oiio {
 
@@ -80,87 +79,16 @@ std::string read_rgb8(const std::string& path, ImageSize* size, int* channels,
   return "";
 }
 
-bool read(OIIO::ImageBuf& buf, const std::string& path, std::string& problem) {
-  buf.reset(path);
-  if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
-    problem = "cannot read " + path + ": " + buf.geterror();
-    return false;
-  }
-  return true;
-}
-
-std::string mismatch(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b) {
-  const OIIO::ImageSpec &sa = a.spec(), &sb = b.spec();
-  auto size = [](const OIIO::ImageSpec& s) {
-    return std::to_string(s.width) + "x" + std::to_string(s.height) + " with " +
-           std::to_string(s.nchannels) + " channels";
-  };
-  if (sa.width != sb.width || sa.height != sb.height || sa.nchannels != sb.nchannels)
-    return "the images differ in size or channels: " + std::string(a.name()) + " is " + size(sa) +
-           ", " + std::string(b.name()) + " is " + size(sb);
-  return "";
-}
-
-Comparison compare(const std::string& path_a, const std::string& path_b,
-                   const CompareThresholds& t) {
-  Comparison c;
-  OIIO::ImageBuf a, b;
-  if (!read(a, path_a, c.problem) || !read(b, path_b, c.problem)) return c;
-  c.problem = mismatch(a, b);
-  if (!c.problem.empty()) return c;
-  const OIIO::ImageSpec& spec = a.spec();
-  c.width = spec.width, c.height = spec.height, c.channels = spec.nchannels;
-  // (CompareResults::error is set whenever a value exceeds failthresh; sizes and
-  // channels were checked above, so its figures are all we need.)
-  const auto r =
-      OIIO::ImageBufAlgo::compare(a, b, static_cast<float>(t.fail), static_cast<float>(t.warn));
-  const OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(a, b);
-  const auto stats = OIIO::ImageBufAlgo::computePixelStats(diff);
-  c.mean_error.assign(stats.avg.begin(), stats.avg.end());
-  c.max_error.assign(stats.max.begin(), stats.max.end());
-  c.psnr = r.PSNR;
-  c.worst = r.maxerror;
-  c.worst_x = r.maxx, c.worst_y = r.maxy, c.worst_channel = r.maxc;
-  c.failing_pixels = static_cast<long long>(r.nfail);
-  c.warning_pixels = static_cast<long long>(r.nwarn);
-  const double pixels = static_cast<double>(spec.width) * spec.height;
-  c.failing_percent = 100.0 * c.failing_pixels / pixels;
-  c.warning_percent = 100.0 * c.warning_pixels / pixels;
-  if (c.worst > t.hard_fail || c.failing_percent > t.fail_percent)
-    c.verdict = Verdict::Differ;
-  else if (c.warning_percent > t.warn_percent)
-    c.verdict = Verdict::Warn;
-  else
-    c.verdict = Verdict::Same;
-  return c;
-}
-
-std::string difference(const std::string& path_a, const std::string& path_b, double max_gain,
-                       Image* image) {
-  OIIO::ImageBuf a, b;
-  std::string problem;
-  if (!read(a, path_a, problem) || !read(b, path_b, problem)) return problem;
-  problem = mismatch(a, b);
-  if (!problem.empty()) return problem;
-  OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(a, b);
-  const auto stats = OIIO::ImageBufAlgo::computePixelStats(diff);
-  float largest = 0;
-  for (float m : stats.max) largest = std::max(largest, m);
-  const float gain = largest > 0 ? std::min(static_cast<float>(max_gain), 1.0f / largest) : 1.0f;
-  OIIO::ImageBuf scaled = OIIO::ImageBufAlgo::mul(diff, gain);
-  const int channels = std::min(3, scaled.nchannels());
-  OIIO::ImageBuf rgb = OIIO::ImageBufAlgo::channels(scaled, channels, {});
-  *image =
-      Image{rgb.spec().width, rgb.spec().height,
-            std::vector<glm::vec4>(static_cast<std::size_t>(rgb.spec().width) * rgb.spec().height)};
-  std::vector<float> values(image->pixels.size() * channels);
-  rgb.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, values.data());
-  for (std::size_t i = 0; i < image->pixels.size(); ++i) {
-    glm::vec4 p(0, 0, 0, 1);
-    for (int ch = 0; ch < channels; ++ch) p[ch] = values[i * channels + ch];
-    if (channels == 1) p.g = p.b = p.r;
-    image->pixels[i] = p;
-  }
+std::string read_float(const std::string& path, FloatImage* image) {
+  OIIO::ImageBuf buf(path);
+  if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT))
+    return "cannot read " + path + ": " + buf.geterror();
+  const OIIO::ImageSpec& spec = buf.spec();
+  image->x = spec.x, image->y = spec.y;
+  image->width = spec.width, image->height = spec.height, image->channels = spec.nchannels;
+  image->values.resize(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+  if (!buf.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, image->values.data()))
+    return "cannot read " + path + ": " + buf.geterror();
   return "";
 }
 
@@ -170,7 +98,7 @@ std::string library_version() {
          std::to_string(v % 100);
 }
 
-const Api kApi{kAbiVersion, write_format, write, read_rgb8, compare, difference, library_version};
+const Api kApi{kAbiVersion, write_format, write, read_rgb8, read_float, library_version};
 
 }  // namespace
 

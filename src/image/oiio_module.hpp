@@ -3,8 +3,9 @@
 // every run pay 0.2-0.27 s and 120 MiB before main() (measured: an empty program
 // linked with it alone), for its 230 libraries (OpenCV, GDAL, ffmpeg, ...) and their
 // symbol lookups. PNG, the format of renders, frames and goldens, goes through libpng
-// in the program itself (image/png_file); other formats, and image comparison, come
-// from this module (libquatray_oiio.so, built beside the quatray program).
+// in the program itself (image/png_file); other formats come from this module
+// (libquatray_oiio.so, built beside the quatray program), which only reads and writes:
+// comparing images is image/compare's.
 
 #include <string>
 #include <vector>
@@ -14,7 +15,7 @@
 
 namespace quatray::oiio {
 
-constexpr int kAbiVersion = 3;
+constexpr int kAbiVersion = 4;
 
 /// What OpenImageIO's writer for a file name can do; `problem` says why there is none.
 struct WriteFormat {
@@ -38,10 +39,10 @@ struct Api {
   /// The file's size and channel count, and with `rgb` its first three channels as 8-bit.
   std::string (*read_rgb8)(const std::string& path, ImageSize* size, int* channels,
                            std::vector<unsigned char>* rgb);
-  Comparison (*compare)(const std::string& a, const std::string& b, const CompareThresholds& t);
-  /// |a − b| scaled so the largest difference is white (at most × max_gain), as RGB.
-  std::string (*difference)(const std::string& a, const std::string& b, double max_gain,
-                            Image* out);
+  /// The file's first image, every channel as floats (what comparisons read, PNG too:
+  /// the goldens' thresholds were measured on OpenImageIO's values, alpha associated).
+  /// The message starts "cannot read PATH: ".
+  std::string (*read_float)(const std::string& path, FloatImage* image);
   /// OpenImageIO's version as the library reports it, e.g. "2.4.7".
   std::string (*library_version)();
 };
