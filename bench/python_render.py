@@ -7,8 +7,9 @@
 For each run: `quatray render SCENE -o tmp.png` (its wall time and the frame_s it prints,
 the tracing alone) and `scene.render()` in this process (its wall time: device, BVHs,
 tracing, labels, the 8-bit values). Prints the medians and the ratio of Python's render
-to the CLI's wall time less its loading and PNG writing, which Python does not do per
-call (measured as the CLI's wall time for a 1x1 image of the scene)."""
+to the CLI's wall time less the process start and the scene's loading, which Python
+does not do per call (measured as the wall time of `quatray explain --json SCENE`, which
+starts, loads and poses the scene and builds nothing). The CLI's PNG writing stays in."""
 
 import argparse
 import os
@@ -51,7 +52,10 @@ def main():
             wall, frame = cli_render(a.scene, size, out)
             cli_wall.append(wall)
             cli_frame.append(frame)
-            cli_fixed.append(cli_render(a.scene, (1, 1, 1), out)[0])
+            start = time.monotonic()
+            subprocess.run([BINARY, "explain", "--json", a.scene], capture_output=True,
+                           check=True)
+            cli_fixed.append(time.monotonic() - start)
             start = time.monotonic()
             scene.render(width=a.width, height=a.height, samples=a.samples)
             py_wall.append(time.monotonic() - start)
@@ -59,8 +63,8 @@ def main():
     cli_image = m(cli_wall) - m(cli_fixed)
     print(f"{os.path.basename(a.scene)} {a.width}x{a.height} {a.samples} spp, {a.runs} runs "
           f"(medians): CLI wall {m(cli_wall):.3f} s, frame_s {m(cli_frame):.3f} s, "
-          f"1x1 wall {m(cli_fixed):.3f} s; Python render {m(py_wall):.3f} s; "
-          f"Python / (CLI wall - 1x1 wall) = {m(py_wall) / cli_image:.3f}")
+          f"explain wall {m(cli_fixed):.3f} s; Python render {m(py_wall):.3f} s; "
+          f"Python / (CLI wall - explain wall) = {m(py_wall) / cli_image:.3f}")
 
 
 if __name__ == "__main__":
