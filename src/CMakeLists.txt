@@ -29,8 +29,8 @@ target_link_libraries(quatray_geometry PUBLIC quatray_load PRIVATE tinyobjloader
 add_library(quatray_accel STATIC accel/device.cpp accel/prototypes.cpp accel/instances.cpp accel/motion.cpp)
 target_link_libraries(quatray_accel PUBLIC quatray_geometry embree)
 
-add_library(quatray_render STATIC render/camera.cpp render/sampler.cpp render/shading.cpp
-  render/renderer.cpp)
+add_library(quatray_render STATIC render/camera.cpp render/sampler.cpp render/tracer.cpp
+  render/shading.cpp render/renderer.cpp)
 target_link_libraries(quatray_render PUBLIC quatray_accel TBB::tbb)
 
 add_library(quatray_overlay STATIC overlay/labels.cpp overlay/vector_page.cpp overlay/label_check.cpp
@@ -81,12 +81,17 @@ add_library(quatray_serve STATIC serve/query.cpp serve/watch.cpp serve/server.cp
 target_include_directories(quatray_serve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatray_serve PRIVATE PkgConfig::HTTPLIB Threads::Threads)
 
+# What every front end calls (the command line, serve, the Python module), so that each
+# makes the same pixels and numbers (app/moment.hpp).
+add_library(quatray_app STATIC app/moment.cpp app/explain_json.cpp app/json_text.cpp)
+target_link_libraries(quatray_app PUBLIC quatray_image quatray_overlay)
+
 add_library(quatray_cli STATIC cli/options.cpp cli/render_setup.cpp cli/frame_plan.cpp cli/animation_plan.cpp
   cli/assemble_command.cpp
-  cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp cli/json_text.cpp
+  cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp
   cli/progress.cpp cli/compare_command.cpp cli/check_command.cpp cli/export_command.cpp
   cli/interrupt.cpp cli/version.cpp cli/serve_command.cpp)
-target_link_libraries(quatray_cli PUBLIC quatray_image quatray_overlay quatray_serve CLI11::CLI11
+target_link_libraries(quatray_cli PUBLIC quatray_app quatray_serve CLI11::CLI11
   PRIVATE embree TBB::tbb PkgConfig::YAML PkgConfig::PANGOCAIRO)
 target_compile_definitions(quatray_cli PRIVATE QUATRAY_VERSION="${PROJECT_VERSION}")
 # The commit `--version` names, refreshed at every build (cmake/git_commit.cmake).
@@ -106,7 +111,7 @@ target_link_libraries(quatray PRIVATE quatray_cli)
 # renderer's objects are linked in directly, so the library's are never pulled in.
 if(NOT QUATRAY_SANITIZE AND NOT QUATRAY_FUZZ)
   add_executable(quatray_baseline cli/main.cpp render/camera.cpp render/sampler.cpp
-    render/shading.cpp render/renderer.cpp)
+    render/tracer.cpp render/shading.cpp render/renderer.cpp)
   target_compile_definitions(quatray_baseline PRIVATE QUATRAY_NO_WIDE_LANES)
   target_link_libraries(quatray_baseline PRIVATE quatray_cli)
 endif()
