@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Server-side latency of quatray serve's /render.png: request to last byte, as curl sees
-# it, for a scene at a size and sample count, over N requests each at another moment
-# (so nothing could be cached). Prints the median and the 95th percentile in seconds.
+# it, for a scene at a size and sample count, over N requests each at another moment (a
+# drag of the time slider: serve keeps the scene loaded and re-poses it). Prints the
+# median, the 90th and the 95th percentile in seconds.
 #   bench/serve_latency.sh [QUATRAY] [SCENE] [WIDTH] [HEIGHT] [SAMPLES] [N]
 set -euo pipefail
 quatray=${1:-build/release/src/quatray}
@@ -21,6 +22,8 @@ done | sort -n | awk -v scene="$scene" -v size="${width}x${height}x${samples}" '
   { t[NR] = $1 }
   END {
     median = NR % 2 ? t[(NR + 1) / 2] : (t[NR / 2] + t[NR / 2 + 1]) / 2
+    p90 = t[int(NR * 0.90 + 0.999)]
     p95 = t[int(NR * 0.95 + 0.999)]
-    printf "%s %s spp: median %.3f s, p95 %.3f s over %d requests\n", scene, size, median, p95, NR
+    printf "%s %s spp: median %.3f s, p90 %.3f s, p95 %.3f s over %d requests\n", scene, size,
+      median, p90, p95, NR
   }'

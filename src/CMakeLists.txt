@@ -30,7 +30,7 @@ add_library(quatray_accel STATIC accel/device.cpp accel/prototypes.cpp accel/ins
 target_link_libraries(quatray_accel PUBLIC quatray_geometry embree)
 
 add_library(quatray_render STATIC render/camera.cpp render/sampler.cpp render/tracer.cpp
-  render/shading.cpp render/renderer.cpp)
+  render/shading.cpp render/renderer.cpp render/pick.cpp)
 target_link_libraries(quatray_render PUBLIC quatray_accel TBB::tbb)
 
 add_library(quatray_overlay STATIC overlay/labels.cpp overlay/vector_page.cpp overlay/label_check.cpp
@@ -90,7 +90,7 @@ add_library(quatray_cli STATIC cli/options.cpp cli/render_setup.cpp cli/frame_pl
   cli/assemble_command.cpp
   cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp
   cli/progress.cpp cli/compare_command.cpp cli/check_command.cpp cli/export_command.cpp
-  cli/interrupt.cpp cli/version.cpp cli/serve_command.cpp)
+  cli/interrupt.cpp cli/version.cpp cli/serve_command.cpp cli/served_scene.cpp)
 target_link_libraries(quatray_cli PUBLIC quatray_app quatray_serve CLI11::CLI11
   PRIVATE embree TBB::tbb PkgConfig::YAML PkgConfig::PANGOCAIRO)
 target_compile_definitions(quatray_cli PRIVATE QUATRAY_VERSION="${PROJECT_VERSION}")

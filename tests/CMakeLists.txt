@@ -37,7 +37,9 @@ add_executable(unit_tests
   unit/test_input_files.cpp
   unit/test_runtime_limits.cpp
   unit/test_skin.cpp
-  unit/test_serve.cpp)
+  unit/test_serve.cpp
+  unit/test_serve_pick.cpp
+  unit/test_render_queue.cpp)
 target_link_libraries(unit_tests PRIVATE quatray_cli Catch2::Catch2 GIF::GIF PNG::PNG
   ZLIB::ZLIB PkgConfig::OIIO)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)

@@ -74,6 +74,13 @@ Image render_moment(const Scene& scene, const RenderSettings& settings, double t
   const std::vector<PosedNode> posed = pose(scene, t);
   InstancedScene instances(device, scene, posed, t);
   if (scene.camera.shutter > 0) pose_instances(instances, scene, t, fps);
+  return render_posed(scene, instances, posed, settings, t, fps, options, stats, progress);
+}
+
+Image render_posed(const Scene& scene, const InstancedScene& instances,
+                   const std::vector<PosedNode>& posed, const RenderSettings& settings, double t,
+                   double fps, const MomentOptions& options, RenderStats& stats,
+                   const ProgressCallback& progress) {
   const View view = view_at(scene, t, posed);
   RenderSettings at_moment = settings;
   at_moment.camera = &view.camera;

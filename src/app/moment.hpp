@@ -68,4 +68,12 @@ Image render_moment(const Scene& scene, const RenderSettings& settings, double t
                     const MomentOptions& options, RenderStats& stats,
                     const ProgressCallback& progress = {});
 
+/// The second half of render_moment: the picture of `instances`, already posed at t
+/// (with its shutter, as pose_instances poses them), and its labels; `posed` is the scene
+/// posed at t. What serve calls with the instances it keeps between requests.
+Image render_posed(const Scene& scene, const InstancedScene& instances,
+                   const std::vector<PosedNode>& posed, const RenderSettings& settings, double t,
+                   double fps, const MomentOptions& options, RenderStats& stats,
+                   const ProgressCallback& progress = {});
+
 }  // namespace quatray

@@ -12,7 +12,9 @@
 #include "cli/interrupt.hpp"
 #include "app/json_text.hpp"
 #include "cli/render_setup.hpp"
+#include "cli/served_scene.hpp"
 #include "image/image_file.hpp"
+#include "render/pick.hpp"
 #include "scene/label_template.hpp"
 #include "serve/server.hpp"
 #include "serve/watch.hpp"
@@ -65,17 +67,75 @@ Reply answer(const std::function<Reply()>& make) {
   }
 }
 
-Reply render_png(const Options& served, const MomentQuery& q, const std::atomic<bool>& cancel) {
+Reply render_png(ServedScene& scenes, const Options& served, const MomentQuery& q,
+                 const std::atomic<bool>& cancel) {
   return answer([&] {
     const Options o = options_for(served, q);
-    const Scene scene = load_scene_for_images(o.scene, o);
-    RenderSettings settings = settings_for(scene, o);
-    settings.stop = &cancel;
-    RenderStats stats;
-    const Image image =
-        render_moment(scene, settings, time_for(scene, o), fps_for(scene, o), o, stats);
-    const std::vector<unsigned char> png = png_bytes(image, settings.alpha);
+    Image image;
+    bool alpha = false;
+    scenes.with_scene(o, [&](const Scene& scene, const InstancedScene& instances,
+                             const std::vector<PosedNode>& posed, double t) {
+      RenderSettings settings = settings_for(scene, o);
+      settings.stop = &cancel;
+      alpha = settings.alpha;
+      RenderStats stats;
+      const MomentOptions moment{"", !o.no_labels,
+                                 [](const std::string& w) { std::fprintf(stderr, "%s\n", w.c_str()); }};
+      image = render_posed(scene, instances, posed, settings, t, fps_for(scene, o), moment, stats);
+    });
+    const std::vector<unsigned char> png = png_bytes(image, alpha);
     return Reply{200, "image/png", std::string(png.begin(), png.end())};
+  });
+}
+
+/// Where in the explain layout (nodes in scene order, each node's copies after it) the
+/// node or copy `hit` is.
+std::size_t report_index(const Scene& scene, const Pick& hit) {
+  std::size_t index = 0;
+  for (int i = 0; i < hit.node; ++i) {
+    const int set = scene.nodes[i].instance_set;
+    index += 1 + (set < 0 ? 0 : scene.instance_sets[set].size());
+  }
+  return index + (hit.copy < 0 ? 0 : 1 + static_cast<std::size_t>(hit.copy));
+}
+
+/// /api/pick: {"hit": true, "index": K, "node": NAME, "copy": C or null, "distance": D,
+/// "point": [x, y, z]} for the node (or copy) the camera ray through (x, y) meets first,
+/// K its place in /explain.json's nodes and NAME its name there; {"hit": false, ...
+/// null} when the ray meets nothing.
+Reply pick_reply(ServedScene& scenes, const Options& served, const MomentQuery& q) {
+  return answer([&] {
+    const Options o = options_for(served, q);
+    std::string out;
+    scenes.with_scene(
+        o,
+        [&](const Scene& scene, const InstancedScene& instances,
+            const std::vector<PosedNode>& posed, double t) {
+          const RenderSettings settings = settings_for(scene, o);
+          const double x = *q.x, y = *q.y;
+          if (x < 0 || x > settings.width || y < 0 || y > settings.height)
+            throw UsageError{"x, y: (" + json_number(x) + ", " + json_number(y) +
+                             ") is outside the " + std::to_string(settings.width) + "x" +
+                             std::to_string(settings.height) + " picture"};
+          const View view = view_at(scene, t, posed);
+          check_camera_range(scene, view.camera, settings.width, settings.height);
+          const std::optional<Pick> hit =
+              pick(instances, view.camera, settings.width, settings.height, x, y);
+          if (!hit) {
+            out = "{\"hit\": false, \"index\": null, \"node\": null, \"copy\": null}\n";
+            return;
+          }
+          const std::string& name = scene.nodes[hit->node].name;
+          out = "{\"hit\": true, \"index\": " + std::to_string(report_index(scene, *hit)) +
+                ", \"node\": " +
+                json_string(hit->copy < 0 ? name : name + "[" + std::to_string(hit->copy) + "]") +
+                ", \"copy\": " + (hit->copy < 0 ? "null" : std::to_string(hit->copy)) +
+                ", \"distance\": " + json_number(hit->distance) + ", \"point\": [" +
+                json_number(hit->point.x) + ", " + json_number(hit->point.y) + ", " +
+                json_number(hit->point.z) + "]}\n";
+        },
+        false);
+    return Reply{200, "application/json", out};
   });
 }
 
@@ -124,7 +184,9 @@ bool is_loopback(const std::string& host) {
 
 /// Reloads the scene after a change on disk and tells the page: `changed` always,
 /// then `error` with the messages when it no longer loads.
-void on_disk_change(const Options& served, serve::Server& server, serve::FileWatcher& watcher) {
+void on_disk_change(const Options& served, serve::Server& server, serve::FileWatcher& watcher,
+                    ServedScene& scenes) {
+  scenes.forget();
   std::vector<std::string> files{served.scene};
   std::string problem;
   try {
@@ -162,11 +224,13 @@ int serve_scene(const Options& o) {
     problem = lines_of(e.messages);
     std::fprintf(stderr, "%s\n", problem.c_str());
   }
+  ServedScene scenes(o);
   serve::Server server({[&](const MomentQuery& q, const std::atomic<bool>& cancel) {
-                          return render_png(o, q, cancel);
+                          return render_png(scenes, o, q, cancel);
                         },
                         [&](const MomentQuery& q) { return explain_reply(o, q); },
-                        [&] { return params_reply(o); }});
+                        [&] { return params_reply(o); },
+                        [&](const MomentQuery& q) { return pick_reply(scenes, o, q); }});
   if (!problem.empty()) server.set_greeting(serve::sse_event("error", problem));
   const int port = server.bind(o.host, o.port);
   if (!is_loopback(o.host))
@@ -186,7 +250,7 @@ int serve_scene(const Options& o) {
     finished = true;
   });
   {
-    serve::FileWatcher watcher([&] { on_disk_change(o, server, watcher); });
+    serve::FileWatcher watcher([&] { on_disk_change(o, server, watcher, scenes); });
     watcher.watch(files);
     while (!interrupted.load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }

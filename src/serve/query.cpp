@@ -37,11 +37,11 @@ int count_of(const std::string& key, const std::string& text, int max) {
 MomentQuery parse_moment_query(const std::multimap<std::string, std::string>& params,
                                QueryFor endpoint) {
   MomentQuery q;
+  const bool image = endpoint != QueryFor::Explain, picks = endpoint == QueryFor::Pick;
   for (auto it = params.begin(); it != params.end(); ++it) {
     const std::string& key = it->first;
     const std::string& value = it->second;
     if (params.count(key) > 1) throw BadQuery{"query key " + quoted(key) + " given more than once"};
-    const bool image = endpoint == QueryFor::Render;
     if (key == "t") {
       q.t = number_of("t", value);
       if (*q.t < 0) throw BadQuery{"t: must be zero or more, got " + quoted(value)};
@@ -49,7 +49,9 @@ MomentQuery parse_moment_query(const std::multimap<std::string, std::string>& pa
       q.width = count_of(key, value, kMaxImageSide);
     } else if (image && key == "height") {
       q.height = count_of(key, value, kMaxImageSide);
-    } else if (image && key == "samples") {
+    } else if (picks && (key == "x" || key == "y")) {
+      (key == "x" ? q.x : q.y) = number_of(key, value);
+    } else if (!picks && image && key == "samples") {
       q.samples = count_of(key, value, kMaxSamples);
     } else if (key == "lang") {
       q.lang = value;
@@ -59,10 +61,13 @@ MomentQuery parse_moment_query(const std::multimap<std::string, std::string>& pa
         throw BadQuery{"query key \"set.\" names no parameter: write set.NAME=VALUE"};
       q.sets.push_back(name + "=" + value);
     } else {
-      throw BadQuery{"unknown query key " + quoted(key) + " (known: t, " +
-                     std::string(image ? "width, height, samples, " : "") + "lang, set.NAME)"};
+      const char* known = picks   ? "t, x, y, width, height, "
+                          : image ? "t, width, height, samples, "
+                                  : "t, ";
+      throw BadQuery{"unknown query key " + quoted(key) + " (known: " + known + "lang, set.NAME)"};
     }
   }
+  if (picks && !(q.x && q.y)) throw BadQuery{"x and y: the point to pick, in pixels, are needed"};
   return q;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 // The queries of `serve`'s two scene endpoints, read from a URL's decoded parameters:
-// /render.png?t=T&width=W&height=H&samples=N&set.NAME=VALUE... and
-// /explain.json?t=T&set.NAME=VALUE.... Only the form is checked here (known keys, each
-// once, numbers that parse and lie in the command line's ranges); whether a parameter
-// exists and takes that value is the loader's question, as for --set.
+// /render.png?t=T&width=W&height=H&samples=N&set.NAME=VALUE...,
+// /explain.json?t=T&set.NAME=VALUE... and /api/pick?t=T&x=X&y=Y&width=W&height=H&set...
+// (the node under image point (X, Y) of that picture). Only the form is checked here (known keys,
+// each once, numbers that parse and lie in the command line's ranges); whether a parameter exists
+// and takes that value is the loader's question, as for --set.
 
 #include <map>
 #include <optional>
@@ -17,8 +18,9 @@ struct BadQuery {
   std::string message;
 };
 
-/// Which endpoint a query is for: explain takes no image sizes.
-enum class QueryFor { Render, Explain };
+/// Which endpoint a query is for: explain takes no image sizes, pick takes a point and
+/// sizes but no samples.
+enum class QueryFor { Render, Explain, Pick };
 
 /// The moment, image and parameters a query asks for; unset: the spec's defaults.
 struct MomentQuery {
@@ -27,6 +29,7 @@ struct MomentQuery {
   std::optional<int> samples;        ///< 1 to kMaxSamples
   std::vector<std::string> sets;     ///< "NAME=VALUE" for each set.NAME, by name
   std::string lang;                  ///< lang=CODE; empty: the scene's default
+  std::optional<double> x, y;        ///< pick: the image point, in pixels (both required)
 };
 
 /// The limits `render`'s --width, --height and --samples apply.
@@ -35,7 +38,7 @@ constexpr int kMaxSamples = 65536;
 
 /// Reads decoded query parameters (key → value, a key possibly repeated). Throws BadQuery
 /// for an unknown key, a key given twice, an empty parameter name, a number that does not
-/// parse or lies outside its range.
+/// parse or lies outside its range, and a pick without x and y.
 MomentQuery parse_moment_query(const std::multimap<std::string, std::string>& params,
                                QueryFor endpoint);
 

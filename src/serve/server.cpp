@@ -2,6 +2,7 @@
 
 #include <httplib.h>
 
+#include <cctype>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -19,17 +20,23 @@ namespace {
 
 /// Requests are GETs with short URLs: anything bigger is refused before it is read.
 constexpr std::size_t kMaxBody = 1024;
-/// Threads that answer requests. An /events stream holds one while it is open, so
-/// streams are capped below it and the rest stay free for renders and the page.
-constexpr std::size_t kThreads = 24;
-constexpr std::size_t kMaxStreams = 16;
+/// Threads that answer requests. An /events stream holds one while it is open, and so
+/// does a render waiting its turn (one per client, RenderQueue::kMaxClients at most):
+/// both are capped so that some stay free for the page, explain and pick.
+constexpr std::size_t kThreads = 64;
+constexpr std::size_t kMaxStreams = 24;
 /// Events a stream holds for a client that does not read before it drops the oldest.
 constexpr std::size_t kMaxQueued = 32;
 /// A comment line this often keeps proxies and browsers from closing a quiet stream,
 /// and lets a stream notice that its client went away.
 constexpr auto kKeepAlive = std::chrono::seconds(10);
-/// How often a render asks whether its client is still there.
-constexpr auto kClientCheck = std::chrono::milliseconds(20);
+/// Names a client in X-Quatray-Client: short, and plain enough to print.
+bool is_client_name(const std::string& name) {
+  if (name.empty() || name.size() > 64) return false;
+  for (char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') return false;
+  return true;
+}
 
 void send(httplib::Response& res, const Reply& reply) {
   res.status = reply.status;
@@ -38,10 +45,6 @@ void send(httplib::Response& res, const Reply& reply) {
 }
 
 }  // namespace
-
-Reply text_reply(int status, const std::string& message) {
-  return {status, "text/plain; charset=utf-8", message + "\n"};
-}
 
 std::string sse_event(const std::string& name, const std::string& data) {
   std::string out = "event: " + name + "\n";
@@ -53,54 +56,6 @@ std::string sse_event(const std::string& name, const std::string& data) {
     start = end + 1;
   }
   return out + "\n";
-}
-
-Reply LatestWins::run(const std::function<Reply(const std::atomic<bool>&)>& job,
-                      const std::function<bool()>& client_gone) {
-  auto mine = std::make_shared<std::atomic<bool>>(false);
-  {
-    std::lock_guard<std::mutex> lock(state_);
-    if (latest_) latest_->store(true);
-    latest_ = mine;
-    if (closed_) mine->store(true);
-  }
-  const Reply superseded = text_reply(503, "superseded by a newer render request");
-  std::lock_guard<std::mutex> working(work_);
-  if (mine->load()) return superseded;
-  std::atomic<bool> done{false};
-  std::thread watchdog;
-  if (client_gone)
-    watchdog = std::thread([&] {
-      while (!done.load()) {
-        std::this_thread::sleep_for(kClientCheck);
-        if (!done.load() && client_gone()) {
-          std::fprintf(stderr, "quatray: a render stopped: its client went away\n");
-          mine->store(true);
-          return;
-        }
-      }
-    });
-  const auto finish = [&] {
-    done = true;
-    if (watchdog.joinable()) watchdog.join();
-  };
-  try {
-    Reply reply = job(*mine);
-    finish();
-    return mine->load() ? superseded : reply;
-  } catch (const Superseded&) {
-    finish();
-    return superseded;
-  } catch (...) {
-    finish();
-    throw;
-  }
-}
-
-void LatestWins::cancel_all() {
-  std::lock_guard<std::mutex> lock(state_);
-  closed_ = true;
-  if (latest_) latest_->store(true);
 }
 
 /// The open /events streams, each with its queue of events not yet sent.
@@ -177,6 +132,11 @@ void Server::add_routes() {
   http.Get("/render.png", [this](const httplib::Request& req, httplib::Response& res) {
     try {
       const MomentQuery query = parse_moment_query(req.params, QueryFor::Render);
+      const std::string client = req.get_header_value("X-Quatray-Client");
+      if (!client.empty() && !is_client_name(client))
+        return send(res, text_reply(400,
+                                    "X-Quatray-Client: a client's name is 1 to 64 letters, "
+                                    "digits, - and _"));
       int socket = -1;  // looked for at the first check: most renders end before it
       const auto gone = [&] {
         if (socket < 0)
@@ -185,6 +145,7 @@ void Server::add_routes() {
       };
       send(res,
            renders_.run(
+               client,
                [&](const std::atomic<bool>& cancel) { return handlers_.render_png(query, cancel); },
                gone));
     } catch (const BadQuery& e) {
@@ -194,6 +155,13 @@ void Server::add_routes() {
   http.Get("/explain.json", [this](const httplib::Request& req, httplib::Response& res) {
     try {
       send(res, handlers_.explain_json(parse_moment_query(req.params, QueryFor::Explain)));
+    } catch (const BadQuery& e) {
+      send(res, text_reply(400, e.message));
+    }
+  });
+  http.Get("/api/pick", [this](const httplib::Request& req, httplib::Response& res) {
+    try {
+      send(res, handlers_.pick_json(parse_moment_query(req.params, QueryFor::Pick)));
     } catch (const BadQuery& e) {
       send(res, text_reply(400, e.message));
     }

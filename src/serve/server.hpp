@@ -4,8 +4,11 @@
 // handlers the command line gives it (cli/serve_command.cpp): this module knows HTTP,
 // queries and files changing, not scenes, and reads no file itself.
 //
+// A render request may name its client (a page, a tab) in the header X-Quatray-Client:
+// renders take turns between clients (serve/render_queue.hpp).
+//
 // Routes: GET / and /ui/* (the page, compiled in: serve/ui_files.hpp), /render.png,
-// /explain.json, /api/params, /events; anything else 404.
+// /explain.json, /api/params, /api/pick, /events; anything else 404.
 
 #include <atomic>
 #include <functional>
@@ -14,6 +17,8 @@
 #include <string>
 
 #include "serve/query.hpp"
+#include "serve/render_queue.hpp"
+#include "serve/reply.hpp"
 
 namespace httplib {
 class Server;
@@ -21,46 +26,18 @@ class Server;
 
 namespace quatray::serve {
 
-/// An answer: status, media type and body.
-struct Reply {
-  int status = 200;
-  std::string content_type;
-  std::string body;
-};
-
-/// A plain-text answer.
-Reply text_reply(int status, const std::string& message);
-
-/// Thrown by a render handler whose cancel flag was raised: a newer render took its place.
-struct Superseded {};
-
 struct Handlers {
   /// /render.png: the PNG, 400 for a bad query, 422 while the scene does not load.
-  /// `cancel` is raised when a newer render arrives (or the server stops); the handler
-  /// then throws Superseded (or returns anything: it is not sent).
+  /// `cancel` is raised when a newer render of the same client arrives, the client goes
+  /// away or the server stops (serve/render_queue.hpp); the handler then throws
+  /// Superseded (or returns anything: it is not sent).
   std::function<Reply(const MomentQuery&, const std::atomic<bool>& cancel)> render_png;
   /// /explain.json.
   std::function<Reply(const MomentQuery&)> explain_json;
   /// /api/params: the scene's parameters as JSON.
   std::function<Reply()> params_json;
-};
-
-/// One render at a time; a newer request raises the flag of the one in progress (which
-/// stops at its next tile) and of any still waiting, so work never queues up.
-class LatestWins {
- public:
-  /// Runs `job` once every earlier job has finished; 503 when a newer one superseded it.
-  /// `client_gone`, if given, is asked now and then while the job runs: true raises its
-  /// flag too (nobody is waiting for the answer).
-  Reply run(const std::function<Reply(const std::atomic<bool>&)>& job,
-            const std::function<bool()>& client_gone = {});
-  /// Raises every flag (the server is stopping).
-  void cancel_all();
-
- private:
-  std::mutex state_, work_;
-  std::shared_ptr<std::atomic<bool>> latest_;
-  bool closed_ = false;
+  /// /api/pick: the node under a point of the picture, as JSON.
+  std::function<Reply(const MomentQuery&)> pick_json;
 };
 
 class Server {
@@ -87,7 +64,7 @@ class Server {
   void add_routes();
 
   Handlers handlers_;
-  LatestWins renders_;
+  RenderQueue renders_;
   std::unique_ptr<Events> events_;
   std::unique_ptr<httplib::Server> http_;
 };

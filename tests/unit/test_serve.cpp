@@ -2,19 +2,13 @@
 // JSON of the render and explain commands byte for byte, 400/404/422, events when the
 // scene file changes, and a clean stop on SIGTERM. The server runs as a child process on
 // a port it picks itself (--port 0; it prints its URL); curl asks it.
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
-#include <regex>
-#include <thread>
-
-#include "cli_support.hpp"
+#include "serve_support.hpp"
 
 using namespace quatray;
+using test::eventually;
 using test::quatray_cli;
 using test::Run;
+using test::ServeProcess;
 using test::slurp;
 using test::TempDir;
 
@@ -34,69 +28,6 @@ const std::string kScene =
     "    animate: {spin: {axis: [0, 1, 0], speed: 90}}\n"
     "labels:\n"
     "  - {text: \"phi = {phi:.1f}\", at: [0.05, 0.1]}\n";
-
-bool eventually(const std::function<bool()>& done, int seconds = 60) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
-  while (std::chrono::steady_clock::now() < end) {
-    if (done()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return done();
-}
-
-/// `quatray serve SCENE --port 0 ARGS` as a child; SIGTERM and a wait when it goes.
-class ServeProcess {
- public:
-  ServeProcess(const TempDir& dir, const std::string& scene, const std::string& args = "")
-      : dir_(dir) {
-    const std::string out = dir.file("serve.out"), err = dir.file("serve.err");
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      const std::string command = "exec " + test::quatray_binary() + " serve " + scene +
-                                  " --port 0 " + args + " >" + out + " 2>" + err;
-      ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    const std::regex url_line("(http://[^ \n]+/)\n");
-    eventually([&] {
-      std::smatch m;
-      const std::string text = slurp(out);
-      if (std::regex_search(text, m, url_line)) url_ = m[1];
-      return !url_.empty();
-    });
-  }
-  ~ServeProcess() {
-    if (pid_ > 0 && status_ < 0) stop();
-  }
-  const std::string& url() const { return url_; }
-
-  /// SIGTERM; the exit status (or -1 when it did not end by itself).
-  int stop() {
-    ::kill(pid_, SIGTERM);
-    int raw = 0;
-    if (!eventually([&] { return ::waitpid(pid_, &raw, WNOHANG) == pid_; })) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, &raw, 0);
-      return status_ = -1;
-    }
-    return status_ = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-  }
-
-  /// GET path; the status code, the body in `body_file`.
-  int get(const std::string& path, const std::string& body_file) const {
-    const std::string command = "curl -s -g --max-time 120 -o " + body_file +
-                                " -w '%{http_code}' '" + url_ + path.substr(1) + "' >" +
-                                dir_.file("code.txt");
-    std::system(command.c_str());
-    return std::atoi(slurp(dir_.file("code.txt")).c_str());
-  }
-
- private:
-  const TempDir& dir_;
-  pid_t pid_ = -1;
-  int status_ = -1;
-  std::string url_;
-};
 
 }  // namespace
 

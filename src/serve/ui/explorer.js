@@ -2,7 +2,8 @@
 // chosen, a small quick picture first and then the full one; redraws on /events.
 "use strict";
 
-const state = { t: 0, sets: {}, lang: "", info: null, playing: false, generation: 0 };
+const state = { t: 0, sets: {}, lang: "", info: null, playing: false, generation: 0,
+  selected: null, explain: null };
 const $ = (id) => document.getElementById(id);
 
 function query(extra) {
@@ -21,8 +22,12 @@ function showErrors(text) {
   $("status").classList.toggle("bad", !!text);
 }
 
+/// This tab's name for the server: its renders take turns with other tabs' (a new one of
+/// ours stops our older one), so many open tabs all get pictures.
+const client = "tab-" + Math.random().toString(36).slice(2, 12);
+
 async function fetchPicture(extra, generation) {
-  const response = await fetch("/render.png?" + query(extra));
+  const response = await fetch("/render.png?" + query(extra), { headers: { "X-Quatray-Client": client } });
   if (generation !== state.generation) return false;
   if (response.status === 503) return false;  // superseded by a newer request
   if (!response.ok) {
@@ -78,25 +83,76 @@ function euler(matrix, order) {
 
 const fixed = (v) => Array.isArray(v) ? "[" + v.map((x) => x.toFixed(4)).join(", ") + "]" : v.toFixed(3);
 
+const matrixText = (m) => m.map((row) => "[" + row.map((x) => x.toFixed(4)).join(", ") + "]").join("\n");
+const eulerText = (m) => "[" + euler(m, $("order").value).map((a) => a.toFixed(2)).join(", ") + "]";
+
 async function refreshNodes(generation) {
   const response = await fetch("/explain.json?" + query());
   if (generation !== state.generation || !response.ok) return;
-  const explain = await response.json();
+  state.explain = await response.json();
+  showNodes();
+}
+
+function showNodes() {
+  const explain = state.explain;
+  if (!explain) return;
   const body = $("nodes").querySelector("tbody");
   body.replaceChildren();
-  for (const node of explain.nodes) {
+  explain.nodes.forEach((node, index) => {
     const tr = document.createElement("tr");
+    tr.dataset.index = index;
+    tr.dataset.name = node.name;
+    tr.classList.toggle("selected", node.name === state.selected);
     tr.append(cell(node.name), cell(fixed(node.world.q)), cell(fixed(node.world.axis)),
-      cell(fixed(node.world.angle)),
-      cell("[" + euler(node.world.matrix, $("order").value).map((a) => a.toFixed(2)).join(", ") + "]"),
+      cell(fixed(node.world.angle)), cell(eulerText(node.world.matrix)),
       cell(fixed(node.local.q)), cell(fixed(node.world.position)));
+    tr.addEventListener("click", () => select(node.name));
     body.append(tr);
-  }
+  });
+  showSelected();
   $("labels").replaceChildren(...explain.labels.map((l) => {
     const p = document.createElement("p");
     p.textContent = "label " + l.index + ": " + l.text;
     return p;
   }));
+}
+
+/// The selected node's local and world rotation in every form, the matrix included.
+function showSelected() {
+  const node = state.explain && state.explain.nodes.find((n) => n.name === state.selected);
+  $("selected").hidden = !node;
+  $("select-hint").hidden = !!node;
+  if (!node) return;
+  $("selected-name").textContent = node.name;
+  for (const frame of ["local", "world"]) {
+    const r = node[frame];
+    $(frame + "-q").textContent = fixed(r.q);
+    $(frame + "-axis-angle").textContent = fixed(r.axis) + " by " + r.angle.toFixed(3) + "°";
+    $(frame + "-euler").textContent = eulerText(r.matrix) + " (" + $("order").value + ")";
+    $(frame + "-matrix").textContent = matrixText(r.matrix);
+  }
+  $("world-position").textContent = fixed(node.world.position);
+}
+
+function select(name) {
+  state.selected = name;
+  for (const tr of $("nodes").querySelectorAll("tbody tr"))
+    tr.classList.toggle("selected", tr.dataset.name === name);
+  const row = name && $("nodes").querySelector("tbody tr.selected");
+  if (row) row.scrollIntoView({ block: "nearest" });
+  showSelected();
+}
+
+/// The node under the cursor: the server follows the camera ray through that point.
+async function pickAt(event) {
+  const img = $("picture");
+  if (!state.info || !img.clientWidth) return;
+  const x = event.offsetX / img.clientWidth * state.info.width;
+  const y = event.offsetY / img.clientHeight * state.info.height;
+  const response = await fetch("/api/pick?" + query({ x: x.toFixed(2), y: y.toFixed(2) }));
+  if (!response.ok) return;
+  const hit = await response.json();
+  select(hit.hit ? hit.node : null);
 }
 
 function updateCommand() {
@@ -169,7 +225,8 @@ function play() {
 
 function start() {
   $("time").addEventListener("input", () => setTime(Number($("time").value)));
-  $("order").addEventListener("change", () => refreshNodes(state.generation));
+  $("order").addEventListener("change", showNodes);
+  $("picture").addEventListener("click", pickAt);
   $("lang").addEventListener("change", () => {
     state.lang = $("lang").value.trim();
     refresh();

@@ -1,0 +1,127 @@
+#include "cli/served_scene.hpp"
+
+#include <sys/stat.h>
+
+#include <optional>
+
+#include "cli/render_setup.hpp"
+
+namespace quatray {
+
+namespace {
+
+/// What tells a file's versions apart: a save in place changes the size or the
+/// modification time (nanoseconds), a save by rename the inode.
+struct FileStamp {
+  bool exists = false;
+  dev_t device = 0;
+  ino_t inode = 0;
+  off_t size = 0;
+  long long modified_ns = 0;
+  bool operator==(const FileStamp& o) const {
+    return exists == o.exists && device == o.device && inode == o.inode && size == o.size &&
+           modified_ns == o.modified_ns;
+  }
+};
+
+FileStamp stamp_of(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return {};
+  return {true, st.st_dev, st.st_ino, st.st_size,
+          static_cast<long long>(st.st_mtim.tv_sec) * 1000000000LL + st.st_mtim.tv_nsec};
+}
+
+/// What a load depends on besides the files: the parameter values and the language
+/// (the folders allowed and the fps are serve's own, the same for every request).
+std::string load_key(const Options& o) {
+  std::string key = o.lang + '\n';
+  for (const std::string& set : o.sets) key += set + '\n';
+  return key;
+}
+
+}  // namespace
+
+struct ServedScene::Kept {
+  std::string key;
+  std::vector<std::string> files;  ///< the scene file and every file it read
+  std::vector<FileStamp> stamps;   ///< parallel to files, taken before they were read
+  std::unique_ptr<Scene> scene;    ///< on the heap: instances keep a reference to it
+  std::unique_ptr<InstancedScene> instances;
+  /// The moment the instances are posed at as render_moment poses them; unset: not yet
+  /// (built, but the shutter's motion steps not made).
+  std::optional<double> posed_at;
+
+  /// Poses the instances at t as render_moment does (built at t, then with a shutter
+  /// posed over it) and returns the scene posed at t. Instances that do not move need
+  /// nothing, nor instances already at t (the quick pass and the full one share a t).
+  std::vector<PosedNode> pose(double t, double fps) {
+    if (instances->moving_count() == 0 || posed_at == t) return quatray::pose(*scene, t);
+    posed_at.reset();
+    std::vector<PosedNode> posed = pose_instances(*instances, *scene, t, fps);
+    posed_at = t;
+    return posed;
+  }
+
+  bool current(const std::string& wanted) const {
+    if (key != wanted) return false;
+    for (std::size_t i = 0; i < files.size(); ++i)
+      if (!(stamp_of(files[i]) == stamps[i])) return false;
+    return true;
+  }
+  ~Kept() { instances.reset(); }  // before the scene it refers to
+};
+
+ServedScene::ServedScene(const Options& served) : device_(embree_config(served)) {}
+
+ServedScene::~ServedScene() = default;
+
+std::unique_ptr<ServedScene::Kept> ServedScene::load(const Options& o) const {
+  auto kept = std::make_unique<Kept>();
+  kept->key = load_key(o);
+  // Stamped before it is read: a save during the load makes the next request load again.
+  const FileStamp scene_stamp = stamp_of(o.scene);
+  kept->scene = std::make_unique<Scene>(load_scene_for_images(o.scene, o));
+  kept->files.push_back(o.scene);
+  kept->stamps.push_back(scene_stamp);
+  for (const std::string& file : kept->scene->input_files) {
+    if (file == o.scene) continue;
+    kept->files.push_back(file);
+    kept->stamps.push_back(stamp_of(file));
+  }
+  const Scene& scene = *kept->scene;
+  const double t = time_for(scene, o);
+  const std::vector<PosedNode> posed = pose(scene, t);
+  kept->instances = std::make_unique<InstancedScene>(device_, scene, posed, t);
+  if (!(scene.camera.shutter > 0)) kept->posed_at = t;
+  return kept;
+}
+
+void ServedScene::with_scene(const Options& o, const Use& use, bool wait) {
+  std::unique_lock<std::mutex> lock(using_, std::defer_lock);
+  if (!wait && !lock.try_lock()) {
+    const std::unique_ptr<Kept> own = load(o);
+    const double t = time_for(*own->scene, o);
+    use(*own->scene, *own->instances, own->pose(t, fps_for(*own->scene, o)), t);
+    return;
+  }
+  if (!lock.owns_lock()) lock.lock();
+  if (forgotten_.exchange(false) || (kept_ && !kept_->current(load_key(o)))) kept_.reset();
+  if (!kept_) kept_ = load(o);
+  const Scene& scene = *kept_->scene;
+  const double t = time_for(scene, o);
+  std::vector<PosedNode> posed;
+  try {
+    posed = kept_->pose(t, fps_for(scene, o));
+  } catch (...) {
+    // A pose that failed half-way (a transform out of range) leaves some instances moved.
+    kept_.reset();
+    throw;
+  }
+  use(scene, *kept_->instances, posed, t);
+}
+
+void ServedScene::forget() {
+  forgotten_ = true;
+}
+
+}  // namespace quatray

@@ -1,0 +1,54 @@
+#pragma once
+// The scene `serve` keeps between requests: loaded once for a set of parameter values
+// and a language, its Embree prototypes and top level built once, and re-posed for each
+// moment asked for (what `animate` does between frames), so that dragging the time
+// slider costs a pose and a render, not a load and a build. Loading with other values,
+// or after any file the scene read changed on disk (its inode, size or modification
+// time differs), replaces it. One scene is kept, so memory is that of one scene.
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "accel/device.hpp"
+#include "cli/options.hpp"
+#include "render/renderer.hpp"
+
+namespace quatray {
+
+class ServedScene {
+ public:
+  /// `served`: serve's own options (the Embree configuration they ask for).
+  explicit ServedScene(const Options& served);
+  ~ServedScene();
+  ServedScene(const ServedScene&) = delete;
+  ServedScene& operator=(const ServedScene&) = delete;
+
+  /// The scene, its instances posed at t (with the camera's shutter, as render_moment
+  /// poses them), the scene posed at t, and t.
+  using Use = std::function<void(const Scene&, const InstancedScene&, const std::vector<PosedNode>&,
+                                 double t)>;
+
+  /// Calls `use` with the scene `o` asks for (o.scene loaded with o.sets and o.lang, as
+  /// load_scene_for_images loads it) posed at time_for(scene, o). Throws what loading
+  /// and posing throw. When `wait` is false and another request is using the kept scene,
+  /// a scene of this call's own is loaded instead of waiting (a click need not wait for
+  /// a full-quality render).
+  void with_scene(const Options& o, const Use& use, bool wait = true);
+
+  /// Forgets the kept scene (a file it reads changed).
+  void forget();
+
+ private:
+  struct Kept;
+  std::unique_ptr<Kept> load(const Options& o) const;
+
+  Device device_;
+  std::mutex using_;  ///< held while a request uses the kept scene
+  std::atomic<bool> forgotten_{false};
+  std::unique_ptr<Kept> kept_;
+};
+
+}  // namespace quatray
