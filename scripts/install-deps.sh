@@ -6,6 +6,9 @@
 #             curl (the serve tests' HTTP client), and the Python module's tests and
 #             example: pytest, Pillow (reads the CLI's PNGs), SciPy (its Slerp beside
 #             quatray's) and matplotlib (headless plots)
+#   --browser also chromium and chromium-driver, for the explorer page's browser test
+#             (CTest label browser; skipped without them): 142 MB to download and some
+#             four minutes to install, too long for every CI run
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config file clang libclang-rt-14-dev
@@ -18,8 +21,9 @@ packages=(
 case ${1:-} in
   --tests) packages+=(slurm-wlm munge ffmpeg poppler-utils librsvg2-bin curl
                      python3-pytest python3-pil python3-scipy python3-matplotlib) ;;
+  --browser) packages+=(chromium chromium-driver) ;;
   "") ;;
-  *) echo "usage: $0 [--tests]" >&2; exit 2 ;;
+  *) echo "usage: $0 [--tests | --browser]" >&2; exit 2 ;;
 esac
 missing=()
 for p in "${packages[@]}"; do

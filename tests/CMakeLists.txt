@@ -39,7 +39,8 @@ add_executable(unit_tests
   unit/test_skin.cpp
   unit/test_serve.cpp
   unit/test_serve_pick.cpp
-  unit/test_render_queue.cpp)
+  unit/test_render_queue.cpp
+  unit/test_serve_load.cpp)
 target_link_libraries(unit_tests PRIVATE quatray_cli Catch2::Catch2 GIF::GIF PNG::PNG
   ZLIB::ZLIB PkgConfig::OIIO)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
@@ -127,3 +128,12 @@ set_tests_properties(install.prefix PROPERTIES LABELS install SKIP_RETURN_CODE 7
 add_test(NAME install.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh
                                    ${PROJECT_BINARY_DIR})
 set_tests_properties(install.deb PROPERTIES LABELS install SKIP_RETURN_CODE 77)
+
+# The explorer page in headless Chromium, driven over WebDriver by Python's standard
+# library: skipped (with a message) where chromium, chromium-driver or python3 is missing.
+# Screenshots go to out/serve-test/.
+add_test(NAME browser.explorer
+  COMMAND bash -c "command -v python3 >/dev/null || { echo 'browser.explorer: skipped: no python3'; exit 77; }; exec python3 \"$@\""
+          explorer_test ${CMAKE_CURRENT_SOURCE_DIR}/browser/explorer_test.py $<TARGET_FILE:quatray>
+          ${CMAKE_CURRENT_SOURCE_DIR}/browser/explorer.yaml ${PROJECT_SOURCE_DIR}/out/serve-test)
+set_tests_properties(browser.explorer PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 300)

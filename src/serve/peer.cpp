@@ -51,6 +51,23 @@ int connection_socket(const std::string& remote_addr, int remote_port, int local
   return -1;
 }
 
+bool widen_backlog(int port, int backlog) {
+  bool widened = false;
+  for (int fd = 0; fd < 4096; ++fd) {
+    int listening = 0;
+    socklen_t size = sizeof listening;
+    if (::getsockopt(fd, SOL_SOCKET, SO_ACCEPTCONN, &listening, &size) != 0 || !listening) continue;
+    sockaddr_storage local{};
+    socklen_t local_size = sizeof local;
+    if (::getsockname(fd, reinterpret_cast<sockaddr*>(&local), &local_size) != 0) continue;
+    std::string address;
+    int local_port = 0;
+    if (end_of(local, address, local_port) && local_port == port)
+      widened = ::listen(fd, backlog) == 0 || widened;
+  }
+  return widened;
+}
+
 bool peer_closed(int fd) {
   char byte = 0;
   const ssize_t n = ::recv(fd, &byte, 1, MSG_PEEK | MSG_DONTWAIT);

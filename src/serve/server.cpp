@@ -25,6 +25,8 @@ constexpr std::size_t kMaxBody = 1024;
 /// both are capped so that some stay free for the page, explain and pick.
 constexpr std::size_t kThreads = 64;
 constexpr std::size_t kMaxStreams = 24;
+/// Connections the kernel holds before they are accepted (cpp-httplib's own is 5).
+constexpr int kBacklog = 512;
 /// Events a stream holds for a client that does not read before it drops the oldest.
 constexpr std::size_t kMaxQueued = 32;
 /// A comment line this often keeps proxies and browsers from closing a quiet stream,
@@ -79,8 +81,11 @@ Server::Server(Handlers handlers)
   http_->set_read_timeout(5);
   http_->set_write_timeout(5);
   http_->set_keep_alive_max_count(100);
-  // An idle kept-alive connection holds a thread until this runs out, and stop() waits.
-  http_->set_keep_alive_timeout(1);
+  // cpp-httplib waits this long for a connection's first request as well as for its next
+  // one, and closes it without an answer after: at 1 s, clients of a loaded machine
+  // (twenty tabs dragging) that connected but had not written yet got empty replies. An
+  // idle kept-alive connection holds a thread until this runs out, and stop() waits.
+  http_->set_keep_alive_timeout(3);
   add_routes();
 }
 
@@ -93,6 +98,7 @@ int Server::bind(const std::string& host, int port) {
   if (bound < 0)
     throw std::runtime_error("cannot listen on " + host + ":" + std::to_string(port) +
                              " (in use, or not an address of this machine)");
+  widen_backlog(bound, kBacklog);
   return bound;
 }
 

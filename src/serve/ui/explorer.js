@@ -176,12 +176,14 @@ function paramControl(p) {
     input.min = p.min;
     input.max = p.max;
     input.step = p.step !== null ? p.step : "any";
-    input.value = p.value;
-    out.textContent = p.value;
+    // A value chosen here stays chosen when the scene is reloaded after an edit.
+    input.value = p.name in state.sets ? state.sets[p.name] : p.value;
+    out.textContent = input.value;
   } else {
     input = document.createElement("input");
     input.type = "text";
-    input.value = Array.isArray(p.value) ? "[" + p.value.join(", ") + "]" : String(p.value);
+    input.value = p.name in state.sets ? state.sets[p.name]
+      : Array.isArray(p.value) ? "[" + p.value.join(", ") + "]" : String(p.value);
   }
   input.addEventListener("input", () => {
     const value = input.type === "text" ? input.value.replace(/\s+/g, "") : input.value;
