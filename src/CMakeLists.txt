@@ -77,6 +77,7 @@ add_custom_command(
   DEPENDS ${ui_sources} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Compiling the explorer page in")
 add_library(quatray_serve STATIC serve/query.cpp serve/watch.cpp serve/server.cpp serve/peer.cpp
+  serve/render_queue.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/ui_files.cpp)
 target_include_directories(quatray_serve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatray_serve PRIVATE PkgConfig::HTTPLIB Threads::Threads)
