@@ -30,7 +30,7 @@ add_library(quatray_accel STATIC accel/device.cpp accel/prototypes.cpp accel/ins
 target_link_libraries(quatray_accel PUBLIC quatray_geometry embree)
 
 add_library(quatray_render STATIC render/camera.cpp render/sampler.cpp render/tracer.cpp
-  render/shading.cpp render/renderer.cpp)
+  render/shading.cpp render/renderer.cpp render/pick.cpp)
 target_link_libraries(quatray_render PUBLIC quatray_accel TBB::tbb)
 
 add_library(quatray_overlay STATIC overlay/labels.cpp overlay/vector_page.cpp overlay/label_check.cpp
@@ -77,6 +77,7 @@ add_custom_command(
   DEPENDS ${ui_sources} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Compiling the explorer page in")
 add_library(quatray_serve STATIC serve/query.cpp serve/watch.cpp serve/server.cpp serve/peer.cpp
+  serve/render_queue.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/ui_files.cpp)
 target_include_directories(quatray_serve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatray_serve PRIVATE PkgConfig::HTTPLIB Threads::Threads)
@@ -90,7 +91,7 @@ add_library(quatray_cli STATIC cli/options.cpp cli/render_setup.cpp cli/frame_pl
   cli/assemble_command.cpp
   cli/render_command.cpp cli/animate_command.cpp cli/explain_command.cpp
   cli/progress.cpp cli/compare_command.cpp cli/check_command.cpp cli/export_command.cpp
-  cli/interrupt.cpp cli/version.cpp cli/serve_command.cpp)
+  cli/interrupt.cpp cli/version.cpp cli/serve_command.cpp cli/served_scene.cpp)
 target_link_libraries(quatray_cli PUBLIC quatray_app quatray_serve CLI11::CLI11
   PRIVATE embree TBB::tbb PkgConfig::YAML PkgConfig::PANGOCAIRO)
 target_compile_definitions(quatray_cli PRIVATE QUATRAY_VERSION="${PROJECT_VERSION}")
