@@ -27,8 +27,12 @@ extern "C" void on_signal(int signal) {
     return;
   }
   if (at_once_scopes.load() > 0) {
+    // Ended by the signal itself, as a second one is: no exit handlers (nor the
+    // sanitizers' leak check, which _exit would run) in the middle of a build.
     (void)!write(STDERR_FILENO, kStopMessage, sizeof kStopMessage - 1);
-    _exit(128 + signal);
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+    return;
   }
   which = signal;
   raised.store(true);

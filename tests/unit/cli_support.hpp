@@ -66,11 +66,14 @@ inline bool run_with_tmpfs(const TempDir& dir, const std::string& mount,
 }
 
 /// A bash fragment that waits until process $pid has used `seconds` of CPU (read from
-/// /proc): a signal sent after it lands well past loading, whatever the machine's load.
+/// /proc; where /proc cannot be read, as in a bare chroot, that many seconds of wall time):
+/// a signal sent after it lands well past start-up, whatever the machine's load.
 inline std::string wait_for_cpu_seconds(int seconds) {
   return "ticks=$(getconf CLK_TCK)\n"
          "for i in $(seq 1 6000); do\n"
-         "  read -r -a stat < /proc/$pid/stat || break\n"
+         "  read -r -a stat < /proc/$pid/stat 2>/dev/null || { sleep " +
+         std::to_string(seconds) +
+         "; break; }\n"
          "  [ $(( (stat[13] + stat[14]) / ticks )) -ge " +
          std::to_string(seconds) +
          " ] && break\n"
