@@ -278,9 +278,9 @@ const std::string kTinyImage =
 
 TEST_CASE("A stop during a long tessellation or BVH build answers at once", "[cli][signal]") {
   // A torus of 4 million quads: some 30 s of tessellation and BVH build before the first
-  // tile, signalled once quatray has used 1 s and then 4 s of CPU (tessellating, then
-  // building).
-  for (int cpu_seconds : {1, 4}) {
+  // tile, signalled once quatray has used 2 s and then 5 s of CPU (tessellating, then
+  // building; the sanitizer build alone takes 1 s of CPU to start).
+  for (int cpu_seconds : {2, 5}) {
     quatray::test::TempDir dir;
     check_stops_at_once(dir, "fine.yaml",
                         kTinyImage +
@@ -306,14 +306,16 @@ TEST_CASE("A stop while a large mesh is parsed or many copies are instanced answ
         obj << "f " << a << ' ' << a + 1 << ' ' << a + kSide + 1 << ' ' << a + kSide << '\n';
       }
   }
-  check_stops_at_once(dir, "mesh.yaml",
-                      kTinyImage +
-                          "shapes: {grid: {type: mesh, file: grid.obj}}\n"
-                          "nodes: [{shape: grid, scale: 0.001}]\n",
-                      1);
+  check_stops_at_once(
+      dir, "mesh.yaml",
+      kTinyImage +
+          "shapes: {grid: {type: mesh, file: grid.obj}}\n"
+          "nodes: [{shape: grid, scale: 0.001}, {shape: box, scale: 0.001, scatter: "
+          "{count: 3000000, seed: 1, within: [[-1, -1, -1], [1, 1, 1]]}}]\n",
+      2);
   check_stops_at_once(dir, "many.yaml",
                       kTinyImage +
                           "nodes: [{shape: box, scale: 0.001, scatter: {count: 3000000, seed: 1, "
                           "within: [[-1, -1, -1], [1, 1, 1]]}}]\n",
-                      1);
+                      2);
 }
