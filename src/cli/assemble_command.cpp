@@ -39,6 +39,15 @@ struct Products {
   std::string gif, mp4;
 };
 
+/// Whether two paths name one file: the same after normalising, or (for files that
+/// exist) one file reached two ways, through a link say.
+bool same_path(const std::string& a, const std::string& b) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::absolute(a, ec).lexically_normal() == fs::absolute(b, ec).lexically_normal()) return true;
+  return fs::equivalent(a, b, ec);
+}
+
 Products products_for(const Scene& scene, const AnimationPlan& plan, const Options& o) {
   Products p{o.gif, o.mp4};
   if (o.check_only) {
@@ -53,6 +62,9 @@ Products products_for(const Scene& scene, const AnimationPlan& plan, const Optio
     else
       std::cerr << "quatray: note: ffmpeg is not installed, so no MP4 (apt-get install ffmpeg)\n";
   }
+  if (!p.gif.empty() && !p.mp4.empty() && same_path(p.gif, p.mp4))
+    throw UsageError{"--gif and --mp4 name the same file (" + p.gif +
+                     "): the MP4 would replace the GIF"};
   for (const std::string& file : {p.gif, p.mp4})
     if (!file.empty()) {
       check_not_an_input(scene, file);

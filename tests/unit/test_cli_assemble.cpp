@@ -150,4 +150,11 @@ TEST_CASE("assemble: usage errors", "[cli][assemble][errors]") {
   CHECK(onto_scene.status == 2);
   CHECK(onto_scene.err.find("refusing to overwrite it") != std::string::npos);
   CHECK(slurp(scene) == kSpinner);
+  // One file asked for twice, spelt two ways: the MP4 would silently replace the GIF.
+  const Run twice = quatray_cli("assemble " + scene + " --gif " + dir.file("clip") + " --mp4 " +
+                                    dir.file("./clip") + " -o " + dir.file("f_#.png"),
+                                dir);
+  CHECK(twice.status == 2);
+  CHECK(twice.err.find("--gif and --mp4 name the same file") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir.file("clip")));
 }
