@@ -70,7 +70,8 @@ ReadAccess::ReadAccess(const std::string& scene_folder, const std::vector<std::s
   std::error_code ec;
   auto add = [&](const std::string& folder) {
     const fs::path root = fs::canonical(folder.empty() ? "." : folder, ec);
-    if (!ec) roots_.push_back(root);
+    if (!ec && std::find(roots_.begin(), roots_.end(), root) == roots_.end())
+      roots_.push_back(root);  // once each: the scene's folder is often the current one
   };
   add(scene_folder);
   for (const std::string& folder : allowed) add(folder);
