@@ -37,16 +37,13 @@ std::optional<Spin> read_spin(Context& cx, const Phrase& where) {
 }
 
 std::optional<Vec3> read_key_scale(Context& cx, const Phrase& what) {
-  const SourceLoc at = cx.in.loc();
   std::optional<Vec3> scale;
   if (cx.in.at_sequence())
     scale = cx.in.vec3(what);
   else if (auto s = cx.in.number(what))
     scale = Vec3(*s);
-  if (scale && (scale->x == 0 || scale->y == 0 || scale->z == 0)) {
-    cx.diag.error(at, what + " must not be zero in any axis");
-    return std::nullopt;
-  }
+  // A key may be zero-size (growing from nothing): between such keys the node is not
+  // drawn where its scale is 0 (accel/instances.cpp).
   return scale;
 }
 

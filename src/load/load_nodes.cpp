@@ -140,8 +140,11 @@ RotationForm read_form_keys(Context& cx, const Phrase& where, const std::string&
   return f;
 }
 
+/// The rotation a form gives at t = 0. A form whose numbers are expressions of t is
+/// checked at each drawn moment instead (scene/moment.cpp): a zero axis at t = 0 is fine
+/// when the moment drawn is another, so such a form never fails here for its value.
 std::optional<Quat> quaternion_of(Context& cx, const RotationForm& f, SourceLoc at,
-                                  const Phrase& where) {
+                                  const Phrase& where, bool animated) {
   if (f.forms.empty()) {
     cx.diag.error(at, where + " needs one of axis + angle, quaternion, euler or matrix");
     return std::nullopt;
@@ -159,15 +162,17 @@ std::optional<Quat> quaternion_of(Context& cx, const RotationForm& f, SourceLoc 
     cx.diag.error(at, where + " gives an axis but no \"angle\" (degrees)");
   if (!f.complete) return std::nullopt;
   if (form == "axis") {
+    if (!f.angle_degrees) return std::nullopt;
     if (is_zero(*f.axis)) {
+      if (animated) return Quat(1, 0, 0, 0);
       cx.diag.error(f.axis_loc, "rotation axis in " + where + " is zero");
       return std::nullopt;
     }
-    if (!f.angle_degrees) return std::nullopt;
     return quat_from_axis_angle(*f.axis, radians_from_degrees(*f.angle_degrees));
   }
   if (form == "quaternion") {
     if (is_zero(*f.quaternion)) {
+      if (animated) return Quat(1, 0, 0, 0);
       cx.diag.error(f.quaternion_loc, "quaternion in " + where + " is zero");
       return std::nullopt;
     }
@@ -176,6 +181,7 @@ std::optional<Quat> quaternion_of(Context& cx, const RotationForm& f, SourceLoc 
   if (form == "euler")
     return quat_from_euler(glm::radians(*f.euler_degrees), f.order.value_or(EulerOrder::XYZ));
   if (auto problem = rotation_matrix_problem(*f.matrix)) {
+    if (animated) return Quat(1, 0, 0, 0);
     cx.diag.error(f.matrix_loc, "matrix in " + where + " is not a rotation: " +
                                     std::string(*problem) + " (within 1e-4)");
     return std::nullopt;
@@ -254,10 +260,11 @@ std::optional<Quat> read_rotation(Context& cx, const Phrase& where, std::optiona
   if (euler_xyz && form.euler_degrees && form.forms.size() == 1 &&
       form.order.value_or(EulerOrder::XYZ) == EulerOrder::XYZ)
     *euler_xyz = glm::radians(*form.euler_degrees);
-  auto q = quaternion_of(cx, form, at, where);
+  const bool animated = steps && any_animated(form);
+  auto q = quaternion_of(cx, form, at, where, animated);
   if (q && steps) {
     steps->steps.push_back(step_of(form, steps->key, at));
-    steps->animated = steps->animated || any_animated(form);
+    steps->animated = steps->animated || animated;
   }
   return q;
 }
@@ -288,7 +295,9 @@ void read_scale(Context& cx, Node& node, NodeDraft& draft, const std::string& pa
     VectorExpressions& e = channels_of(draft).scale;
     for (int i = 0; i < 3; ++i) e[i] = times.expression_at(uniform ? 0 : i);
   }
-  if (scale->x == 0 || scale->y == 0 || scale->z == 0) {
+  // A scale that is an expression of t may pass through 0 (a grow-in from nothing): at
+  // such a moment the node is not drawn (accel/instances.cpp), as with keyed scales.
+  if (times.animated.empty() && (scale->x == 0 || scale->y == 0 || scale->z == 0)) {
     cx.diag.error(at, what + " must not be zero in any axis");
     return;
   }

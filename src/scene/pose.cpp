@@ -1,6 +1,5 @@
 #include "scene/pose.hpp"
 
-#include "scene/diagnostics.hpp"
 #include "scene/moment.hpp"
 
 namespace quatray {
@@ -21,12 +20,8 @@ PosedNode local_pose(const Scene& scene, const Node& node, double time) {
       p.parent_from_local_rotation = rotation_matrix(p.local_rotation);
     }
     p.local_translation = now.vector(p.local_translation, e.translate);
+    // A scale of 0 at this moment is allowed: the instance is not drawn (accel).
     p.local_scale = now.vector(p.local_scale, e.scale);
-    for (int i = 0; i < 3; ++i)
-      if (e.scale[i] >= 0 && p.local_scale[i] == 0)
-        throw scene_error_at(scene, scene.expressions[e.scale[i]].loc,
-                             scene.expressions[e.scale[i]].key + " is 0 at t = " +
-                                 std::to_string(time) + " (a scale must not be zero)");
   }
   if (!m.rotation_keys.empty()) {
     const RotationSample r =

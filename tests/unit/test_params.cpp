@@ -209,6 +209,37 @@ TEST_CASE("A spin turns the expression-driven rotation; keys replace what they k
   CHECK(p.local_translation == Vec3(0, 6, 0));
 }
 
+TEST_CASE("Expressions of t are checked at the moment drawn, not at t = 0", "[params][pose]") {
+  // A grow-in from nothing: zero at t = 0, which is not an error, nor at any moment (a
+  // zero-size node is not drawn); the same for keys that start at scale 0.
+  const Scene s = test::load(
+      "camera: {}\nnodes:\n"
+      "  - {shape: box, scale: \"=smoothstep(t)\"}\n"
+      "  - {shape: box, scale: [1, \"=t\", 1]}\n"
+      "  - {shape: box, animate: {keys: [{time: 0, scale: 0}, {time: 1, scale: 0.5}]}}\n"
+      "  - {shape: box, rotate: {axis: [\"=t\", 0, 0], angle: 30}}\n"
+      "  - {shape: box, rotate: {quaternion: [\"=t\", 0, 0, 0]}}\n");
+  const std::vector<PosedNode> half = pose(s, 0.5);
+  CHECK(half[0].local_scale == Vec3(0.5));
+  CHECK(half[1].local_scale == Vec3(1, 0.5, 1));
+  CHECK(half[2].local_scale == Vec3(0.25));
+  CHECK(std::abs(glm::dot(half[3].local_rotation,
+                          quat_from_axis_angle(Vec3(1, 0, 0), glm::radians(30.0)))) == Approx(1.0));
+  CHECK(std::abs(half[4].local_rotation.w) == Approx(1.0));
+  CHECK(pose(s, 2.0)[0].local_scale == Vec3(1.0));
+  // At t = 0 the zero axis is drawn, and is an error there, naming the moment.
+  try {
+    pose(s, 0.0);
+    FAIL("no error");
+  } catch (const SceneError& e) {
+    REQUIRE(e.messages.size() == 1);
+    CHECK(e.messages[0] == "test.yaml:6:26: error: nodes[3].rotate has a zero axis at t = 0");
+  }
+  // Without t the value is known when loading, and a zero is an error then.
+  CHECK_THAT(first_error("params: {k: 0}\ncamera: {}\nnodes: [{shape: box, scale: \"=k\"}]\n"),
+             Catch::Contains("must not be zero in any axis"));
+}
+
 TEST_CASE("A value that is not finite at a drawn moment names the key and the moment",
           "[params][errors]") {
   const Scene s = test::load("camera: {}\nnodes:\n  - {translate: [\"=1/(t-1)\", 0, 0]}\n");
