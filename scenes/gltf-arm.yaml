@@ -12,7 +12,7 @@
 # Or look at the file alone: quatray render scenes/models/arm.gltf
 format: 1
 
-output: {width: 960, height: 540, samples: 16, time: 1}
+output: {width: 960, height: 540, samples: 16, time: 1, label_units: output}
 animation: {duration: 4, fps: 24}
 check: {frames: [0, 24, 60, 90]}
 

@@ -4,7 +4,7 @@
 # blend of positions and the blend of rotations come out alike: linear blending loses a
 # little volume inside the elbow, dual quaternions bulge a little outside it.
 format: 1
-output: {width: 960, height: 540, samples: 16, time: 2}
+output: {width: 960, height: 540, samples: 16, time: 2, label_units: output}
 animation: {duration: 2, fps: 24}
 check: {frames: [0, 24, 48]}
 camera: {position: [0, 0.6, 11], look_at: [0, -0.5, 0], fov: 40}

@@ -5,7 +5,7 @@
 # which for a half turn is the axis itself, and the waist collapses ("candy wrapper");
 # dual quaternions blend the two rotations into a quarter turn and keep the radius.
 format: 1
-output: {width: 960, height: 540, samples: 16, time: 2}
+output: {width: 960, height: 540, samples: 16, time: 2, label_units: output}
 animation: {duration: 2, fps: 24}
 check: {frames: [0, 24, 48]}
 camera: {position: [0, 0.6, 11], look_at: [0, 0, 0], fov: 40}

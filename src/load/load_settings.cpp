@@ -26,7 +26,7 @@ std::string writable(Context& cx, const std::string& path, SourceLoc loc, const 
 void read_output(Context& cx) {
   OutputSettings& o = cx.scene.output;
   const std::vector<std::string> keys = {"width",  "height", "samples", "max_depth", "file",
-                                         "frames", "alpha",  "time",    "lang"};
+                                         "frames", "alpha",  "time",    "lang",      "label_units"};
   cx.in.mapping("output", [&](const std::string& key, SourceLoc loc) {
     const std::string what = in_quotes(key) + " in output";
     if (key == "width") {
@@ -53,6 +53,17 @@ void read_output(Context& cx) {
           o.lang = *v;
         else
           cx.diag.error(at, what + " must be a language code (" + kLanguageCodeForm + "), got " +
+                                in_quotes(*v));
+      }
+    } else if (key == "label_units") {
+      const SourceLoc at = cx.in.loc();
+      if (auto v = cx.in.string(what)) {
+        if (*v == "image" || *v == "output")
+          o.labels_in_output_pixels = *v == "output";
+        else
+          cx.diag.error(at, what +
+                                " must be image (pixels of the image made) or output "
+                                "(pixels of the image output describes, scaled), got " +
                                 in_quotes(*v));
       }
     } else {

@@ -114,9 +114,12 @@ std::vector<LabelBox> place_labels(const Scene& scene, double time,
   std::vector<LabelBox> boxes;
   if (scene.labels.empty()) return boxes;
   const CameraModel camera(camera_at(scene, time, posed), width, height);
-  // Positions and sizes are pixels of the image the scene's `output` describes; an
-  // image made at another size (--width, check) gets them scaled to match.
-  const glm::dvec2 scale(double(width) / scene.output.width, double(height) / scene.output.height);
+  // Positions and sizes are pixels of the image made (the contract); with `label_units:
+  // output`, pixels of the image the scene's `output` describes, scaled to this one.
+  const glm::dvec2 scale =
+      scene.output.labels_in_output_pixels
+          ? glm::dvec2(double(width) / scene.output.width, double(height) / scene.output.height)
+          : glm::dvec2(1.0);
   for (std::size_t i = 0; i < scene.labels.size(); ++i) {
     const Label label = label_at(scene, scene.labels[i], time);
     const double size = label.size * scale.y;

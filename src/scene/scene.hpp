@@ -31,6 +31,10 @@ struct OutputSettings {
   bool alpha = false;  ///< background pixels get alpha 0
   double time = 0.0;   ///< extension: the moment a still shows without --time or --frame
   std::string lang;    ///< the labels' language without --lang; empty: each label's first
+  /// Extension `label_units: output`: label positions and sizes are pixels of the image
+  /// `width` x `height` describe, scaled to an image made at another size (--width,
+  /// check). The contract's default, `image`: pixels of the image made, whatever its size.
+  bool labels_in_output_pixels = false;
 };
 
 struct Background {

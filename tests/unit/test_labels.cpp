@@ -134,13 +134,37 @@ TEST_CASE("Anchored labels sit at their node's projected origin", "[labels]") {
   CHECK(boxes[3].y == 20);
   CHECK(boxes[3].height == Approx(24 * 1.17).epsilon(0.1));  // a line of a 24 px font
 
-  SECTION("and scale with an image made at another size than the scene's") {
+  SECTION("pixels of the image made, whatever its size (the contract)") {
     const auto twice = place_labels(s, 0, 640, 360);
+    CHECK(twice[3].x == 10);
+    CHECK(twice[3].y == 20);
+    CHECK(twice[3].size == 24);
+    CHECK(twice[3].height == Approx(boxes[3].height));
+    CHECK(twice[0].x == Approx(320));  // an anchor is where its node is in this image
+  }
+  SECTION("with label_units: output, pixels of the scene's image, scaled to the one made") {
+    Scene scaled = s;
+    scaled.output.labels_in_output_pixels = true;
+    const auto same = place_labels(scaled, 0, 320, 180);
+    CHECK(same[3].x == 10);
+    CHECK(same[3].size == 24);
+    const auto twice = place_labels(scaled, 0, 640, 360);
     CHECK(twice[3].x == 20);
     CHECK(twice[3].y == 40);
     CHECK(twice[3].size == 48);
     CHECK(twice[3].height == Approx(2 * boxes[3].height).epsilon(0.02));
+    CHECK(twice[0].x == Approx(320));
   }
+}
+
+TEST_CASE("label_units in output is read, and checked", "[labels][errors]") {
+  CHECK(test::load("output: {label_units: output}\ncamera: {}\nnodes: []\n")
+            .output.labels_in_output_pixels);
+  CHECK_FALSE(test::load("output: {label_units: image}\ncamera: {}\nnodes: []\n")
+                  .output.labels_in_output_pixels);
+  CHECK_FALSE(test::load("camera: {}\nnodes: []\n").output.labels_in_output_pixels);
+  CHECK_THAT(test::first_error("output: {label_units: pixels}\ncamera: {}\nnodes: []\n"),
+             Catch::StartsWith("test.yaml:1:23: error: \"label_units\" in output must be image"));
 }
 
 TEST_CASE("Label text is drawn inside its box and nowhere else", "[labels]") {

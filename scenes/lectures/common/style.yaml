@@ -16,6 +16,10 @@
 # Not a scene: it has no camera or nodes.
 format: 1
 
+# Labels are placed for the 960x540 image each scene's output describes, and scale with
+# it: the docs' 640-wide images and check's goldens show the same layout, smaller.
+output: {label_units: output}
+
 background: {top: [0.97, 0.97, 0.99], bottom: [0.83, 0.86, 0.9]}
 
 materials:
