@@ -34,7 +34,7 @@ add_library(quatray_render STATIC render/camera.cpp render/sampler.cpp render/tr
 target_link_libraries(quatray_render PUBLIC quatray_accel TBB::tbb)
 
 add_library(quatray_overlay STATIC overlay/labels.cpp overlay/vector_page.cpp overlay/label_check.cpp
-  overlay/pango_text.cpp)
+  overlay/pango_text.cpp overlay/text_colors.cpp)
 target_link_libraries(quatray_overlay PUBLIC quatray_render PRIVATE PkgConfig::PANGOCAIRO
   PkgConfig::PANGOFT2)
 

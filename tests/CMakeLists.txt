@@ -25,6 +25,7 @@ add_executable(unit_tests
   unit/test_cli_assemble.cpp
   unit/test_compare.cpp
   unit/test_labels.cpp
+  unit/test_label_colors.cpp
   unit/test_label_values.cpp
   unit/test_label_languages.cpp
   unit/test_lecture_captions.cpp

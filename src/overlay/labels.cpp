@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
 #include <utility>
 
 #include "overlay/pango_text.hpp"
+#include "overlay/text_colors.hpp"
 #include "render/camera.hpp"
 #include "render/srgb.hpp"
 #include "scene/diagnostics.hpp"
@@ -26,9 +28,9 @@ namespace {
 /// Pango measures in ints of 1/1024 pixel: far beyond any image, but a text size past
 /// this would overflow them.
 constexpr double kMaxLabelPixels = 100000;
-/// The coverage mask is drawn in tiles no larger than this: Cairo refuses surfaces
-/// wider or taller than 32767 pixels, and a tile this size is 16 MiB.
-constexpr int kMaskTile = 4096;
+/// Text is drawn in tiles no larger than this: Cairo refuses surfaces wider or taller
+/// than 32767 pixels, and a tile this size is 4 MiB of ARGB32 and 12 MiB of colours.
+constexpr int kTextTile = 1024;
 
 /// The logical size of `text` at `size` pixels, in pixels.
 glm::dvec2 text_size(const Label& label, const std::string& text, double size) {
@@ -39,13 +41,14 @@ glm::dvec2 text_size(const Label& label, const std::string& text, double size) {
   return {logical.width / double(PANGO_SCALE), logical.height / double(PANGO_SCALE)};
 }
 
-/// Text of coverage c over a premultiplied linear pixel, blended in sRGB.
-void blend(glm::vec4& pixel, const glm::vec3& text_srgb, float c) {
+/// Text of coverage c and sRGB colour `text` (premultiplied by c) over a premultiplied
+/// linear pixel, blended in sRGB.
+void blend(glm::vec4& pixel, const glm::vec3& text, float c) {
   const float alpha = c + pixel.a * (1.0f - c);
   if (alpha <= 0.0f) return;
   for (int k = 0; k < 3; ++k) {
     const float under = pixel.a > 0.0f ? srgb_from_linear(pixel[k] / pixel.a) : 0.0f;
-    const float over = (text_srgb[k] * c + under * pixel.a * (1.0f - c)) / alpha;
+    const float over = (text[k] + under * pixel.a * (1.0f - c)) / alpha;
     pixel[k] = linear_from_srgb(over) * alpha;
   }
   pixel.a = alpha;
@@ -77,26 +80,44 @@ void draw_label(const Label& label, const std::string& text, const LabelBox& box
   const int y0 = static_cast<int>(std::clamp(std::floor(top) - 1, 0.0, double(image.height)));
   const int x1 = static_cast<int>(std::clamp(std::ceil(right) + 1, 0.0, double(image.width)));
   const int y1 = static_cast<int>(std::clamp(std::ceil(bottom) + 1, 0.0, double(image.height)));
-  const glm::vec3 color(srgb_from_linear(static_cast<float>(label.color.r)),
-                        srgb_from_linear(static_cast<float>(label.color.g)),
-                        srgb_from_linear(static_cast<float>(label.color.b)));
-  for (int ty = y0; ty < y1; ty += kMaskTile)
-    for (int tx = x0; tx < x1; tx += kMaskTile) {
-      const int w = std::min(kMaskTile, x1 - tx), h = std::min(kMaskTile, y1 - ty);
-      const auto [surface, cr] = make_canvas(w, h);
-      pango_cairo_update_layout(cr.get(), layout.get());
-      cairo_move_to(cr.get(), origin_x - tx, origin_y - ty);
-      cairo_set_source_rgba(cr.get(), 1, 1, 1, 1);
-      pango_cairo_show_layout(cr.get(), layout.get());
-      cairo_surface_flush(surface.get());
-      if (auto problem = cairo_problem(surface.get(), cr.get()))
-        throw std::runtime_error("Cairo cannot draw the text: " + *problem);
-      const unsigned char* mask = cairo_image_surface_get_data(surface.get());
-      const int stride = cairo_image_surface_get_stride(surface.get());
+  const ColorKeys keys(layout.get(),
+                       glm::vec3(srgb_from_linear(static_cast<float>(label.color.r)),
+                                 srgb_from_linear(static_cast<float>(label.color.g)),
+                                 srgb_from_linear(static_cast<float>(label.color.b))));
+  std::vector<glm::vec3> colors;
+  for (int ty = y0; ty < y1; ty += kTextTile)
+    for (int tx = x0; tx < x1; tx += kTextTile) {
+      const int w = std::min(kTextTile, x1 - tx), h = std::min(kTextTile, y1 - ty);
+      colors.assign(std::size_t(w) * h, glm::vec3(0.0f));
+      std::vector<float> coverage;
+      for (int pass = 0; pass < keys.passes(); ++pass) {
+        const auto [surface, cr] = make_canvas(w, h, CAIRO_FORMAT_ARGB32);
+        keys.key(layout.get(), cr.get(), pass);
+        pango_cairo_update_layout(cr.get(), layout.get());
+        cairo_move_to(cr.get(), origin_x - tx, origin_y - ty);
+        pango_cairo_show_layout(cr.get(), layout.get());
+        cairo_surface_flush(surface.get());
+        if (auto problem = cairo_problem(surface.get(), cr.get()))
+          throw std::runtime_error("Cairo cannot draw the text: " + *problem);
+        const unsigned char* data = cairo_image_surface_get_data(surface.get());
+        const int stride = cairo_image_surface_get_stride(surface.get());
+        const bool first = coverage.empty();
+        if (first) coverage.resize(colors.size());
+        for (int j = 0; j < h; ++j) {
+          const auto* row = reinterpret_cast<const std::uint32_t*>(data + j * stride);
+          for (int i = 0; i < w; ++i) {
+            const std::size_t at = std::size_t(j) * w + i;
+            // Every pass draws the same shapes: the coverage is the same in each.
+            if (first) coverage[at] = coverage_of(row[i]);
+            if (row[i]) colors[at] += keys.mix(pass, row[i]);
+          }
+        }
+      }
       for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i)
-          if (const unsigned char c = mask[j * stride + i])
-            blend(image.at(tx + i, ty + j), color, c / 255.0f);
+        for (int i = 0; i < w; ++i) {
+          const std::size_t at = std::size_t(j) * w + i;
+          if (coverage[at] > 0.0f) blend(image.at(tx + i, ty + j), colors[at], coverage[at]);
+        }
     }
 }
 

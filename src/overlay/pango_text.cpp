@@ -11,8 +11,8 @@ std::optional<std::string> cairo_problem(cairo_surface_t* surface, cairo_t* cr) 
   return std::string(cairo_status_to_string(status));
 }
 
-std::pair<Surface, Cairo> make_canvas(int width, int height) {
-  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_A8, width, height));
+std::pair<Surface, Cairo> make_canvas(int width, int height, cairo_format_t format) {
+  Surface surface(cairo_image_surface_create(format, width, height));
   Cairo cr(cairo_create(surface.get()));
   if (auto problem = cairo_problem(surface.get(), cr.get()))
     throw std::runtime_error("Cairo cannot make a " + std::to_string(width) + "x" +

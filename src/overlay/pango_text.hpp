@@ -32,8 +32,10 @@ using Layout = std::unique_ptr<PangoLayout, Deleter<PangoLayout, unref>>;
 /// returns no data, so every one is checked before it is used).
 std::optional<std::string> cairo_problem(cairo_surface_t* surface, cairo_t* cr);
 
-/// An A8 surface and a context on it; throws std::runtime_error when Cairo cannot make them.
-std::pair<Surface, Cairo> make_canvas(int width, int height);
+/// An image surface (A8 unless told) and a context on it; throws std::runtime_error when
+/// Cairo cannot make them.
+std::pair<Surface, Cairo> make_canvas(int width, int height,
+                                      cairo_format_t format = CAIRO_FORMAT_A8);
 
 /// The label's font family: its `font`, else kDefaultFont.
 std::string family_of(const Label& label);
