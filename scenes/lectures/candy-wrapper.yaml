@@ -37,6 +37,7 @@ materials:
 shapes:
   # Bands along the height give the skin vertices to twist.
   tube: {type: cylinder, radius: "=radius", height: 4, segments: [96, 80]}
+  triad: {type: axes, length: 0.8, radius: 0.025}
 nodes:
   - name: linear
     translate: [-2.8, 0, 0]
@@ -61,6 +62,15 @@ nodes:
         shape: tube
         material: stripes
         skin: {joints: [dual_base, dual_waist, dual_tip], method: dual_quaternion, blend: 1}
+  # The world's axes: each tube's axis is y.
+  - name: world
+    shape: triad
+    translate: [0, -2, 0]
+    children:
+      - {name: world_x, translate: [0.8, 0, 0]}
+      - {name: world_y, translate: [0, 0.8, 0]}
+      - {name: world_z, translate: [0, 0, 0.8]}
+
 labels:
   - {text: {en: "<b>linear blend</b>\nwaist radius {radius * abs(cosd(turn * min(t / 2, 1) / 2)):.3f}",
             uk: "<b>лінійне змішування</b>\nрадіус талії {radius * abs(cosd(turn * min(t / 2, 1) / 2)):.3f}"},
@@ -71,3 +81,6 @@ labels:
   - {text: {en: "the waist turned θ = {turn * min(t / 2, 1):.0f}° about the tube's axis",
             uk: "талія повернулася на θ = {turn * min(t / 2, 1):.0f}° навколо осі труби"},
      at: [480, 496], size: 24, align: center, color: [0.03, 0.03, 0.04]}
+  - {text: "<i>x</i>", anchor: world_x, offset: [6, -16], size: 24, color: [0.45, 0.02, 0.01]}
+  - {text: "<i>y</i>", anchor: world_y, offset: [8, -20], size: 24, color: [0.02, 0.25, 0.03]}
+  - {text: "<i>z</i>", anchor: world_z, offset: [6, -4], size: 24, color: [0.01, 0.06, 0.45]}

@@ -59,14 +59,22 @@ nodes:
   - name: a_then_b                # q_B q_A: A about x first, then B about y
     translate: [-3.4, 0, 0]
     rotate: [{axis: [1, 0, 0], angle: "=a*smoothstep(t)"}, {axis: [0, 1, 0], angle: "=b*smoothstep(t - 1)"}]
-    children: &object
+    children:
       - {shape: body, material: body}
       - {shape: frame}
+      - {name: a_then_b_x, translate: [1.35, 0, 0]}
+      - {name: a_then_b_y, translate: [0, 1.35, 0]}
+      - {name: a_then_b_z, translate: [0, 0, 1.35]}
 
   - name: b_then_a                # q_A q_B: B about y first, then A about x
     translate: [3.4, 0, 0]
     rotate: [{axis: [0, 1, 0], angle: "=b*smoothstep(t)"}, {axis: [1, 0, 0], angle: "=a*smoothstep(t - 1)"}]
-    children: *object
+    children:
+      - {shape: body, material: body}
+      - {shape: frame}
+      - {name: b_then_a_x, translate: [1.35, 0, 0]}
+      - {name: b_then_a_y, translate: [0, 1.35, 0]}
+      - {name: b_then_a_z, translate: [0, 0, 1.35]}
 
   # Anchors for the captions, under each object.
   - {name: left_caption, translate: [-3.4, -1.7, 1.2]}
@@ -87,3 +95,10 @@ labels:
   - {text: {en: "start", uk: "початок"}, anchor: middle_caption, align: center, offset: [0, 8], size: 24, color: [0.05, 0.05, 0.06]}
   - {text: {en: "<i>B</i>, then <i>A</i>:  <i>q</i><sub>A</sub><i>q</i><sub>B</sub>\n= {q(b_then_a):.2f}", uk: "<i>B</i>, потім <i>A</i>:  <i>q</i><sub>A</sub><i>q</i><sub>B</sub>\n= {q(b_then_a):.2f}"}, anchor: right_caption,
      align: center, offset: [0, 8], size: 24, color: [0, 0, 0], font: DejaVu Serif}
+  # Where each turned object's x, y, z went.
+  - {text: "<i>x</i>", anchor: a_then_b_x, offset: [6, -16], size: 24, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
+  - {text: "<i>y</i>", anchor: a_then_b_y, offset: [8, -20], size: 24, color: [0.02, 0.25, 0.03], font: DejaVu Serif}
+  - {text: "<i>z</i>", anchor: a_then_b_z, offset: [6, -4], size: 24, color: [0.01, 0.06, 0.45], font: DejaVu Serif}
+  - {text: "<i>x</i>", anchor: b_then_a_x, offset: [6, -16], size: 24, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
+  - {text: "<i>y</i>", anchor: b_then_a_y, offset: [8, -20], size: 24, color: [0.02, 0.25, 0.03], font: DejaVu Serif}
+  - {text: "<i>z</i>", anchor: b_then_a_z, offset: [6, -4], size: 24, color: [0.01, 0.06, 0.45], font: DejaVu Serif}

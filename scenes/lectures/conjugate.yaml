@@ -37,6 +37,7 @@ lights:
 
 shapes:
   floor: {type: plane, size: 10}
+  triad: {type: axes, length: 0.8, radius: 0.025}
   v: {type: arrow, length: "=sqrt((vx)^2 + (vy)^2 + (vz)^2)", radius: 0.04}
   part: {type: arrow, length: 1, radius: 0.02}
   v_thin: {type: arrow, length: "=sqrt((vx)^2 + (vy)^2 + (vz)^2)", radius: 0.022}   # q V q̄: scaled by |q|², thinner than V′
@@ -82,6 +83,15 @@ nodes:
           - {name: turned, shape: v_thick, material: after, rotate: [{axis: [0, 0, 1], angle: "=-acosd(clamp((vy)/max(sqrt((vx)^2 + (vy)^2 + (vz)^2), 1e-9), -1, 1))"}, {axis: [0, 1, 0], angle: "=atan2d(-(vz), vx)"}],
              children: [{name: turned_tip, translate: [0, "=sqrt((vx)^2 + (vy)^2 + (vz)^2)", 0]}]}
 
+  # The world's axes.
+  - name: world
+    shape: triad
+    translate: [-2.6, 0.02, 2.0]
+    children:
+      - {name: world_x, translate: [0.8, 0, 0]}
+      - {name: world_y, translate: [0, 0.8, 0]}
+      - {name: world_z, translate: [0, 0, 0.8]}
+
 labels:
   - {text: "<i>q</i><sup>−1</sup> = <i>q̄</i> / |<i>q</i>|<sup>2</sup>,  <i>q q̄</i> = <i>s</i><sup>2</sup> + <i>a</i><sup>2</sup> + <i>b</i><sup>2</sup> + <i>c</i><sup>2</sup>", at: [24, 8], size: 32, color: [0, 0, 0], font: DejaVu Serif}
   - {text: "<i>q</i> = [{lerp(1, s, smoothstep(t/2)):.2f}, {a*smoothstep(t/2):.2f}, {b*smoothstep(t/2):.2f}, {c*smoothstep(t/2):.2f}],  |<i>q</i>| = {sqrt(((lerp(1, s, smoothstep(t/2)))^2 + (a*smoothstep(t/2))^2 + (b*smoothstep(t/2))^2 + (c*smoothstep(t/2))^2)):.3f}\n<i>q̄</i> = [{lerp(1, s, smoothstep(t/2)):.2f}, {-(a*smoothstep(t/2)):.2f}, {-(b*smoothstep(t/2)):.2f}, {-(c*smoothstep(t/2)):.2f}]\n<i>q</i><sup>−1</sup> = [{(lerp(1, s, smoothstep(t/2)))/((lerp(1, s, smoothstep(t/2)))^2 + (a*smoothstep(t/2))^2 + (b*smoothstep(t/2))^2 + (c*smoothstep(t/2))^2):.3f}, {-(a*smoothstep(t/2))/((lerp(1, s, smoothstep(t/2)))^2 + (a*smoothstep(t/2))^2 + (b*smoothstep(t/2))^2 + (c*smoothstep(t/2))^2):.3f}, {-(b*smoothstep(t/2))/((lerp(1, s, smoothstep(t/2)))^2 + (a*smoothstep(t/2))^2 + (b*smoothstep(t/2))^2 + (c*smoothstep(t/2))^2):.3f}, {-(c*smoothstep(t/2))/((lerp(1, s, smoothstep(t/2)))^2 + (a*smoothstep(t/2))^2 + (b*smoothstep(t/2))^2 + (c*smoothstep(t/2))^2):.3f}]",
@@ -94,3 +104,6 @@ labels:
   - {text: "−<b>v</b>", anchor: conj_vector_tip, offset: [-10, 6], size: 26, color: [0.4, 0.28, 0.0], font: DejaVu Serif}
   - {text: "<i>q</i> <b>V</b> <i>q̄</i>", anchor: stretched_tip, offset: [14, -74], size: 26, color: [0.15, 0.15, 0.17], font: DejaVu Serif}
   - {text: "<i>q</i> <b>V</b> <i>q</i><sup>−1</sup>", anchor: turned_tip, offset: [14, -38], size: 26, color: [0.22, 0.03, 0.4], font: DejaVu Serif}
+  - {text: "<i>x</i>", anchor: world_x, offset: [6, -16], size: 24, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
+  - {text: "<i>y</i>", anchor: world_y, offset: [8, -20], size: 24, color: [0.02, 0.25, 0.03], font: DejaVu Serif}
+  - {text: "<i>z</i>", anchor: world_z, offset: [6, -4], size: 24, color: [0.01, 0.06, 0.45], font: DejaVu Serif}

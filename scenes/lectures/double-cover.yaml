@@ -38,9 +38,6 @@ materials:
   face: {color: [0.95, 0.95, 0.93], specular: 0.2}
   rim: {color: [0.3, 0.32, 0.36], specular: 0.4}
   pointer: {color: [0.15, 0.15, 0.2], specular: 0.4}
-  start: {color: [0.6, 0.6, 0.62]}
-  short: {color: [0.15, 0.65, 0.25]}
-  long: {color: [0.85, 0.2, 0.15]}
 
 shapes:
   face: {type: cylinder, radius: 1.3, height: 0.06}
@@ -48,6 +45,7 @@ shapes:
   pointer: {type: arrow, length: 1.15, radius: 0.06}
   bead: {type: sphere, radius: 0.07}
   mark: {type: sphere, radius: 0.1}
+  triad: {type: axes, length: 0.7, radius: 0.03}
 
 nodes:
   # A dial: a face towards the camera (+z), a rim, and a pointer along +x that the
@@ -78,14 +76,14 @@ nodes:
           ease: smooth                         # shorter_arc: true, the default
         children: *pointer
       - name: short_path                       # 0° to θ, counter-clockwise, a bead every θ/6
-        material: short
+        material: after
         children:
           - {rotate: {axis: [0, 0, 1], angle: "=theta*1/6"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
           - {rotate: {axis: [0, 0, 1], angle: "=theta*2/6"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
           - {rotate: {axis: [0, 0, 1], angle: "=theta*3/6"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
           - {rotate: {axis: [0, 0, 1], angle: "=theta*4/6"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
           - {rotate: {axis: [0, 0, 1], angle: "=theta*5/6"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-      - {name: short_start, shape: mark, material: start, translate: [1.5, 0, 0]}        # where both start (0°)
+      - {name: short_start, shape: mark, material: before, translate: [1.5, 0, 0]}        # where both start (0°)
       - {name: short_end, shape: mark, material: pointer, translate: ["=1.5*cosd(theta)", "=1.5*sind(theta)", 0]}   # where both end (θ)
       - {name: short_caption, translate: [0, -1.75, 0]}
 
@@ -103,7 +101,7 @@ nodes:
           shorter_arc: false                   # interpolate 1 → −q as written
         children: *pointer
       - name: long_path                        # 0° to −(360° − θ), clockwise, a bead every (360° − θ)/18
-        material: long
+        material: ghost
         children:
           - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*1/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
           - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*2/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
@@ -122,14 +120,26 @@ nodes:
           - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*15/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
           - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*16/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
           - {rotate: {axis: [0, 0, 1], angle: "=-(360 - theta)*17/18"}, children: [{shape: bead, translate: [1.5, 0, 0]}]}
-      - {name: long_start, shape: mark, material: start, translate: [1.5, 0, 0]}        # where both start (0°)
+      - {name: long_start, shape: mark, material: before, translate: [1.5, 0, 0]}        # where both start (0°)
       - {name: long_end, shape: mark, material: pointer, translate: ["=1.5*cosd(theta)", "=1.5*sind(theta)", 0]}   # where both end (θ)
       - {name: long_caption, translate: [0, -1.75, 0]}
+
+  # The axes: z points out of the picture, the dials turn about it.
+  - name: world
+    shape: triad
+    translate: [5.6, 1.7, 0]
+    children:
+      - {name: world_x, translate: [0.7, 0, 0]}
+      - {name: world_y, translate: [0, 0.7, 0]}
+      - {name: world_z, translate: [0, 0, 0.7]}
 
 labels:
   - {text: {en: "<i>q</i> and −<i>q</i>: one rotation, two quaternions, two paths", uk: "<i>q</i> і −<i>q</i>: один поворот, два кватерніони, два шляхи"}, at: [480, 10], align: center, size: 30, color: [0, 0, 0]}
   - {text: "<i>q</i> =\n[{cosd(theta/2):.3f}, 0, 0, {sind(theta/2):.3f}]", at: [150, 66], align: center, size: 24, color: [0, 0, 0], font: DejaVu Serif}
   - {text: "−<i>q</i> =\n[−{cosd(theta/2):.3f}, 0, 0, −{sind(theta/2):.3f}]", at: [150, 262], align: center, size: 24, color: [0, 0, 0], font: DejaVu Serif}
   - {text: {en: "same\norientation", uk: "та сама\nорієнтація"}, at: [150, 200], align: center, size: 24, color: [0.1, 0.1, 0.12]}
-  - {text: {en: "1 → −<i>q</i>, shorter arc (via <i>q</i>)\n{theta:.0f}° counter-clockwise", uk: "1 → −<i>q</i>, коротша дуга\n(через <i>q</i>): {theta:.0f}°\nпроти годинникової"}, anchor: short_caption, align: center, size: 24, color: [0, 0.12, 0.02]}
-  - {text: {en: "1 → −<i>q</i> as written:\n{360 - theta:.0f}° clockwise,\nthe long way", uk: "1 → −<i>q</i> як записано:\n{360 - theta:.0f}° за годинниковою,\nдовгий шлях"}, anchor: long_caption, align: center, size: 24, color: [0.3, 0.02, 0.01]}
+  - {text: {en: "1 → −<i>q</i>, shorter arc (via <i>q</i>)\n{theta:.0f}° counter-clockwise", uk: "1 → −<i>q</i>, коротша дуга\n(через <i>q</i>): {theta:.0f}°\nпроти годинникової"}, anchor: short_caption, align: center, size: 24, color: [0.22, 0.03, 0.4]}
+  - {text: {en: "1 → −<i>q</i> as written:\n{360 - theta:.0f}° clockwise,\nthe long way", uk: "1 → −<i>q</i> як записано:\n{360 - theta:.0f}° за годинниковою,\nдовгий шлях"}, anchor: long_caption, align: center, size: 24, color: [0.15, 0.15, 0.17]}
+  - {text: "<i>x</i>", anchor: world_x, offset: [4, -14], size: 24, color: [0.45, 0.02, 0.01]}
+  - {text: "<i>y</i>", anchor: world_y, offset: [8, -12], size: 24, color: [0.02, 0.25, 0.03]}
+  - {text: "<i>z</i>", anchor: world_z, offset: [-22, -4], size: 24, color: [0.01, 0.06, 0.45]}

@@ -63,17 +63,30 @@ nodes:
   - name: j_then_i
     translate: [-3.7, -0.2, 0]
     rotate: [{axis: [0, 1, 0], angle: "=2*half*smoothstep(t)"}, {axis: [1, 0, 0], angle: "=2*half*smoothstep(t - 1)"}]
-    children: &object
+    children:
       - {shape: body, material: body}
       - {shape: frame}
+      - {name: j_then_i_x, translate: [1.1, 0, 0]}
+      - {name: j_then_i_y, translate: [0, 1.1, 0]}
+      - {name: j_then_i_z, translate: [0, 0, 1.1]}
   - name: i_then_j
     translate: [0, -0.2, 0]
     rotate: [{axis: [1, 0, 0], angle: "=2*half*smoothstep(t)"}, {axis: [0, 1, 0], angle: "=2*half*smoothstep(t - 1)"}]
-    children: *object
+    children:
+      - {shape: body, material: body}
+      - {shape: frame}
+      - {name: i_then_j_x, translate: [1.1, 0, 0]}
+      - {name: i_then_j_y, translate: [0, 1.1, 0]}
+      - {name: i_then_j_z, translate: [0, 0, 1.1]}
   - name: i_then_i
     translate: [3.7, -0.2, 0]
     rotate: [{axis: [1, 0, 0], angle: "=2*half*smoothstep(t)"}, {axis: [1, 0, 0], angle: "=2*half*smoothstep(t - 1)"}]
-    children: *object
+    children:
+      - {shape: body, material: body}
+      - {shape: frame}
+      - {name: i_then_i_x, translate: [1.1, 0, 0]}
+      - {name: i_then_i_y, translate: [0, 1.1, 0]}
+      - {name: i_then_i_z, translate: [0, 0, 1.1]}
 
   - {name: ji_caption, translate: [-3.7, -1.7, 1.3]}
   - {name: ij_caption, translate: [0, -1.7, 1.3]}
@@ -96,3 +109,13 @@ labels:
      anchor: ij_caption, align: center, size: 24, color: [0, 0, 0], font: DejaVu Serif}
   - {text: {en: "<b>i</b>, then <b>i</b>: <b>i</b><sup>2</sup>\n= {q(i_then_i):.1f}", uk: "<b>i</b>, потім <b>i</b>: <b>i</b><sup>2</sup>\n= {q(i_then_i):.1f}"},
      anchor: ii_caption, align: center, size: 24, color: [0, 0, 0], font: DejaVu Serif}
+  # Where each turned frame's x, y, z went.
+  - {text: "<i>x</i>", anchor: j_then_i_x, offset: [-6, -34], size: 24, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
+  - {text: "<i>y</i>", anchor: j_then_i_y, offset: [8, -20], size: 24, color: [0.02, 0.25, 0.03], font: DejaVu Serif}
+  - {text: "<i>z</i>", anchor: j_then_i_z, offset: [6, -4], size: 24, color: [0.01, 0.06, 0.45], font: DejaVu Serif}
+  - {text: "<i>x</i>", anchor: i_then_j_x, offset: [-6, -34], size: 24, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
+  - {text: "<i>y</i>", anchor: i_then_j_y, offset: [8, -20], size: 24, color: [0.02, 0.25, 0.03], font: DejaVu Serif}
+  - {text: "<i>z</i>", anchor: i_then_j_z, offset: [6, -4], size: 24, color: [0.01, 0.06, 0.45], font: DejaVu Serif}
+  - {text: "<i>x</i>", anchor: i_then_i_x, offset: [-6, -34], size: 24, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
+  - {text: "<i>y</i>", anchor: i_then_i_y, offset: [8, -20], size: 24, color: [0.02, 0.25, 0.03], font: DejaVu Serif}
+  - {text: "<i>z</i>", anchor: i_then_i_z, offset: [6, -4], size: 24, color: [0.01, 0.06, 0.45], font: DejaVu Serif}

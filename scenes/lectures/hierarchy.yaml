@@ -32,7 +32,7 @@ params:
 
 output: {width: 960, height: 540, samples: 16, time: 0.5}
 animation: {duration: 6, fps: 12}
-check: {width: 480, frames: [0, 9, 40]}
+check: {width: 480, frames: [0, 6, 40]}
 
 camera: {position: [1.2, 6.5, 11.5], look_at: [1.0, 2.3, 0], fov: 38}
 background: {top: [0.97, 0.97, 0.99], bottom: [0.83, 0.86, 0.9]}
@@ -44,9 +44,10 @@ lights:
 materials:
   floor: {color: [0.9, 0.9, 0.92], color2: [0.8, 0.82, 0.86], pattern: checker, scale: 1}
   joint: {color: [0.2, 0.2, 0.22], specular: 0.8, shininess: 96}
-  upper: {color: [0.85, 0.3, 0.2], specular: 0.3}
-  lower: {color: [0.95, 0.7, 0.2], specular: 0.3}
-  hand: {color: [0.25, 0.55, 0.9], specular: 0.3}
+  # The arm's parts in sand tones: no hue of the legend (red, green, blue are axes).
+  upper: {color: [0.8, 0.7, 0.52], specular: 0.3}
+  lower: {color: [0.9, 0.82, 0.64], specular: 0.3}
+  hand: {color: [0.88, 0.8, 0.62], specular: 0.3}
   sun: {color: [1.0, 0.75, 0.2], emission: [0.55, 0.35, 0.05]}
   planet: {color: [0.2, 0.45, 0.85], color2: [0.3, 0.7, 0.35], pattern: checker, scale: 3, specular: 0.3}
   moon: {color: [0.75, 0.75, 0.72], specular: 0.2}
@@ -59,6 +60,7 @@ shapes:
   finger: {type: cylinder, radius: 0.05, height: 0.4}
   planet_orbit: {type: torus, major: 2.3, minor: 0.012}
   moon_orbit: {type: torus, major: 0.75, minor: 0.01}
+  triad: {type: axes, length: 0.9, radius: 0.03}
 
 nodes:
   - {name: floor, shape: plane, material: floor, scale: 2}
@@ -139,6 +141,15 @@ nodes:
                 animate: {spin: {axis: [0, 1, 0], speed: $moon}}
                 children: [{name: moon, shape: sphere, material: moon, translate: [0.75, 0, 0], scale: 0.1}]
 
+  # The world's axes.
+  - name: world
+    shape: triad
+    translate: [-5.0, 0.01, 0.9]
+    children:
+      - {name: world_x, translate: [0.9, 0, 0]}
+      - {name: world_y, translate: [0, 0.9, 0]}
+      - {name: world_z, translate: [0, 0, 0.9]}
+
 labels:
   - {text: {en: "World pose = parent's world pose · local pose", uk: "Світова поза = світова поза батька · локальна поза"}, at: [480, 10], align: center, size: 30, color: [0, 0, 0]}
   - {text: {en: "<i>q</i><sub>hand</sub> = <i>q</i><sub>shoulder</sub> <i>q</i><sub>elbow</sub> <i>q</i><sub>wrist</sub>\n= {q(hand_tip):.3f}",
@@ -151,3 +162,6 @@ labels:
   - {text: {en: "sun", uk: "сонце"}, anchor: sun, offset: [0, 46], align: center, size: 24, color: [0.02, 0.02, 0.02]}
   - {text: {en: "planet", uk: "планета"}, anchor: planet, offset: [0, 22], align: center, size: 24, color: [0.02, 0.02, 0.02]}
   - {text: {en: "moon", uk: "місяць"}, anchor: moon, offset: [0, -42], align: center, size: 24, color: [0.02, 0.02, 0.02]}
+  - {text: "<i>x</i>", anchor: world_x, offset: [6, -16], size: 24, color: [0.45, 0.02, 0.01]}
+  - {text: "<i>y</i>", anchor: world_y, offset: [8, -20], size: 24, color: [0.02, 0.25, 0.03]}
+  - {text: "<i>z</i>", anchor: world_z, offset: [6, -4], size: 24, color: [0.01, 0.06, 0.45]}

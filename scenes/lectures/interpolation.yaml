@@ -6,9 +6,9 @@
 # - nlerp:  lerp the quaternions, then normalise: slerp's path, faster in the middle.
 # - euler:  lerp the three written angles: another path altogether.
 # - matrix: lerp the nine matrix entries: not a rotation in between, the object
-#           shrinks and shears (at 0.7 s it is visibly flattened).
+#           shrinks and shears (at 0.75 s it is visibly flattened).
 #
-# Still (t = 0.7 s, a third of the way to the second key):
+# Still (t = 0.75 s, about a third of the way to the second key):
 #   quatray render scenes/lectures/interpolation.yaml
 # Animation: quatray animate scenes/lectures/interpolation.yaml --gif out/interpolation.gif
 #
@@ -26,9 +26,9 @@ params:
   y4: {value: 90, min: -360, max: 360, step: 5, label: "key at 4 s: degrees about y"}
   z4: {value: 0, min: -360, max: 360, step: 5, label: "key at 4 s: degrees about z"}
 
-output: {width: 960, height: 540, samples: 16, time: 0.7}
+output: {width: 960, height: 540, samples: 16, time: 0.75}
 animation: {duration: 4.5, fps: 12}
-check: {width: 480, frames: [8, 24, 40]}
+check: {width: 480, frames: [9, 24, 40]}
 
 camera: {position: [0, 2.6, 13.5], look_at: [0, -0.35, 0], fov: 36}
 background: {top: [0.97, 0.97, 0.99], bottom: [0.83, 0.86, 0.9]}
@@ -38,11 +38,8 @@ lights:
   - {type: point, position: [0, 4, 9], intensity: 16, shadows: false}
 
 materials:
-  slerp: {color: [0.85, 0.2, 0.15], color2: [0.95, 0.95, 0.95], pattern: checker, scale: 2, specular: 0.3}
-  squad: {color: [0.95, 0.55, 0.1], color2: [0.95, 0.95, 0.95], pattern: checker, scale: 2, specular: 0.3}
-  nlerp: {color: [0.9, 0.8, 0.15], color2: [0.95, 0.95, 0.95], pattern: checker, scale: 2, specular: 0.3}
-  euler: {color: [0.2, 0.65, 0.25], color2: [0.95, 0.95, 0.95], pattern: checker, scale: 2, specular: 0.3}
-  matrix: {color: [0.2, 0.4, 0.85], color2: [0.95, 0.95, 0.95], pattern: checker, scale: 2, specular: 0.3}
+  # One object five times: one look (the gallery's turned body), told apart by place and caption.
+  body: {color: [0.95, 0.93, 0.88], color2: [0.95, 0.45, 0.03], pattern: checker, scale: 2, specular: 0.3}
   floor: {color: [0.9, 0.9, 0.92], color2: [0.8, 0.82, 0.86], pattern: checker, scale: 0.5}
 
 shapes:
@@ -55,7 +52,7 @@ nodes:
 
   - name: slerp
     translate: [-6, 0, 0]
-    material: slerp
+    material: body
     animate:
       interpolation: slerp
       keys: &keys
@@ -65,22 +62,22 @@ nodes:
     children: &object [{shape: body}, {shape: frame}]
   - name: squad
     translate: [-3, 0, 0]
-    material: squad
+    material: body
     animate: {interpolation: squad, keys: *keys}
     children: *object
   - name: nlerp
     translate: [0, 0, 0]
-    material: nlerp
+    material: body
     animate: {interpolation: nlerp, keys: *keys}
     children: *object
   - name: euler
     translate: [3, 0, 0]
-    material: euler
+    material: body
     animate: {interpolation: euler, keys: *keys}
     children: *object
   - name: matrix
     translate: [6, 0, 0]
-    material: matrix
+    material: body
     animate: {interpolation: matrix, keys: *keys}
     children: *object
 
@@ -95,12 +92,9 @@ labels:
   - {text: {en: "keys: 0 s none,  2 s euler [{x2:.0f}°, {y2:.0f}°, {z2:.0f}°],  4 s euler [{x4:.0f}°, {y4:.0f}°, {z4:.0f}°]",
             uk: "ключі: 0 с немає,  2 с euler [{x2:.0f}°, {y2:.0f}°, {z2:.0f}°],  4 с euler [{x4:.0f}°, {y4:.0f}°, {z4:.0f}°]"}, at: [480, 54],
      align: center, size: 24, color: [0.03, 0.03, 0.04]}
-  # The axes legend: one label per letter, each in its axis's colour (label colours are
-  # linear, the style's axis colours darkened).
-  - {text: {en: "each object's axes:", uk: "осі кожного об'єкта:"}, at: [548, 90], align: right, size: 24, color: [0.03, 0.03, 0.04]}
-  - {text: "<b>x</b>", at: [560, 90], size: 24, color: [0.6, 0.0, 0.0]}
-  - {text: "<b>y</b>", at: [586, 90], size: 24, color: [0.0, 0.3, 0.02]}
-  - {text: "<b>z</b>", at: [612, 90], size: 24, color: [0.0, 0.05, 0.6]}
+  # The axes legend, each letter in its axis's colour (markup colours are sRGB: the
+  # style's axis colours darkened, as the axis letters of every lecture figure).
+  - {text: {en: "each object's axes: <span foreground='#b32719'><b>x</b></span> <span foreground='#278930'><b>y</b></span> <span foreground='#1945b3'><b>z</b></span>", uk: "осі кожного об'єкта: <span foreground='#b32719'><b>x</b></span> <span foreground='#278930'><b>y</b></span> <span foreground='#1945b3'><b>z</b></span>"}, at: [480, 90], align: center, size: 24, color: [0.03, 0.03, 0.04]}
   - {text: {en: "<b>slerp</b>\nshortest\narc, even\nturned {angle(slerp):.0f}°", uk: "<b>slerp</b>\nнайкоротша\nдуга, рівно\nповорот {angle(slerp):.0f}°"}, anchor: slerp_caption, align: center, size: 24, color: [0, 0, 0]}
   - {text: {en: "<b>squad</b>\nsmooth through\nthe keys\nturned {angle(squad):.0f}°", uk: "<b>squad</b>\nплавно\nчерез ключі\nповорот {angle(squad):.0f}°"}, anchor: squad_caption, align: center, size: 24, color: [0, 0, 0]}
   - {text: {en: "<b>nlerp</b>\nslerp's path,\nuneven speed\nturned {angle(nlerp):.0f}°", uk: "<b>nlerp</b>\nшлях slerp,\nнерівно\nповорот {angle(nlerp):.0f}°"}, anchor: nlerp_caption, align: center, size: 24, color: [0, 0, 0]}

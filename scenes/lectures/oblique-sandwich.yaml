@@ -44,6 +44,7 @@ lights:
 
 shapes:
   floor: {type: plane, size: 12}
+  triad: {type: axes, length: 0.8, radius: 0.025}
   axis_u: {type: arrow, length: 2.6, radius: 0.014}
   unit: {type: arrow, length: 1, radius: 0.022}       # scaled to each vector's length
   fat: {type: arrow, length: 1, radius: 0.032}        # V∥, drawn over U
@@ -106,6 +107,15 @@ nodes:
     rotate: [{axis: [0, 0, 1], angle: "=-acosd(clamp((sind(2*phi*smoothstep(t/ease))*((uz/sqrt(ux^2 + uy^2 + uz^2))*vx - (ux/sqrt(ux^2 + uy^2 + uz^2))*vz))/max(sqrt((sind(2*phi*smoothstep(t/ease))*((uy/sqrt(ux^2 + uy^2 + uz^2))*vz - (uz/sqrt(ux^2 + uy^2 + uz^2))*vy))^2 + (sind(2*phi*smoothstep(t/ease))*((uz/sqrt(ux^2 + uy^2 + uz^2))*vx - (ux/sqrt(ux^2 + uy^2 + uz^2))*vz))^2 + (sind(2*phi*smoothstep(t/ease))*((ux/sqrt(ux^2 + uy^2 + uz^2))*vy - (uy/sqrt(ux^2 + uy^2 + uz^2))*vx))^2), 1e-9), -1, 1))"}, {axis: [0, 1, 0], angle: "=atan2d(-(sind(2*phi*smoothstep(t/ease))*((ux/sqrt(ux^2 + uy^2 + uz^2))*vy - (uy/sqrt(ux^2 + uy^2 + uz^2))*vx)), sind(2*phi*smoothstep(t/ease))*((uy/sqrt(ux^2 + uy^2 + uz^2))*vz - (uz/sqrt(ux^2 + uy^2 + uz^2))*vy))"}]
     scale: "=max(abs(sind(2*phi*smoothstep(t/ease)))*sqrt((((uy/sqrt(ux^2 + uy^2 + uz^2))*vz - (uz/sqrt(ux^2 + uy^2 + uz^2))*vy))^2 + (((uz/sqrt(ux^2 + uy^2 + uz^2))*vx - (ux/sqrt(ux^2 + uy^2 + uz^2))*vz))^2 + (((ux/sqrt(ux^2 + uy^2 + uz^2))*vy - (uy/sqrt(ux^2 + uy^2 + uz^2))*vx))^2), 0.002)"
 
+  # The world's axes.
+  - name: world
+    shape: triad
+    translate: [-1.9, -0.38, 1.3]
+    children:
+      - {name: world_x, translate: [0.8, 0, 0]}
+      - {name: world_y, translate: [0, 0.8, 0]}
+      - {name: world_z, translate: [0, 0, 0.8]}
+
 labels:
   - {text: {en: "The sandwich about any axis: only <b>V</b><sub>⊥</sub> turns", uk: "Сендвіч навколо будь-якої осі: повертається лише <b>V</b><sub>⊥</sub>"}, at: [24, 8], size: 30, color: [0, 0, 0], font: DejaVu Serif}
   - {text: "φ = {phi*smoothstep(t/ease):.0f}°:  <b>V</b>′ = cos 2φ <b>V</b><sub>⊥</sub> + sin 2φ <b>U</b>×<b>V</b> + <b>V</b><sub>∥</sub> = ({(cosd(2*phi*smoothstep(t/ease))*(vx - ((ux/sqrt(ux^2 + uy^2 + uz^2))*vx + (uy/sqrt(ux^2 + uy^2 + uz^2))*vy + (uz/sqrt(ux^2 + uy^2 + uz^2))*vz)*ux/sqrt(ux^2 + uy^2 + uz^2)) + sind(2*phi*smoothstep(t/ease))*((uy/sqrt(ux^2 + uy^2 + uz^2))*vz - (uz/sqrt(ux^2 + uy^2 + uz^2))*vy) + ((ux/sqrt(ux^2 + uy^2 + uz^2))*vx + (uy/sqrt(ux^2 + uy^2 + uz^2))*vy + (uz/sqrt(ux^2 + uy^2 + uz^2))*vz)*ux/sqrt(ux^2 + uy^2 + uz^2)):.2f}, {(cosd(2*phi*smoothstep(t/ease))*(vy - ((ux/sqrt(ux^2 + uy^2 + uz^2))*vx + (uy/sqrt(ux^2 + uy^2 + uz^2))*vy + (uz/sqrt(ux^2 + uy^2 + uz^2))*vz)*uy/sqrt(ux^2 + uy^2 + uz^2)) + sind(2*phi*smoothstep(t/ease))*((uz/sqrt(ux^2 + uy^2 + uz^2))*vx - (ux/sqrt(ux^2 + uy^2 + uz^2))*vz) + ((ux/sqrt(ux^2 + uy^2 + uz^2))*vx + (uy/sqrt(ux^2 + uy^2 + uz^2))*vy + (uz/sqrt(ux^2 + uy^2 + uz^2))*vz)*uy/sqrt(ux^2 + uy^2 + uz^2)):.2f}, {(cosd(2*phi*smoothstep(t/ease))*(vz - ((ux/sqrt(ux^2 + uy^2 + uz^2))*vx + (uy/sqrt(ux^2 + uy^2 + uz^2))*vy + (uz/sqrt(ux^2 + uy^2 + uz^2))*vz)*uz/sqrt(ux^2 + uy^2 + uz^2)) + sind(2*phi*smoothstep(t/ease))*((ux/sqrt(ux^2 + uy^2 + uz^2))*vy - (uy/sqrt(ux^2 + uy^2 + uz^2))*vx) + ((ux/sqrt(ux^2 + uy^2 + uz^2))*vx + (uy/sqrt(ux^2 + uy^2 + uz^2))*vy + (uz/sqrt(ux^2 + uy^2 + uz^2))*vz)*uz/sqrt(ux^2 + uy^2 + uz^2)):.2f})\n<i>q</i> <b>V</b> <i>q</i><sup>−1</sup> = {pos(V_image_tip):.2f}",
@@ -120,3 +130,6 @@ labels:
   - {text: "<b>V</b><sub>∥</sub>", anchor: V_par_tip, offset: [-50, -14], size: 26, color: [0.0, 0.22, 0.22], font: DejaVu Serif}
   - {text: "<b>V</b><sub>⊥</sub>", anchor: V_perp_tip, offset: [-44, 12], size: 26, color: [0.4, 0.02, 0.2], font: DejaVu Serif}
   - {text: "<b>U</b>×<b>V</b>", anchor: cross_tip, offset: [10, -10], size: 26, color: [0.3, 0.16, 0.02], font: DejaVu Serif}
+  - {text: "<i>x</i>", anchor: world_x, offset: [6, -16], size: 24, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
+  - {text: "<i>y</i>", anchor: world_y, offset: [8, -20], size: 24, color: [0.02, 0.25, 0.03], font: DejaVu Serif}
+  - {text: "<i>z</i>", anchor: world_z, offset: [6, -4], size: 24, color: [0.01, 0.06, 0.45], font: DejaVu Serif}

@@ -43,6 +43,7 @@ shapes:
   ghost: {type: arrow, length: 2.0, radius: 0.028}
   tip_circle: {type: torus, major: 1.6, minor: 0.008}  # the circle V's tip runs on, about U
   bead: {type: sphere, radius: 0.035}
+  triad: {type: axes, length: 0.8, radius: 0.025}
 
 nodes:
   - {name: floor, shape: floor, material: floor}
@@ -106,6 +107,15 @@ nodes:
   - {name: arc_label_at, translate: [0, 1.2, 0], rotate: {axis: [0, 1, 0], angle: "=1.5*phi*smoothstep(t/ease)"},
      children: [{name: arc_label, translate: [1.85, 0, 0]}]}
 
+  # The world's axes (U is y).
+  - name: world
+    shape: triad
+    translate: [-2.2, 0, 1.1]
+    children:
+      - {name: world_x, translate: [0.8, 0, 0]}
+      - {name: world_y, translate: [0, 0.8, 0]}
+      - {name: world_z, translate: [0, 0, 0.8]}
+
 labels:
   - {text: {en: "<b>V</b>′ = <i>e</i><sup><b>U</b>φ</sup> <b>V</b> <i>e</i><sup>−<b>U</b>φ</sup> turns <b>V</b> about <b>U</b> by 2φ, not φ",
             uk: "<b>V</b>′ = <i>e</i><sup><b>U</b>φ</sup> <b>V</b> <i>e</i><sup>−<b>U</b>φ</sup> повертає <b>V</b> навколо <b>U</b> на 2φ, а не на φ"},
@@ -121,3 +131,6 @@ labels:
   - {text: {en: "φ = {phi*smoothstep(t/ease):.0f}°", uk: "φ = {phi*smoothstep(t/ease):.0f}°"}, anchor: ghost_tip, offset: [16, 12], size: 24, color: [0.15, 0.15, 0.17], font: DejaVu Serif}
   - {text: "2φ = {2*phi*smoothstep(t/ease):.0f}°", anchor: arc_label, offset: [-10, -40], size: 26, color: [0.22, 0.03, 0.4], font: DejaVu Serif}
   - {text: {en: "grey: <b>V</b> turned by φ only", uk: "сіра: <b>V</b>, повернутий лише на φ"}, at: [936, 496], align: right, size: 24, color: [0.15, 0.15, 0.17], font: DejaVu Serif}
+  - {text: "<i>x</i>", anchor: world_x, offset: [6, -16], size: 24, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
+  - {text: "<i>y</i>", anchor: world_y, offset: [8, -20], size: 24, color: [0.02, 0.25, 0.03], font: DejaVu Serif}
+  - {text: "<i>z</i>", anchor: world_z, offset: [6, -4], size: 24, color: [0.01, 0.06, 0.45], font: DejaVu Serif}

@@ -87,10 +87,7 @@ labels:
   - {text: "⎤\n⎥\n⎥\n⎦", at: [938, 300], size: 24, color: [0.03, 0.03, 0.04], font: DejaVu Sans Mono}
   - {text: {en: "the renderer: <i>q</i> = {q(fore):.3f}\nposition = {pos(fore):.2f}", uk: "рендерер: <i>q</i> = {q(fore):.3f}\nположення = {pos(fore):.2f}"},
      at: [936, 440], align: right, size: 24, color: [0.03, 0.03, 0.04], font: DejaVu Serif}
-  - {text: {en: "each bone's axes:", uk: "осі кожної кістки:"}, at: [240, 496], align: right, size: 24, color: [0.03, 0.03, 0.04]}
-  - {text: "<b>x</b>", at: [252, 496], size: 24, color: [0.6, 0.0, 0.0]}
-  - {text: "<b>y</b>", at: [278, 496], size: 24, color: [0.0, 0.3, 0.02]}
-  - {text: "<b>z</b>", at: [304, 496], size: 24, color: [0.0, 0.05, 0.6]}
+  - {text: {en: "each bone's axes: <span foreground='#b32719'><b>x</b></span> <span foreground='#278930'><b>y</b></span> <span foreground='#1945b3'><b>z</b></span>", uk: "осі кожної кістки: <span foreground='#b32719'><b>x</b></span> <span foreground='#278930'><b>y</b></span> <span foreground='#1945b3'><b>z</b></span>"}, at: [24, 496], size: 24, color: [0.03, 0.03, 0.04]}
   - {text: {en: "shoulder", uk: "плече"}, anchor: upper, offset: [-30, 16], align: right, size: 24, color: [0.02, 0.02, 0.02]}
   - {text: {en: "elbow", uk: "лікоть"}, anchor: fore, offset: [18, 6], size: 24, color: [0.02, 0.02, 0.02]}
   - {text: {en: "hand", uk: "кисть"}, anchor: hand, offset: [16, -30], size: 24, color: [0.02, 0.02, 0.02]}

@@ -46,13 +46,12 @@ lights:
   - {type: point, position: [0, 5, 8], intensity: 20, shadows: false}
 
 materials:
-  uniform: {color: [0.15, 0.45, 0.85], specular: 0.4}
-  naive: {color: [0.85, 0.25, 0.15], specular: 0.4}
   core: {color: [0.93, 0.93, 0.95], specular: 0.2}
   pole: {color: [0.05, 0.05, 0.06]}
 
 shapes:
   dot: {type: mesh, file: tip.obj}      # a small ball 1.5 from the origin, along +y
+  triad: {type: axes, length: 0.7, radius: 0.025}
   core: {type: sphere, radius: 1.46}    # hides the far side's dots
   pole_ring: {type: torus, major: "=1.56*sind(ring)", minor: 0.018}   # the cap of radius ring° about the pole (seen from the centre: tips are 1.5 out)
 
@@ -61,13 +60,13 @@ nodes:
   # (its ±z) are then at the top and bottom of the picture.
   - name: uniform
     shape: dot
-    material: uniform
+    material: after
     translate: [-2.3, 0, 0]
     rotate: {axis: [1, 0, 0], angle: -90}
     scatter: {count: $count, seed: $seed, within: [[0, 0, 0], [0, 0, 0]]}
   - name: naive
     shape: dot
-    material: naive
+    material: ghost
     translate: [2.3, 0, 0]
     rotate: {axis: [1, 0, 0], angle: -90}
     scatter: {count: $count, seed: $seed, within: [[0, 0, 0], [0, 0, 0]], orientation: euler, euler_order: YXZ}
@@ -78,6 +77,16 @@ nodes:
   - {name: uniform_caption, translate: [-2.5, 0, 1.55]}
   - {name: naive_caption, translate: [2.5, 0, 1.55]}
 
+  # Both sets' own axes (the x, y, z of the caption), turned as they are: z up.
+  - name: frame
+    shape: triad
+    translate: [-0.3, 0, 0.4]
+    rotate: {axis: [1, 0, 0], angle: -90}
+    children:
+      - {name: frame_x, translate: [0.7, 0, 0]}
+      - {name: frame_y, translate: [0, 0.7, 0]}
+      - {name: frame_z, translate: [0, 0, 0.7]}
+
 labels:
   - {text: {en: "Random rotations: uniform, or naive Euler angles?", uk: "Випадкові повороти: рівномірні чи наївні кути Ейлера?"},
      at: [480, 10], align: center, size: 30, color: [0, 0, 0]}
@@ -86,7 +95,10 @@ labels:
      at: [480, 56], align: center, size: 24, color: [0.03, 0.03, 0.04]}
   - {text: {en: "<b>uniform</b> (Shoemake)\nin the {ring:.0f}° ring:\n{count*(1-cosd(ring))/2:.0f} of {count:.0f} expected",
             uk: "<b>рівномірні</b> (Шумейк)\nу кільці {ring:.0f}°:\nочікувано {count*(1-cosd(ring))/2:.0f} з {count:.0f}"},
-     anchor: uniform_caption, align: center, size: 24, color: [0.0, 0.05, 0.3]}
+     anchor: uniform_caption, align: center, size: 24, color: [0.22, 0.03, 0.4]}
   - {text: {en: "<b>naive</b> Euler angles\nin the ring: {count*ring/180:.0f} expected,\n{(ring/180)/((1-cosd(ring))/2):.1f}× as dense",
             uk: "<b>наївні</b> кути Ейлера\nу кільці: очікувано {count*ring/180:.0f},\nу {(ring/180)/((1-cosd(ring))/2):.1f} раза щільніше"},
-     anchor: naive_caption, align: center, size: 24, color: [0.3, 0.03, 0.01]}
+     anchor: naive_caption, align: center, size: 24, color: [0.15, 0.15, 0.17]}
+  - {text: "<i>x</i>", anchor: frame_x, offset: [6, -16], size: 24, color: [0.45, 0.02, 0.01]}
+  - {text: "<i>y</i>", anchor: frame_y, offset: [8, -20], size: 24, color: [0.02, 0.25, 0.03]}
+  - {text: "<i>z</i>", anchor: frame_z, offset: [-22, -10], size: 24, color: [0.01, 0.06, 0.45]}

@@ -2,17 +2,21 @@
 # (include: [common/style.yaml]): a colour means the same thing in every figure.
 #
 #   axis_x, axis_y, axis_z  red, green, blue: the coordinate axes x, y, z (and the
-#                           gimbal ring that turns about each)
+#                           gimbal ring that turns about each), lettered in every
+#                           figure; objects of a figure avoid these hues
 #   axis_u                  near-black: U, the unit axis a quaternion turns about
 #   before                  orange: V, z, the object before the turn (the input)
-#   after                   violet: V′ = q V q⁻¹, the object after the turn (the output)
+#   after                   violet: V′ = q V q⁻¹, the object after the turn (the output;
+#                           of two ways compared, the right one)
 #   parallel                teal: V∥, the part of V along U
 #   perpendicular           magenta: V⊥, the part of V across U
 #   cross                   brown: U × V
-#   ghost                   grey: a mark for comparison (half way, where it would be)
+#   ghost                   grey: a mark for comparison (half way, where it would be;
+#                           of two ways compared, the other one)
 #   inverse                 gold: q̄, q⁻¹ and the second factor of a product
 #
-# Labels use the same hues, darker (label colours are linear RGB, like materials).
+# Labels use the same hues, darker (label colours are linear RGB, like materials; the
+# colours of <span foreground=...> in label markup are sRGB, as in CSS).
 # Not a scene: it has no camera or nodes.
 format: 1
 
