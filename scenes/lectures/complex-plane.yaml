@@ -117,8 +117,8 @@ labels:
   - {text: {en: "In space, for <i>v</i> ⟂ <b>k</b>:\n<i>q v q</i><sup>−1</sup> = <i>e</i><sup><b>k</b>φ</sup><i>v</i>,  <i>q</i> = <i>e</i><sup><b>k</b>φ/2</sup>\n= [{cosd(phi*smoothstep(t/ease)/2):.3f}, 0, 0, {sind(phi*smoothstep(t/ease)/2):.3f}]",
             uk: "У просторі, для <i>v</i> ⟂ <b>k</b>:\n<i>q v q</i><sup>−1</sup> = <i>e</i><sup><b>k</b>φ</sup><i>v</i>,  <i>q</i> = <i>e</i><sup><b>k</b>φ/2</sup>\n= [{cosd(phi*smoothstep(t/ease)/2):.3f}, 0, 0, {sind(phi*smoothstep(t/ease)/2):.3f}]"},
      at: [940, 400], align: right, size: 24, color: [0.02, 0.02, 0.03], font: DejaVu Serif}
-  - {text: "Re", anchor: real_tip, offset: [-20, 8], size: 24, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
-  - {text: "Im", anchor: imaginary_tip, offset: [10, -4], size: 24, color: [0.02, 0.25, 0.03], font: DejaVu Serif}
+  - {text: "Re (<i>x</i>)", anchor: real_tip, offset: [-62, 8], size: 24, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
+  - {text: "Im (<i>y</i>)", anchor: imaginary_tip, offset: [10, -4], size: 24, color: [0.02, 0.25, 0.03], font: DejaVu Serif}
   - {text: "<i>z</i>", anchor: z_tip, offset: [10, -12], size: 28, color: [0.5, 0.2, 0.0], font: DejaVu Serif}
   - {text: "<i>e</i><sup><i>iφ</i></sup><i>z</i>", anchor: turned_tip, offset: [-34, -40], size: 28, color: [0.22, 0.03, 0.4], font: DejaVu Serif}
   - {text: "φ", anchor: arc_mid, offset: [8, -8], size: 26, color: [0.22, 0.03, 0.4], font: DejaVu Serif}

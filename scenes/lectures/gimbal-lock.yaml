@@ -117,7 +117,7 @@ labels:
   - {text: {en: "pitch: <i>x</i>", uk: "тангаж: <i>x</i>"}, at: [16, 254], size: 24, color: [0.45, 0.02, 0.01]}
   - {text: {en: "roll: <i>z</i>", uk: "крен: <i>z</i>"}, at: [16, 286], size: 24, color: [0.01, 0.06, 0.45]}
   - {text: "<i>x</i>", anchor: x_tip, offset: [6, -16], size: 26, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
-  - {text: "<i>y</i>", anchor: y_tip, offset: [8, -20], size: 26, color: [0.02, 0.25, 0.03], font: DejaVu Serif}
+  - {text: "<i>y</i>", anchor: y_tip, offset: [16, -46], size: 26, color: [0.02, 0.25, 0.03], font: DejaVu Serif}
   - {text: "<i>z</i>", anchor: z_tip, offset: [-24, -6], size: 26, color: [0.01, 0.06, 0.45], font: DejaVu Serif}
   - {text: {en: "Euler angles lerped\n(0°, 0°, 0°) → ({yaw:.0f}°, {pitch:.0f}°, {roll:.0f}°)", uk: "кути Ейлера, лінійно\n(0°, 0°, 0°) → ({yaw:.0f}°, {pitch:.0f}°, {roll:.0f}°)"}, anchor: left_caption,
      align: center, size: 24, color: [0, 0, 0]}

@@ -80,5 +80,5 @@ labels:
   - {text: "⎤\n⎥\n⎥\n⎦", at: [938, 350], size: 24, color: [0.3, 0.2, 0.0], font: DejaVu Sans Mono}
   - {text: "<b>U</b>", anchor: U_tip, offset: [8, -28], size: 26, color: [0, 0, 0], font: DejaVu Serif}
   - {text: "<i>x</i>", anchor: obj_x, offset: [4, -28], size: 26, color: [0.45, 0.02, 0.01], font: DejaVu Serif}
-  - {text: "<i>y</i>", anchor: obj_y, offset: [8, -20], size: 26, color: [0.02, 0.25, 0.03], font: DejaVu Serif}
+  - {text: "<i>y</i>", anchor: obj_y, offset: [18, -12], size: 26, color: [0.02, 0.25, 0.03], font: DejaVu Serif}
   - {text: "<i>z</i>", anchor: obj_z, offset: [6, 0], size: 26, color: [0.01, 0.06, 0.45], font: DejaVu Serif}
