@@ -2,7 +2,7 @@
 # C++ extension _quatray), importable with PYTHONPATH=build/release/python.
 # NO_EXTRAS: no link-time optimisation (the module is glue; its link stays quick).
 pybind11_add_module(quatray_python MODULE NO_EXTRAS src/module.cpp src/released_call.cpp
-  src/arrays.cpp)
+  src/arrays.cpp src/scene_handle.cpp)
 target_link_libraries(quatray_python PRIVATE quatray_app)
 target_include_directories(quatray_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
 set(QUATRAY_PYTHON_PACKAGE ${CMAKE_CURRENT_BINARY_DIR}/quatray)

@@ -84,7 +84,8 @@ target_link_libraries(quatray_serve PRIVATE PkgConfig::HTTPLIB Threads::Threads)
 
 # What every front end calls (the command line, serve, the Python module), so that each
 # makes the same pixels and numbers (app/moment.hpp).
-add_library(quatray_app STATIC app/moment.cpp app/explain_json.cpp app/json_text.cpp)
+add_library(quatray_app STATIC app/moment.cpp app/kept_scene.cpp app/explain_json.cpp
+  app/json_text.cpp)
 target_link_libraries(quatray_app PUBLIC quatray_image quatray_overlay)
 
 add_library(quatray_cli STATIC cli/options.cpp cli/render_setup.cpp cli/frame_plan.cpp cli/animation_plan.cpp

@@ -10,12 +10,17 @@ Every call goes through the code the command line runs (docs/python.md).
 """
 
 import json as _json
+import os as _os
+import sys as _sys
+import warnings as _warnings
 
 from . import _quatray
 from ._dict_text import scene_text as _scene_text, key_path_messages as _key_path_messages
-from ._errors import SceneError
+from ._errors import SceneError, SceneWarning
 
-__all__ = ["Scene", "SceneError", "load", "loads"]
+__all__ = ["Scene", "SceneError", "SceneWarning", "load", "loads"]
+
+_PACKAGE = _os.path.dirname(_os.path.abspath(__file__)) + _os.sep
 
 
 def _set_text(name, value):
@@ -27,6 +32,18 @@ def _set_text(name, value):
         return f"{name}=[{', '.join(repr(v) for v in numbers)}]"
     except TypeError:
         return f"{name}={float(value)!r}"
+
+
+def _warn(messages):
+    """Each message as warnings.warn(SceneWarning), attributed to the first caller outside
+    this package (the user's line, whichever of load, set or render warned)."""
+    if not messages:
+        return
+    level, frame = 2, _sys._getframe(1)
+    while frame is not None and frame.f_code.co_filename.startswith(_PACKAGE):
+        level, frame = level + 1, frame.f_back
+    for message in messages:
+        _warnings.warn(SceneWarning(message), stacklevel=level)
 
 
 class Scene:
@@ -42,13 +59,21 @@ class Scene:
         self._key_lines = key_lines
         self._handle = self._make_handle(self._sets)
 
+    def _messages(self, messages):
+        """The C++ side's lines, with key paths for a dictionary's."""
+        if self._key_lines is None:
+            return list(messages)
+        return _key_path_messages(messages, self._key_lines)
+
     def _make_handle(self, sets):
         try:
-            return self._load(sets, self._lang, self._allow)
+            handle, warnings = self._load(sets, self._lang, self._allow)
         except SceneError as e:
             if self._key_lines is None:
                 raise
-            raise SceneError(_key_path_messages(e.messages, self._key_lines)) from None
+            raise SceneError(self._messages(e.messages)) from None
+        _warn(self._messages(warnings))
+        return handle
 
     @classmethod
     def from_dict(cls, d, set=None, lang=None, allow=()):
@@ -97,12 +122,17 @@ class Scene:
         Returns (H, W, 4) uint8 sRGB, the values `quatray render` writes to a PNG (A = 255
         without alpha), or with linear=True float32 linear RGB (RGBA premultiplied with
         alpha), as an EXR holds it. Ctrl-C stops it between tiles (KeyboardInterrupt)."""
-        return self._handle.render(time, width, height, samples, alpha, labels, linear)
+        image, warnings = self._handle.render(time, width, height, samples, alpha, labels,
+                                              linear)
+        _warn(self._messages(warnings))
+        return image
 
     def render_png(self, time=None, width=None, height=None, samples=None, alpha=None,
                    labels=True):
         """The PNG file's bytes that `quatray render` would write."""
-        return self._handle.render_png(time, width, height, samples, alpha, labels)
+        png, warnings = self._handle.render_png(time, width, height, samples, alpha, labels)
+        _warn(self._messages(warnings))
+        return png
 
     def animate(self, times, **render_options):
         """An iterator of images, one per time in `times` (render's options apply)."""

@@ -1,4 +1,5 @@
-"""quatray.SceneError, raised by the C++ side too (it imports this module)."""
+"""quatray.SceneError and quatray.SceneWarning (the C++ side raises SceneError too: it
+imports this module)."""
 
 
 class SceneError(ValueError):
@@ -12,3 +13,10 @@ class SceneError(ValueError):
     def __init__(self, messages):
         self.messages = list(messages)
         super().__init__("\n".join(self.messages))
+
+
+class SceneWarning(UserWarning):
+    """A problem that does not stop a scene loading or rendering, given to warnings.warn:
+    the line the command line prints on stderr (``FILE: warning: ...``, such as skin
+    weights that do not sum to 1 or morph targets not drawn, or ``FILE:LINE:COL: warning:
+    labels[2] ...`` for a label that could not be drawn; a key path for a dictionary)."""

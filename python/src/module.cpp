@@ -7,7 +7,6 @@
 #include <pybind11/stl.h>
 
 #include <memory>
-#include <mutex>
 #include <optional>
 
 #include "app/explain_json.hpp"
@@ -15,9 +14,9 @@
 #include "arrays.hpp"
 #include "geometry/stop.hpp"
 #include "image/image_file.hpp"
-#include "overlay/labels.hpp"
 #include "released_call.hpp"
 #include "scene/diagnostics.hpp"
+#include "scene_handle.hpp"
 
 namespace py = pybind11;
 
@@ -25,48 +24,37 @@ namespace quatray::python {
 
 namespace {
 
-/// A loaded scene as Python holds it: immutable once loaded (a new --set value is a new
-/// load), shared so that a render in progress keeps its scene whatever Python does.
-class SceneHandle {
- public:
-  explicit SceneHandle(Scene scene) : scene_(std::make_shared<const Scene>(std::move(scene))) {}
-
-  std::shared_ptr<const Scene> scene() const { return scene_; }
-
-  /// The labels' markup and fonts, checked before the first image, as the command line
-  /// checks them before any (load_scene_for_images). Called off the GIL.
-  void check_for_images() const {
-    std::call_once(labels_checked_->flag, [&] { check_labels(*scene_); });
-  }
-
- private:
-  std::shared_ptr<const Scene> scene_;
-  struct Once {
-    std::once_flag flag;
-  };
-  std::shared_ptr<Once> labels_checked_ = std::make_shared<Once>();
-};
-
+/// The loader's options; its warnings are added to `warnings` (on the worker thread:
+/// Python hears of them once the call is back, as warnings.warn).
 LoadOptions load_options(std::vector<std::string> sets, std::string lang,
-                         std::vector<std::string> allowed) {
-  return LoadOptions{std::move(allowed), std::move(sets), std::nullopt, std::move(lang)};
+                         std::vector<std::string> allowed, std::vector<std::string>& warnings) {
+  LoadOptions options{std::move(allowed), std::move(sets), std::nullopt, std::move(lang), {}};
+  options.warn = [&warnings](const std::string& line) { warnings.push_back(line); };
+  return options;
 }
 
-SceneHandle load(const std::string& path, std::vector<std::string> sets, std::string lang,
-                 std::vector<std::string> allowed) {
-  const LoadOptions options = load_options(std::move(sets), std::move(lang), std::move(allowed));
+/// (handle, warnings): the scene and what its loading warned of.
+using Loaded = std::pair<SceneHandle, std::vector<std::string>>;
+
+Loaded load(const std::string& path, std::vector<std::string> sets, std::string lang,
+            std::vector<std::string> allowed) {
+  std::vector<std::string> warnings;
+  const LoadOptions options =
+      load_options(std::move(sets), std::move(lang), std::move(allowed), warnings);
   std::optional<Scene> scene;
   run_released([&](const std::atomic<bool>&) { scene = load_scene_or_model(path, options); });
-  return SceneHandle(std::move(*scene));
+  return {SceneHandle(std::move(*scene)), std::move(warnings)};
 }
 
-SceneHandle loads(std::string text, const std::string& path, std::vector<std::string> sets,
-                  std::string lang, std::vector<std::string> allowed) {
-  const LoadOptions options = load_options(std::move(sets), std::move(lang), std::move(allowed));
+Loaded loads(std::string text, const std::string& path, std::vector<std::string> sets,
+             std::string lang, std::vector<std::string> allowed) {
+  std::vector<std::string> warnings;
+  const LoadOptions options =
+      load_options(std::move(sets), std::move(lang), std::move(allowed), warnings);
   std::optional<Scene> scene;
   run_released(
       [&](const std::atomic<bool>&) { scene = load_scene_text(std::move(text), path, options); });
-  return SceneHandle(std::move(*scene));
+  return {SceneHandle(std::move(*scene)), std::move(warnings)};
 }
 
 struct RenderArgs {
@@ -75,19 +63,25 @@ struct RenderArgs {
   bool labels = true;
 };
 
-/// The image at a moment, as `quatray render` makes it (its default moment: output.time).
-Image render_image(const SceneHandle& handle, const RenderArgs& args, RenderSettings& settings) {
-  const std::shared_ptr<const Scene> scene = handle.scene();
-  settings = render_settings(*scene, args.request);
+/// The image at a moment, as `quatray render` makes it (its default moment: output.time),
+/// from the scene's kept instances; the labels' warnings are added to `warnings`.
+Image render_image(const SceneHandle& handle, const RenderArgs& args, RenderSettings& settings,
+                   std::vector<std::string>& warnings) {
+  const Scene& scene = handle.scene();
+  settings = render_settings(scene, args.request);
   Image image;
   run_released([&](const std::atomic<bool>& stop) {
     handle.check_for_images();
     RenderSettings s = settings;
     s.stop = &stop;
     RenderStats stats;
-    const MomentOptions moment{"", args.labels, {}};
-    image = render_moment(*scene, s, args.time.value_or(scene->output.time), scene->animation.fps,
-                          moment, stats);
+    const MomentOptions moment{"", args.labels,
+                               [&warnings](const std::string& w) { warnings.push_back(w); }};
+    const double t = args.time.value_or(scene.output.time);
+    handle.with_instances(
+        t, stop, [&](const InstancedScene& instances, const std::vector<PosedNode>& posed) {
+          image = render_posed(scene, instances, posed, s, t, scene.animation.fps, moment, stats);
+        });
   });
   return image;
 }
@@ -105,45 +99,50 @@ RenderArgs render_args(std::optional<double> time, std::optional<int> width,
   return args;
 }
 
-py::array render(const SceneHandle& handle, std::optional<double> time, std::optional<int> width,
+/// (image, warnings): the array and the labels' warnings.
+py::tuple render(const SceneHandle& handle, std::optional<double> time, std::optional<int> width,
                  std::optional<int> height, std::optional<int> samples, std::optional<bool> alpha,
                  bool labels, bool linear) {
   RenderSettings settings;
-  Image image =
-      render_image(handle, render_args(time, width, height, samples, alpha, labels), settings);
-  return linear ? linear_array(std::move(image), settings.alpha)
-                : rgba8_array(image, settings.alpha);
+  std::vector<std::string> warnings;
+  Image image = render_image(handle, render_args(time, width, height, samples, alpha, labels),
+                             settings, warnings);
+  py::array array =
+      linear ? linear_array(std::move(image), settings.alpha) : rgba8_array(image, settings.alpha);
+  return py::make_tuple(std::move(array), warnings);
 }
 
-py::bytes render_png(const SceneHandle& handle, std::optional<double> time,
+/// (PNG bytes, warnings).
+py::tuple render_png(const SceneHandle& handle, std::optional<double> time,
                      std::optional<int> width, std::optional<int> height,
                      std::optional<int> samples, std::optional<bool> alpha, bool labels) {
   RenderSettings settings;
-  const Image image =
-      render_image(handle, render_args(time, width, height, samples, alpha, labels), settings);
+  std::vector<std::string> warnings;
+  const Image image = render_image(handle, render_args(time, width, height, samples, alpha, labels),
+                                   settings, warnings);
   std::vector<unsigned char> png;
   {
     py::gil_scoped_release released;
     png = png_bytes(image, settings.alpha);
   }
-  return py::bytes(reinterpret_cast<const char*>(png.data()), png.size());
+  return py::make_tuple(py::bytes(reinterpret_cast<const char*>(png.data()), png.size()), warnings);
 }
 
 std::string explain_json(const SceneHandle& handle, std::optional<double> time) {
-  const std::shared_ptr<const Scene> scene = handle.scene();
+  const Scene& scene = handle.scene();
   std::string json;
   run_released([&](const std::atomic<bool>&) {
-    write_explain_json(*scene, time.value_or(scene->output.time), scene->animation.fps,
+    write_explain_json(scene, time.value_or(scene.output.time), scene.animation.fps,
                        [&](const std::string& piece) { json += piece; });
   });
   return json;
 }
 
 py::tuple export_mesh(const SceneHandle& handle, std::optional<double> time) {
-  const std::shared_ptr<const Scene> scene = handle.scene();
+  const Scene& scene = handle.scene();
   MeshArrays arrays;
   run_released([&](const std::atomic<bool>&) {
-    const WorldMesh mesh(*scene, time.value_or(scene->output.time));
+    const WorldMesh mesh(scene, time.value_or(scene.output.time));
     arrays = mesh_arrays(mesh);
   });
   return mesh_tuple(std::move(arrays));
@@ -152,7 +151,7 @@ py::tuple export_mesh(const SceneHandle& handle, std::optional<double> time) {
 /// The scene's parameters in file order: name, value, vector, min, max, step, label.
 py::list params(const SceneHandle& handle) {
   py::list out;
-  for (const Param& p : handle.scene()->params) {
+  for (const Param& p : handle.scene().params) {
     py::dict d;
     d["name"] = p.name;
     d["value"] = p.value;
@@ -192,17 +191,17 @@ PYBIND11_MODULE(_quatray, m) {
   install_stop_flag();
   translate_errors();
   py::class_<SceneHandle>(m, "SceneHandle")
-      .def_property_readonly("name", [](const SceneHandle& h) { return h.scene()->name; })
+      .def_property_readonly("name", [](const SceneHandle& h) { return h.scene().name; })
       .def_property_readonly("source_path",
-                             [](const SceneHandle& h) { return h.scene()->source_path; })
-      .def_property_readonly("time", [](const SceneHandle& h) { return h.scene()->output.time; })
-      .def_property_readonly("fps", [](const SceneHandle& h) { return h.scene()->animation.fps; })
+                             [](const SceneHandle& h) { return h.scene().source_path; })
+      .def_property_readonly("time", [](const SceneHandle& h) { return h.scene().output.time; })
+      .def_property_readonly("fps", [](const SceneHandle& h) { return h.scene().animation.fps; })
       .def_property_readonly("duration",
-                             [](const SceneHandle& h) { return h.scene()->animation.duration; })
-      .def_property_readonly("width", [](const SceneHandle& h) { return h.scene()->output.width; })
-      .def_property_readonly("height",
-                             [](const SceneHandle& h) { return h.scene()->output.height; })
+                             [](const SceneHandle& h) { return h.scene().animation.duration; })
+      .def_property_readonly("width", [](const SceneHandle& h) { return h.scene().output.width; })
+      .def_property_readonly("height", [](const SceneHandle& h) { return h.scene().output.height; })
       .def_property_readonly("params", &params)
+      .def_property_readonly("builds", &SceneHandle::builds)
       .def("render", &render, py::arg("time"), py::arg("width"), py::arg("height"),
            py::arg("samples"), py::arg("alpha"), py::arg("labels"), py::arg("linear"))
       .def("render_png", &render_png, py::arg("time"), py::arg("width"), py::arg("height"),

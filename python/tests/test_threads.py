@@ -65,16 +65,30 @@ def resident_bytes():
 
 
 def test_memory_flat_over_200_renders():
-    scene = quatray.load(scene_path("hierarchy.yaml"))
-    first = scene.render(width=64, height=36, samples=1)
-    for _ in range(20):  # allocators and caches (fonts, TBB's threads) settle first
-        scene.render(width=64, height=36, samples=1)
+    # 160x90: an image kept per call by mistake (57 kB as uint8, 230 kB as the renderer's
+    # floats), or a build, would grow the process by 11 MB or more over 200 renders.
+    scene = quatray.load(scene_path("lectures/hierarchy.yaml"))
+    size = {"width": 160, "height": 90, "samples": 1}
+    times = [0.05 * (k % 41) for k in range(200)]  # each at another moment: re-posed
+
+    def renders():
+        for t in times:
+            image = scene.render(time=t, **size)
+            scene.render_png(time=t, **size)
+        return image
+
+    first = scene.render(time=0.0, **size)
+    # Allocators and caches (fonts, the labels' texts at these moments, malloc's arenas
+    # for the threads each call and TBB use) settle first: measured, by 1.5 MB over the
+    # first 200 renders and 0.1 to 0.6 MB over the next.
+    renders()
     before = resident_bytes()
-    for _ in range(200):
-        image = scene.render(width=64, height=36, samples=1)
+    image = renders()
     grown = resident_bytes() - before
-    assert np.array_equal(image, first)
-    assert grown < 4 * 1024 * 1024, f"grew by {grown / 1e6:.1f} MB over 200 renders"
+    assert np.array_equal(scene.render(time=0.0, **size), first)
+    assert not np.array_equal(image, first)
+    assert scene._handle.builds == 1
+    assert grown < 2 * 1024 * 1024, f"grew by {grown / 1e6:.1f} MB over 200 renders"
 
 
 def test_two_threads_render_at_once():

@@ -16,7 +16,7 @@ Scene load_scene_or_model(const std::string& path, const LoadOptions& options,
   if (gltf::is_gltf_path(path)) {
     if (!options.sets.empty())
       throw UsageError{"--set " + options.sets.front() + ": a model file has no parameters"};
-    return load_model_file(path, model_animation);
+    return load_model_file(path, model_animation, options.warn);
   }
   if (!model_animation.empty())
     throw UsageError{"--animation " + model_animation +

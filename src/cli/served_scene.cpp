@@ -2,8 +2,7 @@
 
 #include <sys/stat.h>
 
-#include <optional>
-
+#include "app/kept_scene.hpp"
 #include "cli/render_setup.hpp"
 
 namespace quatray {
@@ -45,22 +44,7 @@ struct ServedScene::Kept {
   std::string key;
   std::vector<std::string> files;  ///< the scene file and every file it read
   std::vector<FileStamp> stamps;   ///< parallel to files, taken before they were read
-  std::unique_ptr<Scene> scene;    ///< on the heap: instances keep a reference to it
-  std::unique_ptr<InstancedScene> instances;
-  /// The moment the instances are posed at as render_moment poses them; unset: not yet
-  /// (built, but the shutter's motion steps not made).
-  std::optional<double> posed_at;
-
-  /// Poses the instances at t as render_moment does (built at t, then with a shutter
-  /// posed over it) and returns the scene posed at t. Instances that do not move need
-  /// nothing, nor instances already at t (the quick pass and the full one share a t).
-  std::vector<PosedNode> pose(double t, double fps) {
-    if (instances->moving_count() == 0 || posed_at == t) return quatray::pose(*scene, t);
-    posed_at.reset();
-    std::vector<PosedNode> posed = pose_instances(*instances, *scene, t, fps);
-    posed_at = t;
-    return posed;
-  }
+  std::unique_ptr<KeptScene> scene;
 
   bool current(const std::string& wanted) const {
     if (key != wanted) return false;
@@ -68,7 +52,6 @@ struct ServedScene::Kept {
       if (!(stamp_of(files[i]) == stamps[i])) return false;
     return true;
   }
-  ~Kept() { instances.reset(); }  // before the scene it refers to
 };
 
 ServedScene::ServedScene(const Options& served) : device_(embree_config(served)) {}
@@ -80,19 +63,17 @@ std::unique_ptr<ServedScene::Kept> ServedScene::load(const Options& o) const {
   kept->key = load_key(o);
   // Stamped before it is read: a save during the load makes the next request load again.
   const FileStamp scene_stamp = stamp_of(o.scene);
-  kept->scene = std::make_unique<Scene>(load_scene_for_images(o.scene, o));
+  auto scene = std::make_shared<const Scene>(load_scene_for_images(o.scene, o));
   kept->files.push_back(o.scene);
   kept->stamps.push_back(scene_stamp);
-  for (const std::string& file : kept->scene->input_files) {
+  for (const std::string& file : scene->input_files) {
     if (file == o.scene) continue;
     kept->files.push_back(file);
     kept->stamps.push_back(stamp_of(file));
   }
-  const Scene& scene = *kept->scene;
-  const double t = time_for(scene, o);
-  const std::vector<PosedNode> posed = pose(scene, t);
-  kept->instances = std::make_unique<InstancedScene>(device_, scene, posed, t);
-  if (!(scene.camera.shutter > 0)) kept->posed_at = t;
+  kept->scene = std::make_unique<KeptScene>(device_, std::move(scene));
+  // Built now, not at the first use: a scene whose geometry cannot be built fails here.
+  kept->scene->posed_at(time_for(kept->scene->scene(), o), fps_for(kept->scene->scene(), o));
   return kept;
 }
 
@@ -100,24 +81,18 @@ void ServedScene::with_scene(const Options& o, const Use& use, bool wait) {
   std::unique_lock<std::mutex> lock(using_, std::defer_lock);
   if (!wait && !lock.try_lock()) {
     const std::unique_ptr<Kept> own = load(o);
-    const double t = time_for(*own->scene, o);
-    use(*own->scene, *own->instances, own->pose(t, fps_for(*own->scene, o)), t);
+    const Scene& scene = own->scene->scene();
+    const double t = time_for(scene, o);
+    use(scene, own->scene->instances(), own->scene->posed_at(t, fps_for(scene, o)), t);
     return;
   }
   if (!lock.owns_lock()) lock.lock();
   if (forgotten_.exchange(false) || (kept_ && !kept_->current(load_key(o)))) kept_.reset();
   if (!kept_) kept_ = load(o);
-  const Scene& scene = *kept_->scene;
-  const double t = time_for(scene, o);
-  std::vector<PosedNode> posed;
-  try {
-    posed = kept_->pose(t, fps_for(scene, o));
-  } catch (...) {
-    // A pose that failed half-way (a transform out of range) leaves some instances moved.
-    kept_.reset();
-    throw;
-  }
-  use(scene, *kept_->instances, posed, t);
+  KeptScene& kept = *kept_->scene;
+  const double t = time_for(kept.scene(), o);
+  const std::vector<PosedNode> posed = kept.posed_at(t, fps_for(kept.scene(), o));
+  use(kept.scene(), kept.instances(), posed, t);
 }
 
 void ServedScene::forget() {

@@ -1,8 +1,8 @@
 #pragma once
 // The scene `serve` keeps between requests: loaded once for a set of parameter values
 // and a language, its Embree prototypes and top level built once, and re-posed for each
-// moment asked for (what `animate` does between frames), so that dragging the time
-// slider costs a pose and a render, not a load and a build. Loading with other values,
+// moment asked for (app/kept_scene.hpp), so that dragging the time slider costs a pose
+// and a render, not a load and a build. Loading with other values,
 // or after any file the scene read changed on disk (its inode, size or modification
 // time differs), replaces it. One scene is kept, so memory is that of one scene.
 

@@ -225,9 +225,13 @@ class Importer {
     return track;
   }
 
-  /// A warning about the file on stderr ("FILE: warning: ..."): it still loads.
+  /// A warning about the file ("FILE: warning: ..."), by default on stderr: it still loads.
   void warn(const std::string& what) const {
-    std::fprintf(stderr, "%s: warning: %s\n", doc_.path().c_str(), what.c_str());
+    const std::string line = doc_.path() + ": warning: " + what;
+    if (cx_.warn)
+      cx_.warn(line);
+    else
+      std::fprintf(stderr, "%s\n", line.c_str());
   }
 
   std::string mesh_name(std::size_t mesh) const {

@@ -314,6 +314,7 @@ struct Access {
   std::string scene_folder;
   ReadAccess read;    ///< where the scene may read files
   ReadAccess output;  ///< where its `output` may write: also the current folder
+  WarningSink warn;
 };
 
 /// Reads one file's sections into `scene`: an included file's (fewer keys are allowed,
@@ -327,8 +328,8 @@ void read_file(Scene& scene, std::string text, const std::string& path, Diagnost
   ValueReader in(events, diag);
   in.set_expressions(&expressions);
   const std::string folder = std::filesystem::path(path).parent_path().string();
-  Context cx{events,        in, diag, scene, folder.empty() ? "." : folder, access.read,
-             access.output, {}};
+  Context cx{events,        in, diag,       scene, folder.empty() ? "." : folder, access.read,
+             access.output, {}, access.warn};
   read_top_level(cx, included);
   if (included || events.failed()) return;
   resolve_names(cx);
@@ -344,7 +345,7 @@ Scene load_scene_text(std::string text, const std::string& path, const LoadOptio
   const std::string folder = std::filesystem::path(path).parent_path().string();
   const std::string scene_folder = folder.empty() ? "." : folder;
   std::vector<std::string> allowed = allowed_folders(options.allowed_folders);
-  Access access{scene_folder, ReadAccess(scene_folder, allowed), {}};
+  Access access{scene_folder, ReadAccess(scene_folder, allowed), {}, options.warn};
   allowed.push_back(".");
   access.output = ReadAccess(scene_folder, allowed);
 

@@ -21,6 +21,7 @@
 // overlay/labels, and mesh contents when geometry is built (docs/scene-format.md,
 // "Errors").
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,10 @@
 #include "scene/scene.hpp"
 
 namespace quatray {
+
+/// Hears of a problem that does not stop the scene loading (a compiler-style line,
+/// "FILE: warning: ..."): skin weights that do not sum to 1, morph targets not drawn.
+using WarningSink = std::function<void(const std::string& line)>;
 
 struct LoadOptions {
   /// Folders besides the scene's own that it may read files from (--allow-path); the
@@ -39,6 +44,8 @@ struct LoadOptions {
   std::optional<double> fps;
   /// The labels' language (--lang); empty: the scene's output.lang, else each label's first.
   std::string language;
+  /// Where warnings go; empty: stderr, one line each.
+  WarningSink warn;
 };
 
 /// Reads and checks a scene file. Throws UsageError for a --set the scene does not

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "load/input_file.hpp"
+#include "load/loader.hpp"
 #include "load/value_reader.hpp"
 
 namespace quatray::loading {
@@ -45,6 +46,7 @@ struct Context {
   ReadAccess access;                   ///< where the scene may read files
   ReadAccess output_access;            ///< where its `output` may write: also the current folder
   std::vector<NodeDraft> node_drafts;  ///< parallel to scene.nodes
+  WarningSink warn;                    ///< LoadOptions::warn
 };
 
 void read_output(Context& cx);

@@ -155,12 +155,13 @@ std::string vec(const Vec3& v) {
 }  // namespace
 
 namespace {
-Scene model_scene(const std::string& path, const std::string& animation);
+Scene model_scene(const std::string& path, const std::string& animation, const WarningSink& warn);
 }
 
-Scene load_model_file(const std::string& path, const std::string& animation) {
+Scene load_model_file(const std::string& path, const std::string& animation,
+                      const WarningSink& warn) {
   try {
-    return model_scene(path, animation);
+    return model_scene(path, animation, warn);
   } catch (const gltf::GltfError& e) {
     throw SceneError{{e.what()}};
   }
@@ -228,9 +229,11 @@ std::string scene_text(const std::string& path, const std::string& absolute, con
   return text;
 }
 
-Scene loaded(const std::string& text, const std::string& path) {
+Scene loaded(const std::string& text, const std::string& path, const WarningSink& warn) {
   try {
-    Scene scene = load_scene_text(text, path);
+    LoadOptions options;
+    options.warn = warn;
+    Scene scene = load_scene_text(text, path, options);
     scene.name = std::filesystem::path(path).stem().string();
     scene.quick_look = true;
     return scene;
@@ -244,7 +247,7 @@ Scene loaded(const std::string& text, const std::string& path) {
   }
 }
 
-Scene model_scene(const std::string& path, const std::string& wanted) {
+Scene model_scene(const std::string& path, const std::string& wanted, const WarningSink& warn) {
   const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
   const gltf::Document doc(absolute);
   const int chosen = chosen_animation(doc, wanted);
@@ -252,7 +255,7 @@ Scene model_scene(const std::string& path, const std::string& wanted) {
   const double length = chosen >= 0 ? animation_length(doc, std::size_t(chosen)) : 0.0;
   Bounds b = rest_bounds(doc);
   if (b.empty()) b.add(Vec3(-1)), b.add(Vec3(1));
-  Scene scene = loaded(scene_text(path, absolute, b, length, animation), path);
+  Scene scene = loaded(scene_text(path, absolute, b, length, animation), path, warn);
   if (length <= 0 && scene.skins.empty()) return scene;
   // Framed on the whole animation (skins posed, not only their nodes' rest places):
   // the camera and the floor move to where the model goes (the floor is nodes[0]).

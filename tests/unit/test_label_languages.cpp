@@ -23,7 +23,7 @@ const std::string kLabels =
     "  - {text: \"q = {q(arm):.2f}\", at: [10, 80]}\n";
 
 Scene load_in(const std::string& yaml, const std::string& language) {
-  return load_scene_text(yaml, "test.yaml", LoadOptions{{}, {}, {}, language});
+  return load_scene_text(yaml, "test.yaml", LoadOptions{{}, {}, {}, language, {}});
 }
 
 std::vector<std::string> texts_of(const Scene& scene) {
