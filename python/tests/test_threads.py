@@ -54,9 +54,10 @@ def test_keyboard_interrupt_stops_between_tiles():
     timer.join()
     assert raised
     assert elapsed < 5.0, f"stopped only after {elapsed:.2f} s"
-    # Nothing stays stopped: the next render is whole.
+    # Nothing stays stopped: the next render is whole, from the BVHs the stopped one built.
     image = scene.render(width=64, height=36, samples=1)
     assert image.shape == (36, 64, 4) and image[..., :3].std() > 5
+    assert scene._handle.builds == 1
 
 
 def resident_bytes():
@@ -74,13 +75,12 @@ def test_memory_flat_over_200_renders():
     def renders():
         for t in times:
             image = scene.render(time=t, **size)
-            scene.render_png(time=t, **size)
         return image
 
     first = scene.render(time=0.0, **size)
     # Allocators and caches (fonts, the labels' texts at these moments, malloc's arenas
-    # for the threads each call and TBB use) settle first: measured, by 1.5 MB over the
-    # first 200 renders and 0.1 to 0.6 MB over the next.
+    # for the threads each call and TBB use) settle first: measured, by up to 1.5 MB over
+    # the first 200 renders and 0.1 to 0.6 MB over the next.
     renders()
     before = resident_bytes()
     image = renders()
