@@ -106,3 +106,25 @@ def test_two_threads_render_at_once():
     for t in threads:
         t.join()
     assert all(np.array_equal(a, b) for a, b in zip(alone, together))
+
+
+def test_two_threads_render_one_scene():
+    # They share the scene's kept instances, re-posed for each moment: the renders take
+    # turns, and each is its moment's picture.
+    scene = quatray.load(scene_path("lectures/hierarchy.yaml"))
+    times = [0.25, 1.5, 2.75, 4.0]
+    alone = {t: scene.render(time=t, width=96, height=54, samples=2) for t in times}
+    together = {}
+
+    def render(ts):
+        for t in ts:
+            together[t] = scene.render(time=t, width=96, height=54, samples=2)
+
+    threads = [threading.Thread(target=render, args=(ts,)) for ts in (times, times[::-1])]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert all(np.array_equal(alone[t], together[t]) for t in times)
+    assert len({alone[t].tobytes() for t in times}) == len(times)
+    assert scene._handle.builds == 1
