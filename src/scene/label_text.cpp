@@ -77,24 +77,12 @@ class Filler {
     return out + "]";
   }
 
-  /// Three rows on three lines, each number right-aligned to the widest.
+  /// Three rows on three lines, each written as a vector is: `[a, b, c]` (the contract's
+  /// form, unpadded, so that text compares as the spec writes it).
   std::string matrix(const Mat3& m) const {
-    std::string cells[3][3];
-    std::size_t width = 0;
-    for (int row = 0; row < 3; ++row)
-      for (int column = 0; column < 3; ++column) {
-        cells[row][column] = number(m[column][row]);
-        width = std::max(width, cells[row][column].size());
-      }
     std::string out;
-    for (int row = 0; row < 3; ++row) {
-      out += row ? "\n[" : "[";
-      for (int column = 0; column < 3; ++column) {
-        const std::string& cell = cells[row][column];
-        out += (column ? ", " : "") + std::string(width - cell.size(), ' ') + cell;
-      }
-      out += "]";
-    }
+    for (int row = 0; row < 3; ++row)
+      out += (row ? "\n" : "") + list({m[0][row], m[1][row], m[2][row]});
     return out;
   }
 

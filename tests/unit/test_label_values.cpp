@@ -296,12 +296,12 @@ TEST_CASE("Node queries show what explain prints, sign included", "[labels][expl
         numbers_in(rows.substr(0, 30) + rows.substr(32, 30) + rows.substr(64)));
 }
 
-TEST_CASE("matrix() lines its columns up, and -0 prints as 0", "[labels]") {
+TEST_CASE("matrix() prints three rows [a, b, c], unpadded, and -0 prints as 0", "[labels]") {
   CHECK(text_of("{matrix(turned):.2f}") ==
-        "[ 0.00, -1.00,  0.00]\n"
-        "[ 1.00,  0.00,  0.00]\n"
-        "[ 0.00,  0.00,  1.00]");
-  CHECK(text_of("{matrix(parent):.0f}") == "[ 1,  0,  0]\n[ 0,  0, -1]\n[ 0,  1,  0]");
+        "[0.00, -1.00, 0.00]\n"
+        "[1.00, 0.00, 0.00]\n"
+        "[0.00, 0.00, 1.00]");
+  CHECK(text_of("{matrix(parent):.0f}") == "[1, 0, 0]\n[0, 0, -1]\n[0, 1, 0]");
   CHECK(text_of("{matrix(child):.1f}") == "[0.0, 0.0, 1.0]\n[1.0, 0.0, 0.0]\n[0.0, 1.0, 0.0]");
   CHECK(text_of("{q(turned):.3f} {axis(turned):.1f} {angle(turned):.0f}") ==
         "[0.707, 0.000, 0.000, 0.707] [0.0, 0.0, 1.0] 90");
