@@ -146,7 +146,9 @@ RotationForm read_form_keys(Context& cx, const Phrase& where, const std::string&
 std::optional<Quat> quaternion_of(Context& cx, const RotationForm& f, SourceLoc at,
                                   const Phrase& where, bool animated) {
   if (f.forms.empty()) {
-    cx.diag.error(at, where + " needs one of axis + angle, quaternion, euler or matrix");
+    // After an unknown key (a misspelt form, already reported) this would say it again.
+    if (f.complete)
+      cx.diag.error(at, where + " needs one of axis + angle, quaternion, euler or matrix");
     return std::nullopt;
   }
   if (f.forms.size() > 1) {

@@ -83,8 +83,14 @@ std::string expression_problem(const expr::ExpressionError& error, const Express
       return "parameter " + in_quotes(v) +
              " is a vector, and an expression takes numbers (write $" + v +
              " where a whole vector goes)";
-  std::vector<std::string> known = names.all();
-  known.push_back("pi");
+  // A call suggests a function, a bare name a parameter (or t, frame, fps, pi).
+  std::vector<std::string> known;
+  if (message.rfind("unknown function ", 0) == 0) {
+    known = expr::function_names();
+  } else {
+    known = names.all();
+    known.push_back("pi");
+  }
   const std::string guess = closest_match(error.unknown, known);
   if (message.rfind("unknown name ", 0) == 0) message = "unknown name " + in_quotes(error.unknown);
   return message + (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)");
@@ -205,6 +211,19 @@ std::optional<int> ValueReader::integer(const Phrase& what, int min, int max) {
 
 std::optional<uint64_t> ValueReader::unsigned64(const Phrase& what) {
   const YamlEvent& e = peek();
+  if (is_expression(e)) {
+    // An expression's value is a double: exact for whole numbers up to 2^53.
+    const SourceLoc at = e.loc;
+    const std::string text = e.value;
+    const auto v = expression(what);
+    if (!v) return std::nullopt;
+    if (*v != std::floor(*v) || *v < 0 || *v > 9007199254740992.0) {
+      diag_.error(at, what + " must be a whole number from 0 to 2^53 when computed, got " +
+                          cx_number_text(*v) + " from " + in_quotes(text));
+      return std::nullopt;
+    }
+    return static_cast<uint64_t>(*v);
+  }
   if (e.kind == YamlEventKind::Scalar && !e.quoted && !e.value.empty() &&
       e.value.find_first_not_of("0123456789") == std::string::npos) {
     errno = 0;

@@ -109,6 +109,12 @@ bool is_function_name(std::string_view name) {
   return find_function(name) != nullptr;
 }
 
+std::vector<std::string> function_names() {
+  std::vector<std::string> names;
+  for (const FunctionInfo& f : kFunctions) names.emplace_back(f.name);
+  return names;
+}
+
 /// Recursive descent over the grammar, lowest precedence first:
 ///   sum     := product (('+' | '-') product)*
 ///   product := unary (('*' | '/') unary)*

@@ -47,6 +47,8 @@ class Names {
 
 /// True for the names of the functions above (which parameters may not take).
 bool is_function_name(std::string_view name);
+/// Their names, for suggesting one.
+std::vector<std::string> function_names();
 
 class Expression {
  public:

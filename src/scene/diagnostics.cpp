@@ -1,6 +1,7 @@
 #include "scene/diagnostics.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <ostream>
 
 namespace quatray {
@@ -82,6 +83,10 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   }
   return row[b.size()];
 }
+std::string lowercase(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
 }  // namespace
 
 std::string in_quotes(const std::string& s) {
@@ -89,13 +94,30 @@ std::string in_quotes(const std::string& s) {
 }
 
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
+  // The same word in another case first (PI for pi), then the fewest edits, then the
+  // candidate the word begins like (quat for quaternion, childs for children): authors
+  // shorten and pluralise names more often than they mistype them.
+  const std::string lower_word = lowercase(word);
+  for (const auto& c : candidates)
+    if (lowercase(c) == lower_word) return c;
   std::string best;
   std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
   for (const auto& c : candidates) {
-    const std::size_t d = edit_distance(word, c);
+    const std::size_t d = edit_distance(lower_word, lowercase(c));
     if (d < best_distance) {
       best = c;
       best_distance = d;
+    }
+  }
+  if (!best.empty()) return best;
+  std::size_t best_prefix = 3;
+  for (const auto& c : candidates) {
+    const std::string lower = lowercase(c);
+    std::size_t p = 0;
+    while (p < lower.size() && p < lower_word.size() && lower[p] == lower_word[p]) ++p;
+    if (p > best_prefix && 2 * p >= word.size()) {
+      best = c;
+      best_prefix = p;
     }
   }
   return best;

@@ -168,7 +168,7 @@ TEST_CASE("compare opens only regular files: a device or a FIFO is unreadable at
               .status == 0);
   REQUIRE(::mkfifo(dir.file("fifo.png").c_str(), 0600) == 0);
   // `timeout` turns a hang (what /dev/zero used to cause) into a failure here.
-  for (const std::string other : {std::string("/dev/zero"), dir.file("fifo.png")}) {
+  for (const std::string& other : {std::string("/dev/zero"), dir.file("fifo.png")}) {
     const Run r =
         quatray_cli("compare " + dir.file("a.png") + " " + other, dir, "QUATRAY_TEST=1 timeout 20");
     CHECK(r.status == 2);

@@ -17,6 +17,28 @@ TEST_CASE("Unknown keys are errors with the closest known key suggested", "[erro
         "test.yaml:3:1: error: unknown key \"light\" in the scene (did you mean \"lights\"?)");
 }
 
+TEST_CASE("Suggestions: another case, a few edits, or the word a key begins like", "[errors]") {
+  // Shortened or pluralised keys get the key meant, and once: no second error about the
+  // rotation that the misspelt form left empty.
+  CHECK(errors_of("camera: {}\nnodes:\n  - {name: d, childs: []}\n") ==
+        std::vector<std::string>{"test.yaml:3:15: error: unknown key \"childs\" in node \"d\" (did "
+                                 "you mean \"children\"?)"});
+  CHECK(errors_of("camera: {}\nnodes:\n  - {name: e, rotate: {quat: [1, 0, 0, 0]}}\n") ==
+        std::vector<std::string>{"test.yaml:3:24: error: unknown key \"quat\" in rotate of node "
+                                 "\"e\" (did you mean \"quaternion\"?)"});
+  // In expressions a call suggests a function and a bare name a variable.
+  CHECK_THAT(first_error("camera: {}\nnodes: [{translate: [\"=Sin(0)\", 0, 0]}]\n"),
+             Catch::EndsWith("unknown function Sin (did you mean \"sin\"?)"));
+  CHECK_THAT(first_error("camera: {}\nnodes: [{translate: [\"=PI\", 0, 0]}]\n"),
+             Catch::EndsWith("unknown name \"PI\" (did you mean \"pi\"?)"));
+  CHECK_THAT(
+      first_error("params: {phi: 1}\ncamera: {}\nnodes: [{translate: [\"=sqr(phi)\", 0, 0]}]\n"),
+      Catch::EndsWith("unknown function sqr (did you mean \"sqrt\"?)"));
+  // Far from every key: no guess.
+  CHECK_THAT(first_error("camera: {}\nnodes:\n  - {zebra: 1}\n"),
+             Catch::EndsWith("unknown key \"zebra\" in node \"nodes[0]\""));
+}
+
 TEST_CASE("A node is named in messages even when its name comes after the problem", "[errors]") {
   CHECK(first_error("camera: {}\nnodes:\n  - scale: big\n    name: late\n") ==
         "test.yaml:3:12: error: \"scale\" in node \"late\" must be a number, got \"big\"");

@@ -52,6 +52,17 @@ TEST_CASE("A seed's instances are stable (values from an independent implementat
   }
 }
 
+TEST_CASE("A seed may be an expression of the parameters, exactly a whole number",
+          "[many][scatter][params]") {
+  const std::string scatter = "camera: {}\nnodes:\n  - {name: c, shape: box, scatter: {count: 2, ";
+  const Scene computed =
+      load("params: {k: 7}\n" + scatter + "seed: \"=6*k\", within: [[0, 0, 0], [1, 1, 1]]}}\n");
+  const Scene written = load(scatter + "seed: 42, within: [[0, 0, 0], [1, 1, 1]]}}\n");
+  CHECK(computed.instance_sets[0].rotations == written.instance_sets[0].rotations);
+  CHECK_THAT(test::first_error(scatter + "seed: \"=0.5\", within: [[0, 0, 0], [1, 1, 1]]}}\n"),
+             Catch::Contains("must be a whole number from 0 to 2^53 when computed, got 0.5"));
+}
+
 TEST_CASE("All nine numbers are drawn whatever the options: positions never change",
           "[many][scatter]") {
   ScatterSpec a;
