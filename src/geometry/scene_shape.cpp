@@ -4,6 +4,7 @@
 
 #include "geometry/shape_geometry.hpp"
 #include "scene/diagnostics.hpp"
+#include "scene/located.hpp"
 #include "scene/machine.hpp"
 
 namespace quatray {
@@ -15,8 +16,7 @@ namespace {
 SceneError error_in_shape(const Scene& scene, const ShapeDesc& shape, SourceLoc at,
                           const std::string& message) {
   const std::string& file = shape.defined_in.empty() ? scene.source_path : shape.defined_in;
-  return SceneError{{file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
-                     ": error: " + message}};
+  return SceneError{{located(file, at, "error", message)}};
 }
 
 SceneError error_at_shape(const Scene& scene, const ShapeDesc& shape, const GeometryError& e) {

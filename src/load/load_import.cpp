@@ -14,6 +14,7 @@
 #include "load/gltf_document.hpp"
 #include "load/gltf_skin.hpp"
 #include "load/loader_context.hpp"
+#include "scene/located.hpp"
 
 namespace quatray::loading {
 
@@ -227,7 +228,7 @@ class Importer {
 
   /// A warning about the file ("FILE: warning: ..."), by default on stderr: it still loads.
   void warn(const std::string& what) const {
-    const std::string line = doc_.path() + ": warning: " + what;
+    const std::string line = located(doc_.path(), {}, "warning", what);
     if (cx_.warn)
       cx_.warn(line);
     else

@@ -158,11 +158,8 @@ void check_mesh_file(Context& cx, ShapeDesc& s, const std::string& where) {
   if (gltf::is_gltf_path(s.file)) try {
       const gltf::Document doc(s.file, cx.access);
     } catch (const gltf::GltfError& e) {
-      const std::string message = e.what();  // "FILE: error: WHAT"
-      const std::size_t what = message.find(": error: ");
       cx.diag.error(s.file_loc,
-                    "mesh file " + in_quotes(s.file) + " of " + where + ": " +
-                        (what == std::string::npos ? message : message.substr(what + 9)));
+                    "mesh file " + in_quotes(s.file) + " of " + where + ": " + e.problem);
     }
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <ostream>
 
+#include "scene/located.hpp"
+
 namespace quatray {
 
 void Diagnostics::error(SourceLoc loc, Phrase message) {
@@ -35,14 +37,12 @@ void Diagnostics::name_node(std::size_t from, const std::string& label) {
   }
 }
 
-namespace {
 std::string located(const std::string& file, SourceLoc loc, const char* kind,
                     const std::string& text) {
   if (loc.line == 0) return file + ": " + kind + ": " + text;  // a file without lines to name
   return file + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.column) + ": " + kind +
          ": " + text;
 }
-}  // namespace
 
 std::vector<std::string> Diagnostics::formatted() const {
   std::vector<const Diagnostic*> sorted;
@@ -101,11 +101,15 @@ std::string closest_match(const std::string& word, const std::vector<std::string
   return best;
 }
 
+// A quick look's positions are in the scene made around the model, not in a file of the
+// user's: its messages name the model alone.
 SceneError scene_error_at(const Scene& scene, SourceLoc loc, const std::string& message) {
-  if (scene.quick_look || loc.line == 0)
-    return SceneError{{scene.source_path + ": error: " + message}};
-  return SceneError{{scene.source_path + ":" + std::to_string(loc.line) + ":" +
-                     std::to_string(loc.column) + ": error: " + message}};
+  return SceneError{
+      {located(scene.source_path, scene.quick_look ? SourceLoc{} : loc, "error", message)}};
+}
+
+std::string scene_warning_at(const Scene& scene, SourceLoc loc, const std::string& message) {
+  return located(scene.source_path, scene.quick_look ? SourceLoc{} : loc, "warning", message);
 }
 
 void Diagnostics::take(Diagnostics&& other) {
