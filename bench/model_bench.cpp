@@ -49,7 +49,7 @@ int run_model(const std::string& path, int frames) {
   const double fps = scene.animation.fps > 0 ? scene.animation.fps : 24;
   const double duration = scene.animation.duration > 0 ? scene.animation.duration : 1;
   Device device;
-  InstancedScene instances(device, scene, pose(scene, 0.0), 0.0, true);
+  InstancedScene instances(device, scene, 0.0, true);
   RenderSettings settings;
   settings.width = 1280, settings.height = 720, settings.samples = 1;
   std::vector<double> posing, skinning, tracing;
@@ -57,11 +57,9 @@ int run_model(const std::string& path, int frames) {
   for (int f = 0; f < frames + kWarmUp; ++f) {
     const double t = std::fmod(f / fps, duration);
     auto start = Clock::now();
-    const std::vector<PosedNode> posed = pose(scene, t);
-    const double pose_ms = ms_since(start);
-    start = Clock::now();
-    instances.update(posed, t);
-    const double update_ms = ms_since(start);
+    instances.pose_at(t);
+    const double pose_ms = 1000 * instances.times().pose;
+    const double update_ms = ms_since(start) - pose_ms;
     start = Clock::now();
     RenderStats stats;
     const Image image = render(scene, instances, settings, stats);

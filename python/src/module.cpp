@@ -79,8 +79,8 @@ Image render_image(const SceneHandle& handle, const RenderArgs& args, RenderSett
                                [&warnings](const std::string& w) { warnings.push_back(w); }};
     const double t = args.time.value_or(scene.output.time);
     handle.with_instances(
-        t, stop, [&](const InstancedScene& instances, const std::vector<PosedNode>& posed) {
-          image = render_posed(scene, instances, posed, s, t, scene.animation.fps, moment, stats);
+        t, stop, [&](const InstancedScene& instances, const std::vector<PosedNode>&) {
+          image = render_posed(scene, instances, s, scene.animation.fps, moment, stats);
         });
   });
   return image;

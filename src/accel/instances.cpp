@@ -26,10 +26,12 @@ InstanceFrame frame_of(const glm::mat4x3& m) {
   return f;
 }
 
-InstancedScene::InstancedScene(const Device& device, const Scene& scene,
-                               const std::vector<PosedNode>& posed, double time, bool sequence)
-    : device_(device), scene_(scene) {
-  const auto start = std::chrono::steady_clock::now();
+InstancedScene::InstancedScene(const Device& device, const Scene& scene, double time, bool sequence)
+    : device_(device), scene_(scene), time_(time) {
+  auto start = std::chrono::steady_clock::now();
+  posed_ = pose(scene, time);
+  times_.pose = seconds_since(start);
+  start = std::chrono::steady_clock::now();
   std::vector<int> prototype_of_shape(scene.shapes.size(), -1);
   std::vector<int> prototype_of_node(scene.nodes.size(), -1);
   std::vector<PosedNode> bind;  // the scene at t = 0, where skins get their weights
@@ -37,7 +39,7 @@ InstancedScene::InstancedScene(const Device& device, const Scene& scene,
     const Node& node = scene.nodes[i];
     if (node.shape < 0) continue;
     if (node.skin >= 0) {
-      if (bind.empty()) bind = pose(scene, 0.0);
+      if (bind.empty()) bind = time == 0 ? posed_ : pose(scene, 0.0);
       prototype_of_node[i] = add_skinned_prototype(static_cast<int>(i), bind);
       continue;
     }
@@ -47,13 +49,12 @@ InstancedScene::InstancedScene(const Device& device, const Scene& scene,
     }
     prototype_of_node[i] = prototype_of_shape[node.shape];
   }
-  deform_skins(posed);
-  prototype_seconds_ = seconds_since(start);
+  deform_skins(posed_);
+  times_.prototypes = seconds_since(start);
 
-  const auto top_start = std::chrono::steady_clock::now();
   top_ = rtcNewScene(device.handle());
   try {
-    build_top_level(scene, posed, time, sequence, prototype_of_node);
+    build_top_level(time, sequence, prototype_of_node);
   } catch (...) {
     // A transform out of range or a stop request: the destructor will not run, and the
     // top-level scene holds references to every prototype's.
@@ -61,17 +62,17 @@ InstancedScene::InstancedScene(const Device& device, const Scene& scene,
     top_ = nullptr;
     throw;
   }
-  top_level_seconds_ = seconds_since(top_start);
+  shutter_ = 0.0;
 }
 
-void InstancedScene::build_top_level(const Scene& scene, const std::vector<PosedNode>& posed,
-                                     double time, bool sequence,
+void InstancedScene::build_top_level(double time, bool sequence,
                                      const std::vector<int>& prototype_of_node) {
+  const auto start = std::chrono::steady_clock::now();
   rtcSetSceneBuildQuality(top_, sequence ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_MEDIUM);
   if (sequence) rtcSetSceneFlags(top_, RTC_SCENE_FLAG_DYNAMIC);
-  std::vector<bool> moves(scene.nodes.size(), false);
-  for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
-    const Node& node = scene.nodes[i];
+  std::vector<bool> moves(scene_.nodes.size(), false);
+  for (std::size_t i = 0; i < scene_.nodes.size(); ++i) {
+    const Node& node = scene_.nodes[i];
     moves[i] = node.motion >= 0 || (node.parent >= 0 && moves[node.parent]);
     if (node.shape < 0) continue;
     const int prototype = prototype_of_node[i];
@@ -80,16 +81,34 @@ void InstancedScene::build_top_level(const Scene& scene, const std::vector<Posed
       add_instance(static_cast<int>(i), -1, prototype, node.material, moves[i] || node.skin >= 0);
       continue;
     }
-    const InstanceSet& set = scene.instance_sets[node.instance_set];
+    const InstanceSet& set = scene_.instance_sets[node.instance_set];
     const bool copies_move = moves[i] || !set.spin_axes.empty();
     for (std::size_t k = 0; k < set.size(); ++k)
       add_instance(static_cast<int>(i), static_cast<int>(k), prototype, node.material, copies_move);
   }
+  times_.create = seconds_since(start);
   const auto posing_start = std::chrono::steady_clock::now();
   for (unsigned id = 0; id < instances_.size(); ++id)
-    set_transform(id, world_from_local(instances_[id], posed, time), time);
-  posing_seconds_ = seconds_since(posing_start);
+    set_transform(id, world_from_local(instances_[id], posed_, time), time);
+  times_.transforms = seconds_since(posing_start);
   commit_top_level();
+}
+
+const std::vector<PosedNode>& InstancedScene::pose_at(double time, double shutter) {
+  // Without anything moving a shutter changes nothing: the instances stay as built.
+  if (moving_.empty()) shutter = 0;
+  if (shutter_ && time_ == time && *shutter_ == shutter) return posed_;
+  shutter_.reset();  // until the instances are all posed
+  const auto start = std::chrono::steady_clock::now();
+  posed_ = pose(scene_, time);
+  time_ = time;
+  times_.pose = seconds_since(start);
+  if (shutter > 0)
+    update_shutter(time, time + shutter);
+  else if (!moving_.empty())
+    update(time);
+  shutter_ = shutter;
+  return posed_;
 }
 
 InstancedScene::~InstancedScene() {
@@ -215,10 +234,12 @@ void InstancedScene::deform_skins_over(const std::vector<std::vector<PosedNode>>
   device_.check("deform a skinned mesh");
 }
 
-void InstancedScene::update(const std::vector<PosedNode>& posed, double time) {
-  deform_skins(posed);
+void InstancedScene::update(double time) {
+  const auto start = std::chrono::steady_clock::now();
+  deform_skins(posed_);
   for (unsigned id : moving_)
-    set_transform(id, world_from_local(instances_[id], posed, time), time);
+    set_transform(id, world_from_local(instances_[id], posed_, time), time);
+  times_.transforms = seconds_since(start);
   time_steps_ = 1;
   commit_top_level();
 }
@@ -227,7 +248,7 @@ void InstancedScene::commit_top_level() {
   const auto start = std::chrono::steady_clock::now();
   commit_or_stop(top_);
   device_.check("build the top-level scene");
-  top_level_seconds_ = seconds_since(start);
+  times_.commit = seconds_since(start);
 }
 
 }  // namespace quatray

@@ -4,7 +4,7 @@
 // the transforms of instances that can move change and the top level is
 // re-committed; prototypes are never rebuilt.
 
-#include <functional>
+#include <optional>
 #include <vector>
 
 #include "accel/prototypes.hpp"
@@ -45,31 +45,43 @@ struct InstanceInfo {
   bool hidden = false;                 ///< disabled: zero-size (singular) at this moment
 };
 
+/// Where building and posing the instances spent their time, in seconds (the bench's
+/// stages). Posing and setting transforms are the last pose_at's (or the build's).
+struct InstanceTimes {
+  double prototypes = 0;  ///< building every prototype's geometry and BVH, deforming skins
+  double create = 0;      ///< making the Embree instances and attaching them to the top level
+  double pose = 0;        ///< posing the nodes (scene/pose.hpp)
+  double transforms = 0;  ///< working out every moving instance's transform, given to Embree
+  double commit = 0;      ///< building the top-level BVH
+};
+
 class InstancedScene {
  public:
   /// Builds a prototype for every shape some node uses and the instances, posed at
-  /// `time`. With `sequence`, the top level is built for frequent updates (Embree's
-  /// dynamic, low-quality build), as an animation re-commits it every frame.
-  /// Throws SceneError (naming the shape) when a shape's geometry cannot be built.
-  /// The scene must outlive this object.
-  InstancedScene(const Device& device, const Scene& scene, const std::vector<PosedNode>& posed,
-                 double time = 0.0, bool sequence = false);
+  /// `time` (as pose_at(time)). With `sequence`, the top level is built for frequent
+  /// updates (Embree's dynamic, low-quality build), as an animation re-commits it every
+  /// frame. Throws SceneError (naming the shape) when a shape's geometry cannot be built,
+  /// or (naming the node) when a transform is out of range. The scene must outlive this
+  /// object.
+  InstancedScene(const Device& device, const Scene& scene, double time = 0.0,
+                 bool sequence = false);
   ~InstancedScene();
   InstancedScene(const InstancedScene&) = delete;
   InstancedScene& operator=(const InstancedScene&) = delete;
 
-  /// Moves the instances that can move (a node or an ancestor has motion, or a
-  /// scatter spins) to their poses at `time`, deforms skinned meshes (each refitted
-  /// and re-committed) and re-commits the top level.
-  void update(const std::vector<PosedNode>& posed, double time);
-
-  /// Motion blur: gives every moving instance time steps over the shutter interval
-  /// [open, close] as quaternion decompositions, so Embree sweeps rotations along
-  /// their true arcs (see motion.cpp). `posed_at(t)` poses the whole scene at time t.
-  /// Rays then carry a time in [0, 1]. Skinned meshes get vertex buffers at the same
-  /// time steps (spaced by their joints' turns too), so a deformation blurs along its arc.
-  void update_shutter(const std::function<std::vector<PosedNode>(double)>& posed_at, double open,
-                      double close);
+  /// Poses the scene at `time`: every node (posed(), what the camera, labels and explain
+  /// read), and the instances that can move (a node or an ancestor has motion, or a
+  /// scatter spins), skinned meshes deformed, refitted and re-committed, then the top
+  /// level. With `shutter` > 0 seconds, moving instances get time steps over
+  /// [time, time + shutter] as quaternion decompositions, so Embree sweeps rotations
+  /// along their true arcs (motion blur, motion.cpp), and skins vertex buffers at the
+  /// same steps; rays then carry a time in [0, 1]. Posing again at the same moment and
+  /// shutter does nothing. Throws SceneError for a transform out of range, and then
+  /// must not be traced until posed again.
+  const std::vector<PosedNode>& pose_at(double time, double shutter = 0);
+  /// The nodes at the last pose_at's time, indexed like scene.nodes.
+  const std::vector<PosedNode>& posed() const { return posed_; }
+  double time() const { return time_; }
 
   RTCScene scene() const { return top_; }
   const InstanceInfo& instance(unsigned inst_id) const { return instances_[inst_id]; }
@@ -78,11 +90,7 @@ class InstancedScene {
   std::size_t moving_count() const { return moving_.size(); }
   /// Prototypes built: one per shape that some node uses, however many nodes use it.
   std::size_t prototype_count() const { return prototypes_.size(); }
-  double prototype_seconds() const { return prototype_seconds_; }
-  double top_level_seconds() const { return top_level_seconds_; }
-  /// The part of top_level_seconds spent working out and setting the instances'
-  /// transforms (the rest makes the instances and builds the top-level BVH).
-  double posing_seconds() const { return posing_seconds_; }
+  const InstanceTimes& times() const { return times_; }
   /// The transform of a stepped instance at a ray's time in [0, 1], as Embree
   /// interpolates it.
   InstanceFrame frame_at(unsigned inst_id, float time) const;
@@ -95,6 +103,10 @@ class InstancedScene {
   Quat world_rotation(const InstanceInfo& info, const std::vector<PosedNode>& posed,
                       double time) const;
   void add_instance(int node, int copy, int prototype, int material, bool moves);
+  /// Moves the moving instances to posed_ at `time`, deforms the skins, commits.
+  void update(double time);
+  /// The same over the shutter [open, close] (motion.cpp).
+  void update_shutter(double open, double close);
   void set_transform(unsigned inst_id, const Mat4& world_from_local, double time);
   /// Whether a transform can be drawn: false when it is (nearly) singular; throws
   /// SceneError when it is not finite or reaches beyond kMaxTraceCoordinate.
@@ -104,8 +116,7 @@ class InstancedScene {
                         const std::vector<double>& times);
   void commit_top_level();
   /// The constructor's second half: instances, their transforms, the commit.
-  void build_top_level(const Scene& scene, const std::vector<PosedNode>& posed, double time,
-                       bool sequence, const std::vector<int>& prototype_of_node);
+  void build_top_level(double time, bool sequence, const std::vector<int>& prototype_of_node);
   /// A skinned node's own prototype (no other node shares its deformed vertices).
   int add_skinned_prototype(int node, const std::vector<PosedNode>& bind);
   /// Deforms every skinned prototype to `posed` and re-commits it (before the top level).
@@ -121,10 +132,12 @@ class InstancedScene {
   std::vector<unsigned> moving_;  ///< ids of instances whose transform depends on time
   std::vector<SkinnedShape> skins_;
   std::vector<int> skin_prototypes_;  ///< parallel to skins_
+  std::vector<PosedNode> posed_;      ///< the nodes at time_
+  double time_ = 0;
+  /// The shutter the instances are posed over at time_; unset: not posed (a pose failed).
+  std::optional<double> shutter_;
   unsigned time_steps_ = 1;
-  double prototype_seconds_ = 0;
-  double top_level_seconds_ = 0;
-  double posing_seconds_ = 0;
+  InstanceTimes times_;
 };
 
 }  // namespace quatray

@@ -10,6 +10,7 @@
 // so that no moving instance turns more than kMaxStepDegrees between two of them,
 // which also keeps every step far below Embree's 180° limit. All steps use the
 // quaternion form: Embree must not mix it with matrices.
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -50,8 +51,10 @@ RTCQuaternionDecomposition decomposition(const Mat4& m, const Vec3& pivot, Quat&
 
 }  // namespace
 
-void InstancedScene::update_shutter(const std::function<std::vector<PosedNode>(double)>& posed_at,
-                                    double open, double close) {
+void InstancedScene::update_shutter(double open, double close) {
+  const auto start = std::chrono::steady_clock::now();
+  // posed_ is the scene at the opening.
+  const auto posed_at = [&](double t) { return t == open ? posed_ : pose(scene_, t); };
   // How far does the fastest moving instance, or skin joint, turn during the shutter?
   std::vector<int> joints;
   for (const SkinnedShape& skin : skins_)
@@ -85,6 +88,8 @@ void InstancedScene::update_shutter(const std::function<std::vector<PosedNode>(d
   // Skins first: the top level's commit needs its prototypes committed.
   if (!skins_.empty()) deform_skins_over(poses);
   for (unsigned id : moving_) set_motion_steps(id, poses, times);
+  times_.transforms =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   time_steps_ = steps;
   commit_top_level();
 }

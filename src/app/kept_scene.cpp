@@ -1,6 +1,7 @@
 #include "app/kept_scene.hpp"
 
 #include "app/moment.hpp"
+#include "scene/moment.hpp"
 
 namespace quatray {
 
@@ -9,25 +10,15 @@ KeptScene::KeptScene(const Device& device, std::shared_ptr<const Scene> scene)
 
 KeptScene::~KeptScene() = default;
 
-std::vector<PosedNode> KeptScene::posed_at(double t, double fps) {
-  const Scene& scene = *scene_;
+const std::vector<PosedNode>& KeptScene::posed_at(double t, double fps) {
   if (!instances_) {
-    std::vector<PosedNode> posed = pose(scene, t);
-    instances_ = std::make_unique<InstancedScene>(device_, scene, posed, t);
+    instances_ = std::make_unique<InstancedScene>(device_, *scene_, t);
     ++builds_;
-    if (!(scene.camera.shutter > 0)) {
-      posed_at_ = t;
-      return posed;
-    }
   }
-  // Instances that do not move need nothing, nor instances already at t (serve's quick
-  // pass and its full one share a t; so do a notebook's renders at several sizes).
-  if (instances_->moving_count() == 0 || posed_at_ == t) return pose(scene, t);
-  posed_at_.reset();
   try {
-    std::vector<PosedNode> posed = pose_instances(*instances_, scene, t, fps);
-    posed_at_ = t;
-    return posed;
+    // Nothing is done for a moment the instances are posed at already (serve's quick
+    // pass and its full one share a t; so do a notebook's renders at several sizes).
+    return instances_->pose_at(t, shutter_seconds(*scene_, fps));
   } catch (...) {
     // A pose that failed half-way (a transform out of range, a stop) leaves some
     // instances moved and others not.

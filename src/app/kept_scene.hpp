@@ -8,7 +8,6 @@
 // Each image is what render_moment makes for the same moment, pixel for pixel.
 
 #include <memory>
-#include <optional>
 #include <vector>
 
 #include "accel/instances.hpp"
@@ -33,7 +32,7 @@ class KeptScene {
   /// with the camera's shutter, over [t, t + shutter / fps]) and returns the scene posed
   /// at t. Throws what building and posing throw (SceneError, Interrupted); a failure
   /// half-way leaves nothing half-posed: the next call builds afresh.
-  std::vector<PosedNode> posed_at(double t, double fps);
+  const std::vector<PosedNode>& posed_at(double t, double fps);
 
   /// Times the prototypes and top level were built (1 after the first posed_at, unless
   /// a failure made a rebuild): what tests check to see the build was kept.
@@ -43,9 +42,6 @@ class KeptScene {
   const Device& device_;
   std::shared_ptr<const Scene> scene_;
   std::unique_ptr<InstancedScene> instances_;
-  /// The moment the instances are posed at as render_moment poses them; unset: not yet
-  /// (built, but the shutter's motion steps not made).
-  std::optional<double> posed_at_;
   int builds_ = 0;
 };
 

@@ -49,38 +49,20 @@ View view_at(const Scene& scene, double t, const std::vector<PosedNode>& posed) 
   return View{camera_at(scene, t, posed), lights_at(scene, t)};
 }
 
-View view_at(const Scene& scene, double t) {
-  // Posed only for a camera that follows a node: the one thing here that needs the nodes.
-  return view_at(scene, t,
-                 scene.camera.look_at_node >= 0 ? pose(scene, t) : std::vector<PosedNode>{});
-}
-
-std::vector<PosedNode> pose_instances(InstancedScene& instances, const Scene& scene, double t,
-                                      double fps) {
-  std::vector<PosedNode> posed = pose(scene, t);
-  if (scene.camera.shutter > 0 && instances.moving_count() > 0) {
-    instances.update_shutter([&](double at) { return at == t ? posed : pose(scene, at); }, t,
-                             t + scene.camera.shutter / fps);
-  } else {
-    instances.update(posed, t);
-  }
-  return posed;
-}
-
 Image render_moment(const Scene& scene, const RenderSettings& settings, double t, double fps,
                     const MomentOptions& options, RenderStats& stats,
                     const ProgressCallback& progress) {
   Device device(options.embree_config);
-  const std::vector<PosedNode> posed = pose(scene, t);
-  InstancedScene instances(device, scene, posed, t);
-  if (scene.camera.shutter > 0) pose_instances(instances, scene, t, fps);
-  return render_posed(scene, instances, posed, settings, t, fps, options, stats, progress);
+  InstancedScene instances(device, scene, t);
+  instances.pose_at(t, shutter_seconds(scene, fps));
+  return render_posed(scene, instances, settings, fps, options, stats, progress);
 }
 
 Image render_posed(const Scene& scene, const InstancedScene& instances,
-                   const std::vector<PosedNode>& posed, const RenderSettings& settings, double t,
-                   double fps, const MomentOptions& options, RenderStats& stats,
-                   const ProgressCallback& progress) {
+                   const RenderSettings& settings, double fps, const MomentOptions& options,
+                   RenderStats& stats, const ProgressCallback& progress) {
+  const double t = instances.time();
+  const std::vector<PosedNode>& posed = instances.posed();
   const View view = view_at(scene, t, posed);
   RenderSettings at_moment = settings;
   at_moment.camera = &view.camera;

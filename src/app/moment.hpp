@@ -45,13 +45,6 @@ struct View {
   std::vector<Light> lights;
 };
 View view_at(const Scene& scene, double t, const std::vector<PosedNode>& posed);
-/// The same, posing the scene itself when the camera follows a node.
-View view_at(const Scene& scene, double t);
-
-/// Moves the instances to the moment t; with a camera shutter, over the interval
-/// [t, t + shutter / fps] (motion blur). Returns the scene posed at t (what labels read).
-std::vector<PosedNode> pose_instances(InstancedScene& instances, const Scene& scene, double t,
-                                      double fps);
 
 /// How render_moment makes its image beyond the settings.
 struct MomentOptions {
@@ -68,12 +61,12 @@ Image render_moment(const Scene& scene, const RenderSettings& settings, double t
                     const MomentOptions& options, RenderStats& stats,
                     const ProgressCallback& progress = {});
 
-/// The second half of render_moment: the picture of `instances`, already posed at t
-/// (with its shutter, as pose_instances poses them), and its labels; `posed` is the scene
-/// posed at t. What serve calls with the instances it keeps between requests.
+/// The second half of render_moment: the picture of `instances`, already posed
+/// (InstancedScene::pose_at, with the camera's shutter), at their moment, and its labels
+/// drawn from the nodes posed then. What serve calls with the instances it keeps between
+/// requests.
 Image render_posed(const Scene& scene, const InstancedScene& instances,
-                   const std::vector<PosedNode>& posed, const RenderSettings& settings, double t,
-                   double fps, const MomentOptions& options, RenderStats& stats,
-                   const ProgressCallback& progress = {});
+                   const RenderSettings& settings, double fps, const MomentOptions& options,
+                   RenderStats& stats, const ProgressCallback& progress = {});
 
 }  // namespace quatray

@@ -94,7 +94,7 @@ int animate(const Options& o) {
   check_moments(scene, plan, !o.no_labels);
   Device device(embree_config(o));
   const double first_time = plan.frames.empty() ? 0 : plan.frames.front() / plan.fps;
-  InstancedScene instances(device, scene, pose(scene, first_time), first_time, /*sequence=*/true);
+  InstancedScene instances(device, scene, first_time, /*sequence=*/true);
   preparing.reset();
   FrameWriter writer(base.width, base.height, base.alpha, gif_settings(plan));
   Progress progress("animate", /*quiet_lines=*/true);
@@ -112,9 +112,10 @@ int animate(const Options& o) {
       continue;
     }
     auto phase = Clock::now();
-    const std::vector<PosedNode> posed = pose_instances(instances, scene, f / plan.fps, plan.fps);
+    const std::vector<PosedNode>& posed =
+        instances.pose_at(f / plan.fps, shutter_seconds(scene, plan.fps));
     t.pose += since(phase);
-    const View view = view_at(scene, f / plan.fps);
+    const View view = view_at(scene, f / plan.fps, posed);
     RenderSettings s = base;
     s.frame = static_cast<uint32_t>(f);
     s.camera = &view.camera;

@@ -15,6 +15,7 @@
 #include "overlay/vector_page.hpp"
 #include "scene/diagnostics.hpp"
 #include "scene/label_text.hpp"
+#include "scene/moment.hpp"
 #include "scene/pose.hpp"
 
 namespace quatray {
@@ -42,10 +43,10 @@ void print_summary(const std::string& path, const RenderSettings& s, const Rende
 
 /// A slide's page (.pdf, .svg): the picture, if any, with the labels as vector text,
 /// written to a temporary name and renamed into place.
+/// `posed`: the scene posed at time_for(scene, o).
 void write_page(const Scene& scene, const Options& o, const RenderSettings& s,
-                const std::string& path, const Image* image) {
+                const std::string& path, const std::vector<PosedNode>& posed, const Image* image) {
   const double t = time_for(scene, o);
-  const std::vector<PosedNode> posed = pose(scene, t);
   const std::vector<std::string> texts = o.no_labels
                                              ? std::vector<std::string>(scene.labels.size())
                                              : label_texts(scene, posed, t, fps_for(scene, o));
@@ -70,7 +71,7 @@ int render_labels_only(const Options& o) {
   const RenderSettings settings = settings_for(scene, o);
   check_not_an_input(scene, o.labels_only);
   check_folder_writable(o.labels_only);
-  write_page(scene, o, settings, o.labels_only, nullptr);
+  write_page(scene, o, settings, o.labels_only, pose(scene, time_for(scene, o)), nullptr);
   std::fprintf(stderr, "quatray: wrote %s: the labels of a %dx%d image\n", o.labels_only.c_str(),
                settings.width, settings.height);
   return kExitOk;
@@ -94,13 +95,18 @@ int render_still(const Options& o) {
   RenderStats stats;
   Options picture_only = o;
   picture_only.no_labels = o.no_labels || page;  // a page draws them as vector text
+  // render_moment's steps, spelled out: a page's labels need the nodes posed.
+  const double t = time_for(scene, o), fps = fps_for(scene, o);
+  Device device(embree_config(o));
+  InstancedScene instances(device, scene, t);
+  instances.pose_at(t, shutter_seconds(scene, fps));
   const Image image =
-      render_moment(scene, settings, time_for(scene, o), fps_for(scene, o), picture_only, stats,
-                    [&](int done, int total) { progress.update(done, total); });
+      render_posed(scene, instances, settings, fps, moment_options(picture_only), stats,
+                   [&](int done, int total) { progress.update(done, total); });
   preparing.reset();
   progress.finish();
   if (page)
-    write_page(scene, o, settings, path, &image);
+    write_page(scene, o, settings, path, instances.posed(), &image);
   else
     write_image(image, path, settings.alpha);
   print_summary(path, settings, stats,

@@ -117,11 +117,14 @@ Scene load_scene_for_images(const std::string& path, const Options& o) {
   return load_scene_for_images(path, load_options(o), o.animation);
 }
 
+MomentOptions moment_options(const Options& o) {
+  return MomentOptions{embree_config(o), !o.no_labels,
+                       [](const std::string& w) { std::cerr << w << '\n'; }};
+}
+
 Image render_moment(const Scene& scene, const RenderSettings& settings, double t, double fps,
                     const Options& o, RenderStats& stats, const ProgressCallback& progress) {
-  const MomentOptions moment{embree_config(o), !o.no_labels,
-                             [](const std::string& w) { std::cerr << w << '\n'; }};
-  return render_moment(scene, settings, t, fps, moment, stats, progress);
+  return render_moment(scene, settings, t, fps, moment_options(o), stats, progress);
 }
 
 std::string mega(double x) {

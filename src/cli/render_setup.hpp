@@ -52,6 +52,10 @@ double fps_for(const Scene& scene, const Options& options);
 /// The moment --time or --frame asks for (by default the scene's output.time, 0 unless set).
 double time_for(const Scene& scene, const Options& options);
 
+/// How --threads, --isa and --no-labels ask render_moment to work; label warnings go to
+/// stderr.
+MomentOptions moment_options(const Options& options);
+
 /// app/moment.hpp's render_moment with --threads, --isa and --no-labels; label warnings
 /// go to stderr.
 Image render_moment(const Scene& scene, const RenderSettings& settings, double t, double fps,

@@ -8,9 +8,9 @@
 #include <mutex>
 #include <thread>
 
+#include "app/json_text.hpp"
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
-#include "app/json_text.hpp"
 #include "cli/render_setup.hpp"
 #include "cli/served_scene.hpp"
 #include "image/image_file.hpp"
@@ -73,15 +73,14 @@ Reply render_png(ServedScene& scenes, const Options& served, const MomentQuery& 
     const Options o = options_for(served, q);
     Image image;
     bool alpha = false;
-    scenes.with_scene(o, [&](const Scene& scene, const InstancedScene& instances,
-                             const std::vector<PosedNode>& posed, double t) {
+    scenes.with_scene(o, [&](const Scene& scene, const InstancedScene& instances) {
       RenderSettings settings = settings_for(scene, o);
       settings.stop = &cancel;
       alpha = settings.alpha;
       RenderStats stats;
-      const MomentOptions moment{"", !o.no_labels,
-                                 [](const std::string& w) { std::fprintf(stderr, "%s\n", w.c_str()); }};
-      image = render_posed(scene, instances, posed, settings, t, fps_for(scene, o), moment, stats);
+      const MomentOptions moment{
+          "", !o.no_labels, [](const std::string& w) { std::fprintf(stderr, "%s\n", w.c_str()); }};
+      image = render_posed(scene, instances, settings, fps_for(scene, o), moment, stats);
     });
     const std::vector<unsigned char> png = png_bytes(image, alpha);
     return Reply{200, "image/png", std::string(png.begin(), png.end())};
@@ -109,15 +108,14 @@ Reply pick_reply(ServedScene& scenes, const Options& served, const MomentQuery& 
     std::string out;
     scenes.with_scene(
         o,
-        [&](const Scene& scene, const InstancedScene& instances,
-            const std::vector<PosedNode>& posed, double t) {
+        [&](const Scene& scene, const InstancedScene& instances) {
           const RenderSettings settings = settings_for(scene, o);
           const double x = *q.x, y = *q.y;
           if (x < 0 || x > settings.width || y < 0 || y > settings.height)
             throw UsageError{"x, y: (" + json_number(x) + ", " + json_number(y) +
                              ") is outside the " + std::to_string(settings.width) + "x" +
                              std::to_string(settings.height) + " picture"};
-          const View view = view_at(scene, t, posed);
+          const View view = view_at(scene, instances.time(), instances.posed());
           check_camera_range(scene, view.camera, settings.width, settings.height);
           const std::optional<Pick> hit =
               pick(instances, view.camera, settings.width, settings.height, x, y);

@@ -82,17 +82,16 @@ void ServedScene::with_scene(const Options& o, const Use& use, bool wait) {
   if (!wait && !lock.try_lock()) {
     const std::unique_ptr<Kept> own = load(o);
     const Scene& scene = own->scene->scene();
-    const double t = time_for(scene, o);
-    use(scene, own->scene->instances(), own->scene->posed_at(t, fps_for(scene, o)), t);
+    own->scene->posed_at(time_for(scene, o), fps_for(scene, o));
+    use(scene, own->scene->instances());
     return;
   }
   if (!lock.owns_lock()) lock.lock();
   if (forgotten_.exchange(false) || (kept_ && !kept_->current(load_key(o)))) kept_.reset();
   if (!kept_) kept_ = load(o);
   KeptScene& kept = *kept_->scene;
-  const double t = time_for(kept.scene(), o);
-  const std::vector<PosedNode> posed = kept.posed_at(t, fps_for(kept.scene(), o));
-  use(kept.scene(), kept.instances(), posed, t);
+  kept.posed_at(time_for(kept.scene(), o), fps_for(kept.scene(), o));
+  use(kept.scene(), kept.instances());
 }
 
 void ServedScene::forget() {

@@ -26,10 +26,9 @@ class ServedScene {
   ServedScene(const ServedScene&) = delete;
   ServedScene& operator=(const ServedScene&) = delete;
 
-  /// The scene, its instances posed at t (with the camera's shutter, as render_moment
-  /// poses them), the scene posed at t, and t.
-  using Use = std::function<void(const Scene&, const InstancedScene&, const std::vector<PosedNode>&,
-                                 double t)>;
+  /// The scene and its instances posed at a moment (with the camera's shutter, as
+  /// render_moment poses them): their time() and the nodes then, posed().
+  using Use = std::function<void(const Scene&, const InstancedScene&)>;
 
   /// Calls `use` with the scene `o` asks for (o.scene loaded with o.sets and o.lang, as
   /// load_scene_for_images loads it) posed at time_for(scene, o). Throws what loading

@@ -16,8 +16,8 @@
 #include "render/srgb.hpp"
 #include "scene/diagnostics.hpp"
 #include "scene/label_text.hpp"
+#include "scene/located.hpp"
 #include "scene/moment.hpp"
-#include "scene/pose.hpp"
 
 namespace quatray {
 
@@ -195,24 +195,12 @@ std::vector<std::string> warnings_for(const Scene& scene, const std::vector<Labe
     else if (b.x >= width || b.y >= height || b.x + b.width <= 0 || b.y + b.height <= 0)
       problem = "it lies outside the image";
     if (problem.empty()) continue;
-    char at[64];
-    std::snprintf(at, sizeof at, ":%d:%d: warning: ", label.loc.line, label.loc.column);
-    warnings.push_back(scene.source_path + at + "labels[" + std::to_string(i) +
-                       "] is not drawn: " + problem);
+    warnings.push_back(scene_warning_at(
+        scene, label.loc, "labels[" + std::to_string(i) + "] is not drawn: " + problem));
   }
   return warnings;
 }
 
-/// The scene posed at `time` and its labels' texts then, at the scene's fps.
-struct LabelMoment {
-  std::vector<PosedNode> posed;
-  std::vector<std::string> texts;
-};
-LabelMoment moment_at(const Scene& scene, double time) {
-  LabelMoment m{pose(scene, time), {}};
-  m.texts = label_texts(scene, m.posed, time, scene.animation.fps);
-  return m;
-}
 }  // namespace
 
 std::vector<std::string> label_warnings(const Scene& scene, double time,
@@ -236,21 +224,6 @@ std::vector<std::string> draw_labels(const Scene& scene, double time,
     }
   }
   return warnings_for(scene, boxes, image.width, image.height);
-}
-
-std::vector<LabelBox> place_labels(const Scene& scene, double time, int width, int height) {
-  const LabelMoment m = moment_at(scene, time);
-  return place_labels(scene, time, m.posed, m.texts, width, height);
-}
-
-std::vector<std::string> label_warnings(const Scene& scene, double time, int width, int height) {
-  const LabelMoment m = moment_at(scene, time);
-  return label_warnings(scene, time, m.posed, m.texts, width, height);
-}
-
-std::vector<std::string> draw_labels(const Scene& scene, double time, Image& image) {
-  const LabelMoment m = moment_at(scene, time);
-  return draw_labels(scene, time, m.posed, m.texts, image);
 }
 
 }  // namespace quatray

@@ -50,10 +50,4 @@ std::vector<std::string> draw_labels(const Scene& scene, double time,
                                      const std::vector<PosedNode>& posed,
                                      const std::vector<std::string>& texts, Image& image);
 
-/// The same at `time` seconds, for a caller without the scene posed at hand: it is
-/// posed here, and values are filled in at the scene's own fps.
-std::vector<LabelBox> place_labels(const Scene& scene, double time, int width, int height);
-std::vector<std::string> label_warnings(const Scene& scene, double time, int width, int height);
-std::vector<std::string> draw_labels(const Scene& scene, double time, Image& image);
-
 }  // namespace quatray

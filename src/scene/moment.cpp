@@ -131,6 +131,10 @@ Label label_at(const Scene& scene, const Label& label, double time) {
   return l;
 }
 
+double shutter_seconds(const Scene& scene, double fps) {
+  return scene.camera.shutter > 0 ? scene.camera.shutter / fps : 0.0;
+}
+
 bool camera_is_animated(const Scene& scene) {
   const Camera& c = scene.camera;
   return any_expression(c.position_expr) || any_expression(c.look_at_expr) ||

@@ -32,6 +32,10 @@ class Moment {
 /// The camera at `time`; `posed` (the nodes at that moment) serves `look_at: NODE`.
 Camera camera_at(const Scene& scene, double time, const std::vector<PosedNode>& posed);
 
+/// How long the camera's shutter stays open, in seconds at `fps` frames a second
+/// (0: no motion blur).
+double shutter_seconds(const Scene& scene, double fps);
+
 /// The lights at `time`.
 std::vector<Light> lights_at(const Scene& scene, double time);
 

@@ -10,16 +10,15 @@ inline std::vector<std::string> label_texts_at(const Scene& scene, double time) 
   return label_texts(scene, pose(scene, time), time, scene.animation.fps);
 }
 
-inline std::vector<LabelBox> place_labels(const Scene& scene, double time, int width,
-                                          int height) {
+inline std::vector<LabelBox> place_labels(const Scene& scene, double time, int width, int height) {
   return quatray::place_labels(scene, time, pose(scene, time), label_texts_at(scene, time), width,
                                height);
 }
 
 inline std::vector<std::string> label_warnings(const Scene& scene, double time, int width,
                                                int height) {
-  return quatray::label_warnings(scene, time, pose(scene, time), label_texts_at(scene, time),
-                                 width, height);
+  return quatray::label_warnings(scene, time, pose(scene, time), label_texts_at(scene, time), width,
+                                 height);
 }
 
 inline std::vector<std::string> draw_labels(const Scene& scene, double time, Image& image) {

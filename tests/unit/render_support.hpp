@@ -16,7 +16,7 @@ inline Image render_scene(const std::string& yaml, int threads = 0) {
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                   static_cast<std::size_t>(threads));
   Device device(threads > 0 ? "threads=" + std::to_string(threads) : "");
-  InstancedScene instances(device, scene, pose(scene, 0));
+  InstancedScene instances(device, scene);
   RenderSettings s;
   s.width = scene.output.width;
   s.height = scene.output.height;

@@ -168,7 +168,7 @@ TEST_CASE("export: the triangles are the renderer's, a scatter's copies each", "
   // The renderer's prototypes, one instance per node or copy.
   const Scene scene = test::load(kCamera + yaml);
   Device device;
-  InstancedScene instances(device, scene, pose(scene, 0));
+  InstancedScene instances(device, scene);
   std::size_t triangles = 0;
   for (std::size_t id = 0; id < instances.instance_count(); ++id)
     triangles += instances.prototype(instances.instance(id).prototype).triangle_count();
@@ -206,7 +206,7 @@ TEST_CASE("export: the bounds are those of the posed scene", "[export]") {
 
   const Scene scene = test::load(kCamera + yaml);
   Device device;
-  InstancedScene instances(device, scene, pose(scene, 0));
+  InstancedScene instances(device, scene);
   RTCBounds b;
   rtcGetSceneBounds(instances.scene(), &b);
   CHECK(glm::length(lo - glm::vec3(b.lower_x, b.lower_y, b.lower_z)) < 1e-5f);

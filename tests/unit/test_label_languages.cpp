@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "cli_support.hpp"
+#include "label_support.hpp"
 #include "loader_support.hpp"
 #include "overlay/labels.hpp"
 #include "scene/label_text.hpp"
@@ -109,11 +110,11 @@ TEST_CASE("A Ukrainian label is drawn as Cyrillic text, not boxes", "[labels]") 
   const Scene uk = load_in(kScene + kLabels, "uk");
   const Scene en = load_in(kScene + kLabels, "en");
   Image uk_image = flat(), en_image = flat(), plain = flat();
-  draw_labels(uk, 0, uk_image);
-  draw_labels(en, 0, en_image);
+  test::draw_labels(uk, 0, uk_image);
+  test::draw_labels(en, 0, en_image);
   CHECK(uk_image.pixels != en_image.pixels);
   // The Ukrainian text shows inside its box, and the other label is the same in both.
-  const LabelBox box = place_labels(uk, 0, 320, 180).front();
+  const LabelBox box = test::place_labels(uk, 0, 320, 180).front();
   int inside = 0, second_differs = 0;
   for (int y = 0; y < 180; ++y)
     for (int x = 0; x < 320; ++x) {

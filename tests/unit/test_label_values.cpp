@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli_support.hpp"
+#include "label_support.hpp"
 #include "loader_support.hpp"
 #include "overlay/labels.hpp"
 #include "scene/label_text.hpp"
@@ -359,9 +360,9 @@ TEST_CASE("Drawn labels show their values at the moment drawn", "[labels]") {
     return Image{320, 180, std::vector<glm::vec4>(320 * 180, glm::vec4(0.1f, 0.2f, 0.3f, 1))};
   };
   Image a = flat(), b = flat(), c = flat();
-  draw_labels(valued, 1.5, a);
-  draw_labels(literal, 0, b);
-  draw_labels(valued, 0, c);
+  test::draw_labels(valued, 1.5, a);
+  test::draw_labels(literal, 0, b);
+  test::draw_labels(valued, 0, c);
   CHECK(a.pixels == b.pixels);
   CHECK(a.pixels != c.pixels);
 }

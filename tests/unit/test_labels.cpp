@@ -6,6 +6,7 @@
 
 #include "accel/instances.hpp"
 #include "cli_support.hpp"
+#include "label_support.hpp"
 #include "loader_support.hpp"
 #include "overlay/labels.hpp"
 #include "render/camera.hpp"
@@ -122,7 +123,7 @@ TEST_CASE("Anchored labels sit at their node's projected origin", "[labels]") {
       "  - {text: b, anchor: centre, align: center, offset: [0, -10]}\n"
       "  - {text: c, anchor: behind}\n"
       "  - {text: d, at: [10, 20]}\n");
-  const auto boxes = place_labels(s, 0, 320, 180);
+  const auto boxes = test::place_labels(s, 0, 320, 180);
   REQUIRE(boxes.size() == 4);
   CHECK(boxes[0].visible);
   CHECK(boxes[0].x == Approx(160));
@@ -135,7 +136,7 @@ TEST_CASE("Anchored labels sit at their node's projected origin", "[labels]") {
   CHECK(boxes[3].height == Approx(24 * 1.17).epsilon(0.1));  // a line of a 24 px font
 
   SECTION("pixels of the image made, whatever its size (the contract)") {
-    const auto twice = place_labels(s, 0, 640, 360);
+    const auto twice = test::place_labels(s, 0, 640, 360);
     CHECK(twice[3].x == 10);
     CHECK(twice[3].y == 20);
     CHECK(twice[3].size == 24);
@@ -145,10 +146,10 @@ TEST_CASE("Anchored labels sit at their node's projected origin", "[labels]") {
   SECTION("with label_units: output, pixels of the scene's image, scaled to the one made") {
     Scene scaled = s;
     scaled.output.labels_in_output_pixels = true;
-    const auto same = place_labels(scaled, 0, 320, 180);
+    const auto same = test::place_labels(scaled, 0, 320, 180);
     CHECK(same[3].x == 10);
     CHECK(same[3].size == 24);
-    const auto twice = place_labels(scaled, 0, 640, 360);
+    const auto twice = test::place_labels(scaled, 0, 640, 360);
     CHECK(twice[3].x == 20);
     CHECK(twice[3].y == 40);
     CHECK(twice[3].size == 48);
@@ -174,8 +175,8 @@ TEST_CASE("Label text is drawn inside its box and nowhere else", "[labels]") {
       "  - {text: \"<b>V</b><sup>⊥</sup> θ = 2φ\", anchor: right, color: [1, 0.5, 0]}\n");
   const glm::vec4 background(0.1f, 0.2f, 0.3f, 1.0f);
   Image image = flat(320, 180, background);
-  draw_labels(s, 0, image);
-  const auto boxes = place_labels(s, 0, 320, 180);
+  test::draw_labels(s, 0, image);
+  const auto boxes = test::place_labels(s, 0, 320, 180);
   int changed[2] = {0, 0};
   glm::vec4 brightest(0.0f);
   for (int y = 0; y < image.height; ++y)
@@ -200,7 +201,7 @@ TEST_CASE("Label text is drawn inside its box and nowhere else", "[labels]") {
 TEST_CASE("Labels are opaque over a transparent background", "[labels]") {
   const Scene s = with_labels("  - {text: \"██\", at: [10, 10], size: 40}\n");
   Image image = flat(320, 180, glm::vec4(0.0f));
-  draw_labels(s, 0, image);
+  test::draw_labels(s, 0, image);
   const glm::vec4 p = image.at(20, 30);  // inside the full blocks
   CHECK(p.a == 1.0f);
   CHECK(p.r == Approx(1.0f));
@@ -212,7 +213,7 @@ TEST_CASE("Labels that would not show are warned about, with their position", "[
       "  - {text: a, anchor: behind}\n"
       "  - {text: b, at: [400, 10]}\n"
       "  - {text: c, at: [300, 10]}\n");
-  const auto warnings = label_warnings(s, 0, 320, 180);
+  const auto warnings = test::label_warnings(s, 0, 320, 180);
   REQUIRE(warnings.size() == 2);
   CHECK(
       warnings[0] ==
@@ -234,16 +235,16 @@ TEST_CASE("Every lecture scene's labels show where they were placed, and nothing
     REQUIRE_NOTHROW(check_labels(scene));
     REQUIRE_FALSE(scene.labels.empty());
     const int width = 480, height = 270;  // half the lectures' size: labels scale along
-    CHECK(label_warnings(scene, scene.output.time, width, height).empty());
+    CHECK(test::label_warnings(scene, scene.output.time, width, height).empty());
     Device device;
-    InstancedScene instances(device, scene, pose(scene, scene.output.time), scene.output.time);
+    InstancedScene instances(device, scene, scene.output.time);
     RenderSettings settings;
     settings.width = width, settings.height = height, settings.samples = 1;
     RenderStats stats;
     const Image plain = render(scene, instances, settings, stats);
     Image labelled = plain;
-    draw_labels(scene, scene.output.time, labelled);
-    const auto boxes = place_labels(scene, scene.output.time, width, height);
+    test::draw_labels(scene, scene.output.time, labelled);
+    const auto boxes = test::place_labels(scene, scene.output.time, width, height);
     std::vector<int> changed(boxes.size(), 0);
     int stray = 0;
     for (int y = 0; y < height; ++y)

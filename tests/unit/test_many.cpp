@@ -126,7 +126,7 @@ TEST_CASE("Scatter copies are named <node>[k], posed in the node's frame, and re
   CHECK(test::near(Vec3(world[3]), Vec3(1 + 0.5 * set.positions[3].x, 0.5 * set.positions[3].y, 0),
                    1e-6));
   Device device;
-  InstancedScene instances(device, s, posed);
+  InstancedScene instances(device, s);
   CHECK(instances.instance_count() == 20);
   const Image image = test::render_scene(yaml);
   const glm::vec3 p = glm::vec3(world[3]);

@@ -15,8 +15,8 @@ Image blurred(const std::string& nodes, double open, double close, int samples =
       "nodes:\n" +
       nodes);
   Device device;
-  InstancedScene instances(device, scene, pose(scene, open), open, true);
-  if (close > open) instances.update_shutter([&](double t) { return pose(scene, t); }, open, close);
+  InstancedScene instances(device, scene, open, true);
+  if (close > open) instances.pose_at(open, close - open);
   RenderSettings s{100, 100, samples, 0, true, 0};
   RenderStats stats;
   return render(scene, instances, s, stats);
@@ -93,8 +93,8 @@ TEST_CASE("Blur steps reproduce the pose at every moment of the shutter", "[rend
       "         rotate: {axis: [0, 0, 1], angle: 30}, scale: [0.6, 0.3, 0.3]}\n");
   const double open = 0.5, close = 2.5;
   Device device;
-  InstancedScene instances(device, scene, pose(scene, open), open, true);
-  instances.update_shutter([&](double t) { return pose(scene, t); }, open, close);
+  InstancedScene instances(device, scene, open, true);
+  instances.pose_at(open, close - open);
   // No two steps more than 10° apart: 180° needs at least 19 steps.
   CHECK((instances.time_steps() - 1) * 10.0 >= 180.0 - 1e-9);
   REQUIRE(instances.instance_count() == 1);
@@ -136,8 +136,8 @@ TEST_CASE("Blur steps count the turn of a copy as node · copy, not copy · node
       degrees_from_radians(2 * std::atan2(glm::length(Vec3(d.x, d.y, d.z)), std::abs(d.w)));
   REQUIRE(turned == Approx(120).margin(1e-3));
   Device device;
-  InstancedScene instances(device, scene, pose(scene, 0), 0, true);
-  instances.update_shutter([&](double t) { return pose(scene, t); }, 0, 1);
+  InstancedScene instances(device, scene, 0, true);
+  instances.pose_at(0, 1);
   // No two steps more than 10° apart.
   CHECK((instances.time_steps() - 1) * 10.0 >= turned);
 }

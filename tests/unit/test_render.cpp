@@ -213,7 +213,7 @@ nodes:
     const Image image = render_scene(yaml);
     const Scene scene = test::load(yaml);
     Device device;
-    InstancedScene instances(device, scene, pose(scene, 0));
+    InstancedScene instances(device, scene);
     const CameraModel camera(scene.camera, 23, 14);
     const Tracer tracer(scene, instances, glm::normalize(scene.camera.up), 1);
     const SamplePattern pattern(count);
@@ -347,7 +347,7 @@ TEST_CASE("A matrix-interpolated pose that collapses flat renders as nothing, no
       "        - {time: 2, rotate: {axis: [0, 1, 0], angle: 180}}\n");
   Device device;
   for (double t : {0.9, 1.0}) {
-    InstancedScene instances(device, scene, pose(scene, t), t);
+    InstancedScene instances(device, scene, t);
     RenderSettings s{32, 32, 4, 2, true, 0};
     RenderStats stats;
     const Image image = render(scene, instances, s, stats);

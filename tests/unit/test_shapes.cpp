@@ -135,7 +135,7 @@ TEST_CASE("OBJ meshes load, instance and turn like any shape", "[shapes][mesh]")
       "  - {shape: square, translate: [1, 0, 0], rotate: {axis: [0, 0, 1], angle: 45}}\n");
   const Scene s = load_scene(scene);
   Device device;
-  InstancedScene instances(device, s, pose(s, 0));
+  InstancedScene instances(device, s);
   CHECK(instances.instance_count() == 2);
   RenderSettings settings{200, 200, 1, 0, true, 0};
   RenderStats stats;
@@ -157,7 +157,7 @@ TEST_CASE("A broken OBJ file is a located scene error", "[shapes][mesh][errors]"
   const Scene s = load_scene(scene);
   Device device;
   try {
-    InstancedScene instances(device, s, pose(s, 0));
+    InstancedScene instances(device, s);
     FAIL("expected a SceneError");
   } catch (const SceneError& e) {
     REQUIRE(e.messages.size() == 1);

@@ -193,11 +193,11 @@ nodes:
   RenderSettings s;
   s.width = 48, s.height = 32, s.samples = 1;
   RenderStats stats;
-  InstancedScene reference(device, moved, pose(moved, 0));
+  InstancedScene reference(device, moved);
   const Image expected = render(moved, reference, s, stats);
-  InstancedScene instances(device, skinned_scene, pose(skinned_scene, 0), 0.0, true);
+  InstancedScene instances(device, skinned_scene, 0.0, true);
   const Image at_rest = render(skinned_scene, instances, s, stats);
-  instances.update(pose(skinned_scene, 1.0), 1.0);
+  instances.pose_at(1.0);
   const Image after = render(skinned_scene, instances, s, stats);
   int differ = 0, differ_from_rest = 0;
   for (int y = 0; y < s.height; ++y)
@@ -241,7 +241,7 @@ TEST_CASE("Two joints at one place make a bone of no length: an error at the ski
       "    skin: {joints: [a, b]}\n");
   Device device;
   try {
-    InstancedScene instances(device, scene, pose(scene, 0));
+    InstancedScene instances(device, scene);
     FAIL("no error");
   } catch (const SceneError& e) {
     REQUIRE(e.messages.size() == 1);
