@@ -1,5 +1,8 @@
 include(Catch)
 
+# One binary, two folders: tests/unit holds the in-process tests, tests/cli those that
+# run the quatray binary (its options, messages, exit codes, files written, serve over
+# HTTP). One binary so that the README's and CI's commands and every CTest name stay.
 add_executable(unit_tests
   unit/main.cpp
   unit/test_quaternion_algebra.cpp
@@ -8,7 +11,6 @@ add_executable(unit_tests
   unit/test_loader_errors.cpp
   unit/test_params.cpp
   unit/test_includes.cpp
-  unit/test_slides.cpp
   unit/test_loader_hardening.cpp
   unit/test_render.cpp
   unit/test_shapes.cpp
@@ -18,11 +20,7 @@ add_executable(unit_tests
   unit/test_animation.cpp
   unit/test_frames.cpp
   unit/test_image_file.cpp
-  unit/test_cli.cpp
   unit/test_export.cpp
-  unit/test_cli_output.cpp
-  unit/test_cli_animate.cpp
-  unit/test_cli_assemble.cpp
   unit/test_compare.cpp
   unit/test_labels.cpp
   unit/test_label_colors.cpp
@@ -38,13 +36,20 @@ add_executable(unit_tests
   unit/test_input_files.cpp
   unit/test_runtime_limits.cpp
   unit/test_skin.cpp
-  unit/test_serve.cpp
-  unit/test_serve_pick.cpp
   unit/test_render_queue.cpp
-  unit/test_serve_load.cpp)
+  cli/test_slides.cpp
+  cli/test_cli.cpp
+  cli/test_cli_output.cpp
+  cli/test_cli_animate.cpp
+  cli/test_cli_assemble.cpp
+  cli/test_cli_gltf.cpp
+  cli/test_serve.cpp
+  cli/test_serve_pick.cpp
+  cli/test_serve_load.cpp)
 target_link_libraries(unit_tests PRIVATE quatray_cli Catch2::Catch2 GIF::GIF PNG::PNG
   ZLIB::ZLIB PkgConfig::OIIO)
-target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit
+                                             ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 if(QUATRAY_SANITIZE OR QUATRAY_FUZZ)
   target_compile_definitions(unit_tests PRIVATE QUATRAY_OIIO_LINKED)
 endif()

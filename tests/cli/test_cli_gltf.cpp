@@ -6,6 +6,7 @@
 #include <iterator>
 
 #include "cli_support.hpp"
+#include "geometry/shape_geometry.hpp"
 #include "gltf_support.hpp"
 #include "loader_support.hpp"
 

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "loader_support.hpp"
+
 namespace quatray::test {
 
 class GltfBuilder {
@@ -105,5 +107,31 @@ class GltfBuilder {
   std::vector<char> bin_;
   std::vector<std::string> views_, accessors_;
 };
+
+/// A unit cube's triangles (8 corners, 12 triangles), as a mesh JSON fragment.
+inline std::string cube_mesh(GltfBuilder& b, int material = -1) {
+  std::vector<float> corners;
+  for (int i = 0; i < 8; ++i)
+    corners.insert(corners.end(),
+                   {i & 1 ? 0.5f : -0.5f, i & 2 ? 0.5f : -0.5f, i & 4 ? 0.5f : -0.5f});
+  const int position = b.floats(corners, "VEC3");
+  const int index = b.indices({0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
+                               2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5});
+  return "{\"primitives\": [{\"attributes\": {\"POSITION\": " + std::to_string(position) +
+         "}, \"indices\": " + std::to_string(index) +
+         (material >= 0 ? ", \"material\": " + std::to_string(material) : std::string()) + "}]}";
+}
+
+/// A scene importing `file` under a node named "model".
+inline Scene importing(const TempDir& dir, const std::string& file, const std::string& extra = "") {
+  const std::string scene = dir.write(
+      "scene.yaml", "camera: {}\nnodes:\n  - {name: model, import: " + file + extra + "}\n");
+  try {
+    return load_scene(scene);
+  } catch (const SceneError& e) {
+    for (const auto& line : e.messages) UNSCOPED_INFO(line);
+    throw;
+  }
+}
 
 }  // namespace quatray::test
