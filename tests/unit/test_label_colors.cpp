@@ -6,6 +6,7 @@
 #include "cli_support.hpp"
 #include "image/image_file.hpp"
 #include "loader_support.hpp"
+#include "label_support.hpp"
 #include "overlay/labels.hpp"
 
 using namespace quatray;
@@ -39,8 +40,8 @@ TEST_CASE("Each part of a label shows in the colour its markup gives it", "[labe
       "at: [10, 20], size: 40, color: [1, 0, 0]}\n");
   const glm::vec4 background(0.1f, 0.2f, 0.3f, 1.0f);
   Image image{400, 100, std::vector<glm::vec4>(400 * 100, background)};
-  draw_labels(s, 0, image);
-  const LabelBox box = place_labels(s, 0, 400, 100)[0];
+  test::draw_labels(s, 0, image);
+  const LabelBox box = test::place_labels(s, 0, 400, 100)[0];
   const auto middles = run_middles(image, static_cast<int>(box.y + box.height / 2), background);
   REQUIRE(middles.size() == 6);
   const float grey = linear_from_srgb(128.0f / 255.0f);  // #808080 is sRGB, as in CSS
@@ -61,8 +62,8 @@ TEST_CASE("Each part of a label shows in the colour its markup gives it", "[labe
         "output: {width: 400, height: 100}\ncamera: {}\nnodes: []\nlabels:\n"
         "  - {text: \"<span background='#ffff00'>    </span>\", at: [10, 20], size: 40}\n");
     Image yellow{400, 100, std::vector<glm::vec4>(400 * 100, background)};
-    draw_labels(bg, 0, yellow);
-    const LabelBox b = place_labels(bg, 0, 400, 100)[0];
+    test::draw_labels(bg, 0, yellow);
+    const LabelBox b = test::place_labels(bg, 0, 400, 100)[0];
     const glm::vec4 p = yellow.at(static_cast<int>(b.x + b.width / 2), static_cast<int>(b.y + 10));
     CHECK(p.r == Approx(1.0f).margin(1e-5));
     CHECK(p.g == Approx(1.0f).margin(1e-5));
