@@ -17,7 +17,9 @@
 //   quatray_bench --model FILE [F]   a skinned model's animation, F frames (default 60) at
 //                                    1280x720, 1 spp: pose, skin + refit, trace ms and frames/s
 //   quatray_bench --scaling          each stage's time and the peak memory as N grows by 10x,
-//                                    as the pixels grow by 4x, and on 1 and 2 threads
+//                                    as the pixels grow by 4x, and on 1 and 2 threads; the
+//                                    stages add up to the process's wall time
+//   quatray_bench --stages N W H T   one row of it (T threads, 0: all)
 //   quatray_bench --labels SCENE...  filling in the scenes' label values at a moment
 //
 // Frame times are the best of three runs (quatray and the bare loop alternating).
@@ -31,6 +33,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <string>
 #include <thread>
 
@@ -80,7 +83,7 @@ int run_one(long count) {
   double load = 0;
   const quatray::Scene scene = load_scatter(count, load);
   quatray::Device device;
-  quatray::InstancedScene instances(device, scene, quatray::pose(scene, 0));
+  quatray::InstancedScene instances(device, scene);
   quatray::RenderSettings s{1280, 720, 4, 0, false, 0};
   // Best of a few runs, alternating quatray and the bare loop, so that both see the
   // same noise of this shared machine and neither pays alone for warming up.
@@ -96,8 +99,9 @@ int run_one(long count) {
     bare.packet_seconds = std::min(bare.packet_seconds, b.packet_seconds);
   }
   std::printf("%9ld %7.3f %7.3f %7.3f %8.3f %8.3f %8.3f %6.2f %8.2f %8.2f %8.2f %8.1f\n", count,
-              load, instances.prototype_seconds(), instances.top_level_seconds(), stats.seconds,
-              bare.single_seconds, bare.packet_seconds, bare.best() / stats.seconds,
+              load, instances.times().prototypes,
+              instances.times().create + instances.times().transforms + instances.times().commit,
+              stats.seconds, bare.single_seconds, bare.packet_seconds, bare.best() / stats.seconds,
               stats.rays.camera / stats.seconds / 1e6, stats.rays.shadow / stats.seconds / 1e6,
               stats.rays.total() / stats.seconds / 1e6, peak_mib());
   return 0;
@@ -105,50 +109,73 @@ int run_one(long count) {
 
 /// One row of the scaling table: the stages of a still of N tori at width x height
 /// (4 spp), each timed on its own, on `threads` threads (0: all), in a process of its
-/// own for its peak memory.
+/// own for its peak memory. Every stage of the process is timed, tearing down included,
+/// so that the stages add up to the process's wall time (the driver's `process` column,
+/// as /usr/bin/time sees it) but for starting and exiting the process.
 int run_stages(long count, int width, int height, int threads) {
+  const auto start = Clock::now();
   std::unique_ptr<tbb::global_control> limit;
   if (threads > 0)
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                   static_cast<std::size_t>(threads));
   double load = 0;
-  const quatray::Scene scene = load_scatter(count, load);
+  auto scene = std::make_unique<quatray::Scene>(load_scatter(count, load));
   auto t = Clock::now();
-  const std::vector<quatray::PosedNode> posed = quatray::pose(scene, 0);
-  const double posing = since(t);
-  quatray::Device device(threads > 0 ? "threads=" + std::to_string(threads) : "");
-  quatray::InstancedScene instances(device, scene, posed);
+  auto device =
+      std::make_unique<quatray::Device>(threads > 0 ? "threads=" + std::to_string(threads) : "");
+  const double device_seconds = since(t);
+  auto instances = std::make_unique<quatray::InstancedScene>(*device, *scene);
+  const quatray::InstanceTimes times = instances->times();
   quatray::RenderStats stats;
   const quatray::Image image =
-      quatray::render(scene, instances, {width, height, 4, 0, false, 0}, stats);
+      quatray::render(*scene, *instances, {width, height, 4, 0, false, 0}, stats);
   const std::string png = std::filesystem::temp_directory_path() /
                           ("quatray-bench-" + std::to_string(::getpid()) + ".png");
   t = Clock::now();
   quatray::write_image(image, png, false);
   const double write = since(t);
+  t = Clock::now();
+  instances.reset();
+  device.reset();
+  scene.reset();
+  const double teardown = since(t);
+  const double whole = since(start);
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const double cpu = usage.ru_utime.tv_sec + usage.ru_utime.tv_usec / 1e6 + usage.ru_stime.tv_sec +
+                     usage.ru_stime.tv_usec / 1e6;
   // The image's bytes, for the driver to compare runs on 1 and 2 threads.
   std::ifstream file(png, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   std::filesystem::remove(png);
   uint64_t digest = 1469598103934665603ull;  // FNV-1a of the PNG file
   for (unsigned char c : bytes) digest = (digest ^ c) * 1099511628211ull;
-  std::printf("%9ld %9s %7d %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %8.1f  %016llx\n", count,
-              (std::to_string(width) + "x" + std::to_string(height)).c_str(),
-              threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency()), load,
-              posing + instances.posing_seconds(), instances.prototype_seconds(),
-              instances.top_level_seconds() - instances.posing_seconds(), stats.seconds, write,
-              peak_mib(), static_cast<unsigned long long>(digest));
+  const double sum = load + device_seconds + times.prototypes + times.create + times.pose +
+                     times.transforms + times.commit + stats.seconds + write + teardown;
+  std::printf(
+      "%9ld %9s %3d %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f "
+      "%6.3f %6.2f %7.1f  %016llx",
+      count, (std::to_string(width) + "x" + std::to_string(height)).c_str(),
+      threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency()), load,
+      device_seconds, times.prototypes, times.create, times.pose, times.transforms, times.commit,
+      stats.seconds, write, teardown, sum, whole, cpu, peak_mib(),
+      static_cast<unsigned long long>(digest));
   return 0;
 }
 
 int run_scaling(const char* self) {
   std::printf(
-      "a still of N tori, 4 spp, 2 lights with shadows; seconds per stage (load = parse and\n"
-      "scatter, pose = every node's and instance's world transform, given to Embree, proto /\n"
-      "top = Embree builds, trace = the frame, write = sRGB + PNG + file); png = FNV-1a of the\n"
-      "file (equal = the same image)\n");
-  std::printf("%9s %9s %7s %7s %7s %7s %7s %7s %7s %8s  %s\n", "N", "pixels", "threads", "load",
-              "pose", "proto", "top", "trace", "write", "peak MiB", "png");
+      "a still of N tori, 4 spp, 2 lights with shadows; seconds per stage: load = parse and\n"
+      "scatter, embree = the device, proto = prototypes built, create = the Embree instances\n"
+      "made and attached, pose = the nodes posed, xform = every instance's transform worked\n"
+      "out and given to Embree, commit = the top-level BVH, trace = the frame, write = sRGB +\n"
+      "PNG + file, free = instances, device and scene torn down; sum = those stages, main =\n"
+      "main's own wall time, cpu = its user + system CPU seconds (all threads), process = the\n"
+      "wall time /usr/bin/time gives the process; png = FNV-1a of the file (equal = the same\n"
+      "image)\n");
+  std::printf("%9s %9s %3s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %7s  %-16s %7s\n",
+              "N", "pixels", "thr", "load", "embree", "proto", "create", "pose", "xform", "commit",
+              "trace", "write", "free", "sum", "main", "cpu", "peakMiB", "png", "process");
   std::fflush(stdout);
   struct Row {
     long count;
@@ -159,12 +186,20 @@ int run_scaling(const char* self) {
                                  {10000, 640, 360, 0},   {10000, 2560, 1440, 0},
                                  {1000, 1280, 720, 1},   {1000, 1280, 720, 2},
                                  {100000, 1280, 720, 1}, {100000, 1280, 720, 2}};
+  const std::string timing =
+      std::filesystem::temp_directory_path() / ("quatray-bench-time-" + std::to_string(::getpid()));
   for (const Row& r : rows) {
-    const std::string command = std::string("\"") + self + "\" --stages " +
+    const std::string command = "/usr/bin/time -f %e -o " + timing + " \"" + self + "\" --stages " +
                                 std::to_string(r.count) + " " + std::to_string(r.width) + " " +
                                 std::to_string(r.height) + " " + std::to_string(r.threads);
+    std::fflush(stdout);
     if (std::system(command.c_str()) != 0) return 1;
+    std::ifstream elapsed(timing);
+    double process = 0;
+    elapsed >> process;
+    std::printf(" %7.2f\n", process);
   }
+  std::filesystem::remove(timing);
   return 0;
 }
 

@@ -70,6 +70,13 @@ void InstancedScene::build_top_level(double time, bool sequence,
   const auto start = std::chrono::steady_clock::now();
   rtcSetSceneBuildQuality(top_, sequence ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_MEDIUM);
   if (sequence) rtcSetSceneFlags(top_, RTC_SCENE_FLAG_DYNAMIC);
+  // Reserved: at a million copies, growing the vector by doubling cost 7 % of making
+  // the instances (perf, bench --stages).
+  std::size_t count = 0;
+  for (const Node& node : scene_.nodes)
+    if (node.shape >= 0)
+      count += node.instance_set < 0 ? 1 : scene_.instance_sets[node.instance_set].size();
+  instances_.reserve(count);
   std::vector<bool> moves(scene_.nodes.size(), false);
   for (std::size_t i = 0; i < scene_.nodes.size(); ++i) {
     const Node& node = scene_.nodes[i];
@@ -125,8 +132,7 @@ void InstancedScene::add_instance(int node, int copy, int prototype, int materia
   info.material = material;
   instances_.push_back(info);
   RTCGeometry g = rtcNewGeometry(device_.handle(), RTC_GEOMETRY_TYPE_INSTANCE);
-  rtcSetGeometryInstancedScene(g, prototypes_[prototype].scene());
-  rtcSetGeometryTimeStepCount(g, 1);
+  rtcSetGeometryInstancedScene(g, prototypes_[prototype].scene());  // one time step, as made
   rtcAttachGeometryByID(top_, g, id);  // instID in hits is then our index
   rtcReleaseGeometry(g);
 }
