@@ -94,7 +94,7 @@ class InstancedScene {
   /// The transform of a stepped instance at a ray's time in [0, 1], as Embree
   /// interpolates it.
   InstanceFrame frame_at(unsigned inst_id, float time) const;
-  /// Time steps each moving instance has after the last update_shutter (1: none).
+  /// Time steps each moving instance has after the last pose_at (1: no shutter).
   unsigned time_steps() const { return time_steps_; }
 
  private:
