@@ -14,7 +14,8 @@ target_link_libraries(quatray_scene PUBLIC quatray_math)
 # Reading files into the scene description (load/loader.hpp has the map of its stages).
 add_library(quatray_load STATIC
   load/yaml_events.cpp load/value_reader.cpp
-  load/load_settings.cpp load/load_library.cpp load/load_nodes.cpp load/load_motion.cpp
+  load/load_settings.cpp load/load_library.cpp load/load_nodes.cpp load/load_rotation.cpp
+  load/load_motion.cpp
   load/load_many.cpp load/load_labels.cpp load/load_import.cpp
   load/gltf_document.cpp load/gltf_accessors.cpp load/gltf_skin.cpp load/gltf_json_integers.cpp
   load/model_scene.cpp load/input_file.cpp load/instances_csv.cpp

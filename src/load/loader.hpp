@@ -8,7 +8,7 @@
 //     colours, keywords), every problem going to Diagnostics.
 //  2. The sections: loader.cpp walks the top level; load_settings (output, camera,
 //     background, lights, animation, check), load_library (materials, shapes),
-//     load_nodes (the hierarchy, rotations), load_motion (spin, keys), load_many
+//     load_nodes (the hierarchy), load_rotation (rotate), load_motion (spin, keys), load_many
 //     (scatter, instances: instances_csv), load_labels, load_import (glTF nodes and
 //     animations: gltf_document). Files named by the scene are resolved and checked
 //     against its ReadAccess (input_file) where they are named.
