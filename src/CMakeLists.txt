@@ -27,7 +27,8 @@ add_library(quatray_geometry STATIC geometry/tessellate.cpp geometry/mesh_file.c
   geometry/world_mesh.cpp geometry/mesh_writer.cpp geometry/skinning.cpp geometry/skinned_shape.cpp)
 target_link_libraries(quatray_geometry PUBLIC quatray_load PRIVATE tinyobjloader::tinyobjloader TBB::tbb)
 
-add_library(quatray_accel STATIC accel/device.cpp accel/prototypes.cpp accel/instances.cpp accel/motion.cpp)
+add_library(quatray_accel STATIC accel/device.cpp accel/prototypes.cpp accel/prototype_cache.cpp
+  accel/instances.cpp accel/motion.cpp)
 target_link_libraries(quatray_accel PUBLIC quatray_geometry embree)
 
 add_library(quatray_render STATIC render/camera.cpp render/sampler.cpp render/tracer.cpp

@@ -45,7 +45,8 @@ add_executable(unit_tests
   cli/test_cli_gltf.cpp
   cli/test_serve.cpp
   cli/test_serve_pick.cpp
-  cli/test_serve_load.cpp)
+  cli/test_serve_load.cpp
+  unit/test_prototype_cache.cpp)
 target_link_libraries(unit_tests PRIVATE quatray_cli Catch2::Catch2 GIF::GIF PNG::PNG
   ZLIB::ZLIB PkgConfig::OIIO)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit

@@ -26,7 +26,8 @@ InstanceFrame frame_of(const glm::mat4x3& m) {
   return f;
 }
 
-InstancedScene::InstancedScene(const Device& device, const Scene& scene, double time, bool sequence)
+InstancedScene::InstancedScene(const Device& device, const Scene& scene, double time, bool sequence,
+                               PrototypeCache* cache)
     : device_(device), scene_(scene), time_(time) {
   auto start = std::chrono::steady_clock::now();
   posed_ = pose(scene, time);
@@ -45,7 +46,9 @@ InstancedScene::InstancedScene(const Device& device, const Scene& scene, double 
     }
     if (prototype_of_shape[node.shape] < 0) {
       prototype_of_shape[node.shape] = static_cast<int>(prototypes_.size());
-      prototypes_.emplace_back(device, build_scene_shape(scene, node.shape));
+      const ShapeGeometry geometry = build_scene_shape(scene, node.shape);
+      prototypes_.push_back(cache ? cache->get(device, geometry)
+                                  : std::make_shared<Prototype>(device, geometry));
     }
     prototype_of_node[i] = prototype_of_shape[node.shape];
   }
@@ -132,7 +135,7 @@ void InstancedScene::add_instance(int node, int copy, int prototype, int materia
   info.material = material;
   instances_.push_back(info);
   RTCGeometry g = rtcNewGeometry(device_.handle(), RTC_GEOMETRY_TYPE_INSTANCE);
-  rtcSetGeometryInstancedScene(g, prototypes_[prototype].scene());  // one time step, as made
+  rtcSetGeometryInstancedScene(g, prototypes_[prototype]->scene());  // one time step, as made
   rtcAttachGeometryByID(top_, g, id);  // instID in hits is then our index
   rtcReleaseGeometry(g);
 }
@@ -216,7 +219,7 @@ int InstancedScene::add_skinned_prototype(int node, const std::vector<PosedNode>
       build_scene_shape(scene_, scene_.nodes[node].shape, SphereAs::Mesh);
   skins_.emplace_back(scene_, node, geometry, bind);
   skin_prototypes_.push_back(static_cast<int>(prototypes_.size()));
-  prototypes_.emplace_back(device_, geometry, true);
+  prototypes_.push_back(std::make_shared<Prototype>(device_, geometry, true));
   return skin_prototypes_.back();
 }
 
@@ -227,7 +230,7 @@ void InstancedScene::deform_skins(const std::vector<PosedNode>& posed) {
 void InstancedScene::deform_skins_over(const std::vector<std::vector<PosedNode>>& poses) {
   for (std::size_t s = 0; s < skins_.size(); ++s) {
     SkinnedShape& skin = skins_[s];
-    Prototype& prototype = prototypes_[skin_prototypes_[s]];
+    Prototype& prototype = *prototypes_[skin_prototypes_[s]];
     prototype.set_time_steps(static_cast<unsigned>(poses.size()));
     for (unsigned step = 0; step < poses.size(); ++step) {
       skin.set_pose(poses[step]);

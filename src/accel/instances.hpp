@@ -4,9 +4,12 @@
 // the transforms of instances that can move change and the top level is
 // re-committed; prototypes are never rebuilt.
 
+#include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
+#include "accel/prototype_cache.hpp"
 #include "accel/prototypes.hpp"
 #include "geometry/skinned_shape.hpp"
 #include "scene/diagnostics.hpp"
@@ -62,9 +65,10 @@ class InstancedScene {
   /// updates (Embree's dynamic, low-quality build), as an animation re-commits it every
   /// frame. Throws SceneError (naming the shape) when a shape's geometry cannot be built,
   /// or (naming the node) when a transform is out of range. The scene must outlive this
-  /// object.
-  InstancedScene(const Device& device, const Scene& scene, double time = 0.0,
-                 bool sequence = false);
+  /// object. With a `cache`, prototypes of geometry built before are taken from it (and
+  /// new ones left in it); the cache need not outlive this object.
+  InstancedScene(const Device& device, const Scene& scene, double time = 0.0, bool sequence = false,
+                 PrototypeCache* cache = nullptr);
   ~InstancedScene();
   InstancedScene(const InstancedScene&) = delete;
   InstancedScene& operator=(const InstancedScene&) = delete;
@@ -85,7 +89,7 @@ class InstancedScene {
 
   RTCScene scene() const { return top_; }
   const InstanceInfo& instance(unsigned inst_id) const { return instances_[inst_id]; }
-  const Prototype& prototype(int index) const { return prototypes_[index]; }
+  const Prototype& prototype(int index) const { return *prototypes_[index]; }
   std::size_t instance_count() const { return instances_.size(); }
   std::size_t moving_count() const { return moving_.size(); }
   /// Prototypes built: one per shape that some node uses, however many nodes use it.
@@ -127,7 +131,9 @@ class InstancedScene {
   const Device& device_;
   const Scene& scene_;
   RTCScene top_ = nullptr;
-  std::vector<Prototype> prototypes_;
+  /// Shared with a PrototypeCache (and so with other InstancedScenes) when one was given;
+  /// a skinned node's own is never shared.
+  std::vector<std::shared_ptr<Prototype>> prototypes_;
   std::vector<InstanceInfo> instances_;
   std::vector<unsigned> moving_;  ///< ids of instances whose transform depends on time
   std::vector<SkinnedShape> skins_;

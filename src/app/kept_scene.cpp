@@ -5,14 +5,15 @@
 
 namespace quatray {
 
-KeptScene::KeptScene(const Device& device, std::shared_ptr<const Scene> scene)
-    : device_(device), scene_(std::move(scene)) {}
+KeptScene::KeptScene(const Device& device, std::shared_ptr<const Scene> scene,
+                     PrototypeCache* cache)
+    : device_(device), scene_(std::move(scene)), cache_(cache) {}
 
 KeptScene::~KeptScene() = default;
 
 const std::vector<PosedNode>& KeptScene::posed_at(double t, double fps) {
   if (!instances_) {
-    instances_ = std::make_unique<InstancedScene>(device_, *scene_, t);
+    instances_ = std::make_unique<InstancedScene>(device_, *scene_, t, false, cache_);
     ++builds_;
   }
   try {

@@ -18,8 +18,11 @@ namespace quatray {
 class KeptScene {
  public:
   /// Keeps `scene` (loaded for images, as load_scene_for_images loads it); builds
-  /// nothing until the first posed_at. The device must outlive this object.
-  KeptScene(const Device& device, std::shared_ptr<const Scene> scene);
+  /// nothing until the first posed_at. With a `cache`, prototypes of geometry built
+  /// before (by an earlier load of the scene with other parameter values) are taken from
+  /// it. The device and the cache must outlive this object.
+  KeptScene(const Device& device, std::shared_ptr<const Scene> scene,
+            PrototypeCache* cache = nullptr);
   ~KeptScene();
   KeptScene(const KeptScene&) = delete;
   KeptScene& operator=(const KeptScene&) = delete;
@@ -41,6 +44,7 @@ class KeptScene {
  private:
   const Device& device_;
   std::shared_ptr<const Scene> scene_;
+  PrototypeCache* cache_ = nullptr;
   std::unique_ptr<InstancedScene> instances_;
   int builds_ = 0;
 };

@@ -1,6 +1,7 @@
 // quatray serve: the interactive explorer. The HTTP side is serve/server.hpp; here is
 // what its scene endpoints answer, made by the functions `render` and `explain --json`
 // run, so /render.png and /explain.json are what those commands write, byte for byte.
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "app/explain_json.hpp"
 #include "app/json_text.hpp"
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
@@ -70,10 +72,17 @@ Reply answer(const std::function<Reply()>& make) {
 Reply render_png(ServedScene& scenes, const Options& served, const MomentQuery& q,
                  const std::atomic<bool>& cancel) {
   return answer([&] {
+    using Clock = std::chrono::steady_clock;
+    const auto ms = [](Clock::time_point a, Clock::time_point b) {
+      return std::chrono::duration<double, std::milli>(b - a).count();
+    };
+    const Clock::time_point start = Clock::now();
+    Clock::time_point posed_at, rendered_at;
     const Options o = options_for(served, q);
     Image image;
     bool alpha = false;
     scenes.with_scene(o, [&](const Scene& scene, const InstancedScene& instances) {
+      posed_at = Clock::now();
       RenderSettings settings = settings_for(scene, o);
       settings.stop = &cancel;
       alpha = settings.alpha;
@@ -81,9 +90,15 @@ Reply render_png(ServedScene& scenes, const Options& served, const MomentQuery& 
       const MomentOptions moment{
           "", !o.no_labels, [](const std::string& w) { std::fprintf(stderr, "%s\n", w.c_str()); }};
       image = render_posed(scene, instances, settings, fps_for(scene, o), moment, stats);
+      rendered_at = Clock::now();
     });
     const std::vector<unsigned char> png = png_bytes(image, alpha);
-    return Reply{200, "image/png", std::string(png.begin(), png.end())};
+    // Where a request's time goes (the latency benchmark reads it): the scene loaded or
+    // re-posed, the picture traced with its labels, the PNG encoded.
+    char timing[128];
+    std::snprintf(timing, sizeof timing, "scene;dur=%.1f, render;dur=%.1f, png;dur=%.1f",
+                  ms(start, posed_at), ms(posed_at, rendered_at), ms(rendered_at, Clock::now()));
+    return Reply{200, "image/png", std::string(png.begin(), png.end()), timing};
   });
 }
 
@@ -133,15 +148,22 @@ Reply pick_reply(ServedScene& scenes, const Options& served, const MomentQuery& 
                 json_number(hit->point.z) + "]}\n";
         },
         false);
-    return Reply{200, "application/json", out};
+    return Reply{200, "application/json", out, {}};
   });
 }
 
-Reply explain_reply(const Options& served, const MomentQuery& q) {
+/// From the kept scene when it is the one asked for (the page asks after its first pass,
+/// which loaded it), else loaded as explain --json loads it: the same scene either way.
+Reply explain_reply(ServedScene& scenes, const Options& served, const MomentQuery& q) {
   return answer([&] {
     std::string json;
-    explain_json(options_for(served, q), [&](const std::string& piece) { json += piece; });
-    return Reply{200, "application/json", json};
+    const Options o = options_for(served, q);
+    const auto out = [&](const std::string& piece) { json += piece; };
+    if (const std::shared_ptr<const Scene> kept = scenes.kept_scene(o))
+      write_explain_json(*kept, time_for(*kept, o), fps_for(*kept, o), out);
+    else
+      explain_json(o, out);
+    return Reply{200, "application/json", json, {}};
   });
 }
 
@@ -149,8 +171,8 @@ std::string optional_number(const std::optional<double>& x) {
   return x ? json_number(*x) : "null";
 }
 
-/// {"params": [{name, value, min, max, step, label, kind}], "scene", "fps", "duration",
-/// "width", "height", "samples"}: what the page needs for its sliders and command line.
+/// {"params": [{name, value, min, max, step, label, kind}], "languages", "scene", "fps",
+/// "duration", "width", "height", "samples"}: what the page needs for its sliders and command line.
 Reply params_reply(const Options& served) {
   return answer([&] {
     const Scene scene = load_scene_or_model(served.scene, served);
@@ -166,13 +188,22 @@ Reply params_reply(const Options& served) {
              ", \"label\": " + json_string(p.label.empty() ? p.name : p.label) +
              ", \"kind\": " + (p.vector ? "\"vector\"" : "\"number\"") + "}";
     }
+    // The languages the labels are written in, first seen first: the page's switch.
+    std::vector<std::string> languages;
+    for (const Label& label : scene.labels)
+      for (const LabelTranslation& tr : label.translations)
+        if (std::find(languages.begin(), languages.end(), tr.language) == languages.end())
+          languages.push_back(tr.language);
+    out += "], \"languages\": [";
+    for (std::size_t i = 0; i < languages.size(); ++i)
+      out += (i ? ", " : "") + json_string(languages[i]);
     out += "], \"scene\": " + json_string(served.scene) +
            ", \"fps\": " + json_number(fps_for(scene, served)) +
            ", \"duration\": " + json_number(scene.animation.duration) +
            ", \"width\": " + std::to_string(scene.output.width) +
            ", \"height\": " + std::to_string(scene.output.height) +
            ", \"samples\": " + std::to_string(scene.output.samples) + "}\n";
-    return Reply{200, "application/json", out};
+    return Reply{200, "application/json", out, {}};
   });
 }
 
@@ -226,7 +257,7 @@ int serve_scene(const Options& o) {
   serve::Server server({[&](const MomentQuery& q, const std::atomic<bool>& cancel) {
                           return render_png(scenes, o, q, cancel);
                         },
-                        [&](const MomentQuery& q) { return explain_reply(o, q); },
+                        [&](const MomentQuery& q) { return explain_reply(scenes, o, q); },
                         [&] { return params_reply(o); },
                         [&](const MomentQuery& q) { return pick_reply(scenes, o, q); }});
   if (!problem.empty()) server.set_greeting(serve::sse_event("error", problem));

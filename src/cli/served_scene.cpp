@@ -58,7 +58,7 @@ ServedScene::ServedScene(const Options& served) : device_(embree_config(served))
 
 ServedScene::~ServedScene() = default;
 
-std::unique_ptr<ServedScene::Kept> ServedScene::load(const Options& o) const {
+std::unique_ptr<ServedScene::Kept> ServedScene::load(const Options& o) {
   auto kept = std::make_unique<Kept>();
   kept->key = load_key(o);
   // Stamped before it is read: a save during the load makes the next request load again.
@@ -71,7 +71,7 @@ std::unique_ptr<ServedScene::Kept> ServedScene::load(const Options& o) const {
     kept->files.push_back(file);
     kept->stamps.push_back(stamp_of(file));
   }
-  kept->scene = std::make_unique<KeptScene>(device_, std::move(scene));
+  kept->scene = std::make_unique<KeptScene>(device_, std::move(scene), &prototypes_);
   // Built now, not at the first use: a scene whose geometry cannot be built fails here.
   kept->scene->posed_at(time_for(kept->scene->scene(), o), fps_for(kept->scene->scene(), o));
   return kept;
@@ -87,11 +87,41 @@ void ServedScene::with_scene(const Options& o, const Use& use, bool wait) {
     return;
   }
   if (!lock.owns_lock()) lock.lock();
-  if (forgotten_.exchange(false) || (kept_ && !kept_->current(load_key(o)))) kept_.reset();
-  if (!kept_) kept_ = load(o);
+  if (forgotten_.exchange(false) || !kept_ || !kept_->current(load_key(o))) {
+    // The scene replaced lives until its successor is built, so that the successor finds
+    // its prototypes in the cache; then what neither uses is dropped.
+    std::shared_ptr<Kept> old = std::move(kept_);
+    set_latest(nullptr);
+    try {
+      kept_ = load(o);
+      set_latest(kept_);
+    } catch (...) {
+      old.reset();
+      prototypes_.drop_unused();
+      throw;
+    }
+    old.reset();
+    prototypes_.drop_unused();
+  }
   KeptScene& kept = *kept_->scene;
   kept.posed_at(time_for(kept.scene(), o), fps_for(kept.scene(), o));
   use(kept.scene(), kept.instances());
+}
+
+void ServedScene::set_latest(const std::shared_ptr<const Kept>& kept) {
+  std::lock_guard<std::mutex> lock(latest_mutex_);
+  latest_ = kept;
+}
+
+std::shared_ptr<const Scene> ServedScene::kept_scene(const Options& o) {
+  std::shared_ptr<const Kept> kept;
+  {
+    std::lock_guard<std::mutex> lock(latest_mutex_);
+    kept = latest_;
+  }
+  if (!kept || forgotten_ || !kept->current(load_key(o))) return nullptr;
+  // The scene shares the Kept's life: a render replacing it meanwhile frees neither.
+  return std::shared_ptr<const Scene>(kept, &kept->scene->scene());
 }
 
 void ServedScene::forget() {

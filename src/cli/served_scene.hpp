@@ -4,7 +4,10 @@
 // moment asked for (app/kept_scene.hpp), so that dragging the time slider costs a pose
 // and a render, not a load and a build. Loading with other values,
 // or after any file the scene read changed on disk (its inode, size or modification
-// time differs), replaces it. One scene is kept, so memory is that of one scene.
+// time differs), replaces it. One scene is kept, so memory is that of one scene; a
+// reload with other values takes the prototypes whose geometry did not change from the
+// scene it replaces (accel/prototype_cache.hpp), so that dragging a parameter slider
+// costs a load and a top-level build, not a BVH for every shape.
 
 #include <atomic>
 #include <functional>
@@ -13,6 +16,7 @@
 #include <vector>
 
 #include "accel/device.hpp"
+#include "accel/prototype_cache.hpp"
 #include "cli/options.hpp"
 #include "render/renderer.hpp"
 
@@ -37,17 +41,26 @@ class ServedScene {
   /// a full-quality render).
   void with_scene(const Options& o, const Use& use, bool wait = true);
 
+  /// The kept scene if it is the one `o` asks for and its files are unchanged, else null;
+  /// never waits for a render using it (what /explain.json reads when it can).
+  std::shared_ptr<const Scene> kept_scene(const Options& o);
+
   /// Forgets the kept scene (a file it reads changed).
   void forget();
 
  private:
   struct Kept;
-  std::unique_ptr<Kept> load(const Options& o) const;
+  std::unique_ptr<Kept> load(const Options& o);
 
   Device device_;
+  PrototypeCache prototypes_;
   std::mutex using_;  ///< held while a request uses the kept scene
   std::atomic<bool> forgotten_{false};
-  std::unique_ptr<Kept> kept_;
+  std::shared_ptr<Kept> kept_;
+  /// kept_ as well, for kept_scene(), under a lock of its own: using_ is held for a render.
+  std::mutex latest_mutex_;
+  std::shared_ptr<const Kept> latest_;
+  void set_latest(const std::shared_ptr<const Kept>& kept);
 };
 
 }  // namespace quatray

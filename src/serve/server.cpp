@@ -44,6 +44,12 @@ void send(httplib::Response& res, const Reply& reply) {
   res.status = reply.status;
   res.set_content(reply.body, reply.content_type);
   res.set_header("Cache-Control", "no-store");
+  if (!reply.timing.empty()) res.set_header("Server-Timing", reply.timing);
+}
+
+double milliseconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 }  // namespace
@@ -136,6 +142,7 @@ void Server::broadcast(const std::string& name, const std::string& data) {
 void Server::add_routes() {
   httplib::Server& http = *http_;
   http.Get("/render.png", [this](const httplib::Request& req, httplib::Response& res) {
+    const auto start = std::chrono::steady_clock::now();
     try {
       const MomentQuery query = parse_moment_query(req.params, QueryFor::Render);
       const std::string client = req.get_header_value("X-Quatray-Client");
@@ -149,11 +156,15 @@ void Server::add_routes() {
           socket = connection_socket(req.remote_addr, req.remote_port, req.local_port);
         return socket >= 0 && peer_closed(socket);
       };
-      send(res,
-           renders_.run(
-               client,
-               [&](const std::atomic<bool>& cancel) { return handlers_.render_png(query, cancel); },
-               gone));
+      Reply reply = renders_.run(
+          client,
+          [&](const std::atomic<bool>& cancel) { return handlers_.render_png(query, cancel); },
+          gone);
+      // The whole answer (its wait for a turn included), before its bytes are sent.
+      char total[48];
+      std::snprintf(total, sizeof total, "total;dur=%.1f", milliseconds_since(start));
+      reply.timing += (reply.timing.empty() ? "" : ", ") + std::string(total);
+      send(res, reply);
     } catch (const BadQuery& e) {
       send(res, text_reply(400, e.message));
     }

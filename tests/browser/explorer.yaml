@@ -27,3 +27,6 @@ nodes:
       - {name: tip, shape: sphere, translate: [0, 1.4, 0], scale: 0.4, material: arm}
 labels:
   - {text: "φ = {phi:.0f}°, t = {t:.2f} s", at: [12, 10], size: 20, color: [0.05, 0.05, 0.08]}
+  # Two languages: the page's switch picks one (English first, so by default).
+  - {text: {en: "the hub turns", uk: "маточина обертається"}, at: [12, 236], size: 18,
+     color: [0.05, 0.05, 0.08]}

@@ -4,8 +4,9 @@ WebDriver protocol (Python's standard library only). Loads the page served for a
 explorer.yaml, moves the parameter slider and the time slider and waits for the picture
 to change, checks the node panel against /explain.json, clicks the picture's middle and
 checks the hub's row is selected and its rotation shown in every form, runs the "copy
-command" line and compares its PNG with the page's picture byte for byte, saves an edit
-and a broken edit and sees the page follow, and checks the page asked no other host.
+command" line and compares its PNG with the page's picture byte for byte, presses the
+copy button, switches the labels' language, plays and pauses, saves an edit and a broken
+edit and sees the page follow, and checks the page asked no other host.
 Screenshots go to OUT_DIR.
 
     explorer_test.py QUATRAY SCENE OUT_DIR
@@ -122,11 +123,12 @@ input.dispatchEvent(new Event("input"));
 
 
 def full_picture(browser, width, old_src):
-    """Waits for the full-size picture that replaced old_src; returns (src, bytes)."""
+    """Waits for the full picture (not the first pass) that replaced old_src; returns
+    (src, bytes)."""
     src = until("the full picture", lambda: browser.js(
         "const i = document.getElementById('picture');"
-        "return i.complete && i.naturalWidth === arguments[0] && i.src !== arguments[1]"
-        " ? i.src : null;", width, old_src or ""))
+        "return i.complete && i.dataset.pass === 'full' && i.naturalWidth === arguments[0]"
+        " && i.src !== arguments[1] ? i.src : null;", width, old_src or ""))
     return src, base64.b64decode(browser.js_async(PICTURE_BYTES))
 
 
@@ -164,7 +166,7 @@ def main():
 
         browser.go(url)
         src, first = full_picture(browser, width, None)
-        until("the node table", lambda: browser.js("return document.querySelectorAll('#nodes tbody tr').length") == 3)
+        until("the node table", lambda: browser.js("return document.querySelectorAll('#nodes tbody tr').length") == 6)
         browser.screenshot(os.path.join(out_dir, "loaded.png"))
         print("loaded:", len(first), "bytes of picture")
 
@@ -181,12 +183,16 @@ def main():
         rows = until("the table at t = 1", lambda: browser.js(
             "const rows = [...document.querySelectorAll('#nodes tbody tr')]"
             ".map((tr) => [...tr.children].map((td) => td.textContent));"
-            "return rows.length && rows[2][1] === arguments[0] ? rows : null;",
+            "return rows.length === 6 && rows[4][2] === arguments[0] ? rows : null;",
             fixed(explain["nodes"][2]["world"]["q"])))
-        for row, node in zip(rows, explain["nodes"]):
-            assert row[0] == node["name"], (row, node["name"])
-            assert row[1] == fixed(node["world"]["q"]), (row, node["world"]["q"])
-            assert row[3] == f"{node['world']['angle']:.3f}", (row, node["world"]["angle"])
+        for k, node in enumerate(explain["nodes"]):
+            world, local = rows[2 * k], rows[2 * k + 1]
+            assert world[0] == node["name"] and world[1] == "world" and local[0] == "local", (world, local)
+            assert world[7] == fixed(node["world"]["position"]), (world, node)
+            for row, r in ((world[1:7], node["world"]), (local, node["local"])):
+                assert row[2] == fixed(r["axis"]) and row[3] == f"{r['angle']:.3f}", (row, r)
+                assert row[5] == "\n".join(fixed(m) for m in r["matrix"]), (row, r)
+                assert row[1] == fixed(r["q"]), (row, r)
 
         # A click in the picture's middle lands on the hub: its row is selected and its
         # rotation shown as q, axis and angle, Euler angles and matrix.
@@ -220,6 +226,43 @@ def main():
                        stderr=subprocess.DEVNULL)
         with open(out, "rb") as f:
             assert f.read() == later, "the command's picture differs from the page's"
+        # The button puts that line on the clipboard (the browser's, stood in for here:
+        # headless Chromium grants no clipboard permission).
+        browser.js("window.copied = null; Object.defineProperty(navigator, 'clipboard',"
+                   " {configurable: true, value: {writeText: async (t) => { window.copied = t; }}});")
+        browser.click("#copy")
+        copied = until("the copied command", lambda: browser.js("return window.copied"))
+        assert shlex.split(copied) == command, copied
+
+        # The language switch offers the labels' languages and redraws in the one picked.
+        languages = browser.js("return [...document.querySelectorAll('#lang option')].map((o) => o.value)")
+        assert languages == ["", "en", "uk"], languages
+        assert "the hub turns" in browser.js("return document.getElementById('labels').textContent")
+        browser.js("const s = document.getElementById('lang'); s.value = 'uk';"
+                   " s.dispatchEvent(new Event('change'));")
+        src, ukrainian = full_picture(browser, width, src)
+        assert ukrainian != later, "the picture did not change with the language"
+        until("the labels in Ukrainian", lambda: "маточина обертається" in browser.js(
+            "return document.getElementById('labels').textContent"))
+        assert "--lang uk" in browser.js("return document.getElementById('command').textContent")
+        browser.screenshot(os.path.join(out_dir, "ukrainian.png"))
+
+        # Play moves the time slider at the scene's fps and the picture with it; pause
+        # stops both and brings the full picture of the moment it stopped at.
+        browser.click("#play")
+        seen = set()
+        until("three moments played", lambda: seen.add(browser.js(
+            "return document.getElementById('time').value")) or len(seen) >= 3)
+        until("a picture while playing", lambda: browser.js(
+            "const i = document.getElementById('picture');"
+            "return i.src !== arguments[0] && i.dataset.pass === 'first';", src))
+        browser.click("#play")
+        assert browser.js("return document.getElementById('play').textContent") == "▶"
+        paused = browser.js("return document.getElementById('time').value")
+        time.sleep(0.5)
+        assert browser.js("return document.getElementById('time').value") == paused
+        src, _ = full_picture(browser, width, src)
+        print("played through", sorted(seen), "paused at t =", paused)
 
         # A saved edit redraws; a broken one shows its messages over the last picture.
         with open(scene) as f:

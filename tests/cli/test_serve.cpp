@@ -66,6 +66,12 @@ TEST_CASE("serve answers /explain.json with what explain --json prints", "[serve
   const Run r = quatray_cli("explain " + scene + " --time 1.5 --set phi=45 --json", dir);
   REQUIRE(r.status == 0);
   CHECK(slurp(dir.file("served.json")) == r.out);
+  // From the scene a render kept (as the page asks, after its first pass): the same bytes.
+  REQUIRE(server.get("/render.png?t=1.5&width=8&height=8&samples=1&set.phi=45",
+                     dir.file("kept.png")) == 200);
+  REQUIRE(server.get("/explain.json?t=0.25&set.phi=45", dir.file("kept.json")) == 200);
+  CHECK(slurp(dir.file("kept.json")) ==
+        quatray_cli("explain " + scene + " --time 0.25 --set phi=45 --json", dir).out);
   // Missing t is 0 (not output.time).
   REQUIRE(server.get("/explain.json", dir.file("zero.json")) == 200);
   CHECK(slurp(dir.file("zero.json")) ==

@@ -26,35 +26,47 @@ function showErrors(text) {
 /// ours stops our older one), so many open tabs all get pictures.
 const client = "tab-" + Math.random().toString(36).slice(2, 12);
 
-async function fetchPicture(extra, generation) {
+/// The first pass: at most 640 pixels wide (640x360 for the lecture scenes' 960x540), one
+/// sample; then the scene's own size and samples.
+const kFirstPassWidth = 640;
+
+async function fetchPicture(extra, generation, pass) {
   const response = await fetch("/render.png?" + query(extra), { headers: { "X-Quatray-Client": client } });
   if (generation !== state.generation) return false;
   if (response.status === 503) return false;  // superseded by a newer request
   if (!response.ok) {
     showErrors(await response.text());
+    $("picture").dispatchEvent(new CustomEvent("picture-error", { detail: { pass, status: response.status } }));
     return false;
   }
   const blob = await response.blob();
   if (generation !== state.generation) return false;
   const img = $("picture");
   const old = img.src;
+  img.dataset.pass = pass;
   img.src = URL.createObjectURL(blob);
+  // Decoded before it counts as shown: what the latency benchmark times, from the input
+  // event to this "picture" event (bench/serve_browser_latency.py).
+  try { await img.decode(); } catch (e) { /* replaced by a newer picture meanwhile */ }
   if (old.startsWith("blob:")) URL.revokeObjectURL(old);
   showErrors("");
+  img.dispatchEvent(new CustomEvent("picture", { detail: { pass, url: response.url, at: performance.now() } }));
   return true;
 }
 
 async function refresh() {
   const generation = ++state.generation;
   updateCommand();
-  refreshNodes(generation);
   const info = state.info;
-  // First a quick look (a quarter of the size, 1 sample), then the scene's full picture.
-  if (info) {
-    const w = Math.max(1, Math.round(info.width / 4)), h = Math.max(1, Math.round(info.height / 4));
-    await fetchPicture({ width: w, height: h, samples: 1 }, generation);
+  if (info && info.samples > 1) {
+    const w = Math.min(kFirstPassWidth, info.width);
+    const h = Math.max(1, Math.round(info.height * w / info.width));
+    await fetchPicture({ width: w, height: h, samples: 1 }, generation, "first");
   }
-  if (generation === state.generation && !state.playing) await fetchPicture({}, generation);
+  // After the first pass, not beside it: on two cores the two would share them, and the
+  // server answers from the scene the first pass loaded.
+  if (generation === state.generation) refreshNodes(generation);
+  if (generation === state.generation && !state.playing) await fetchPicture({}, generation, "full");
 }
 
 function cell(text) {
@@ -93,21 +105,39 @@ async function refreshNodes(generation) {
   showNodes();
 }
 
+/// Every node, as explain --json gives it: a world row and a local row, each rotation as
+/// q, axis and angle, Euler angles in the order chosen, and matrix.
 function showNodes() {
   const explain = state.explain;
   if (!explain) return;
+  for (const span of document.querySelectorAll("#nodes .order")) span.textContent = $("order").value;
   const body = $("nodes").querySelector("tbody");
   body.replaceChildren();
   explain.nodes.forEach((node, index) => {
-    const tr = document.createElement("tr");
-    tr.dataset.index = index;
-    tr.dataset.name = node.name;
-    tr.classList.toggle("selected", node.name === state.selected);
-    tr.append(cell(node.name), cell(fixed(node.world.q)), cell(fixed(node.world.axis)),
-      cell(fixed(node.world.angle)), cell(eulerText(node.world.matrix)),
-      cell(fixed(node.local.q)), cell(fixed(node.world.position)));
-    tr.addEventListener("click", () => select(node.name));
-    body.append(tr);
+    for (const frame of ["world", "local"]) {
+      const r = node[frame];
+      const tr = document.createElement("tr");
+      tr.dataset.index = index;
+      tr.dataset.name = node.name;
+      tr.dataset.frame = frame;
+      tr.classList.toggle("selected", node.name === state.selected);
+      const matrix = cell("");
+      const pre = document.createElement("pre");
+      pre.textContent = matrixText(r.matrix);
+      matrix.append(pre);
+      const cells = [cell(frame), cell(fixed(r.q)), cell(fixed(r.axis)), cell(fixed(r.angle)),
+        cell(eulerText(r.matrix)), matrix];
+      if (frame === "world") {
+        const name = cell(node.name), position = cell(fixed(node.world.position));
+        name.rowSpan = position.rowSpan = 2;
+        tr.append(name, ...cells, position);
+      } else {
+        tr.classList.add("local");
+        tr.append(...cells);
+      }
+      tr.addEventListener("click", () => select(node.name));
+      body.append(tr);
+    }
   });
   showSelected();
   $("labels").replaceChildren(...explain.labels.map((l) => {
@@ -155,12 +185,35 @@ async function pickAt(event) {
   select(hit.hit ? hit.node : null);
 }
 
+/// A word as a POSIX shell reads it: as it is when plain, else in single quotes (a vector
+/// value's brackets would otherwise be a glob).
+function shellWord(word) {
+  return /^[A-Za-z0-9_.,\/=+:@%-]+$/.test(word) ? word : "'" + word.replace(/'/g, "'\\''") + "'";
+}
+
 function updateCommand() {
   const scene = state.info ? state.info.scene : "SCENE";
-  let command = "quatray render " + scene + " --time " + state.t.toFixed(6);
-  for (const [name, value] of Object.entries(state.sets)) command += " --set " + name + "=" + value;
-  if (state.lang) command += " --lang " + state.lang;
-  $("command").textContent = command;
+  const words = ["quatray", "render", scene, "--time", state.t.toFixed(6)];
+  for (const [name, value] of Object.entries(state.sets)) words.push("--set", name + "=" + value);
+  if (state.lang) words.push("--lang", state.lang);
+  $("command").textContent = words.map(shellWord).join(" ");
+}
+
+/// Puts the command on the clipboard; where the browser refuses (no permission), selects
+/// it so that Ctrl-C copies it.
+async function copyCommand() {
+  const text = $("command").textContent;
+  try {
+    await navigator.clipboard.writeText(text);
+    $("copy").textContent = "copied";
+  } catch (e) {
+    const range = document.createRange();
+    range.selectNodeContents($("command"));
+    getSelection().removeAllRanges();
+    getSelection().addRange(range);
+    $("copy").textContent = "selected: press Ctrl-C";
+  }
+  setTimeout(() => { $("copy").textContent = "copy command"; }, 2000);
 }
 
 function paramControl(p) {
@@ -195,6 +248,15 @@ function paramControl(p) {
   return row;
 }
 
+/// The language switch: the scene's own choice, then every language its labels have.
+function showLanguages(languages) {
+  const select = $("lang");
+  const options = [new Option("scene's", "")].concat(languages.map((code) => new Option(code, code)));
+  select.replaceChildren(...options);
+  select.value = languages.includes(state.lang) ? state.lang : "";
+  state.lang = select.value;
+}
+
 async function loadInfo() {
   const response = await fetch("/api/params");
   if (!response.ok) {
@@ -204,6 +266,7 @@ async function loadInfo() {
   state.info = await response.json();
   const box = $("params");
   if (state.info.params.length) box.replaceChildren(...state.info.params.map(paramControl));
+  showLanguages(state.info.languages || []);
   const time = $("time");
   time.max = state.info.duration > 0 ? state.info.duration : 0;
   time.step = 1 / state.info.fps;
@@ -230,7 +293,7 @@ function start() {
   $("order").addEventListener("change", showNodes);
   $("picture").addEventListener("click", pickAt);
   $("lang").addEventListener("change", () => {
-    state.lang = $("lang").value.trim();
+    state.lang = $("lang").value;
     refresh();
   });
   $("play").addEventListener("click", () => {
@@ -238,7 +301,7 @@ function start() {
     $("play").textContent = state.playing ? "⏸" : "▶";
     if (state.playing) play(); else refresh();
   });
-  $("copy").addEventListener("click", () => navigator.clipboard && navigator.clipboard.writeText($("command").textContent));
+  $("copy").addEventListener("click", copyCommand);
   const events = new EventSource("/events");
   events.addEventListener("open", () => { if (!$("errors").textContent) $("status").textContent = "live"; });
   events.addEventListener("changed", async () => { await loadInfo(); refresh(); });
