@@ -22,7 +22,7 @@ format: 1
 include: [common/style.yaml]
 
 params:
-  theta: {value: 90, min: 0, max: 175, step: 5, label: "θ: the turn of q (degrees)"}
+  theta: {value: 90, min: 5, max: 175, step: 5, label: "θ: the turn of q (degrees)"}
 
 output: {width: 960, height: 540, samples: 16, time: 1.5}
 animation: {duration: 3.5, fps: 12}
