@@ -20,23 +20,18 @@ add_executable(unit_tests
   unit/test_animation.cpp
   unit/test_frames.cpp
   unit/test_image_file.cpp
-  unit/test_export.cpp
-  unit/test_compare.cpp
   unit/test_labels.cpp
   unit/test_label_colors.cpp
   unit/test_label_values.cpp
   unit/test_label_languages.cpp
   unit/test_lecture_captions.cpp
-  unit/test_explain.cpp
   unit/test_gltf.cpp
   unit/test_gltf_skin.cpp
-  unit/test_limits.cpp
   unit/test_yaml_events.cpp
   unit/test_expression.cpp
-  unit/test_input_files.cpp
-  unit/test_runtime_limits.cpp
   unit/test_skin.cpp
   unit/test_render_queue.cpp
+  unit/test_prototype_cache.cpp
   cli/test_slides.cpp
   cli/test_cli.cpp
   cli/test_cli_output.cpp
@@ -46,7 +41,14 @@ add_executable(unit_tests
   cli/test_serve.cpp
   cli/test_serve_pick.cpp
   cli/test_serve_load.cpp
-  unit/test_prototype_cache.cpp)
+  cli/test_compare.cpp
+  cli/test_explain.cpp
+  cli/test_export.cpp
+  cli/test_input_files.cpp
+  cli/test_limits.cpp
+  cli/test_runtime_limits.cpp
+  cli/test_cli_labels.cpp
+  cli/test_cli_gltf_skin.cpp)
 target_link_libraries(unit_tests PRIVATE quatray_cli Catch2::Catch2 GIF::GIF PNG::PNG
   ZLIB::ZLIB PkgConfig::OIIO)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit

@@ -1,13 +1,12 @@
 // Label colours: the colours markup gives parts of a label (<span foreground=...>,
-// background=...) show in the pixels of every raster output, exactly, as in PDF pages.
+// background=...) show in the drawn pixels, exactly (in the files written:
+// tests/cli/test_cli_labels.cpp).
 #include <array>
-#include <filesystem>
 
-#include "cli_support.hpp"
-#include "image/image_file.hpp"
-#include "loader_support.hpp"
 #include "label_support.hpp"
+#include "loader_support.hpp"
 #include "overlay/labels.hpp"
+#include "render/srgb.hpp"
 
 using namespace quatray;
 
@@ -68,42 +67,5 @@ TEST_CASE("Each part of a label shows in the colour its markup gives it", "[labe
     CHECK(p.r == Approx(1.0f).margin(1e-5));
     CHECK(p.g == Approx(1.0f).margin(1e-5));
     CHECK(p.b == Approx(0.0f).margin(1e-5));
-  }
-}
-
-TEST_CASE("Coloured spans keep their colours in PNG, EXR and GIF files", "[labels][colors][cli]") {
-  test::TempDir dir;
-  const std::string scene = dir.write(
-      "s.yaml",
-      "animation: {duration: 1, fps: 2}\n"
-      "output: {width: 240, height: 60, samples: 1}\n"
-      "background: {top: [1, 1, 1], bottom: [1, 1, 1]}\ncamera: {}\nnodes: []\nlabels:\n"
-      "  - {text: \"██<span foreground='#00ff00'>██</span><span foreground='#0000ff'>██</span>\","
-      " at: [10, 10], size: 40, color: [1, 0, 0]}\n");
-  for (const std::string name : {"o.png", "o.exr", "o.gif"}) {
-    INFO(name);
-    const std::string verb = name == "o.gif" ? "animate " : "render ";
-    const test::Run r = test::quatray_cli(verb + scene + " -o " + dir.file(name), dir);
-    REQUIRE(r.status == 0);
-    const std::vector<unsigned char> rgb = read_rgb8(dir.file(name), 240, 60);
-    // Along the text's middle row: red, then green, then blue, each fully covered for
-    // many pixels (a GIF's palette keeps such pure colours within a step or two).
-    int red = 0, green = 0, blue = 0, last = -1;
-    bool in_order = true;
-    for (int x = 0; x < 240; ++x) {
-      const unsigned char* p = &rgb[(std::size_t(35) * 240 + x) * 3];
-      const auto is = [&](int a, int b, int c) {
-        return std::abs(p[0] - a) <= 2 && std::abs(p[1] - b) <= 2 && std::abs(p[2] - c) <= 2;
-      };
-      const int which = is(255, 0, 0) ? 0 : is(0, 255, 0) ? 1 : is(0, 0, 255) ? 2 : -1;
-      if (which < 0) continue;
-      in_order = in_order && which >= last;
-      last = which;
-      ++(which == 0 ? red : which == 1 ? green : blue);
-    }
-    CHECK(red > 20);
-    CHECK(green > 20);
-    CHECK(blue > 20);
-    CHECK(in_order);
   }
 }

@@ -5,7 +5,6 @@
 #include <filesystem>
 
 #include "accel/instances.hpp"
-#include "cli_support.hpp"
 #include "label_support.hpp"
 #include "loader_support.hpp"
 #include "overlay/labels.hpp"
@@ -262,53 +261,4 @@ TEST_CASE("Every lecture scene's labels show where they were placed, and nothing
       CHECK(changed[i] >= boxes[i].width * boxes[i].height / 20);
     }
   }
-}
-
-TEST_CASE("Without the fonts a label needs, rendering stops with a clear error",
-          "[labels][errors]") {
-  // fontconfig with no font folders at all: what a machine without fonts-dejavu-core sees.
-  test::TempDir dir;
-  dir.write("fonts.conf",
-            "<?xml version=\"1.0\"?>\n<!DOCTYPE fontconfig SYSTEM \"fonts.dtd\">\n"
-            "<fontconfig><cachedir>" +
-                dir.file("cache") + "</cachedir></fontconfig>\n");
-  const std::string scene =
-      dir.write("s.yaml", "camera: {}\nnodes: []\nlabels: [{text: hi, at: [1, 1]}]\n");
-  const test::Run r = test::quatray_cli("render " + scene + " -o " + dir.file("o.png"), dir,
-                                        "FONTCONFIG_FILE=" + dir.file("fonts.conf"));
-  CHECK(r.status == 2);
-  CHECK(r.err.find(":3:10: error: labels[0]") != std::string::npos);
-  CHECK(r.err.find("apt-get install fonts-dejavu-core") != std::string::npos);
-  CHECK_FALSE(std::filesystem::exists(dir.file("o.png")));
-}
-
-TEST_CASE("A face the text asks for that is not installed is an error, not a faked face",
-          "[labels][errors]") {
-  // Only DejaVu Sans Book (what fonts-dejavu-core alone gives for Sans), with fontconfig's
-  // own rules, among them the one that slants an upright face when italic is asked for.
-  test::TempDir dir;
-  const std::string fonts = dir.file("fonts");
-  std::filesystem::create_directories(fonts);
-  std::filesystem::create_symlink("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-                                  fonts + "/DejaVuSans.ttf");
-  dir.write("fonts.conf",
-            "<?xml version=\"1.0\"?>\n<!DOCTYPE fontconfig SYSTEM \"fonts.dtd\">\n"
-            "<fontconfig><dir>" +
-                fonts + "</dir><cachedir>" + dir.file("cache") +
-                "</cachedir><include>/etc/fonts/conf.d</include></fontconfig>\n");
-  const std::string scene =
-      dir.write("s.yaml",
-                "camera: {}\nnodes: []\nlabels:\n  - {text: plain, at: [1, 1]}\n"
-                "  - {text: \"a <i>slanted</i> word\", at: [1, 20]}\n");
-  const test::Run r = test::quatray_cli("render " + scene + " -o " + dir.file("o.png"), dir,
-                                        "FONTCONFIG_FILE=" + dir.file("fonts.conf"));
-  CHECK(r.status == 2);
-  CHECK(r.err.find(":5:12: error: labels[1] needs the face \"DejaVu Sans Oblique\"") !=
-        std::string::npos);
-  CHECK(r.err.find("labels[0]") == std::string::npos);
-  CHECK(r.err.find("fonts-dejavu-extra") != std::string::npos);
-  CHECK_FALSE(std::filesystem::exists(dir.file("o.png")));
-  // With every installed face, the same scene renders.
-  const test::Run ok = test::quatray_cli("render " + scene + " -o " + dir.file("o.png"), dir);
-  CHECK(ok.status == 0);
 }
