@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <thread>
 
@@ -83,13 +84,21 @@ Reply RenderQueue::run(const std::string& client, const Job& job,
 
 Reply RenderQueue::run_now(const std::shared_ptr<Ticket>& mine, const Job& job,
                            const std::function<bool()>& client_gone) {
-  std::atomic<bool> done{false};
+  // The watchdog waits on `finished` rather than sleeping, so that a render that ends
+  // does not wait for its watchdog's next check: a sleep of kClientCheck added 0-20 ms
+  // to every answer (10 ms on average, half of an idle machine's first pass).
+  std::mutex finish_mutex;
+  std::condition_variable finished;
+  bool done = false;
   std::thread watchdog;
   if (client_gone)
     watchdog = std::thread([&] {
-      while (!done) {
-        std::this_thread::sleep_for(kClientCheck);
-        if (!done && client_gone()) {
+      std::unique_lock<std::mutex> lock(finish_mutex);
+      while (!finished.wait_for(lock, kClientCheck, [&] { return done; })) {
+        lock.unlock();
+        const bool gone = client_gone();
+        lock.lock();
+        if (gone && !done) {
           say_gone();
           mine->cancel = true;
           return;
@@ -97,7 +106,11 @@ Reply RenderQueue::run_now(const std::shared_ptr<Ticket>& mine, const Job& job,
       }
     });
   const auto finish = [&] {
-    done = true;
+    {
+      std::lock_guard<std::mutex> lock(finish_mutex);
+      done = true;
+    }
+    finished.notify_all();
     if (watchdog.joinable()) watchdog.join();
   };
   try {
