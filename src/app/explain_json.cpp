@@ -37,22 +37,61 @@ std::string json_node(const NodeReport& r) {
 
 }  // namespace
 
-void write_explain_json(const Scene& scene, double t, double fps,
-                        const std::function<void(const std::string&)>& out) {
+namespace {
+
+/// The copy number in `name` if it is "NODE[k]" for scene node `node`, else max.
+std::size_t copy_named(const std::string& name, const std::string& node) {
+  const std::size_t n = node.size();
+  if (name.size() < n + 3 || name.compare(0, n, node) != 0 || name[n] != '[' || name.back() != ']')
+    return std::numeric_limits<std::size_t>::max();
+  const std::string digits = name.substr(n + 1, name.size() - n - 2);
+  if (digits.empty() || digits.size() > 18 ||
+      digits.find_first_not_of("0123456789") != std::string::npos)
+    return std::numeric_limits<std::size_t>::max();
+  return std::stoull(digits);
+}
+
+void write_json(const Scene& scene, double t, double fps, const CopiesListed* listed,
+                const std::function<void(const std::string&)>& out) {
   const std::vector<PosedNode> posed = pose(scene, t);
   const std::vector<std::string> texts = label_texts(scene, posed, t, fps);
   // One node a line: a scene of many copies prints as it goes, never whole in memory.
   out("{\"time\": " + json_number(t) + ", \"nodes\": [");
   bool first = true;
-  for_each_report(scene, posed, t, [&](const NodeReport& r) {
-    out((first ? "\n  " : ",\n  ") + json_node(r));
+  const auto write = [&](const std::string& node) {
+    out((first ? "\n  " : ",\n  ") + node);
     first = false;
-  });
+  };
+  for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
+    const int node = static_cast<int>(i);
+    const int set = scene.nodes[i].instance_set;
+    const std::size_t copies = set < 0 ? 0 : scene.instance_sets[set].size();
+    std::string text = json_node(node_report(scene, posed, node));
+    if (listed && set >= 0) text.insert(text.size() - 1, ", \"copies\": " + std::to_string(copies));
+    write(text);
+    const std::size_t also = listed ? copy_named(listed->also, scene.nodes[i].name)
+                                    : std::numeric_limits<std::size_t>::max();
+    for (std::size_t k = 0; k < copies; ++k)
+      if (!listed || k < listed->first || k == also)
+        write(json_node(copy_report(scene, posed, node, k, t)));
+  }
   out(std::string(first ? "" : "\n") + "], \"labels\": [");
   for (std::size_t k = 0; k < texts.size(); ++k)
     out(std::string(k ? "," : "") + "\n  {\"index\": " + std::to_string(k) +
         ", \"text\": " + json_string(texts[k]) + "}");
   out(std::string(texts.empty() ? "" : "\n") + "]}\n");
+}
+
+}  // namespace
+
+void write_explain_json(const Scene& scene, double t, double fps,
+                        const std::function<void(const std::string&)>& out) {
+  write_json(scene, t, fps, nullptr, out);
+}
+
+void write_explain_json(const Scene& scene, double t, double fps, const CopiesListed& listed,
+                        const std::function<void(const std::string&)>& out) {
+  write_json(scene, t, fps, &listed, out);
 }
 
 }  // namespace quatray

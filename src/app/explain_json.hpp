@@ -4,7 +4,9 @@
 // a quaternion, an axis and angle and a matrix, its world position, then each label's
 // text, every number in full (%.17g).
 
+#include <cstddef>
 #include <functional>
+#include <limits>
 #include <string>
 
 #include "scene/scene.hpp"
@@ -16,6 +18,19 @@ namespace quatray {
 /// "labels": [{"index", "text"}]}. Label values (at `fps`) are worked out first, so one
 /// that is not finite throws SceneError before anything is written.
 void write_explain_json(const Scene& scene, double t, double fps,
+                        const std::function<void(const std::string&)>& out);
+
+/// Which copies a shortened layout lists (serve's /api/nodes, for a page that cannot show
+/// 8 000 rows): each node's first `first` copies, and the copy named `also` ("NAME[k]",
+/// the one selected in the page) wherever it is.
+struct CopiesListed {
+  std::size_t first = std::numeric_limits<std::size_t>::max();
+  std::string also;
+};
+
+/// The same layout with only the copies `listed` names; every node with copies gains
+/// "copies": N, how many it has. The objects listed are explain --json's, byte for byte.
+void write_explain_json(const Scene& scene, double t, double fps, const CopiesListed& listed,
                         const std::function<void(const std::string&)>& out);
 
 }  // namespace quatray

@@ -167,6 +167,27 @@ Reply explain_reply(ServedScene& scenes, const Options& served, const MomentQuer
   });
 }
 
+/// /api/nodes: /explain.json's nodes with at most q.copies (default 10) of each node's copies (and
+/// q.show), each node with copies saying how many it has: what the page's node panel
+/// shows. A scene of 8 000 copies is 7 MB of /explain.json, 0.3 s to write and
+/// seconds for a browser to lay out as rows; this answer stays small.
+Reply nodes_reply(ServedScene& scenes, const Options& served, const MomentQuery& q) {
+  return answer([&] {
+    std::string json;
+    const Options o = options_for(served, q);
+    const auto out = [&](const std::string& piece) { json += piece; };
+    const CopiesListed listed{static_cast<std::size_t>(q.copies.value_or(10)), q.show};
+    const auto write = [&](const Scene& scene) {
+      write_explain_json(scene, time_for(scene, o), fps_for(scene, o), listed, out);
+    };
+    if (const std::shared_ptr<const Scene> kept = scenes.kept_scene(o))
+      write(*kept);
+    else
+      write(load_scene_or_model(o.scene, o));
+    return Reply{200, "application/json", json, {}};
+  });
+}
+
 std::string optional_number(const std::optional<double>& x) {
   return x ? json_number(*x) : "null";
 }
@@ -258,6 +279,7 @@ int serve_scene(const Options& o) {
                           return render_png(scenes, o, q, cancel);
                         },
                         [&](const MomentQuery& q) { return explain_reply(scenes, o, q); },
+                        [&](const MomentQuery& q) { return nodes_reply(scenes, o, q); },
                         [&] { return params_reply(o); },
                         [&](const MomentQuery& q) { return pick_reply(scenes, o, q); }});
   if (!problem.empty()) server.set_greeting(serve::sse_event("error", problem));

@@ -37,7 +37,8 @@ int count_of(const std::string& key, const std::string& text, int max) {
 MomentQuery parse_moment_query(const std::multimap<std::string, std::string>& params,
                                QueryFor endpoint) {
   MomentQuery q;
-  const bool image = endpoint != QueryFor::Explain, picks = endpoint == QueryFor::Pick;
+  const bool image = endpoint == QueryFor::Render || endpoint == QueryFor::Pick,
+             picks = endpoint == QueryFor::Pick, nodes = endpoint == QueryFor::Nodes;
   for (auto it = params.begin(); it != params.end(); ++it) {
     const std::string& key = it->first;
     const std::string& value = it->second;
@@ -53,6 +54,14 @@ MomentQuery parse_moment_query(const std::multimap<std::string, std::string>& pa
       (key == "x" ? q.x : q.y) = number_of(key, value);
     } else if (!picks && image && key == "samples") {
       q.samples = count_of(key, value, kMaxSamples);
+    } else if (nodes && key == "copies") {
+      const double copies = number_of(key, value);
+      if (copies != std::floor(copies) || copies < 0 || copies > kMaxCopiesListed)
+        throw BadQuery{"copies: " + value + " is not a whole number in [0, " +
+                       std::to_string(kMaxCopiesListed) + "]"};
+      q.copies = static_cast<int>(copies);
+    } else if (nodes && key == "show") {
+      q.show = value;
     } else if (key == "lang") {
       q.lang = value;
     } else if (key.rfind("set.", 0) == 0) {
@@ -63,6 +72,7 @@ MomentQuery parse_moment_query(const std::multimap<std::string, std::string>& pa
     } else {
       const char* known = picks   ? "t, x, y, width, height, "
                           : image ? "t, width, height, samples, "
+                          : nodes ? "t, copies, show, "
                                   : "t, ";
       throw BadQuery{"unknown query key " + quoted(key) + " (known: " + known + "lang, set.NAME)"};
     }

@@ -176,6 +176,13 @@ void Server::add_routes() {
       send(res, text_reply(400, e.message));
     }
   });
+  http.Get("/api/nodes", [this](const httplib::Request& req, httplib::Response& res) {
+    try {
+      send(res, handlers_.nodes_json(parse_moment_query(req.params, QueryFor::Nodes)));
+    } catch (const BadQuery& e) {
+      send(res, text_reply(400, e.message));
+    }
+  });
   http.Get("/api/pick", [this](const httplib::Request& req, httplib::Response& res) {
     try {
       send(res, handlers_.pick_json(parse_moment_query(req.params, QueryFor::Pick)));

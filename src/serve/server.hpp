@@ -8,7 +8,7 @@
 // renders take turns between clients (serve/render_queue.hpp).
 //
 // Routes: GET / and /ui/* (the page, compiled in: serve/ui_files.hpp), /render.png,
-// /explain.json, /api/params, /api/pick, /events; anything else 404.
+// /explain.json, /api/nodes, /api/params, /api/pick, /events; anything else 404.
 
 #include <atomic>
 #include <functional>
@@ -34,6 +34,8 @@ struct Handlers {
   std::function<Reply(const MomentQuery&, const std::atomic<bool>& cancel)> render_png;
   /// /explain.json.
   std::function<Reply(const MomentQuery&)> explain_json;
+  /// /api/nodes: explain's layout with a few copies of each node (the page's node panel).
+  std::function<Reply(const MomentQuery&)> nodes_json;
   /// /api/params: the scene's parameters as JSON.
   std::function<Reply()> params_json;
   /// /api/pick: the node under a point of the picture, as JSON.

@@ -287,6 +287,8 @@ def main():
         others = [a for a in asked if not a.startswith(origin + "/")]
         assert not others, others
         print("requests:", len(asked), "all to", origin)
+        check_copies(browser, quatray, os.path.join(os.path.dirname(scene_source), "copies.yaml"),
+                     out_dir)
         print("explorer_test: passed; screenshots in", out_dir)
         return 0
     finally:
@@ -306,6 +308,41 @@ def main():
         if status != 0:
             print("serve ended with", status, file=sys.stderr)
         shutil.rmtree(work, ignore_errors=True)
+
+
+def check_copies(browser, quatray, scene, out_dir):
+    """A scene of 200 scattered copies: the panel lists 8 of them and says how many more
+    there are; a click on one it does not list selects it, lists it and shows its
+    rotation as /explain.json has it."""
+    serve = subprocess.Popen([quatray, "serve", scene, "--port", "0"], stdout=subprocess.PIPE,
+                             stderr=subprocess.DEVNULL, text=True)
+    try:
+        url = serve.stdout.readline().strip()
+        browser.go(url)
+        full_picture(browser, 320, None)
+        names = lambda: browser.js("return [...document.querySelectorAll('#nodes tbody tr')]"
+                                   ".map((tr) => tr.dataset.name || tr.textContent);")
+        rows = until("the listed copies", lambda: names() if len(names()) == 19 else None)
+        assert rows[:2] == ["dots", "dots"] and rows[2:18:2] == [f"dots[{k}]" for k in range(8)], rows
+        assert rows[18].startswith("… 192 more copies of dots (200 in all)"), rows
+        browser.click("#picture")
+        selected = until("a selected copy", lambda: browser.js(
+            "const tr = document.querySelector('#nodes tbody tr.selected');"
+            "return tr ? tr.dataset.name : null;"))
+        k = int(selected[len("dots["):-1])
+        assert selected == f"dots[{k}]" and k >= 8, selected
+        rows = names()
+        assert rows[-1].startswith("… 191 more copies"), rows
+        copy = next(n for n in json.load(urllib.request.urlopen(url + "explain.json"))["nodes"]
+                    if n["name"] == selected)
+        panel = browser.js("return ['selected-name', 'world-q', 'local-q']"
+                           ".map((id) => document.getElementById(id).textContent);")
+        assert panel == [selected, fixed(copy["world"]["q"]), fixed(copy["local"]["q"])], (panel, copy)
+        browser.screenshot(os.path.join(out_dir, "copies.png"))
+        print("copies: selected", selected, "of 200, 9 listed")
+    finally:
+        serve.send_signal(signal.SIGTERM)
+        serve.wait(timeout=20)
 
 
 def _ready(driver_url):

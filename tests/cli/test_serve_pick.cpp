@@ -107,6 +107,41 @@ TEST_CASE("serve answers 400 for a pick it cannot make", "[serve]") {
   }
 }
 
+TEST_CASE("serve's /api/nodes lists a few copies of each node as explain --json has them",
+          "[serve]") {
+  TempDir dir;
+  const std::string scene = dir.write("scene.yaml", kScene);
+  ServeProcess server(dir, scene);
+  REQUIRE(!server.url().empty());
+  const Run r = quatray_cli("explain " + scene + " --time 0.5 --set r=0.7 --json", dir);
+  REQUIRE(r.status == 0);
+  // explain --json's lines, one node a line: the head, hub, dots, dots[0], dots[1], turn,
+  // tip and the (empty) labels.
+  std::vector<std::string> line;
+  for (std::size_t at = 0, end; (end = r.out.find('\n', at)) != std::string::npos; at = end + 1)
+    line.push_back(r.out.substr(at, end - at) + "\n");
+  REQUIRE(line.size() == 8);
+  REQUIRE(line[4].find("\"dots[1]\"") != std::string::npos);
+  const auto nodes = [&](const std::string& query) {
+    REQUIRE(server.get("/api/nodes?t=0.5&set.r=0.7&" + query, dir.file("nodes.json")) == 200);
+    return slurp(dir.file("nodes.json"));
+  };
+  // The node with copies says how many; every line is explain's, byte for byte.
+  std::string dots = line[2];
+  dots.insert(dots.size() - 3, ", \"copies\": 2");  // before its closing "},\n"
+  CHECK(nodes("copies=1") == line[0] + line[1] + dots + line[3] + line[5] + line[6] + line[7]);
+  // show names a copy beyond those listed: it comes in its place.
+  CHECK(nodes("copies=0&show=dots%5B1%5D") ==
+        line[0] + line[1] + dots + line[4] + line[5] + line[6] + line[7]);
+  // Without copies, ten of each are listed: here both.
+  CHECK(nodes("show=hub") ==
+        line[0] + line[1] + dots + line[3] + line[4] + line[5] + line[6] + line[7]);
+  for (const char* bad : {"copies=-1", "copies=1.5", "copies=1001", "samples=1"}) {
+    INFO(bad);
+    CHECK(server.get(std::string("/api/nodes?") + bad, dir.file("bad.txt")) == 400);
+  }
+}
+
 TEST_CASE("serve's kept scene renders what render writes at every moment, and follows edits",
           "[serve]") {
   TempDir dir;

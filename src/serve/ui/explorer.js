@@ -98,22 +98,53 @@ const fixed = (v) => Array.isArray(v) ? "[" + v.map((x) => x.toFixed(4)).join(",
 const matrixText = (m) => m.map((row) => "[" + row.map((x) => x.toFixed(4)).join(", ") + "]").join("\n");
 const eulerText = (m) => "[" + euler(m, $("order").value).map((a) => a.toFixed(2)).join(", ") + "]";
 
+/// Copies of a node listed in the panel: /api/nodes lists this many of each node's copies
+/// (and the one selected), not the thousands a scatter makes (/explain.json has them all).
+const kCopiesListed = 8;
+
 async function refreshNodes(generation) {
-  const response = await fetch("/explain.json?" + query());
+  const extra = { copies: kCopiesListed };
+  if (state.selected) extra.show = state.selected;
+  const response = await fetch("/api/nodes?" + query(extra));
   if (generation !== state.generation || !response.ok) return;
   state.explain = await response.json();
   showNodes();
 }
 
+/// A row saying how many copies of `node` the panel leaves out, if any.
+function moreCopiesRow(node, listed) {
+  if (!node || node.copies <= listed) return null;
+  const tr = document.createElement("tr");
+  tr.className = "more";
+  const td = cell("… " + (node.copies - listed) + " more copies of " + node.name +
+    " (" + node.copies + " in all): click one in the picture to see it");
+  td.colSpan = 8;
+  tr.append(td);
+  return tr;
+}
+
 /// Every node, as explain --json gives it: a world row and a local row, each rotation as
-/// q, axis and angle, Euler angles in the order chosen, and matrix.
+/// q, axis and angle, Euler angles in the order chosen, and matrix; of a node's copies,
+/// those /api/nodes listed, then how many more there are.
 function showNodes() {
   const explain = state.explain;
   if (!explain) return;
   for (const span of document.querySelectorAll("#nodes .order")) span.textContent = $("order").value;
   const body = $("nodes").querySelector("tbody");
   body.replaceChildren();
+  let owner = null, listed = 0;  // the node whose copies follow, and how many came
+  const endCopies = () => {
+    const more = moreCopiesRow(owner, listed);
+    if (more) body.append(more);
+    owner = null;
+  };
   explain.nodes.forEach((node, index) => {
+    if (owner && node.name.startsWith(owner.name + "[")) listed++;
+    else endCopies();
+    if (node.copies !== undefined) {
+      owner = node;
+      listed = 0;
+    }
     for (const frame of ["world", "local"]) {
       const r = node[frame];
       const tr = document.createElement("tr");
@@ -139,6 +170,7 @@ function showNodes() {
       body.append(tr);
     }
   });
+  endCopies();
   showSelected();
   $("labels").replaceChildren(...explain.labels.map((l) => {
     const p = document.createElement("p");
@@ -183,6 +215,9 @@ async function pickAt(event) {
   if (!response.ok) return;
   const hit = await response.json();
   select(hit.hit ? hit.node : null);
+  // A copy the panel does not list yet: ask for it.
+  if (hit.hit && !(state.explain && state.explain.nodes.some((n) => n.name === hit.node)))
+    refreshNodes(state.generation);
 }
 
 /// A word as a POSIX shell reads it: as it is when plain, else in single quotes (a vector
