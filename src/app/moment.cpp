@@ -68,6 +68,8 @@ Image render_posed(const Scene& scene, const InstancedScene& instances,
   at_moment.camera = &view.camera;
   at_moment.lights = &view.lights;
   Image image = render(scene, instances, at_moment, stats, progress);
+  // A stop raised while the last tiles were traced: the labels would be drawn for nobody.
+  if (settings.stop && settings.stop->load()) throw RenderInterrupted();
   if (options.labels)
     for (const std::string& w :
          draw_labels(scene, t, posed, label_texts(scene, posed, t, fps), image))

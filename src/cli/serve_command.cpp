@@ -92,6 +92,8 @@ Reply render_png(ServedScene& scenes, const Options& served, const MomentQuery& 
       image = render_posed(scene, instances, settings, fps_for(scene, o), moment, stats);
       rendered_at = Clock::now();
     });
+    // Superseded while its labels were drawn: a newer request waits for this one to end.
+    if (cancel) throw serve::Superseded{};
     const std::vector<unsigned char> png = png_bytes(image, alpha);
     // Where a request's time goes (the latency benchmark reads it): the scene loaded or
     // re-posed, the picture traced with its labels, the PNG encoded.
