@@ -183,20 +183,27 @@ std::optional<double> ValueReader::non_negative(const Phrase& what) {
   return v;
 }
 
+std::optional<double> ValueReader::whole_expression(const Phrase& what, double min, double max,
+                                                    const std::string& range) {
+  const SourceLoc at = loc();
+  const std::string text = peek().value;
+  const auto v = expression(what);
+  if (!v) return std::nullopt;
+  if (*v != std::floor(*v) || *v < min || *v > max) {
+    diag_.error(at, what + " must be " + range + ", got " + cx_number_text(*v) + " from " +
+                        in_quotes(text));
+    return std::nullopt;
+  }
+  return v;
+}
+
 std::optional<int> ValueReader::integer(const Phrase& what, int min, int max) {
   const YamlEvent& e = peek();
   const std::string range =
       "a whole number from " + std::to_string(min) + " to " + std::to_string(max);
   if (is_expression(e)) {
-    const SourceLoc at = e.loc;
-    const std::string text = e.value;
-    const auto v = expression(what);
+    const auto v = whole_expression(what, min, max, range);
     if (!v) return std::nullopt;
-    if (*v != std::floor(*v) || *v < min || *v > max) {
-      diag_.error(at, what + " must be " + range + ", got " + cx_number_text(*v) + " from " +
-                          in_quotes(text));
-      return std::nullopt;
-    }
     return static_cast<int>(*v);
   }
   double value = 0;
@@ -213,15 +220,9 @@ std::optional<uint64_t> ValueReader::unsigned64(const Phrase& what) {
   const YamlEvent& e = peek();
   if (is_expression(e)) {
     // An expression's value is a double: exact for whole numbers up to 2^53.
-    const SourceLoc at = e.loc;
-    const std::string text = e.value;
-    const auto v = expression(what);
+    const auto v = whole_expression(what, 0, 9007199254740992.0,
+                                    "a whole number from 0 to 2^53 when computed");
     if (!v) return std::nullopt;
-    if (*v != std::floor(*v) || *v < 0 || *v > 9007199254740992.0) {
-      diag_.error(at, what + " must be a whole number from 0 to 2^53 when computed, got " +
-                          cx_number_text(*v) + " from " + in_quotes(text));
-      return std::nullopt;
-    }
     return static_cast<uint64_t>(*v);
   }
   if (e.kind == YamlEventKind::Scalar && !e.quoted && !e.value.empty() &&

@@ -115,6 +115,10 @@ class ValueReader {
   std::string describe_next();
   /// A number written as "=EXPR": compiled, folded to its value unless it uses t.
   std::optional<double> expression(const Phrase& what);
+  /// An expression whose value must be whole and within [min, max]; else reported as
+  /// not being `range`, with the value and the text it came from.
+  std::optional<double> whole_expression(const Phrase& what, double min, double max,
+                                         const std::string& range);
   void count_number() {
     if (capture_) ++capture_->count;
   }

@@ -55,6 +55,12 @@ TEST_CASE("Wrong types name the key and what was found", "[errors]") {
   CHECK(first_error("output: {width: 12.5}\ncamera: {}\nnodes: []\n") ==
         "test.yaml:1:17: error: \"width\" in output must be a whole number from 1 to 32768, got "
         "\"12.5\"");
+  CHECK(first_error("output: {width: \"=12.5\"}\ncamera: {}\nnodes: []\n") ==
+        "test.yaml:1:17: error: \"width\" in output must be a whole number from 1 to 32768, got "
+        "12.5 from \"=12.5\"");
+  CHECK(first_error("output: {width: \"=2*20000\"}\ncamera: {}\nnodes: []\n") ==
+        "test.yaml:1:17: error: \"width\" in output must be a whole number from 1 to 32768, got "
+        "40000 from \"=2*20000\"");
   CHECK(first_error("camera: {}\nnodes: {}\n") ==
         "test.yaml:2:8: error: nodes must be a list, got a mapping");
   CHECK(first_error("camera: {}\nnodes: []\nmaterials: {m: {color: [1, 0]}}\n") ==

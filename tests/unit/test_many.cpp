@@ -61,6 +61,9 @@ TEST_CASE("A seed may be an expression of the parameters, exactly a whole number
   CHECK(computed.instance_sets[0].rotations == written.instance_sets[0].rotations);
   CHECK_THAT(test::first_error(scatter + "seed: \"=0.5\", within: [[0, 0, 0], [1, 1, 1]]}}\n"),
              Catch::Contains("must be a whole number from 0 to 2^53 when computed, got 0.5"));
+  CHECK(test::first_error(scatter + "seed: \"=2^60\", within: [[0, 0, 0], [1, 1, 1]]}}\n") ==
+        "test.yaml:3:53: error: \"seed\" in scatter in node \"c\" must be a whole number from 0 to "
+        "2^53 when computed, got 1.15292e+18 from \"=2^60\"");
 }
 
 TEST_CASE("All nine numbers are drawn whatever the options: positions never change",
