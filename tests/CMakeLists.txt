@@ -48,6 +48,7 @@ add_executable(unit_tests
   cli/test_limits.cpp
   cli/test_runtime_limits.cpp
   cli/test_cli_labels.cpp
+  cli/test_cli_label_values.cpp
   cli/test_cli_gltf_skin.cpp)
 target_link_libraries(unit_tests PRIVATE quatray_cli Catch2::Catch2 GIF::GIF PNG::PNG
   ZLIB::ZLIB PkgConfig::OIIO)

@@ -1,12 +1,14 @@
 // Labels through the command line: fonts that are missing, faces that are not
-// installed, and markup colours in every raster file the binary writes.
+// installed, markup colours in every raster file the binary writes, and --lang.
 #include <cmath>
 #include <filesystem>
 
 #include "cli_support.hpp"
 #include "image/image_file.hpp"
+#include "label_scenes.hpp"
 
 using namespace quatray;
+using namespace quatray::test::label_languages;
 
 TEST_CASE("Without the fonts a label needs, rendering stops with a clear error",
           "[labels][errors]") {
@@ -91,5 +93,31 @@ TEST_CASE("Coloured spans keep their colours in PNG, EXR and GIF files", "[label
     CHECK(green > 20);
     CHECK(blue > 20);
     CHECK(in_order);
+  }
+}
+
+TEST_CASE("The option --lang on the commands that draw or explain", "[labels][cli]") {
+  test::TempDir dir;
+  const std::string scene =
+      dir.write("s.yaml", "output: {width: 160, height: 90, samples: 1}\n" + kScene + kLabels);
+  const test::Run uk = test::quatray_cli("explain " + scene + " --lang uk", dir);
+  CHECK(uk.status == 0);
+  CHECK(uk.out.find("\nlabels[0] = \"Поворот 90°\"\n") != std::string::npos);
+  const test::Run missing = test::quatray_cli("explain " + scene + " --lang de", dir);
+  CHECK(missing.status == 2);
+  CHECK(missing.err.find("s.yaml:6:12: error: labels[0] has no text in the language \"de\"") !=
+        std::string::npos);
+  const test::Run bad = test::quatray_cli("render " + scene + " --lang Ukrainian", dir);
+  CHECK(bad.status == 2);
+  CHECK(bad.err.find("--lang: not a language code") != std::string::npos);
+  CHECK(test::quatray_cli("render " + scene + " --lang uk -o " + dir.file("uk.png"), dir).status ==
+        0);
+  CHECK(test::quatray_cli("render " + scene + " --lang en -o " + dir.file("en.png"), dir).status ==
+        0);
+  CHECK(test::slurp(dir.file("uk.png")) != test::slurp(dir.file("en.png")));
+  for (const char* command : {"render", "animate", "explain", "check"}) {
+    INFO(command);
+    CHECK(test::quatray_cli(std::string(command) + " --help", dir).out.find("--lang") !=
+          std::string::npos);
   }
 }

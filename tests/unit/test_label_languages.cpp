@@ -1,27 +1,17 @@
 // Labels in several languages: `text` as a map from language code to text, picked by
 // --lang, else output.lang, else each label's first; the errors; Cyrillic drawn as text.
 #include <algorithm>
-#include <filesystem>
 
-#include "cli_support.hpp"
+#include "label_scenes.hpp"
 #include "label_support.hpp"
 #include "loader_support.hpp"
 #include "overlay/labels.hpp"
 #include "scene/label_text.hpp"
 
 using namespace quatray;
+using namespace quatray::test::label_languages;
 
 namespace {
-
-const std::string kScene =
-    "camera: {position: [0, 0, 10]}\n"
-    "nodes:\n"
-    "  - {name: arm, rotate: {axis: [0, 0, 1], angle: 90}}\n";
-
-const std::string kLabels =
-    "labels:\n"
-    "  - {text: {en: \"Rotation\", uk: \"Поворот {angle(arm):.0f}°\"}, at: [10, 10], size: 40}\n"
-    "  - {text: \"q = {q(arm):.2f}\", at: [10, 80]}\n";
 
 Scene load_in(const std::string& yaml, const std::string& language) {
   return load_scene_text(yaml, "test.yaml", LoadOptions{{}, {}, {}, language, {}});
@@ -129,30 +119,4 @@ TEST_CASE("A Ukrainian label is drawn as Cyrillic text, not boxes", "[labels]") 
   const std::string text = texts_of(uk).front();
   CHECK(unknown_glyphs(uk.labels[0], text) == 0);
   CHECK(unknown_glyphs(uk.labels[0], "\U0010FFFD") == 1);  // the check sees a box
-}
-
-TEST_CASE("The option --lang on the commands that draw or explain", "[labels][cli]") {
-  test::TempDir dir;
-  const std::string scene =
-      dir.write("s.yaml", "output: {width: 160, height: 90, samples: 1}\n" + kScene + kLabels);
-  const test::Run uk = test::quatray_cli("explain " + scene + " --lang uk", dir);
-  CHECK(uk.status == 0);
-  CHECK(uk.out.find("\nlabels[0] = \"Поворот 90°\"\n") != std::string::npos);
-  const test::Run missing = test::quatray_cli("explain " + scene + " --lang de", dir);
-  CHECK(missing.status == 2);
-  CHECK(missing.err.find("s.yaml:6:12: error: labels[0] has no text in the language \"de\"") !=
-        std::string::npos);
-  const test::Run bad = test::quatray_cli("render " + scene + " --lang Ukrainian", dir);
-  CHECK(bad.status == 2);
-  CHECK(bad.err.find("--lang: not a language code") != std::string::npos);
-  CHECK(test::quatray_cli("render " + scene + " --lang uk -o " + dir.file("uk.png"), dir).status ==
-        0);
-  CHECK(test::quatray_cli("render " + scene + " --lang en -o " + dir.file("en.png"), dir).status ==
-        0);
-  CHECK(test::slurp(dir.file("uk.png")) != test::slurp(dir.file("en.png")));
-  for (const char* command : {"render", "animate", "explain", "check"}) {
-    INFO(command);
-    CHECK(test::quatray_cli(std::string(command) + " --help", dir).out.find("--lang") !=
-          std::string::npos);
-  }
 }
