@@ -51,12 +51,22 @@ std::size_t copy_named(const std::string& name, const std::string& node) {
   return std::stoull(digits);
 }
 
-void write_json(const Scene& scene, double t, double fps, const CopiesListed* listed,
-                const std::function<void(const std::string&)>& out) {
-  const std::vector<PosedNode> posed = pose(scene, t);
-  const std::vector<std::string> texts = label_texts(scene, posed, t, fps);
+}  // namespace
+
+ExplainMoment explain_moment(const Scene& scene, double t, double fps) {
+  ExplainMoment m;
+  m.scene = &scene;
+  m.t = t;
+  m.posed = pose(scene, t);
+  m.texts = label_texts(scene, m.posed, t, fps);
+  return m;
+}
+
+void write_explain_json(const ExplainMoment& m, const CopiesListed* listed,
+                        const std::function<void(const std::string&)>& out) {
+  const Scene& scene = *m.scene;
   // One node a line: a scene of many copies prints as it goes, never whole in memory.
-  out("{\"time\": " + json_number(t) + ", \"nodes\": [");
+  out("{\"time\": " + json_number(m.t) + ", \"nodes\": [");
   bool first = true;
   const auto write = [&](const std::string& node) {
     out((first ? "\n  " : ",\n  ") + node);
@@ -66,32 +76,25 @@ void write_json(const Scene& scene, double t, double fps, const CopiesListed* li
     const int node = static_cast<int>(i);
     const int set = scene.nodes[i].instance_set;
     const std::size_t copies = set < 0 ? 0 : scene.instance_sets[set].size();
-    std::string text = json_node(node_report(scene, posed, node));
+    std::string text = json_node(node_report(scene, m.posed, node));
     if (listed && set >= 0) text.insert(text.size() - 1, ", \"copies\": " + std::to_string(copies));
     write(text);
     const std::size_t also = listed ? copy_named(listed->also, scene.nodes[i].name)
                                     : std::numeric_limits<std::size_t>::max();
     for (std::size_t k = 0; k < copies; ++k)
       if (!listed || k < listed->first || k == also)
-        write(json_node(copy_report(scene, posed, node, k, t)));
+        write(json_node(copy_report(scene, m.posed, node, k, m.t)));
   }
   out(std::string(first ? "" : "\n") + "], \"labels\": [");
-  for (std::size_t k = 0; k < texts.size(); ++k)
+  for (std::size_t k = 0; k < m.texts.size(); ++k)
     out(std::string(k ? "," : "") + "\n  {\"index\": " + std::to_string(k) +
-        ", \"text\": " + json_string(texts[k]) + "}");
-  out(std::string(texts.empty() ? "" : "\n") + "]}\n");
+        ", \"text\": " + json_string(m.texts[k]) + "}");
+  out(std::string(m.texts.empty() ? "" : "\n") + "]}\n");
 }
-
-}  // namespace
 
 void write_explain_json(const Scene& scene, double t, double fps,
                         const std::function<void(const std::string&)>& out) {
-  write_json(scene, t, fps, nullptr, out);
-}
-
-void write_explain_json(const Scene& scene, double t, double fps, const CopiesListed& listed,
-                        const std::function<void(const std::string&)>& out) {
-  write_json(scene, t, fps, &listed, out);
+  write_explain_json(explain_moment(scene, t, fps), nullptr, out);
 }
 
 }  // namespace quatray

@@ -8,7 +8,9 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <vector>
 
+#include "scene/pose.hpp"
 #include "scene/scene.hpp"
 
 namespace quatray {
@@ -28,9 +30,22 @@ struct CopiesListed {
   std::string also;
 };
 
-/// The same layout with only the copies `listed` names; every node with copies gains
-/// "copies": N, how many it has. The objects listed are explain --json's, byte for byte.
-void write_explain_json(const Scene& scene, double t, double fps, const CopiesListed& listed,
+/// The scene posed at a moment with its labels' texts: what the JSON is written from.
+/// Made first, so that whatever can fail (a label value that is not finite: SceneError)
+/// fails before a byte is written, and an answer streamed to a client can start with
+/// its status.
+struct ExplainMoment {
+  const Scene* scene = nullptr;  ///< lives as long as the moment is written from
+  double t = 0;
+  std::vector<PosedNode> posed;
+  std::vector<std::string> texts;
+};
+ExplainMoment explain_moment(const Scene& scene, double t, double fps);
+
+/// The JSON of `moment`, every copy or (when `listed` is given) only those it names; then
+/// every node with copies gains "copies": N, how many it has, and the objects listed are
+/// explain --json's, byte for byte.
+void write_explain_json(const ExplainMoment& moment, const CopiesListed* listed,
                         const std::function<void(const std::string&)>& out);
 
 }  // namespace quatray

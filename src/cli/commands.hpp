@@ -19,10 +19,6 @@ int run_check(const Options& options);
 int run_export(const Options& options);
 int run_serve(const Options& options);
 
-/// What `explain --json` prints for these options, piece by piece to `out` (a scene of
-/// many copies is never whole in memory); `serve`'s /explain.json. Throws as loading does.
-void explain_json(const Options& options, const std::function<void(const std::string&)>& out);
-
 /// Thresholds: the command line, then the scene's `check` block, then the defaults.
 CompareThresholds thresholds_for(const Options& options, const CheckSettings* scene);
 /// 0 same (or only warnings), 1 different, 2 unreadable.

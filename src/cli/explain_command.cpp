@@ -59,11 +59,12 @@ void print_text(const NodeReport& r) {
 }
 
 int explain(const Options& o) {
+  const Scene scene = load_scene_or_model(o.scene, o);
   if (o.json) {
-    explain_json(o, [](const std::string& piece) { std::fputs(piece.c_str(), stdout); });
+    write_explain_json(scene, time_for(scene, o), fps_for(scene, o),
+                       [](const std::string& piece) { std::fputs(piece.c_str(), stdout); });
     return kExitOk;
   }
-  const Scene scene = load_scene_or_model(o.scene, o);
   const double t = time_for(scene, o);
   const std::vector<PosedNode> posed = pose(scene, t);
   // Label values first: one that is not finite is an error before anything is printed.
@@ -75,11 +76,6 @@ int explain(const Options& o) {
 }
 
 }  // namespace
-
-void explain_json(const Options& o, const std::function<void(const std::string&)>& out) {
-  const Scene scene = load_scene_or_model(o.scene, o);
-  write_explain_json(scene, time_for(scene, o), fps_for(scene, o), out);
-}
 
 int run_explain(const Options& o) {
   return exit_status_of([&] { return explain(o); });

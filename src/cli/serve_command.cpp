@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "app/explain_json.hpp"
@@ -154,39 +155,35 @@ Reply pick_reply(ServedScene& scenes, const Options& served, const MomentQuery& 
   });
 }
 
-/// From the kept scene when it is the one asked for (the page asks after its first pass,
-/// which loaded it), else loaded as explain --json loads it: the same scene either way.
-Reply explain_reply(ServedScene& scenes, const Options& served, const MomentQuery& q) {
-  return answer([&] {
-    std::string json;
-    const Options o = options_for(served, q);
-    const auto out = [&](const std::string& piece) { json += piece; };
-    if (const std::shared_ptr<const Scene> kept = scenes.kept_scene(o))
-      write_explain_json(*kept, time_for(*kept, o), fps_for(*kept, o), out);
-    else
-      explain_json(o, out);
-    return Reply{200, "application/json", json, {}};
-  });
+/// Explain's JSON of the scene `o` asks for, streamed (serve/reply.hpp): from the kept
+/// scene when it is the one asked for (the page asks after its first pass, which loaded
+/// it), else loaded as explain --json loads it, the same scene either way. Posed and its
+/// labels worked out before the answer starts, so a failure is a 422, not a broken 200.
+Reply explain_stream(ServedScene& scenes, const Options& o,
+                     const std::optional<CopiesListed>& listed) {
+  std::shared_ptr<const Scene> scene = scenes.kept_scene(o);
+  if (!scene) scene = std::make_shared<const Scene>(load_scene_or_model(o.scene, o));
+  auto moment = std::make_shared<const ExplainMoment>(
+      explain_moment(*scene, time_for(*scene, o), fps_for(*scene, o)));
+  Reply reply{200, "application/json", "", {}};
+  reply.stream = [scene, moment, listed](const std::function<void(const std::string&)>& out) {
+    write_explain_json(*moment, listed ? &*listed : nullptr, out);
+  };
+  return reply;
 }
 
-/// /api/nodes: /explain.json's nodes with at most q.copies (default 10) of each node's copies (and
-/// q.show), each node with copies saying how many it has: what the page's node panel
-/// shows. A scene of 8 000 copies is 7 MB of /explain.json, 0.3 s to write and
-/// seconds for a browser to lay out as rows; this answer stays small.
+Reply explain_reply(ServedScene& scenes, const Options& served, const MomentQuery& q) {
+  return answer([&] { return explain_stream(scenes, options_for(served, q), std::nullopt); });
+}
+
+/// /api/nodes: /explain.json's nodes with at most q.copies (default 10) of each node's
+/// copies (and q.show), each node with copies saying how many it has: what the page's
+/// node table shows. A scene of 8 000 copies is 7 MB of /explain.json, and seconds for a
+/// browser to lay out as rows; this answer stays small.
 Reply nodes_reply(ServedScene& scenes, const Options& served, const MomentQuery& q) {
   return answer([&] {
-    std::string json;
-    const Options o = options_for(served, q);
-    const auto out = [&](const std::string& piece) { json += piece; };
     const CopiesListed listed{static_cast<std::size_t>(q.copies.value_or(10)), q.show};
-    const auto write = [&](const Scene& scene) {
-      write_explain_json(scene, time_for(scene, o), fps_for(scene, o), listed, out);
-    };
-    if (const std::shared_ptr<const Scene> kept = scenes.kept_scene(o))
-      write(*kept);
-    else
-      write(load_scene_or_model(o.scene, o));
-    return Reply{200, "application/json", json, {}};
+    return explain_stream(scenes, options_for(served, q), listed);
   });
 }
 

@@ -40,9 +40,28 @@ bool is_client_name(const std::string& name) {
   return true;
 }
 
+/// Ends a streamed answer whose client stopped reading or went away.
+struct ClientGone {};
+
 void send(httplib::Response& res, const Reply& reply) {
   res.status = reply.status;
-  res.set_content(reply.body, reply.content_type);
+  if (reply.stream) {
+    res.set_chunked_content_provider(reply.content_type,
+                                     [stream = reply.stream](std::size_t, httplib::DataSink& sink) {
+                                       try {
+                                         stream([&](const std::string& piece) {
+                                           if (!sink.write(piece.data(), piece.size()))
+                                             throw ClientGone{};
+                                         });
+                                       } catch (const ClientGone&) {
+                                         return false;
+                                       }
+                                       sink.done();
+                                       return true;
+                                     });
+  } else {
+    res.set_content(reply.body, reply.content_type);
+  }
   res.set_header("Cache-Control", "no-store");
   if (!reply.timing.empty()) res.set_header("Server-Timing", reply.timing);
 }

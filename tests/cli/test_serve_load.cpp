@@ -133,3 +133,28 @@ TEST_CASE("serve under twenty dragging clients and three that never read", "[ser
   CHECK(peak > 0);
   CHECK(peak < 512 * 1024);
 }
+
+TEST_CASE("serve streams /explain.json: a scene of many copies is never whole in memory",
+          "[serve]") {
+  TempDir dir;
+  // 30 000 copies: 28 MB of JSON, which the server once held twice over (+57 MB of peak).
+  const std::string scene =
+      dir.write("copies.yaml",
+                "output: {width: 16, height: 9, samples: 1}\n"
+                "camera: {position: [0, 0, 6]}\n"
+                "nodes:\n"
+                "  - {name: dots, shape: box, scale: 0.01,\n"
+                "     scatter: {count: 30000, seed: 1, within: [[-1, -1, -1], [1, 1, 1]]}}\n");
+  ServeProcess server(dir, scene);
+  REQUIRE(!server.url().empty());
+  REQUIRE(server.get("/api/nodes?copies=1", dir.file("small.json")) == 200);  // loaded
+  const long before = peak_rss_kib(server.pid());
+  REQUIRE(server.get("/explain.json?t=0.5", dir.file("all.json")) == 200);
+  const long after = peak_rss_kib(server.pid());
+  const std::string served = slurp(dir.file("all.json"));
+  CHECK(served.size() > 25'000'000);
+  CHECK(served == test::quatray_cli("explain " + scene + " --time 0.5 --json", dir).out);
+  INFO("peak KiB before " << before << ", after " << after);
+  CHECK(before > 0);
+  CHECK(after - before < 16 * 1024);
+}
