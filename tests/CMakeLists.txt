@@ -38,6 +38,7 @@ add_executable(unit_tests
   cli/test_cli_animate.cpp
   cli/test_cli_assemble.cpp
   cli/test_cli_gltf.cpp
+  cli/test_cli_messages.cpp
   cli/test_serve.cpp
   cli/test_serve_pick.cpp
   cli/test_serve_load.cpp

@@ -120,7 +120,7 @@ ShapeGeometry load_gltf(const std::string& path, int mesh, bool skinned) {
       doc.fail("the file has no triangles to draw (only points or lines)");
     return geometry;
   } catch (const gltf::GltfError& e) {
-    throw GeometryError(e.file + ": " + e.problem);
+    throw GeometryError(e.file, e.problem);
   }
 }
 

@@ -21,10 +21,8 @@ SceneError error_in_shape(const Scene& scene, const ShapeDesc& shape, SourceLoc 
 
 SceneError error_at_shape(const Scene& scene, const ShapeDesc& shape, const GeometryError& e) {
   if (scene.quick_look) {  // no scene file of the user's to point into
-    std::string message = e.what();
-    const std::string file = shape.file + ": ";
-    if (message.rfind(file, 0) == 0) message.insert(file.size(), "error: ");
-    return SceneError{{message}};
+    if (e.file.empty()) return SceneError{{located(shape.file, SourceLoc{}, "error", e.what())}};
+    return SceneError{{located(e.file, SourceLoc{}, "error", e.problem)}};
   }
   return error_in_shape(scene, shape, shape.file_loc.line ? shape.file_loc : shape.loc,
                         e.what() + std::string(" (shape \"") + shape.name + "\")");

@@ -38,9 +38,16 @@ struct ShapeGeometry {
   std::vector<ShapePart> parts;
 };
 
-/// A shape file could not be read; the message names the file and the problem.
+/// A shape file could not be read; the message names the file and the problem. `file`
+/// and `problem` hold the two parts apart when the problem is about the file as a
+/// whole (a glTF file: a quick look at it reports "FILE: error: PROBLEM").
 struct GeometryError : std::runtime_error {
   using std::runtime_error::runtime_error;
+  GeometryError(std::string file_, std::string problem_)
+      : std::runtime_error(file_ + ": " + problem_),
+        file(std::move(file_)),
+        problem(std::move(problem_)) {}
+  std::string file, problem;  ///< empty unless made from the two
 };
 
 /// Builds (tessellates, or loads from its file) the geometry of a prototype.

@@ -20,13 +20,15 @@ class Model;
 }
 
 #include "load/input_file.hpp"
+#include "scene/located.hpp"
 
 namespace quatray::gltf {
 
-/// A problem with a glTF file; what() is "FILE: error: PROBLEM".
+/// A problem with a glTF file; what() is "FILE: error: PROBLEM" (scene/located.hpp: a
+/// glTF file has no lines to name).
 struct GltfError : std::runtime_error {
   GltfError(std::string file_, std::string problem_)
-      : std::runtime_error(file_ + ": error: " + problem_),
+      : std::runtime_error(located(file_, SourceLoc{}, "error", problem_)),
         file(std::move(file_)),
         problem(std::move(problem_)) {}
   std::string file, problem;

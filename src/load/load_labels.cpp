@@ -19,10 +19,10 @@ std::optional<glm::dvec2> read_point(Context& cx, const std::string& what, const
   return glm::dvec2((*v)[0], (*v)[1]);
 }
 
+/// True: the text was given, even when bad (reported here: one error, not two).
 bool read_text(Context& cx, Label& label, const std::string& what) {
-  auto v = cx.in.string(what);
-  if (v) label.text = *v;
-  return v.has_value();
+  if (auto v = cx.in.string(what)) label.text = *v;
+  return true;
 }
 
 /// `text` as a map from language code to text; the language is chosen once the whole
@@ -47,7 +47,7 @@ void read_label(Context& cx, std::size_t index) {
   Label label;
   label.loc = cx.in.loc();
   const std::string where = "labels[" + std::to_string(index) + "]";
-  bool has_text = false, has_at = false;
+  bool has_text = false, has_at = false, has_anchor = false;
   SourceLoc at_loc;
   const std::vector<std::string> keys = {"text",  "at",   "anchor", "size",
                                          "color", "font", "offset", "align"};
@@ -61,7 +61,7 @@ void read_label(Context& cx, std::size_t index) {
       at_loc = loc, has_at = true;  // even when bad: one error, not two
       if (auto v = read_point(cx, what, where + ".at", label.at_expr)) label.at = *v;
     } else if (key == "anchor") {
-      label.anchor_loc = cx.in.loc();
+      label.anchor_loc = cx.in.loc(), has_anchor = true;  // even when bad
       if (auto v = cx.in.string(what)) label.anchor = *v;
     } else if (key == "size") {
       TimeCapture times{where + ".size", false, 0, {}};
@@ -95,7 +95,7 @@ void read_label(Context& cx, std::size_t index) {
   if (has_at && !label.anchor.empty())
     cx.diag.error(at_loc, where + " has both " + in_quotes("at") + " and " + in_quotes("anchor") +
                               " (give one)");
-  if (!has_at && label.anchor.empty() && has_text)
+  if (!has_at && !has_anchor && has_text)
     cx.diag.error(label.loc, where + " needs " + in_quotes("at") + " (a pixel position) or " +
                                  in_quotes("anchor") + " (a node name)");
   cx.scene.labels.push_back(std::move(label));

@@ -100,7 +100,7 @@ void read_segments(Context& cx, ShapeDesc& s, const std::string& what) {
   }
   std::size_t count = 0;
   cx.in.sequence(what, [&](std::size_t i) {
-    auto v = cx.in.integer(what + "[" + std::to_string(i) + "]", 3, 4096);
+    auto v = cx.in.integer(Phrase(what).element(i), 3, 4096);
     if (v && i < 2) s.segments[i] = *v;
     count = i + 1;
   });
@@ -140,13 +140,17 @@ void read_shape_key(Context& cx, ShapeDesc& s, const std::string& key, const std
     read_segments(cx, s, what);
   } else if (key == "file") {
     s.file_loc = cx.in.loc();
-    if (auto v = cx.in.string(what)) s.file = *v;
+    if (auto v = cx.in.string(what)) {
+      s.file = *v;
+      if (v->empty()) s.file_loc = SourceLoc{};  // names no file: "needs a file" says so
+    }
   }
 }
 
 void check_mesh_file(Context& cx, ShapeDesc& s, const std::string& where) {
   if (s.file.empty()) {
-    cx.diag.error(s.loc, where + " of type mesh needs a " + in_quotes("file"));
+    if (s.file_loc.line == 0)  // else given but bad, and reported
+      cx.diag.error(s.loc, where + " of type mesh needs a " + in_quotes("file"));
     return;
   }
   const auto path = readable_path(cx, s.file, s.file_loc, "mesh file", where);
@@ -171,9 +175,10 @@ void read_shape(Context& cx, ShapeDesc& s) {
     SourceLoc loc;
   };
   std::vector<Seen> seen;
-  bool has_type = false;
+  bool has_type = false, type_given = false;  // given, even when bad: one error, not two
   const bool ok = cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
     if (key == "type") {
+      type_given = true;
       if (auto t = find_type(cx, in_quotes("type") + " in " + where)) s.type = *t, has_type = true;
       return;
     }
@@ -190,7 +195,7 @@ void read_shape(Context& cx, ShapeDesc& s) {
   });
   if (!ok) return;
   if (!has_type) {
-    cx.diag.error(s.loc, where + " needs a " + in_quotes("type"));
+    if (!type_given) cx.diag.error(s.loc, where + " needs a " + in_quotes("type"));
     return;
   }
   const auto allowed = size_keys(s.type);

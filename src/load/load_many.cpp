@@ -34,7 +34,7 @@ std::optional<std::pair<Vec3, Vec3>> read_box(Context& cx, const Phrase& what) {
   std::vector<Vec3> corners;
   bool ok = true;
   const bool is_list = cx.in.sequence(what, [&](std::size_t i) {
-    auto v = cx.in.vec3(what + "[" + std::to_string(i) + "]");
+    auto v = cx.in.vec3(what.element(i));
     ok = ok && v.has_value();
     if (v) corners.push_back(*v);
   });

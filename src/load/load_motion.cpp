@@ -10,7 +10,7 @@ namespace {
 std::optional<Spin> read_spin(Context& cx, const Phrase& where) {
   std::optional<Vec3> axis;
   std::optional<double> speed;
-  SourceLoc axis_loc;
+  SourceLoc axis_loc, speed_loc;  // given, even when bad: one error, not two
   const SourceLoc at = cx.in.loc();
   const bool ok = cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
     const Phrase what = in_quotes(key) + " in " + where;
@@ -18,6 +18,7 @@ std::optional<Spin> read_spin(Context& cx, const Phrase& where) {
       axis_loc = cx.in.loc();
       axis = cx.in.vec3(what);
     } else if (key == "speed") {
+      speed_loc = cx.in.loc();
       speed = cx.in.number(what);
     } else {
       cx.in.unknown_key(key, loc, where, {"axis", "speed"});
@@ -26,7 +27,8 @@ std::optional<Spin> read_spin(Context& cx, const Phrase& where) {
   if (!ok) return std::nullopt;
   if (!axis || !speed) {
     if (!axis && axis_loc.line == 0) cx.diag.error(at, where + " needs an \"axis\"");
-    if (!speed) cx.diag.error(at, where + " needs a \"speed\" (degrees per second)");
+    if (!speed && speed_loc.line == 0)
+      cx.diag.error(at, where + " needs a \"speed\" (degrees per second)");
     return std::nullopt;
   }
   if (is_zero(*axis)) {

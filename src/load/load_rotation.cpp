@@ -43,26 +43,31 @@ std::optional<Quat> read_quaternion_value(Context& cx, const Phrase& what, Rotat
   if (cx.in.at_mapping()) {
     f.quaternion_as_keys = true;
     std::optional<double> c[4];
+    bool given[4] = {};     // even when bad (reported): one error, not two
+    bool misspelt = false;  // an unknown key (reported) is likely the one missing
     const char* names[4] = {"w", "x", "y", "z"};
     const SourceLoc at = cx.in.loc();
     cx.in.mapping(what, [&](const std::string& key, SourceLoc loc) {
       for (int i = 0; i < 4; ++i)
-        if (key == names[i])
+        if (key == names[i]) {
+          given[i] = true;
           return void(c[i] = timed(cx, times ? &f.wxyz_t[i] : nullptr,
                                    [&] { return cx.in.number(in_quotes(key) + " in " + what); }));
+        }
+      misspelt = true;
       cx.in.unknown_key(key, loc, what, {"w", "x", "y", "z"});
     });
-    for (int i = 0; i < 4; ++i) {
-      if (!c[i]) {
-        cx.diag.error(at,
-                      what + " needs all of w, x, y and z (" + names[i] + " is missing or wrong)");
+    for (int i = 0; i < 4; ++i)
+      if (!given[i] && !misspelt) {
+        cx.diag.error(at, what + " needs all of w, x, y and z (" + names[i] + " is missing)");
         return std::nullopt;
       }
-    }
+    for (int i = 0; i < 4; ++i)
+      if (!c[i]) return std::nullopt;
     return quat_wxyz(*c[0], *c[1], *c[2], *c[3]);
   }
   auto v = timed(cx, times ? &f.quaternion_t : nullptr,
-                 [&] { return cx.in.numbers(what + " [w, x, y, z]", 4); });
+                 [&] { return cx.in.numbers(what, 4, "[w, x, y, z]"); });
   if (!v) return std::nullopt;
   return quat_wxyz((*v)[0], (*v)[1], (*v)[2], (*v)[3]);
 }
@@ -73,7 +78,7 @@ std::optional<Mat3> read_matrix_value(Context& cx, const Phrase& what) {
   std::size_t count = 0;
   const SourceLoc at = cx.in.loc();
   if (!cx.in.sequence(what, [&](std::size_t r) {
-        auto row = cx.in.numbers(what + " row " + std::to_string(r), 3);
+        auto row = cx.in.numbers(what.element(r), 3);
         if (row && r < 3) std::copy(row->begin(), row->end(), rows[r].begin());
         ok = ok && row.has_value();
         count = r + 1;
@@ -242,7 +247,7 @@ std::optional<Quat> read_rotation(Context& cx, const Phrase& where, std::optiona
     cx.in.sequence(where, [&](std::size_t i) {
       const std::string index = "[" + std::to_string(i) + "]";
       RotationSteps item{steps ? steps->key + index : "", {}, false};
-      auto q = read_rotation(cx, where + index, nullptr, steps ? &item : nullptr);
+      auto q = read_rotation(cx, where.element(i), nullptr, steps ? &item : nullptr);
       ok = ok && q.has_value();
       if (q) composed = then(composed, *q);
       if (steps) {

@@ -276,8 +276,7 @@ void read_check(Context& cx) {
       c.samples = cx.in.integer(what, 1, 65536);
     } else if (key == "frames") {
       cx.in.sequence(what, [&](std::size_t i) {
-        if (auto f = cx.in.integer(what + "[" + std::to_string(i) + "]", 0, 100000000))
-          c.frames.push_back(*f);
+        if (auto f = cx.in.integer(Phrase(what).element(i), 0, 100000000)) c.frames.push_back(*f);
       });
     } else if (key == "fail") {
       c.fail = cx.in.non_negative(what);

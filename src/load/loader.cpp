@@ -15,6 +15,7 @@
 #include "load/includes.hpp"
 #include "load/load_params.hpp"
 #include "load/loader_context.hpp"
+#include "scene/located.hpp"
 
 namespace quatray {
 
@@ -388,7 +389,8 @@ Scene load_scene(const std::string& path, const LoadOptions& options) {
   try {
     text = read_input_file(path);
   } catch (const InputFileError& e) {
-    throw SceneError{{path + ": error: cannot read the scene file: " + e.what()}};
+    throw SceneError{{located(path, SourceLoc{}, "error",
+                              std::string("cannot read the scene file: ") + e.what())}};
   }
   return load_scene_text(std::move(text), path, options);
 }

@@ -124,14 +124,17 @@ std::optional<double> ValueReader::expression(const Phrase& what) {
                              "and size)");
       return std::nullopt;
     }
-    const std::string key =
-        capture_->key + (capture_->indexed ? "[" + std::to_string(index) + "]" : "");
     capture_->animated.emplace_back(index, static_cast<int>(env_->kept->size()));
-    env_->kept->push_back({std::move(*program), e.value, key, e.loc, true});
+    env_->kept->push_back({std::move(*program), e.value, capture_->name(index), e.loc, true});
     return std::isfinite(value) ? value : 0.0;  // checked at each moment drawn
   }
   if (!std::isfinite(value)) {
-    diag_.error(e.loc, "the expression " + in_quotes(e.value) + " of " + what + " is not finite");
+    // Worded as for an expression of t at a moment (scene/moment.cpp) less the moment,
+    // naming the value by the same key where time could drive it.
+    if (capture_)
+      diag_.error(e.loc, in_quotes(e.value) + " of " + capture_->name(index) + " is not finite");
+    else
+      diag_.error(e.loc, in_quotes(e.value) + " of " + what + " is not finite");
     return std::nullopt;
   }
   return value;
@@ -259,10 +262,12 @@ std::optional<std::string> ValueReader::string(const Phrase& what) {
   return events_.next().value;
 }
 
-std::optional<std::vector<double>> ValueReader::numbers(const Phrase& what, std::size_t count) {
-  auto expected = [count] {
-    return count ? "a list of " + std::to_string(count) + " numbers"
-                 : std::string("a list of numbers");
+std::optional<std::vector<double>> ValueReader::numbers(const Phrase& what, std::size_t count,
+                                                        const char* layout) {
+  auto expected = [count, layout] {
+    return (count ? "a list of " + std::to_string(count) + " numbers"
+                  : std::string("a list of numbers")) +
+           (layout ? std::string(" ") + layout : "");
   };
   if (!at_sequence()) {
     wrong_type(what, expected());
@@ -284,7 +289,7 @@ std::optional<std::vector<double>> ValueReader::numbers(const Phrase& what, std:
       values.push_back(value);
       continue;
     }
-    auto v = number(what + "[" + std::to_string(values.size()) + "]");
+    auto v = number(what.element(values.size()));
     ok = ok && v.has_value();
     values.push_back(v.value_or(0.0));
   }

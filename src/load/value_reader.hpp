@@ -32,6 +32,10 @@ struct TimeCapture {
   bool indexed = true;  ///< components are named key[0], key[1], ...
   int count = 0;        ///< numbers read so far
   std::vector<std::pair<int, int>> animated;  ///< (number index, expression index)
+  /// The name of number `index` in messages: key, or key[index] when indexed.
+  std::string name(int index) const {
+    return indexed ? key + "[" + std::to_string(index) + "]" : key;
+  }
   int expression_at(int index) const {
     for (const auto& [i, e] : animated)
       if (i == index) return e;
@@ -68,8 +72,10 @@ class ValueReader {
   std::optional<uint64_t> unsigned64(const Phrase& what);
   std::optional<bool> boolean(const Phrase& what);
   std::optional<std::string> string(const Phrase& what);
-  /// A sequence of exactly `count` numbers (count 0: any length).
-  std::optional<std::vector<double>> numbers(const Phrase& what, std::size_t count);
+  /// A sequence of exactly `count` numbers (count 0: any length); `layout` (e.g.
+  /// "[w, x, y, z]") follows "a list of N numbers" in a message about its shape.
+  std::optional<std::vector<double>> numbers(const Phrase& what, std::size_t count,
+                                             const char* layout = nullptr);
   std::optional<Vec3> vec3(const Phrase& what);
   /// [r, g, b] with components ≥ 0.
   std::optional<Color> color(const Phrase& what);

@@ -219,7 +219,7 @@ void YamlEvents::substitute(const std::string& reference, SourceLoc loc) {
 // before it were read).
 void YamlEvents::error(SourceLoc loc, std::string message, bool stops) {
   diag_.error(loc, std::move(message));
-  if (stops) finished_ = failed_ = true, end_loc_ = loc;
+  if (stops) finished_ = failed_ = true, end_loc_ = loc, diag_.stop();
 }
 
 }  // namespace quatray

@@ -8,22 +8,48 @@
 
 namespace quatray {
 
+Phrase Phrase::element(std::size_t i) const {
+  // The subject ends where what qualifies it begins: the first " in " or " of " outside
+  // quotes (a quoted key or name may hold those words). A node's name is still to be
+  // filled in here, so it is never searched.
+  std::size_t at = text_.size();
+  bool quoted = false;
+  for (std::size_t c = 0; c < text_.size(); ++c) {
+    if (text_[c] == '"') quoted = !quoted;
+    if (!quoted && (text_.compare(c, 4, " in ") == 0 || text_.compare(c, 4, " of ") == 0)) {
+      at = c;
+      break;
+    }
+  }
+  Phrase p = *this;
+  const std::string index = "[" + std::to_string(i) + "]";
+  p.text_.insert(at, index);
+  // A name just where the index goes is the subject's own ("node " + the name): it stays
+  // before the index.
+  if (p.name_at_ != std::string::npos && p.name_at_ > at) p.name_at_ += index.size();
+  return p;
+}
+
 void Diagnostics::error(SourceLoc loc, Phrase message) {
+  if (stopped_) return;
   errors_.push_back({loc, std::move(message.text_), {}, {}, {}, {}, message.name_at_});
 }
 
 void Diagnostics::error_with_note(SourceLoc loc, std::string message, SourceLoc note_loc,
                                   std::string note) {
+  if (stopped_) return;
   errors_.push_back({loc, std::move(message), note_loc, std::move(note), {}, {}});
 }
 
 void Diagnostics::error_in(SourceLoc scene_loc, std::string file, SourceLoc loc,
                            std::string message) {
+  if (stopped_) return;
   errors_.push_back({scene_loc, std::move(message), {}, {}, std::move(file), loc});
 }
 
 void Diagnostics::error_in_file(SourceLoc scene_loc, std::string file, std::string message,
                                 std::string note) {
+  if (stopped_) return;
   errors_.push_back(
       {scene_loc, std::move(message), scene_loc, std::move(note), std::move(file), SourceLoc{}});
 }
@@ -135,6 +161,7 @@ std::string scene_warning_at(const Scene& scene, SourceLoc loc, const std::strin
 }
 
 void Diagnostics::take(Diagnostics&& other) {
+  if (stopped_) return other.errors_.clear();
   for (Diagnostic& d : other.errors_) errors_.push_back(std::move(d));
   other.errors_.clear();
 }

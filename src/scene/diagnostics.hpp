@@ -33,6 +33,11 @@ class Phrase {
     p.text_ += after;
     return p;
   }
+  /// The phrase for element i of what this one names: "[i]" follows the subject (the
+  /// quoted key or the word before the first " in " or " of "), so that the index
+  /// belongs to the key as in a path like nodes[0].translate[0]:
+  /// `"translate" in node "a"` gives `"translate"[0] in node "a"`.
+  Phrase element(std::size_t i) const;
 
  private:
   friend class Diagnostics;
@@ -63,6 +68,11 @@ class Diagnostics {
   /// then a note at `scene_loc` saying where the scene reads it.
   void error_in_file(SourceLoc scene_loc, std::string file, std::string message, std::string note);
 
+  /// The file stops being read at the error just added (a YAML syntax error): what
+  /// would be reported after it is about what the stop cut short (a list shorter than
+  /// written, a key never reached), so nothing more is kept.
+  void stop() { stopped_ = true; }
+
   /// Fills in `label` where the messages added since index `from` name the node just
   /// read (Phrase::node_name).
   void name_node(std::size_t from, const std::string& label);
@@ -81,6 +91,7 @@ class Diagnostics {
  private:
   std::string file_;
   std::vector<Diagnostic> errors_;
+  bool stopped_ = false;
 };
 
 /// A problem with what the command line asks for (quatray: error: MESSAGE, exit 2):

@@ -150,8 +150,8 @@ TEST_CASE("Each kind of bad scene: exit 2, the located message first, no image",
        "3:36: error: quaternion in rotate of node \"q\" is zero"},
       {"non-finite quaternion",
        "camera: {}\nnodes:\n  - {name: q, rotate: {quaternion: [.inf, 0, 0, 0]}}\n",
-       "3:37: error: \"quaternion\" in rotate of node \"q\" [w, x, y, z][0] must be a finite "
-       "number, got \".inf\""},
+       "3:37: error: \"quaternion\"[0] in rotate of node \"q\" must be a finite number, got "
+       "\".inf\""},
       {"non-orthonormal matrix",
        "camera: {}\nnodes:\n  - {name: m, rotate: {matrix: [[1, 0, 0], [0, 1, 0], [0, 0.5, 1]]}}\n",
        "3:32: error: matrix in rotate of node \"m\" is not a rotation: its columns are not "

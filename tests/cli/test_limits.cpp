@@ -14,7 +14,7 @@ TEST_CASE("NaN and infinity are refused in every kind of numeric input", "[limit
   CHECK(test::errors_of("camera: {fov: .nan}\nnodes: []\n").front() ==
         "test.yaml:1:15: error: \"fov\" in camera must be a finite number, got \".nan\"");
   CHECK(test::errors_of("camera: {}\nnodes: [{translate: [0, .inf, 0]}]\n").front() ==
-        "test.yaml:2:25: error: \"translate\" in node \"nodes[0]\"[1] must be a finite number, "
+        "test.yaml:2:25: error: \"translate\"[1] in node \"nodes[0]\" must be a finite number, "
         "got \".inf\"");
   CHECK(test::errors_of("camera: {}\nlights: [{type: point, position: [0, 0, 0], intensity: "
                         "-.inf}]\nnodes: []\n")

@@ -73,11 +73,11 @@ TEST_CASE("Zero axes and zero or non-finite quaternions are errors", "[errors][r
   CHECK(first_error("camera: {}\nnodes:\n  - {name: q, rotate: {quaternion: [0, 0, 0, 0]}}\n") ==
         "test.yaml:3:36: error: quaternion in rotate of node \"q\" is zero");
   CHECK(first_error("camera: {}\nnodes:\n  - {name: q, rotate: {quaternion: [1, .nan, 0, 0]}}\n") ==
-        "test.yaml:3:40: error: \"quaternion\" in rotate of node \"q\" [w, x, y, z][1] must be a "
+        "test.yaml:3:40: error: \"quaternion\"[1] in rotate of node \"q\" must be a "
         "finite number, got \".nan\"");
   CHECK(
       first_error("camera: {}\nnodes:\n  - {name: q, rotate: {quaternion: [1, 1e999, 0, 0]}}\n") ==
-      "test.yaml:3:40: error: \"quaternion\" in rotate of node \"q\" [w, x, y, z][1] must be a "
+      "test.yaml:3:40: error: \"quaternion\"[1] in rotate of node \"q\" must be a "
       "finite number, got \"1e999\"");
 }
 

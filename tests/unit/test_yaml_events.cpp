@@ -76,14 +76,14 @@ TEST_CASE("A large scene reports errors by line", "[yaml][errors]") {
             (k == 9000 ? ", sclae: 2" : "") + "}\n";
   }
   text += "lights: [{type: point, position: [0, 1}]\n";
+  // The list the syntax error cuts short is not reported as short: that is not a
+  // problem of its own.
   const auto errors = test::errors_of(text);
-  REQUIRE(errors.size() == 3);
+  REQUIRE(errors.size() == 2);
   CHECK(errors[0] ==
         "test.yaml:9003:123: error: unknown key \"sclae\" in node \"n9000\" (did you mean "
         "\"scale\"?)");
   CHECK(errors[1] ==
-        "test.yaml:12003:34: error: \"position\" in lights[0] must be a list of 3 numbers, got 2");
-  CHECK(errors[2] ==
         "test.yaml:12003:39: error: YAML syntax: while parsing a flow sequence: did not find "
         "expected ',' or ']'");
 }
