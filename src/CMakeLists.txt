@@ -6,7 +6,7 @@ target_include_directories(quatray_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatray_math PUBLIC glm::glm)
 
 add_library(quatray_scene STATIC
-  scene/diagnostics.cpp scene/machine.cpp scene/scatter.cpp scene/pose.cpp
+  scene/diagnostics.cpp scene/machine.cpp scene/scatter.cpp scene/copies.cpp scene/pose.cpp
   scene/parameters.cpp scene/moment.cpp scene/skin_weights.cpp scene/node_report.cpp
   scene/label_template.cpp scene/label_text.cpp)
 target_link_libraries(quatray_scene PUBLIC quatray_math)

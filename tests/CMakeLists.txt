@@ -44,6 +44,7 @@ add_executable(unit_tests
   cli/test_serve_load.cpp
   cli/test_compare.cpp
   cli/test_explain.cpp
+  cli/test_explain_copies.cpp
   cli/test_export.cpp
   cli/test_input_files.cpp
   cli/test_limits.cpp

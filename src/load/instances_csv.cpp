@@ -129,9 +129,9 @@ class CsvReader {
       error({number, fields[7].column}, "the scale \"s\" must not be zero");
       return;
     }
-    set_.positions.emplace_back(v[0], v[1], v[2]);
-    set_.rotations.emplace_back(glm::quat(unit_quaternion(q)));
-    if (columns_ == 8) set_.scales.push_back(static_cast<float>(v[7]));
+    set_.csv_positions.emplace_back(v[0], v[1], v[2]);
+    set_.csv_rotations.push_back(unit_quaternion(q));
+    if (columns_ == 8) set_.csv_scales.push_back(v[7]);
   }
 
   std::string path_;

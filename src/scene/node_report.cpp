@@ -1,5 +1,7 @@
 #include "scene/node_report.hpp"
 
+#include "scene/copies.hpp"
+
 namespace quatray {
 
 RotationReport rotation_report(const Quat& q, const Mat3& m) {
@@ -19,9 +21,11 @@ NodeReport copy_report(const Scene& scene, const std::vector<PosedNode>& posed, 
   const Node& n = scene.nodes[node];
   const InstanceSet& set = scene.instance_sets[n.instance_set];
   const PosedNode& p = posed[node];
-  const Quat local = copy_rotation(set, k, time);
+  // Exact, not as rendered: explain prints every number in full (spec: explain --json).
+  const CopyPose copy = exact_copy(set, k);
+  const Quat local = copy_rotation(set, copy, time);
   const Quat world = p.world_rotation * local;
-  const Mat4 world_from_copy = p.world_from_local * node_from_copy(set, k, time);
+  const Mat4 world_from_copy = p.world_from_local * node_from_copy(set, copy, time);
   return {n.name + "[" + std::to_string(k) + "]", rotation_report(local, rotation_matrix(local)),
           rotation_report(world, rotation_matrix(world)), Vec3(world_from_copy[3])};
 }

@@ -1,5 +1,6 @@
 #include "scene/pose.hpp"
 
+#include "scene/copies.hpp"
 #include "scene/moment.hpp"
 
 namespace quatray {
@@ -78,16 +79,11 @@ std::vector<PosedNode> pose(const Scene& scene, double time) {
 }
 
 Quat copy_rotation(const InstanceSet& set, std::size_t k, double time) {
-  const Quat own(set.rotations[k]);
-  if (set.spin_axes.empty()) return own;
-  return quat_from_axis_angle(Vec3(set.spin_axes[k]), set.spin_radians_per_second * time) * own;
+  return copy_rotation(set, rendered_copy(set, k), time);
 }
 
 Mat4 node_from_copy(const InstanceSet& set, std::size_t k, double time) {
-  const double s = set.scales.empty() ? 1.0 : set.scales[k];
-  Mat4 m(rotation_matrix(copy_rotation(set, k, time)) * s);
-  m[3] = glm::dvec4(Vec3(set.positions[k]), 1.0);
-  return m;
+  return node_from_copy(set, rendered_copy(set, k), time);
 }
 
 }  // namespace quatray

@@ -25,7 +25,8 @@ PosedNode local_pose(const Scene& scene, const Node& node, double time);
 /// The pose of every node at `time` seconds, indexed like scene.nodes.
 std::vector<PosedNode> pose(const Scene& scene, double time);
 
-/// Copy k of an instance set in its node's frame at `time`: its rotation (spin, if
+/// Copy k of an instance set in its node's frame at `time`, as rendering uses it (in
+/// single precision; scene/copies.hpp has the exact values): its rotation (spin, if
 /// any, after the copy's own orientation) ...
 Quat copy_rotation(const InstanceSet& set, std::size_t k, double time);
 /// ... and its node_from_copy = T(position) · R · S(scale).

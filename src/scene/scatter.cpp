@@ -1,5 +1,6 @@
 #include "scene/scatter.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace quatray {
@@ -11,6 +12,9 @@ Quat shoemake_quaternion(double u1, double u2, double u3) {
 }
 
 namespace {
+
+constexpr uint64_t kDrawsPerCopy = 9;
+
 Quat orientation(const ScatterSpec& spec, double u1, double u2, double u3) {
   switch (spec.orientation) {
     case ScatterSpec::Orientation::Uniform:
@@ -22,10 +26,33 @@ Quat orientation(const ScatterSpec& spec, double u1, double u2, double u3) {
   }
   return Quat(1, 0, 0, 0);
 }
+
+/// The next copy's nine draws. All nine are drawn whatever the options, so a seed
+/// always gives the same positions.
+ScatterCopy draw_copy(const ScatterSpec& spec, SplitMix64& rng) {
+  ScatterCopy c;
+  for (int i = 0; i < 3; ++i)
+    c.position[i] = spec.low[i] + rng.uniform() * (spec.high[i] - spec.low[i]);
+  const double u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform();
+  const double us = rng.uniform();
+  const double uz = rng.uniform(), uphi = rng.uniform();
+  c.rotation = orientation(spec, u1, u2, u3);
+  c.scale = spec.scale_min + us * (spec.scale_max - spec.scale_min);
+  const double z = 2 * uz - 1, phi = 2 * kPi * uphi, r = std::sqrt(std::max(0.0, 1 - z * z));
+  c.spin_axis = Vec3(r * std::cos(phi), r * std::sin(phi), z);
+  return c;
+}
+
 }  // namespace
+
+ScatterCopy scatter_copy(const ScatterSpec& spec, std::size_t k) {
+  SplitMix64 rng = SplitMix64::after(spec.seed, kDrawsPerCopy * static_cast<uint64_t>(k));
+  return draw_copy(spec, rng);
+}
 
 InstanceSet scatter_instances(const ScatterSpec& spec) {
   InstanceSet set;
+  set.scatter = spec;
   const auto n = static_cast<std::size_t>(spec.count);
   set.positions.reserve(n);
   set.rotations.reserve(n);
@@ -37,22 +64,11 @@ InstanceSet scatter_instances(const ScatterSpec& spec) {
   }
   SplitMix64 rng(spec.seed);
   for (std::size_t k = 0; k < n; ++k) {
-    // All nine numbers are drawn whatever the options, so a seed always gives the
-    // same positions.
-    Vec3 p;
-    for (int c = 0; c < 3; ++c) p[c] = spec.low[c] + rng.uniform() * (spec.high[c] - spec.low[c]);
-    const double u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform();
-    const double us = rng.uniform();
-    const double uz = rng.uniform(), uphi = rng.uniform();
-    set.positions.emplace_back(p);
-    set.rotations.push_back(glm::quat(orientation(spec, u1, u2, u3)));
-    if (scaled)
-      set.scales.push_back(
-          static_cast<float>(spec.scale_min + us * (spec.scale_max - spec.scale_min)));
-    if (spec.spin_degrees_per_second) {
-      const double z = 2 * uz - 1, phi = 2 * kPi * uphi, r = std::sqrt(std::max(0.0, 1 - z * z));
-      set.spin_axes.emplace_back(r * std::cos(phi), r * std::sin(phi), z);
-    }
+    const ScatterCopy c = draw_copy(spec, rng);
+    set.positions.emplace_back(c.position);
+    set.rotations.emplace_back(c.rotation);
+    if (scaled) set.scales.push_back(static_cast<float>(c.scale));
+    if (spec.spin_degrees_per_second) set.spin_axes.emplace_back(c.spin_axis);
   }
   return set;
 }

@@ -12,9 +12,15 @@ namespace quatray {
 /// Sebastiano Vigna's SplitMix64, as the scene format defines it.
 class SplitMix64 {
  public:
+  static constexpr uint64_t kGamma = 0x9E3779B97F4A7C15ull;
   explicit SplitMix64(uint64_t seed) : state_(seed) {}
+  /// The generator after `draws` numbers from `seed`: its state only counts, so any
+  /// copy's draws can be had without drawing the ones before (mod 2⁶⁴ wraps as next does).
+  static SplitMix64 after(uint64_t seed, uint64_t draws) {
+    return SplitMix64(seed + draws * kGamma);
+  }
   uint64_t next() {
-    uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+    uint64_t z = (state_ += kGamma);
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     return z ^ (z >> 31);
@@ -26,23 +32,21 @@ class SplitMix64 {
   uint64_t state_;
 };
 
-struct ScatterSpec {
-  long long count = 0;
-  uint64_t seed = 0;
-  Vec3 low{0.0}, high{0.0};  ///< the box `within`, in the node's frame
-  enum class Orientation { Uniform, Fixed, Euler } orientation = Orientation::Uniform;
-  /// Orientation::Euler (an extension, for teaching): angles about X, Y, Z uniform in
-  /// [0°, 360°) from the same three draws, turned in this order. Not uniform over the
-  /// rotations: it crowds the orientations near gimbal lock.
-  EulerOrder euler_order = EulerOrder::XYZ;
-  double scale_min = 1, scale_max = 1;
-  std::optional<double> spin_degrees_per_second;
+/// One scattered copy in double, as the format defines it from its nine draws.
+struct ScatterCopy {
+  Vec3 position{0.0};
+  Quat rotation{1, 0, 0, 0};  ///< unit
+  double scale = 1;
+  Vec3 spin_axis{0, 0, 1};  ///< unit, in the node's frame (drawn whether or not it spins)
 };
 
 /// Shoemake's uniformly distributed unit quaternion [w, x, y, z] from three uniforms.
 Quat shoemake_quaternion(double u1, double u2, double u3);
 
-/// The instances a scatter spec describes.
+/// Copy k of the spec, drawn on its own (the same numbers scatter_instances draws).
+ScatterCopy scatter_copy(const ScatterSpec& spec, std::size_t k);
+
+/// The instances a scatter spec describes, in single precision, with the spec kept.
 InstanceSet scatter_instances(const ScatterSpec& spec);
 
 }  // namespace quatray

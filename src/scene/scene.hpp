@@ -6,6 +6,7 @@
 // Depends on math/ only. Nothing here knows about YAML, Embree or images.
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -171,16 +172,44 @@ struct NodeMotion {
   std::optional<ExpressionChannels> expressions;
 };
 
+/// What `scatter` draws its copies from (spec: Many instances).
+struct ScatterSpec {
+  long long count = 0;
+  uint64_t seed = 0;
+  Vec3 low{0.0}, high{0.0};  ///< the box `within`, in the node's frame
+  enum class Orientation { Uniform, Fixed, Euler } orientation = Orientation::Uniform;
+  /// Orientation::Euler (an extension, for teaching): angles about X, Y, Z uniform in
+  /// [0°, 360°) from the same three draws, turned in this order. Not uniform over the
+  /// rotations: it crowds the orientations near gimbal lock.
+  EulerOrder euler_order = EulerOrder::XYZ;
+  double scale_min = 1, scale_max = 1;
+  std::optional<double> spin_degrees_per_second;
+};
+
 /// Many copies of one node's shape (from `scatter` or `instances`), kept compact so a
 /// million stay small: copy k sits at T(position) · R(rotation) · S(scale) in the
-/// node's frame, turning about spin_axes[k] at spin speed when there is a spin.
+/// node's frame, turning about its spin axis at spin speed when there is a spin.
+/// Rendering uses the copies in single precision; explain reports them exactly, in
+/// double (scene/copies.hpp reads both).
 struct InstanceSet {
+  /// Scatter's copies (and hand-made sets) in single precision.
   std::vector<glm::vec3> positions;
   std::vector<glm::quat> rotations;  ///< unit
   std::vector<float> scales;         ///< empty: all 1
   std::vector<glm::vec3> spin_axes;  ///< empty: no spin; unit, in the node's frame
   double spin_radians_per_second = 0;
-  std::size_t size() const { return positions.size(); }
+  /// Scatter: what the copies were drawn from, so that copy k can be drawn again in
+  /// double (a million copies in double would cost 44 MB more).
+  std::optional<ScatterSpec> scatter;
+  /// `instances`: the CSV's rows as parsed, rotations normalised in double. The single
+  /// precision vectors above are then empty: rendering rounds these as it uses them,
+  /// which gives the same floats as storing them rounded.
+  std::vector<Vec3> csv_positions;
+  std::vector<Quat> csv_rotations;
+  std::vector<double> csv_scales;  ///< empty: all 1
+  std::size_t size() const {
+    return csv_positions.empty() ? positions.size() : csv_positions.size();
+  }
 };
 
 enum class SkinMethod { Linear, DualQuaternion };

@@ -91,8 +91,8 @@ TEST_CASE("Many parameters, and many uses of them, load in linear time", "[error
         "  - {translate: [$p" + std::to_string(i) + ", \"=p" + std::to_string(i + 1) + "\", 0]}\n";
   const auto errors = errors_of(text);
   REQUIRE(errors.size() == 1);
-  CHECK(errors[0] ==
-        "test.yaml:" + std::to_string(kCount + 2) + ":3: error: duplicate key \"p5\" in \"params\"");
+  CHECK(errors[0] == "test.yaml:" + std::to_string(kCount + 2) +
+                         ":3: error: duplicate key \"p5\" in \"params\"");
 }
 
 TEST_CASE("A duplicate node made through an alias is reported at the alias", "[errors][yaml]") {
@@ -167,9 +167,9 @@ TEST_CASE("CSV and glTF quaternions at the ends of double precision", "[rotation
   dir.write("q.csv", "x,y,z,qw,qx,qy,qz\n0,0,0,1e-200,0,0,0\n0,0,0,1e200,0,0,1e200\n");
   const Scene csv = load_scene(
       dir.write("csv.yaml", "camera: {}\nnodes: [{shape: box, instances: {file: q.csv}}]\n"));
-  CHECK(csv.instance_sets.at(0).rotations.at(0) == glm::quat(1, 0, 0, 0));
-  CHECK(near(Quat(csv.instance_sets[0].rotations.at(1)), quat_from_axis_angle(z_axis(), kPi / 2),
-             1e-7));
+  CHECK(csv.instance_sets.at(0).csv_rotations.at(0) == Quat(1, 0, 0, 0));
+  CHECK(near(csv.instance_sets[0].csv_rotations.at(1), quat_from_axis_angle(z_axis(), kPi / 2),
+             1e-15));
 
   test::GltfBuilder b;
   b.write(

@@ -4,6 +4,7 @@
 
 #include "loader_support.hpp"
 #include "render_support.hpp"
+#include "scene/copies.hpp"
 #include "scene/scatter.hpp"
 
 using namespace quatray;
@@ -78,6 +79,37 @@ TEST_CASE("All nine numbers are drawn whatever the options: positions never chan
   CHECK(sb.rotations[7] == glm::quat(1, 0, 0, 0));  // fixed: the node's own orientation
   CHECK(sa.scales.empty());
   CHECK(sa.spin_axes.empty());
+}
+
+TEST_CASE("A scattered copy drawn on its own is the one drawn in turn, and renders as stored",
+          "[many][scatter]") {
+  ScatterSpec spec;
+  spec.count = 200, spec.seed = ~0ull, spec.low = Vec3(-1e5, 0, 3), spec.high = Vec3(1e5, 1, 4);
+  spec.scale_min = 0.5, spec.scale_max = 2, spec.spin_degrees_per_second = 30;
+  const InstanceSet set = scatter_instances(spec);
+  REQUIRE(set.scatter.has_value());
+  SplitMix64 rng(spec.seed);  // the state wraps past 2^64 on the way
+  for (std::size_t k = 0; k < 200; ++k) {
+    double u[9];
+    for (double& x : u) x = rng.uniform();
+    const ScatterCopy c = scatter_copy(spec, k);
+    REQUIRE(c.position.x == -1e5 + u[0] * 2e5);
+    REQUIRE(c.rotation == shoemake_quaternion(u[3], u[4], u[5]));
+    REQUIRE(c.scale == 0.5 + u[6] * 1.5);
+    // Rendering keeps the copy rounded to single precision; explain reads the double.
+    const CopyPose exact = exact_copy(set, k), rendered = rendered_copy(set, k);
+    REQUIRE(exact.position == c.position);
+    REQUIRE(exact.spin_axis == c.spin_axis);
+    // Compared as bools: inside Catch's decomposed expression the same == gave false for
+    // vectors equal in every component (seen with GCC -O2 here; cause not found).
+    const bool same_position = rendered.position == Vec3(glm::vec3(c.position));
+    const bool same_rotation = rendered.rotation == Quat(glm::quat(c.rotation));
+    const bool same_axis = rendered.spin_axis == Vec3(glm::vec3(c.spin_axis));
+    CHECK(same_position);
+    CHECK(same_rotation);
+    CHECK(same_axis);
+    CHECK(rendered.scale == double(float(c.scale)));
+  }
 }
 
 TEST_CASE("Scattered orientations are uniform over all rotations", "[many][scatter][property]") {
@@ -158,10 +190,10 @@ TEST_CASE("instances: CSV rows with and without a scale column", "[many][csv]") 
   const Scene s = load_scene(scene);
   REQUIRE(s.instance_sets.size() == 2);
   CHECK(s.instance_sets[0].size() == 2);
-  CHECK(s.instance_sets[0].positions[0] == glm::vec3(1, 2, 3));
-  CHECK(s.instance_sets[0].rotations[1] == glm::quat(0, 0, 0, 1));  // normalised
-  CHECK(s.instance_sets[0].scales.empty());
-  CHECK(s.instance_sets[1].scales == std::vector<float>{2.5f});
+  CHECK(s.instance_sets[0].csv_positions[0] == Vec3(1, 2, 3));
+  CHECK(s.instance_sets[0].csv_rotations[1] == Quat(0, 0, 0, 1));  // normalised
+  CHECK(s.instance_sets[0].csv_scales.empty());
+  CHECK(s.instance_sets[1].csv_scales == std::vector<double>{2.5});
 }
 
 TEST_CASE("CSV errors name the file, line and column", "[many][csv][errors]") {
