@@ -4,13 +4,28 @@
 
 namespace quatray {
 
+namespace {
+// Rounded in functions of their own, not inline: in one expression, GCC 12.2's SLP
+// vectorizer at -O3 drops the rounding of double -> float -> double pairs (a CSV
+// copy's quaternion came back with y and z unrounded, and its pixels changed).
+[[gnu::noinline]] glm::vec3 single(const Vec3& v) {
+  return glm::vec3(v);
+}
+[[gnu::noinline]] glm::quat single(const Quat& q) {
+  return glm::quat(q);
+}
+[[gnu::noinline]] float single(double x) {
+  return static_cast<float>(x);
+}
+}  // namespace
+
 CopyPose rendered_copy(const InstanceSet& set, std::size_t k) {
   CopyPose c;
   if (!set.csv_positions.empty()) {
     // Rounded here rather than stored rounded: the same floats, half the memory of both.
-    c.position = Vec3(glm::vec3(set.csv_positions[k]));
-    c.rotation = Quat(glm::quat(set.csv_rotations[k]));
-    if (!set.csv_scales.empty()) c.scale = static_cast<float>(set.csv_scales[k]);
+    c.position = Vec3(single(set.csv_positions[k]));
+    c.rotation = Quat(single(set.csv_rotations[k]));
+    if (!set.csv_scales.empty()) c.scale = single(set.csv_scales[k]);
     return c;
   }
   c.position = Vec3(set.positions[k]);

@@ -81,6 +81,20 @@ TEST_CASE("All nine numbers are drawn whatever the options: positions never chan
   CHECK(sa.spin_axes.empty());
 }
 
+namespace {
+/// x rounded to single precision and back, through memory the compiler cannot skip.
+double single(double x) {
+  volatile float f = static_cast<float>(x);
+  return f;
+}
+Vec3 single(const Vec3& v) {
+  return {single(v.x), single(v.y), single(v.z)};
+}
+Quat single(const Quat& q) {
+  return quat_wxyz(single(q.w), single(q.x), single(q.y), single(q.z));
+}
+}  // namespace
+
 TEST_CASE("A scattered copy drawn on its own is the one drawn in turn, and renders as stored",
           "[many][scatter]") {
   ScatterSpec spec;
@@ -100,15 +114,15 @@ TEST_CASE("A scattered copy drawn on its own is the one drawn in turn, and rende
     const CopyPose exact = exact_copy(set, k), rendered = rendered_copy(set, k);
     REQUIRE(exact.position == c.position);
     REQUIRE(exact.spin_axis == c.spin_axis);
-    // Compared as bools: inside Catch's decomposed expression the same == gave false for
-    // vectors equal in every component (seen with GCC -O2 here; cause not found).
-    const bool same_position = rendered.position == Vec3(glm::vec3(c.position));
-    const bool same_rotation = rendered.rotation == Quat(glm::quat(c.rotation));
-    const bool same_axis = rendered.spin_axis == Vec3(glm::vec3(c.spin_axis));
+    // Rounded through volatile floats: GCC 12.2 at -O3 may drop the rounding of an
+    // inline double -> float -> double (scene/copies.cpp).
+    const bool same_position = rendered.position == single(c.position);
+    const bool same_rotation = rendered.rotation == single(c.rotation);
+    const bool same_axis = rendered.spin_axis == single(c.spin_axis);
     CHECK(same_position);
     CHECK(same_rotation);
     CHECK(same_axis);
-    CHECK(rendered.scale == double(float(c.scale)));
+    CHECK(rendered.scale == single(c.scale));
   }
 }
 
@@ -194,6 +208,30 @@ TEST_CASE("instances: CSV rows with and without a scale column", "[many][csv]") 
   CHECK(s.instance_sets[0].csv_rotations[1] == Quat(0, 0, 0, 1));  // normalised
   CHECK(s.instance_sets[0].csv_scales.empty());
   CHECK(s.instance_sets[1].csv_scales == std::vector<double>{2.5});
+}
+
+TEST_CASE("instances: rendering uses each CSV value rounded to single precision", "[many][csv]") {
+  test::TempDir dir;
+  dir.write("c.csv",
+            "x,y,z,qw,qx,qy,qz,s\n123456.789,-0.1,98765.4321,0.123456789012345678,"
+            "0.9876543210987654,-0.3333333333333333,0.7071067811865476,1.1\n"
+            "1.0057624578475952,-1.737884521484375,-2.920992136001587,0.0511837478210691,"
+            "0.6755596868924393,-0.5033515249761651,0.5363176071218877,0.25936725\n");
+  const Scene s = load_scene(
+      dir.write("s.yaml", "camera: {}\nnodes: [{shape: box, instances: {file: c.csv}}]\n"));
+  const InstanceSet& set = s.instance_sets.at(0);
+  REQUIRE(set.size() == 2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const CopyPose exact = exact_copy(set, k), rendered = rendered_copy(set, k);
+    CHECK(exact.position == set.csv_positions[k]);
+    CHECK(exact.rotation == set.csv_rotations[k]);
+    const bool same_position = rendered.position == single(exact.position);
+    const bool same_rotation = rendered.rotation == single(exact.rotation);
+    CHECK(same_position);
+    CHECK(same_rotation);
+    CHECK(rendered.scale == single(exact.scale));
+  }
+  CHECK(rendered_copy(set, 0).position.x == static_cast<double>(123456.789f));
 }
 
 TEST_CASE("CSV errors name the file, line and column", "[many][csv][errors]") {
