@@ -4,6 +4,7 @@
 
 #include "loader_support.hpp"
 #include "render_support.hpp"
+#include "scene/copies.hpp"
 #include "scene/scatter.hpp"
 
 using namespace quatray;
@@ -78,6 +79,51 @@ TEST_CASE("All nine numbers are drawn whatever the options: positions never chan
   CHECK(sb.rotations[7] == glm::quat(1, 0, 0, 0));  // fixed: the node's own orientation
   CHECK(sa.scales.empty());
   CHECK(sa.spin_axes.empty());
+}
+
+namespace {
+/// x rounded to single precision and back, through memory the compiler cannot skip.
+double single(double x) {
+  volatile float f = static_cast<float>(x);
+  return f;
+}
+Vec3 single(const Vec3& v) {
+  return {single(v.x), single(v.y), single(v.z)};
+}
+Quat single(const Quat& q) {
+  return quat_wxyz(single(q.w), single(q.x), single(q.y), single(q.z));
+}
+}  // namespace
+
+TEST_CASE("A scattered copy drawn on its own is the one drawn in turn, and renders as stored",
+          "[many][scatter]") {
+  ScatterSpec spec;
+  spec.count = 200, spec.seed = ~0ull, spec.low = Vec3(-1e5, 0, 3), spec.high = Vec3(1e5, 1, 4);
+  spec.scale_min = 0.5, spec.scale_max = 2, spec.spin_degrees_per_second = 30;
+  const InstanceSet set = scatter_instances(spec);
+  REQUIRE(set.scatter.has_value());
+  SplitMix64 rng(spec.seed);  // the state wraps past 2^64 on the way
+  for (std::size_t k = 0; k < 200; ++k) {
+    double u[9];
+    for (double& x : u) x = rng.uniform();
+    const ScatterCopy c = scatter_copy(spec, k);
+    REQUIRE(c.position.x == -1e5 + u[0] * 2e5);
+    REQUIRE(c.rotation == shoemake_quaternion(u[3], u[4], u[5]));
+    REQUIRE(c.scale == 0.5 + u[6] * 1.5);
+    // Rendering keeps the copy rounded to single precision; explain reads the double.
+    const CopyPose exact = exact_copy(set, k), rendered = rendered_copy(set, k);
+    REQUIRE(exact.position == c.position);
+    REQUIRE(exact.spin_axis == c.spin_axis);
+    // Rounded through volatile floats: GCC 12.2 at -O3 may drop the rounding of an
+    // inline double -> float -> double (scene/copies.cpp).
+    const bool same_position = rendered.position == single(c.position);
+    const bool same_rotation = rendered.rotation == single(c.rotation);
+    const bool same_axis = rendered.spin_axis == single(c.spin_axis);
+    CHECK(same_position);
+    CHECK(same_rotation);
+    CHECK(same_axis);
+    CHECK(rendered.scale == single(c.scale));
+  }
 }
 
 TEST_CASE("Scattered orientations are uniform over all rotations", "[many][scatter][property]") {
@@ -158,10 +204,34 @@ TEST_CASE("instances: CSV rows with and without a scale column", "[many][csv]") 
   const Scene s = load_scene(scene);
   REQUIRE(s.instance_sets.size() == 2);
   CHECK(s.instance_sets[0].size() == 2);
-  CHECK(s.instance_sets[0].positions[0] == glm::vec3(1, 2, 3));
-  CHECK(s.instance_sets[0].rotations[1] == glm::quat(0, 0, 0, 1));  // normalised
-  CHECK(s.instance_sets[0].scales.empty());
-  CHECK(s.instance_sets[1].scales == std::vector<float>{2.5f});
+  CHECK(s.instance_sets[0].csv_positions[0] == Vec3(1, 2, 3));
+  CHECK(s.instance_sets[0].csv_rotations[1] == Quat(0, 0, 0, 1));  // normalised
+  CHECK(s.instance_sets[0].csv_scales.empty());
+  CHECK(s.instance_sets[1].csv_scales == std::vector<double>{2.5});
+}
+
+TEST_CASE("instances: rendering uses each CSV value rounded to single precision", "[many][csv]") {
+  test::TempDir dir;
+  dir.write("c.csv",
+            "x,y,z,qw,qx,qy,qz,s\n123456.789,-0.1,98765.4321,0.123456789012345678,"
+            "0.9876543210987654,-0.3333333333333333,0.7071067811865476,1.1\n"
+            "1.0057624578475952,-1.737884521484375,-2.920992136001587,0.0511837478210691,"
+            "0.6755596868924393,-0.5033515249761651,0.5363176071218877,0.25936725\n");
+  const Scene s = load_scene(
+      dir.write("s.yaml", "camera: {}\nnodes: [{shape: box, instances: {file: c.csv}}]\n"));
+  const InstanceSet& set = s.instance_sets.at(0);
+  REQUIRE(set.size() == 2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const CopyPose exact = exact_copy(set, k), rendered = rendered_copy(set, k);
+    CHECK(exact.position == set.csv_positions[k]);
+    CHECK(exact.rotation == set.csv_rotations[k]);
+    const bool same_position = rendered.position == single(exact.position);
+    const bool same_rotation = rendered.rotation == single(exact.rotation);
+    CHECK(same_position);
+    CHECK(same_rotation);
+    CHECK(rendered.scale == single(exact.scale));
+  }
+  CHECK(rendered_copy(set, 0).position.x == static_cast<double>(123456.789f));
 }
 
 TEST_CASE("CSV errors name the file, line and column", "[many][csv][errors]") {
