@@ -27,8 +27,12 @@ Scene load_scene_or_model(const std::string& path, const LoadOptions& options,
 
 Scene load_scene_for_images(const std::string& path, const LoadOptions& options,
                             const std::string& model_animation) {
-  Scene scene = load_scene_or_model(path, options, model_animation);
-  check_labels(scene);
+  LoadOptions drawing = options;
+  drawing.check_labels = [](const Scene& scene, Diagnostics& diag, bool values_ready) {
+    check_labels(scene, diag, values_ready);
+  };
+  Scene scene = load_scene_or_model(path, drawing, model_animation);
+  if (gltf::is_gltf_path(path)) check_labels(scene);  // the quick look's, made not loaded
   return scene;
 }
 

@@ -379,6 +379,7 @@ Scene load_scene_text(std::string text, const std::string& path, const LoadOptio
   }
   read_file(scene, std::move(text), path, diag, expressions, access, false, options.language);
   if (options.fps) scene.animation.fps = *options.fps;
+  if (options.check_labels) options.check_labels(scene, diag, messages.empty() && diag.empty());
   for (std::string& m : diag.formatted()) messages.push_back(std::move(m));
   if (!messages.empty()) throw SceneError{std::move(messages)};
   return scene;

@@ -17,9 +17,10 @@
 //     is thrown at once as SceneError, in file order.
 //
 // model_scene builds the quick-look scene around a glTF model on top of this (the
-// command line decides when to use it). Labels' markup and fonts are checked later, by
-// overlay/labels, and mesh contents when geometry is built (docs/scene-format.md,
-// "Errors").
+// command line decides when to use it). Labels' markup and fonts are checked at the end
+// of stage 2 by the checker the caller gives (LoadOptions::check_labels: overlay/labels,
+// for commands that draw), their errors among the rest; mesh contents when geometry is
+// built (docs/scene-format.md, "Errors").
 
 #include <functional>
 #include <optional>
@@ -29,6 +30,8 @@
 #include "scene/scene.hpp"
 
 namespace quatray {
+
+class Diagnostics;
 
 /// Hears of a problem that does not stop the scene loading (a compiler-style line,
 /// "FILE: warning: ..."): skin weights that do not sum to 1, morph targets not drawn.
@@ -46,6 +49,11 @@ struct LoadOptions {
   std::string language;
   /// Where warnings go; empty: stderr, one line each.
   WarningSink warn;
+  /// Checks the labels once the file is read (overlay's check_labels, given by whoever
+  /// draws them: loading does not depend on fonts), adding its errors to the loader's so
+  /// that they come in file order; `values_ready`: no other error, so labels showing
+  /// values can be worked out. Empty: labels are not checked.
+  std::function<void(const Scene&, Diagnostics&, bool values_ready)> check_labels;
 };
 
 /// Reads and checks a scene file. Throws UsageError for a --set the scene does not

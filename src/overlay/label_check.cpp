@@ -69,30 +69,37 @@ std::vector<std::string> faked_faces(const Label& label, const std::string& text
 /// Every label's text with its values as at t = 0, for checking markup and faces before
 /// anything renders (a value not finite then is written as nan or inf: it is not an
 /// error at a moment nobody draws).
-std::vector<std::string> texts_to_check(const Scene& scene) {
+/// Without `values_ready` (the scene has other errors, so it cannot be posed) a label
+/// that shows values gets no text: it is not checked yet.
+std::vector<std::optional<std::string>> texts_to_check(const Scene& scene, bool values_ready) {
   const bool values = std::any_of(scene.labels.begin(), scene.labels.end(),
                                   [](const Label& l) { return l.text_template.has_values(); });
-  const std::vector<PosedNode> posed = values ? pose(scene, 0) : std::vector<PosedNode>{};
+  const std::vector<PosedNode> posed =
+      values && values_ready ? pose(scene, 0) : std::vector<PosedNode>{};
   const std::vector<double> slots = expression_slots(scene.params, scene.animation.fps, 0);
-  std::vector<std::string> texts;
+  std::vector<std::optional<std::string>> texts;
   for (const Label& label : scene.labels)
-    texts.push_back(resolve(label.text_template, scene, posed, slots, NonFinite::Write));
+    if (label.text_template.has_values() && !values_ready)
+      texts.emplace_back();
+    else
+      texts.push_back(resolve(label.text_template, scene, posed, slots, NonFinite::Write));
   return texts;
 }
 
 }  // namespace
 
-void check_labels(const Scene& scene) {
+void check_labels(const Scene& scene, Diagnostics& diag, bool values_ready) {
   if (scene.labels.empty()) return;
-  Diagnostics diag(scene.source_path);
   const std::vector<std::string> families = installed_families();
   std::vector<std::string> known;
   for (const auto& f : families) known.push_back(lowercase(f));
-  const std::vector<std::string> texts = texts_to_check(scene);
+  const std::vector<std::optional<std::string>> texts = texts_to_check(scene, values_ready);
   for (std::size_t i = 0; i < scene.labels.size(); ++i) {
     const Label& label = scene.labels[i];
+    if (!texts[i]) continue;
+    const std::string& text = *texts[i];
     const std::string where = "labels[" + std::to_string(i) + "]";
-    const std::optional<std::string> bad_markup = markup_error(texts[i]);
+    const std::optional<std::string> bad_markup = markup_error(text);
     const bool markup_ok = !bad_markup;
     if (bad_markup)
       diag.error(label.text_loc,
@@ -100,7 +107,7 @@ void check_labels(const Scene& scene) {
     const std::string family = family_of(label);
     if (std::find(known.begin(), known.end(), lowercase(family)) != known.end()) {
       if (!markup_ok) continue;  // reported already
-      for (const std::string& face : faked_faces(label, texts[i]))
+      for (const std::string& face : faked_faces(label, text))
         diag.error(label.text_loc, where + " needs the face " + in_quotes(face) +
                                        ", which is not installed: it would be faked from "
                                        "another face of the family (for DejaVu on Debian: "
@@ -121,6 +128,11 @@ void check_labels(const Scene& scene) {
                      (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
     }
   }
+}
+
+void check_labels(const Scene& scene) {
+  Diagnostics diag(scene.source_path);
+  check_labels(scene, diag, true);
   if (!diag.empty()) throw SceneError{diag.formatted()};
 }
 

@@ -8,12 +8,19 @@
 #include <vector>
 
 #include "render/image.hpp"
+#include "scene/diagnostics.hpp"
 #include "scene/pose.hpp"
 
 namespace quatray {
 
-/// Checks every label's markup and font before anything renders; throws SceneError
-/// (FILE:LINE:COL: error: ...) naming the label, like any other scene error.
+/// Checks every label's markup and font before anything renders, adding what is wrong
+/// to `diag` (the scene file's) as errors naming the label, like any other scene error:
+/// the loader calls it (LoadOptions::check_labels), so they come with its own messages,
+/// in file order. A label whose text shows values is checked only when `values_ready`
+/// (no other error: the values need the scene posed).
+void check_labels(const Scene& scene, Diagnostics& diag, bool values_ready);
+/// The same for a scene already loaded (one made, not read: the glTF quick look, a
+/// Python dict): throws SceneError with the messages.
 void check_labels(const Scene& scene);
 
 /// How many characters of `text`, in the label's font, no installed font has a glyph for

@@ -262,3 +262,38 @@ TEST_CASE("Every lecture scene's labels show where they were placed, and nothing
     }
   }
 }
+
+TEST_CASE("Label errors come with the loader's, in file order", "[labels][errors]") {
+  LoadOptions drawing;
+  drawing.check_labels = [](const Scene& scene, Diagnostics& diag, bool values_ready) {
+    check_labels(scene, diag, values_ready);
+  };
+  const auto errors = [&](const std::string& yaml) {
+    try {
+      load_scene_text(yaml, "test.yaml", drawing);
+    } catch (const SceneError& e) {
+      return e.messages;
+    }
+    return std::vector<std::string>{};
+  };
+  const std::string labels =
+      "labels:\n"
+      "  - {text: \"<b>bold\", at: [1, 1]}\n"
+      "  - {text: \"<b>{t}\", at: [1, 1]}\n"
+      "  - {text: fine, at: [1, 1], font: DejaVu Sanz}\n";
+  // A node's error after the labels: all in file order. The label showing a value is not
+  // checked while the scene has other errors (it cannot be posed).
+  std::vector<std::string> e =
+      errors(kScene.substr(0, kScene.find("nodes:")) + labels + "nodes:\n  - {name: a, scal: 2}\n");
+  REQUIRE(e.size() == 3);
+  CHECK(e[0].rfind("test.yaml:4:12: error: bad markup in \"text\" of labels[0]", 0) == 0);
+  CHECK(e[1].rfind("test.yaml:6:36: error: font \"DejaVu Sanz\" of labels[2] is not installed",
+                   0) == 0);
+  CHECK(e[2].rfind("test.yaml:8:15: error: unknown key \"scal\"", 0) == 0);
+  // Without the node's error, the label with a value is checked too.
+  e = errors(kScene + labels);
+  REQUIRE(e.size() == 3);
+  CHECK(e[1].rfind("test.yaml:9:12: error: bad markup in \"text\" of labels[1]", 0) == 0);
+  // Without a checker (explain, export: nothing is drawn) labels are not checked.
+  CHECK_NOTHROW(test::load(kScene + labels));
+}
