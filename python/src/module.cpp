@@ -28,7 +28,7 @@ namespace {
 /// Python hears of them once the call is back, as warnings.warn).
 LoadOptions load_options(std::vector<std::string> sets, std::string lang,
                          std::vector<std::string> allowed, std::vector<std::string>& warnings) {
-  LoadOptions options{std::move(allowed), std::move(sets), std::nullopt, std::move(lang), {}};
+  LoadOptions options{std::move(allowed), std::move(sets), std::nullopt, std::move(lang), {}, {}};
   options.warn = [&warnings](const std::string& line) { warnings.push_back(line); };
   return options;
 }

@@ -106,7 +106,7 @@ double time_for(const Scene& scene, const Options& o) {
 }
 
 LoadOptions load_options(const Options& o) {
-  return LoadOptions{o.allow_paths, o.sets, o.fps, o.lang, {}};
+  return LoadOptions{o.allow_paths, o.sets, o.fps, o.lang, {}, {}};
 }
 
 Scene load_scene_or_model(const std::string& path, const Options& o) {

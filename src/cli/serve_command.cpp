@@ -101,7 +101,7 @@ Reply render_png(ServedScene& scenes, const Options& served, const MomentQuery& 
     char timing[128];
     std::snprintf(timing, sizeof timing, "scene;dur=%.1f, render;dur=%.1f, png;dur=%.1f",
                   ms(start, posed_at), ms(posed_at, rendered_at), ms(rendered_at, Clock::now()));
-    return Reply{200, "image/png", std::string(png.begin(), png.end()), timing};
+    return Reply{200, "image/png", std::string(png.begin(), png.end()), timing, {}};
   });
 }
 
@@ -151,7 +151,7 @@ Reply pick_reply(ServedScene& scenes, const Options& served, const MomentQuery& 
                 json_number(hit->point.z) + "]}\n";
         },
         false);
-    return Reply{200, "application/json", out, {}};
+    return Reply{200, "application/json", out, {}, {}};
   });
 }
 
@@ -165,7 +165,7 @@ Reply explain_stream(ServedScene& scenes, const Options& o,
   if (!scene) scene = std::make_shared<const Scene>(load_scene_or_model(o.scene, o));
   auto moment = std::make_shared<const ExplainMoment>(
       explain_moment(*scene, time_for(*scene, o), fps_for(*scene, o)));
-  Reply reply{200, "application/json", "", {}};
+  Reply reply{200, "application/json", "", {}, {}};
   reply.stream = [scene, moment, listed](const std::function<void(const std::string&)>& out) {
     write_explain_json(*moment, listed ? &*listed : nullptr, out);
   };
@@ -223,7 +223,7 @@ Reply params_reply(const Options& served) {
            ", \"width\": " + std::to_string(scene.output.width) +
            ", \"height\": " + std::to_string(scene.output.height) +
            ", \"samples\": " + std::to_string(scene.output.samples) + "}\n";
-    return Reply{200, "application/json", out, {}};
+    return Reply{200, "application/json", out, {}, {}};
   });
 }
 

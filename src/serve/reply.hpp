@@ -21,7 +21,7 @@ struct Reply {
 
 /// A plain-text answer: the message and a newline.
 inline Reply text_reply(int status, const std::string& message) {
-  return {status, "text/plain; charset=utf-8", message + "\n", {}};
+  return {status, "text/plain; charset=utf-8", message + "\n", {}, {}};
 }
 
 /// Thrown by a render handler whose cancel flag was raised: a newer render took its place.

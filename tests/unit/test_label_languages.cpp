@@ -14,7 +14,7 @@ using namespace quatray::test::label_languages;
 namespace {
 
 Scene load_in(const std::string& yaml, const std::string& language) {
-  return load_scene_text(yaml, "test.yaml", LoadOptions{{}, {}, {}, language, {}});
+  return load_scene_text(yaml, "test.yaml", LoadOptions{{}, {}, {}, language, {}, {}});
 }
 
 std::vector<std::string> texts_of(const Scene& scene) {
