@@ -14,18 +14,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-InstanceFrame frame_of(const glm::mat4x3& m) {
-  const glm::mat3 linear(m);
-  const glm::mat3 inverse = glm::inverse(linear);
-  InstanceFrame f;
-  f.world_from_local =
-      glm::mat4(glm::vec4(m[0], 0), glm::vec4(m[1], 0), glm::vec4(m[2], 0), glm::vec4(m[3], 1));
-  f.local_from_world = glm::mat4(inverse);
-  f.local_from_world[3] = glm::vec4(-(inverse * m[3]), 1);
-  f.world_from_local_normals = glm::transpose(inverse);
-  return f;
-}
-
 InstancedScene::InstancedScene(const Device& device, const Scene& scene, double time, bool sequence,
                                PrototypeCache* cache)
     : device_(device), scene_(scene), time_(time) {

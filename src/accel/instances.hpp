@@ -17,16 +17,6 @@
 
 namespace quatray {
 
-/// Where an instance is: its transform and what shading derives from it.
-struct InstanceFrame {
-  glm::mat4 world_from_local{1.0f};
-  glm::mat4 local_from_world{1.0f};
-  glm::mat3 world_from_local_normals{1.0f};  ///< inverse transpose of the linear part
-};
-
-/// The frame of an affine world_from_local (one 3x3 inverse).
-InstanceFrame frame_of(const glm::mat4x3& world_from_local);
-
 /// World coordinates (positions, scales, a camera's reach) beyond this are scene
 /// errors: Embree (whose Debian build asserts) takes no ray or bound beyond 1.8e18,
 /// and an instance's ray in its own frame is the world ray divided by its scale.
@@ -91,13 +81,12 @@ class InstancedScene {
   const InstanceInfo& instance(unsigned inst_id) const { return instances_[inst_id]; }
   const Prototype& prototype(int index) const { return *prototypes_[index]; }
   std::size_t instance_count() const { return instances_.size(); }
-  std::size_t moving_count() const { return moving_.size(); }
   /// Prototypes built: one per shape that some node uses, however many nodes use it.
   std::size_t prototype_count() const { return prototypes_.size(); }
   const InstanceTimes& times() const { return times_; }
-  /// The transform of a stepped instance at a ray's time in [0, 1], as Embree
+  /// The world_from_local of a stepped instance at a ray's time in [0, 1], as Embree
   /// interpolates it.
-  InstanceFrame frame_at(unsigned inst_id, float time) const;
+  glm::mat4x3 frame_at(unsigned inst_id, float time) const;
   /// Time steps each moving instance has after the last pose_at (1: no shutter).
   unsigned time_steps() const { return time_steps_; }
 

@@ -131,11 +131,11 @@ void InstancedScene::set_motion_steps(unsigned id, const std::vector<std::vector
   info.stepped = true;
 }
 
-InstanceFrame InstancedScene::frame_at(unsigned id, float time) const {
+glm::mat4x3 InstancedScene::frame_at(unsigned id, float time) const {
   glm::mat4x3 m;
   rtcGetGeometryTransform(rtcGetGeometry(top_, id), time, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR,
                           &m[0][0]);
-  return frame_of(m);
+  return m;
 }
 
 }  // namespace quatray

@@ -79,15 +79,6 @@ Prototype::~Prototype() {
   if (scene_) rtcReleaseScene(scene_);
 }
 
-Prototype::Prototype(Prototype&& other) noexcept
-    : scene_(other.scene_),
-      parts_(std::move(other.parts_)),
-      vertex_buffers_(std::move(other.vertex_buffers_)),
-      time_steps_(other.time_steps_),
-      triangle_count_(other.triangle_count_) {
-  other.scene_ = nullptr;
-}
-
 void Prototype::set_time_steps(unsigned steps) {
   if (steps == time_steps_) return;
   for (unsigned g = 0; g < parts_.size(); ++g) {

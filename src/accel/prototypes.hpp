@@ -28,15 +28,12 @@ class Prototype {
   /// BVH is refitted, not rebuilt, after each deform().
   Prototype(const Device& device, const ShapeGeometry& geometry, bool deformable = false);
   ~Prototype();
-  Prototype(Prototype&& other) noexcept;
   Prototype(const Prototype&) = delete;
   Prototype& operator=(const Prototype&) = delete;
-  Prototype& operator=(Prototype&&) = delete;
 
   RTCScene scene() const { return scene_; }
   const PrototypePart& part(unsigned geom_id) const { return parts_[geom_id]; }
   std::size_t triangle_count() const { return triangle_count_; }
-  std::size_t part_count() const { return parts_.size(); }
 
   /// Deformable prototypes: Embree time steps over a shutter, each with its own vertex
   /// buffers (1: none). Allocates only when the count changes.

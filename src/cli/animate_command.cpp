@@ -55,7 +55,7 @@ void print_summary(const AnimationPlan& plan, const Timings& t, double writing, 
 
 std::optional<GifSettings> gif_settings(const AnimationPlan& plan) {
   if (plan.gif.empty()) return std::nullopt;
-  return GifSettings{plan.gif, plan.fps, static_cast<int>(plan.frames.size())};
+  return GifSettings{plan.gif, plan.fps};
 }
 
 /// Expressions are evaluated at every frame first, so that a value that is not finite at

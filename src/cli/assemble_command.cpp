@@ -152,7 +152,7 @@ int assemble(const Options& o) {
   std::unique_ptr<GifWriter> gif;
   std::unique_ptr<VideoWriter> mp4;
   if (!products.gif.empty())
-    gif = std::make_unique<GifWriter>(products.gif, size.width, size.height, plan.fps, count);
+    gif = std::make_unique<GifWriter>(products.gif, size.width, size.height, plan.fps);
   if (!products.mp4.empty())
     mp4 = std::make_unique<VideoWriter>(products.mp4, size.width, size.height, plan.fps);
 

@@ -22,7 +22,6 @@ class Progress {
   void warn(const std::string& line);
   /// Clears the bar (terminal) before the summary line.
   void finish();
-  bool terminal() const { return terminal_; }
 
  private:
   std::string label_;

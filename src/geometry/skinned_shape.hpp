@@ -34,7 +34,6 @@ class SkinnedShape {
   /// Part `part`'s vertices at the pose set last, in the node's frame (normals may be
   /// null; the part's count of each). Parts that are not triangles are left alone.
   void deform(std::size_t part, glm::vec3* positions, glm::vec3* normals) const;
-  const SkinBinding& binding(std::size_t part) const { return parts_[part]; }
 
  private:
   void bind_chain(const Scene& scene, const ShapeGeometry& geometry,

@@ -43,7 +43,6 @@ class WorldMesh {
   std::uint64_t instance_count() const { return instance_count_; }
   std::uint64_t vertex_count() const { return vertex_count_; }
   std::uint64_t triangle_count() const { return triangle_count_; }
-  double time() const { return time_; }
 
   /// Calls `visit` for each instance, in explain order: nodes in scene order, where a
   /// node with a scatter or instances gives its copies k = 0..n-1 (the node itself is

@@ -12,7 +12,7 @@ constexpr std::size_t kMaxQueued = 2;
 
 FrameWriter::FrameWriter(int width, int height, bool alpha, std::optional<GifSettings> gif)
     : width_(width), height_(height), alpha_(alpha) {
-  if (gif) gif_ = std::make_unique<GifWriter>(gif->path, width, height, gif->fps, gif->frame_count);
+  if (gif) gif_ = std::make_unique<GifWriter>(gif->path, width, height, gif->fps);
   thread_ = std::thread([this] { run(); });
 }
 

@@ -22,7 +22,6 @@ namespace quatray {
 struct GifSettings {
   std::string path;
   double fps = 24;
-  int frame_count = 1;
 };
 
 class FrameWriter {

@@ -49,7 +49,7 @@ int delay_of(int k, double fps) {
 
 }  // namespace
 
-GifWriter::GifWriter(std::string path, int width, int height, double fps, int /*frame_count*/)
+GifWriter::GifWriter(std::string path, int width, int height, double fps)
     : path_(std::move(path)), width_(width), height_(height), fps_(fps) {
   const fs::path target(path_);
   std::error_code ec;

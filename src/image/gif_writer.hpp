@@ -18,7 +18,7 @@ namespace quatray {
 class GifWriter {
  public:
   /// Throws ImageWriteError if the file cannot be opened.
-  GifWriter(std::string path, int width, int height, double fps, int frame_count);
+  GifWriter(std::string path, int width, int height, double fps);
   ~GifWriter();
   GifWriter(const GifWriter&) = delete;
   GifWriter& operator=(const GifWriter&) = delete;

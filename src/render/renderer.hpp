@@ -15,9 +15,7 @@
 namespace quatray {
 
 /// Thrown by render() when its stop flag was raised: the image is incomplete.
-struct RenderInterrupted : Interrupted {
-  RenderInterrupted() = default;
-};
+struct RenderInterrupted : Interrupted {};
 
 struct RenderSettings {
   int width = 960;

@@ -73,8 +73,7 @@ void Shader::gather_frames(const HitLanes& hits, SurfaceLanes& s, Lanes3& raw_sh
     const Prototype& proto = instances_.prototype(inst.prototype);
     // A moving, blurred instance is where it was at the ray's time.
     const glm::mat4x3 frame =
-        inst.stepped ? glm::mat4x3(instances_.frame_at(hits.inst[i], hits.time[i]).world_from_local)
-                     : inst.world_from_local;
+        inst.stepped ? instances_.frame_at(hits.inst[i], hits.time[i]) : inst.world_from_local;
     for (int c = 0; c < 4; ++c) s.frame[c].set(i, frame[c]);
     const ShadingMaterial& m = materials_[inst.material];
     s.material[i] = &m;

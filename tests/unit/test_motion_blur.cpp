@@ -103,7 +103,7 @@ TEST_CASE("Blur steps reproduce the pose at every moment of the shutter", "[rend
   for (int i = 0; i <= 40; ++i) {
     const double tau = i / 40.0;
     const Mat4 exact = pose(scene, open + tau * (close - open))[info.node].world_from_local;
-    const glm::mat4 embree = instances.frame_at(0, float(tau)).world_from_local;
+    const glm::mat4 embree(instances.frame_at(0, float(tau)));
     INFO("ray time " << tau);
     for (int c = 0; c < 4; ++c)
       REQUIRE(test::near(Vec3(glm::dvec4(embree[c])), Vec3(exact[c]), 2e-5));
