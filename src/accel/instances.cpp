@@ -40,7 +40,7 @@ InstancedScene::InstancedScene(const Device& device, const Scene& scene, double 
     }
     prototype_of_node[i] = prototype_of_shape[node.shape];
   }
-  deform_skins(posed_);
+  deform_skins({posed_});
   times_.prototypes = seconds_since(start);
 
   top_ = rtcNewScene(device.handle());
@@ -211,11 +211,7 @@ int InstancedScene::add_skinned_prototype(int node, const std::vector<PosedNode>
   return skin_prototypes_.back();
 }
 
-void InstancedScene::deform_skins(const std::vector<PosedNode>& posed) {
-  deform_skins_over({posed});
-}
-
-void InstancedScene::deform_skins_over(const std::vector<std::vector<PosedNode>>& poses) {
+void InstancedScene::deform_skins(const std::vector<std::vector<PosedNode>>& poses) {
   for (std::size_t s = 0; s < skins_.size(); ++s) {
     SkinnedShape& skin = skins_[s];
     Prototype& prototype = *prototypes_[skin_prototypes_[s]];
@@ -233,7 +229,7 @@ void InstancedScene::deform_skins_over(const std::vector<std::vector<PosedNode>>
 
 void InstancedScene::update(double time) {
   const auto start = std::chrono::steady_clock::now();
-  deform_skins(posed_);
+  deform_skins({posed_});
   for (unsigned id : moving_)
     set_transform(id, world_from_local(instances_[id], posed_, time), time);
   times_.transforms = seconds_since(start);

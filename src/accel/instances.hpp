@@ -112,10 +112,9 @@ class InstancedScene {
   void build_top_level(double time, bool sequence, const std::vector<int>& prototype_of_node);
   /// A skinned node's own prototype (no other node shares its deformed vertices).
   int add_skinned_prototype(int node, const std::vector<PosedNode>& bind);
-  /// Deforms every skinned prototype to `posed` and re-commits it (before the top level).
-  void deform_skins(const std::vector<PosedNode>& posed);
-  /// The same with one Embree time step per pose, evenly over the shutter.
-  void deform_skins_over(const std::vector<std::vector<PosedNode>>& poses);
+  /// Deforms every skinned prototype to `poses`, one Embree time step per pose (evenly
+  /// over the shutter), and re-commits it (before the top level).
+  void deform_skins(const std::vector<std::vector<PosedNode>>& poses);
 
   const Device& device_;
   const Scene& scene_;

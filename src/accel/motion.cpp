@@ -86,7 +86,7 @@ void InstancedScene::update_shutter(double open, double close) {
     poses.push_back(posed_at(times.back()));
   }
   // Skins first: the top level's commit needs its prototypes committed.
-  if (!skins_.empty()) deform_skins_over(poses);
+  if (!skins_.empty()) deform_skins(poses);
   for (unsigned id : moving_) set_motion_steps(id, poses, times);
   times_.transforms =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

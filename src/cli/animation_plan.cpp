@@ -67,7 +67,7 @@ AnimationPlan plan_animation(const Scene& scene, const Options& o) {
     if (!s) throw UsageError{"--shard must be I/N with 0 <= I < N, got \"" + o.shard + "\""};
     plan.shard = *s;
   }
-  plan.frames = frames_to_render(range, plan.shard);
+  plan.frames = FrameList(range, plan.shard);
   plan.pattern_text = o.output;
   if (plan.pattern_text.empty()) plan.pattern_text = scene.output.frames;
   if (plan.pattern_text.empty()) plan.pattern_text = "out/" + scene.name + "/frame_####.png";

@@ -133,7 +133,8 @@ class Checker {
     const std::string fresh = (fs::path(out_) / (m.base + ".new.png")).string();
     const std::string golden = (fs::path(o_.golden) / (m.base + ".png")).string();
     RenderStats stats;
-    const Image image = render_moment(scene, settings, m.time, fps_for(scene, o_), o_, stats);
+    const Image image =
+        render_moment(scene, settings, m.time, fps_for(scene, o_), moment_options(o_), stats);
     write_image(image, fresh, settings.alpha);
     std::error_code ec;
     const bool have_golden = fs::is_regular_file(golden, ec);

@@ -129,10 +129,6 @@ FrameList::FrameList(FrameRange range, Shard shard) : step_(shard.count) {
   size_ = first_ > range.last ? 0 : static_cast<std::size_t>((range.last - first_) / step_ + 1);
 }
 
-FrameList frames_to_render(FrameRange range, Shard shard) {
-  return FrameList(range, shard);
-}
-
 std::optional<int> frame_count(double duration, double fps) {
   const double frames = std::round(duration * fps);
   if (!(frames <= std::numeric_limits<int>::max())) return std::nullopt;  // NaN too

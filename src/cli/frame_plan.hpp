@@ -83,9 +83,6 @@ class FrameList {
   std::size_t size_ = 0;
 };
 
-/// The frames of `range` that belong to `shard` (f mod N = I), in order.
-FrameList frames_to_render(FrameRange range, Shard shard);
-
 /// round(duration · fps) frames, at least one; nothing when that is more than an int
 /// holds.
 std::optional<int> frame_count(double duration, double fps);

@@ -122,11 +122,6 @@ MomentOptions moment_options(const Options& o) {
                        [](const std::string& w) { std::cerr << w << '\n'; }};
 }
 
-Image render_moment(const Scene& scene, const RenderSettings& settings, double t, double fps,
-                    const Options& o, RenderStats& stats, const ProgressCallback& progress) {
-  return render_moment(scene, settings, t, fps, moment_options(o), stats, progress);
-}
-
 std::string mega(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f M", x / 1e6);

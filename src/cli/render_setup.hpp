@@ -56,12 +56,6 @@ double time_for(const Scene& scene, const Options& options);
 /// stderr.
 MomentOptions moment_options(const Options& options);
 
-/// app/moment.hpp's render_moment with --threads, --isa and --no-labels; label warnings
-/// go to stderr.
-Image render_moment(const Scene& scene, const RenderSettings& settings, double t, double fps,
-                    const Options& options, RenderStats& stats,
-                    const ProgressCallback& progress = {});
-
 /// "12.34 M" for a count.
 std::string mega(double count);
 

@@ -8,10 +8,6 @@
 namespace quatray {
 
 Tracer::Tracer(const Scene& scene, const InstancedScene& instances, const glm::dvec3& camera_up,
-               int max_depth)
-    : Tracer(scene, instances, camera_up, max_depth, scene.lights) {}
-
-Tracer::Tracer(const Scene& scene, const InstancedScene& instances, const glm::dvec3& camera_up,
                int max_depth, const std::vector<Light>& lights)
     : instances_(instances),
       background_top_(scene.background.top),

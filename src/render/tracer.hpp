@@ -34,8 +34,7 @@ class Shader;
 class Tracer {
  public:
   /// `up` (unit) orients the background gradient for rays that leave the scene.
-  /// `lights`: as they are at the moment drawn (the scene's own when not given).
-  Tracer(const Scene& scene, const InstancedScene& instances, const glm::dvec3& up, int max_depth);
+  /// `lights`: as they are at the moment drawn.
   Tracer(const Scene& scene, const InstancedScene& instances, const glm::dvec3& up, int max_depth,
          const std::vector<Light>& lights);
   ~Tracer();

@@ -122,13 +122,13 @@ TEST_CASE("check --update keeps the old golden when it cannot write the new one"
 }
 
 TEST_CASE("frame ranges are computed, not stored", "[h18][frames]") {
-  const quatray::FrameList all = quatray::frames_to_render({0, 999999999}, {3, 7});
+  const quatray::FrameList all({0, 999999999}, {3, 7});
   CHECK(all.size() == 142857143);
   CHECK(all.front() == 3);
   CHECK(all[1] == 10);
   CHECK(all.contains(999999997));
   CHECK(!all.contains(999999998));
-  CHECK(quatray::frames_to_render({5, 6}, {0, 7}).empty());
+  CHECK(quatray::FrameList({5, 6}, {0, 7}).empty());
   CHECK(!quatray::frame_count(6442450943.0, 24));
 
   TempDir dir;

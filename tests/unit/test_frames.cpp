@@ -34,7 +34,7 @@ TEST_CASE("Shards partition the frames: each exactly once", "[frames][shard]") {
   for (int n = 1; n <= 7; ++n) {
     std::vector<int> seen(50, 0);
     for (int i = 0; i < n; ++i)
-      for (int f : frames_to_render({3, 44}, {i, n})) ++seen[f];
+      for (int f : FrameList({3, 44}, {i, n})) ++seen[f];
     for (int f = 0; f < 50; ++f) REQUIRE(seen[f] == (f >= 3 && f <= 44 ? 1 : 0));
   }
 }

@@ -215,7 +215,7 @@ nodes:
     Device device;
     InstancedScene instances(device, scene);
     const CameraModel camera(scene.camera, 23, 14);
-    const Tracer tracer(scene, instances, glm::normalize(scene.camera.up), 1);
+    const Tracer tracer(scene, instances, glm::normalize(scene.camera.up), 1, scene.lights);
     const SamplePattern pattern(count);
     int differing = 0;
     for (int y = 0; y < 14; ++y)
