@@ -11,16 +11,14 @@ namespace quatray {
 
 namespace {
 
-void add_allow_path_option(CLI::App& command, Options& o) {
+/// --allow-path and --set: what every command that loads scenes takes.
+void add_scene_reading_options(CLI::App& command, Options& o) {
   command
       .add_option("--allow-path", o.allow_paths,
                   "A folder the scene may read files from besides its own (repeatable; "
                   "also QUATRAY_ALLOW_PATHS=DIR:DIR)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-}
-
-void add_set_option(CLI::App& command, Options& o) {
   command
       .add_option("--set", o.sets,
                   "NAME=VALUE: a new value for the scene's parameter NAME (repeatable; a "
@@ -66,8 +64,7 @@ void add_scene_argument(CLI::App& command, Options& o) {
   command.add_option("SCENE", o.scene, "Scene file (.yaml, .yml or .json)")->required();
   command.add_option("--animation", o.animation,
                      "A model file's animation to play (default: its first)");
-  add_allow_path_option(command, o);
-  add_set_option(command, o);
+  add_scene_reading_options(command, o);
 }
 
 void add_moment_options(CLI::App& command, Options& o) {
@@ -158,8 +155,7 @@ void add_threshold_options(CLI::App& command, Options& o) {
 
 void add_check_options(CLI::App& check, Options& o) {
   check.add_option("SCENES", o.inputs, "Scenes to check (default: every scenes/*.yaml)");
-  add_allow_path_option(check, o);
-  add_set_option(check, o);
+  add_scene_reading_options(check, o);
   check.add_option("--golden", o.golden, "Folder of golden images (default tests/golden)");
   check.add_option("--out", o.check_out, "Where failures and report.html go (default out/check)");
   check.add_option("--frames", o.frames, "Frames of animated scenes to check, e.g. 0,24,48");
