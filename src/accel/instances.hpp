@@ -4,7 +4,6 @@
 // the transforms of instances that can move change and the top level is
 // re-committed; prototypes are never rebuilt.
 
-#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>

@@ -12,7 +12,6 @@
 // quaternion form: Embree must not mix it with matrices.
 #include <chrono>
 #include <cmath>
-#include <limits>
 
 #include "accel/instances.hpp"
 

@@ -1,7 +1,6 @@
 // quatray compare A B: are two images the same within tolerance? (idiff's rules)
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 
 #include "cli/commands.hpp"
 #include "cli/render_setup.hpp"

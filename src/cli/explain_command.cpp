@@ -5,14 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
-#include <iostream>
 #include <string>
 
 #include "app/explain_json.hpp"
 #include "app/json_text.hpp"
 #include "cli/commands.hpp"
 #include "cli/render_setup.hpp"
-#include "load/loader.hpp"
 #include "scene/diagnostics.hpp"
 #include "scene/label_text.hpp"
 #include "scene/node_report.hpp"

@@ -1,8 +1,6 @@
 // Triangles of glTF meshes, through the checked accessors of load/gltf_document.
 #include <tiny_gltf.h>
 
-#include <functional>
-
 #include "geometry/shape_geometry.hpp"
 #include "load/gltf_document.hpp"
 #include "load/gltf_skin.hpp"

@@ -1,6 +1,5 @@
 #include "geometry/mesh_writer.hpp"
 
-#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cstring>

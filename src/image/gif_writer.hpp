@@ -7,7 +7,6 @@
 // stored, which keeps animations of a moving part on a still background small.
 // Written under a temporary name and renamed when closed.
 
-#include <memory>
 #include <string>
 #include <vector>
 

@@ -6,7 +6,6 @@
 // failed or interrupted write never leaves a broken file at the target.
 
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 

@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "image/image_types.hpp"
-#include "render/image.hpp"
 
 namespace quatray::oiio {
 

@@ -1,7 +1,6 @@
 #include "image/palette.hpp"
 
 #include <algorithm>
-#include <limits>
 
 namespace quatray {
 

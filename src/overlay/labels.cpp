@@ -6,16 +6,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <optional>
 #include <stdexcept>
-#include <utility>
 
 #include "overlay/pango_text.hpp"
 #include "overlay/text_colors.hpp"
 #include "render/camera.hpp"
 #include "render/srgb.hpp"
 #include "scene/diagnostics.hpp"
-#include "scene/label_text.hpp"
 #include "scene/located.hpp"
 #include "scene/moment.hpp"
 

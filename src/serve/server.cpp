@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <deque>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 #include "serve/peer.hpp"

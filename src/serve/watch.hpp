@@ -4,7 +4,6 @@
 // old one (what most editors do) is seen as well as a write in place. Changes that come
 // in a burst (an editor's write, chmod and rename) are reported once, after a short quiet.
 
-#include <atomic>
 #include <functional>
 #include <mutex>
 #include <set>
