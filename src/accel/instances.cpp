@@ -14,18 +14,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-InstanceFrame frame_of(const glm::mat4x3& m) {
-  const glm::mat3 linear(m);
-  const glm::mat3 inverse = glm::inverse(linear);
-  InstanceFrame f;
-  f.world_from_local =
-      glm::mat4(glm::vec4(m[0], 0), glm::vec4(m[1], 0), glm::vec4(m[2], 0), glm::vec4(m[3], 1));
-  f.local_from_world = glm::mat4(inverse);
-  f.local_from_world[3] = glm::vec4(-(inverse * m[3]), 1);
-  f.world_from_local_normals = glm::transpose(inverse);
-  return f;
-}
-
 InstancedScene::InstancedScene(const Device& device, const Scene& scene, double time, bool sequence,
                                PrototypeCache* cache)
     : device_(device), scene_(scene), time_(time) {
@@ -52,7 +40,7 @@ InstancedScene::InstancedScene(const Device& device, const Scene& scene, double 
     }
     prototype_of_node[i] = prototype_of_shape[node.shape];
   }
-  deform_skins(posed_);
+  deform_skins({posed_});
   times_.prototypes = seconds_since(start);
 
   top_ = rtcNewScene(device.handle());
@@ -223,11 +211,7 @@ int InstancedScene::add_skinned_prototype(int node, const std::vector<PosedNode>
   return skin_prototypes_.back();
 }
 
-void InstancedScene::deform_skins(const std::vector<PosedNode>& posed) {
-  deform_skins_over({posed});
-}
-
-void InstancedScene::deform_skins_over(const std::vector<std::vector<PosedNode>>& poses) {
+void InstancedScene::deform_skins(const std::vector<std::vector<PosedNode>>& poses) {
   for (std::size_t s = 0; s < skins_.size(); ++s) {
     SkinnedShape& skin = skins_[s];
     Prototype& prototype = *prototypes_[skin_prototypes_[s]];
@@ -245,7 +229,7 @@ void InstancedScene::deform_skins_over(const std::vector<std::vector<PosedNode>>
 
 void InstancedScene::update(double time) {
   const auto start = std::chrono::steady_clock::now();
-  deform_skins(posed_);
+  deform_skins({posed_});
   for (unsigned id : moving_)
     set_transform(id, world_from_local(instances_[id], posed_, time), time);
   times_.transforms = seconds_since(start);

@@ -4,7 +4,6 @@
 // the transforms of instances that can move change and the top level is
 // re-committed; prototypes are never rebuilt.
 
-#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -16,16 +15,6 @@
 #include "scene/pose.hpp"
 
 namespace quatray {
-
-/// Where an instance is: its transform and what shading derives from it.
-struct InstanceFrame {
-  glm::mat4 world_from_local{1.0f};
-  glm::mat4 local_from_world{1.0f};
-  glm::mat3 world_from_local_normals{1.0f};  ///< inverse transpose of the linear part
-};
-
-/// The frame of an affine world_from_local (one 3x3 inverse).
-InstanceFrame frame_of(const glm::mat4x3& world_from_local);
 
 /// World coordinates (positions, scales, a camera's reach) beyond this are scene
 /// errors: Embree (whose Debian build asserts) takes no ray or bound beyond 1.8e18,
@@ -91,13 +80,12 @@ class InstancedScene {
   const InstanceInfo& instance(unsigned inst_id) const { return instances_[inst_id]; }
   const Prototype& prototype(int index) const { return *prototypes_[index]; }
   std::size_t instance_count() const { return instances_.size(); }
-  std::size_t moving_count() const { return moving_.size(); }
   /// Prototypes built: one per shape that some node uses, however many nodes use it.
   std::size_t prototype_count() const { return prototypes_.size(); }
   const InstanceTimes& times() const { return times_; }
-  /// The transform of a stepped instance at a ray's time in [0, 1], as Embree
+  /// The world_from_local of a stepped instance at a ray's time in [0, 1], as Embree
   /// interpolates it.
-  InstanceFrame frame_at(unsigned inst_id, float time) const;
+  glm::mat4x3 frame_at(unsigned inst_id, float time) const;
   /// Time steps each moving instance has after the last pose_at (1: no shutter).
   unsigned time_steps() const { return time_steps_; }
 
@@ -123,10 +111,9 @@ class InstancedScene {
   void build_top_level(double time, bool sequence, const std::vector<int>& prototype_of_node);
   /// A skinned node's own prototype (no other node shares its deformed vertices).
   int add_skinned_prototype(int node, const std::vector<PosedNode>& bind);
-  /// Deforms every skinned prototype to `posed` and re-commits it (before the top level).
-  void deform_skins(const std::vector<PosedNode>& posed);
-  /// The same with one Embree time step per pose, evenly over the shutter.
-  void deform_skins_over(const std::vector<std::vector<PosedNode>>& poses);
+  /// Deforms every skinned prototype to `poses`, one Embree time step per pose (evenly
+  /// over the shutter), and re-commits it (before the top level).
+  void deform_skins(const std::vector<std::vector<PosedNode>>& poses);
 
   const Device& device_;
   const Scene& scene_;

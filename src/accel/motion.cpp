@@ -12,7 +12,6 @@
 // quaternion form: Embree must not mix it with matrices.
 #include <chrono>
 #include <cmath>
-#include <limits>
 
 #include "accel/instances.hpp"
 
@@ -86,7 +85,7 @@ void InstancedScene::update_shutter(double open, double close) {
     poses.push_back(posed_at(times.back()));
   }
   // Skins first: the top level's commit needs its prototypes committed.
-  if (!skins_.empty()) deform_skins_over(poses);
+  if (!skins_.empty()) deform_skins(poses);
   for (unsigned id : moving_) set_motion_steps(id, poses, times);
   times_.transforms =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -131,11 +130,11 @@ void InstancedScene::set_motion_steps(unsigned id, const std::vector<std::vector
   info.stepped = true;
 }
 
-InstanceFrame InstancedScene::frame_at(unsigned id, float time) const {
+glm::mat4x3 InstancedScene::frame_at(unsigned id, float time) const {
   glm::mat4x3 m;
   rtcGetGeometryTransform(rtcGetGeometry(top_, id), time, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR,
                           &m[0][0]);
-  return frame_of(m);
+  return m;
 }
 
 }  // namespace quatray

@@ -7,7 +7,6 @@
 // stored, which keeps animations of a moving part on a still background small.
 // Written under a temporary name and renamed when closed.
 
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,7 +17,7 @@ namespace quatray {
 class GifWriter {
  public:
   /// Throws ImageWriteError if the file cannot be opened.
-  GifWriter(std::string path, int width, int height, double fps, int frame_count);
+  GifWriter(std::string path, int width, int height, double fps);
   ~GifWriter();
   GifWriter(const GifWriter&) = delete;
   GifWriter& operator=(const GifWriter&) = delete;

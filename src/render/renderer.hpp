@@ -5,7 +5,6 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
-#include <stdexcept>
 #include <string>
 
 #include "geometry/stop.hpp"
@@ -15,9 +14,7 @@
 namespace quatray {
 
 /// Thrown by render() when its stop flag was raised: the image is incomplete.
-struct RenderInterrupted : Interrupted {
-  RenderInterrupted() = default;
-};
+struct RenderInterrupted : Interrupted {};
 
 struct RenderSettings {
   int width = 960;
