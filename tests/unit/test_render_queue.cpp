@@ -29,7 +29,7 @@ struct Gate {
         started.push_back(name);
       }
       while (!open && !cancel) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      return Reply{200, "text/plain", name, {}};
+      return Reply{200, "text/plain", name, {}, {}};
     };
   }
   std::vector<std::string> order() {
