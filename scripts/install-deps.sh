@@ -8,7 +8,8 @@
 #             quatray's) and matplotlib (headless plots)
 #   --browser also chromium and chromium-driver, for the explorer page's browser test
 #             (CTest label browser; skipped without them): 142 MB to download and some
-#             four minutes to install, too long for every CI run
+#             four minutes to install on a fresh machine; .ci/run asks for them, so
+#             CI runs the browser test instead of skipping it
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config file clang libclang-rt-14-dev
