@@ -68,6 +68,12 @@ void YamlEvents::parse_one() {
   yaml_parser_t& parser = libyaml_->parser;
   yaml_event_t raw;
   if (!yaml_parser_parse(&parser, &raw)) {
+    // What the loader read of an unclosed flow collection is the error's doing.
+    for (auto it = open_.rbegin(); it != open_.rend(); ++it)
+      if (*it) {
+        diag_.drop_from(**it);
+        break;
+      }
     const std::string context = parser.context ? std::string(parser.context) + ": " : "";
     error(loc_of(parser.problem_mark),
           "YAML syntax: " + context + (parser.problem ? parser.problem : "unknown problem"), true);
@@ -88,17 +94,25 @@ void YamlEvents::parse_one() {
       finished_ = true;
       break;
     case YAML_MAPPING_START_EVENT:
+      open_.push_back(raw.data.mapping_start.style == YAML_FLOW_MAPPING_STYLE
+                          ? std::optional<SourceLoc>(loc)
+                          : std::nullopt);
       container_start(YamlEventKind::MappingStart, text_of(raw.data.mapping_start.anchor), loc);
       break;
     case YAML_SEQUENCE_START_EVENT:
+      open_.push_back(raw.data.sequence_start.style == YAML_FLOW_SEQUENCE_STYLE
+                          ? std::optional<SourceLoc>(loc)
+                          : std::nullopt);
       container_start(YamlEventKind::SequenceStart, text_of(raw.data.sequence_start.anchor), loc);
       break;
     case YAML_MAPPING_END_EVENT:
       --depth_;
+      if (!open_.empty()) open_.pop_back();
       produce({YamlEventKind::MappingEnd, {}, false, loc});
       break;
     case YAML_SEQUENCE_END_EVENT:
       --depth_;
+      if (!open_.empty()) open_.pop_back();
       produce({YamlEventKind::SequenceEnd, {}, false, loc});
       break;
     case YAML_SCALAR_EVENT: {

@@ -12,6 +12,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -72,6 +73,9 @@ class YamlEvents {
   SourceLoc end_loc_{1, 1};  ///< where the text ended, or the parse stopped
   int depth_ = 0;
   static constexpr int kMaxNesting = 256;
+  /// The collections open now, innermost last: where each flow one (`[...]`, `{...}`)
+  /// started, nullopt for a block one.
+  std::vector<std::optional<SourceLoc>> open_;
   bool document_seen_ = false;
   // The alias budget, as go-yaml has one: repeated events (and their copies into open
   // recordings) may reach kAliasRatio times the events written so far, or kAliasFloor.

@@ -54,6 +54,13 @@ void Diagnostics::error_in_file(SourceLoc scene_loc, std::string file, std::stri
       {scene_loc, std::move(message), scene_loc, std::move(note), std::move(file), SourceLoc{}});
 }
 
+void Diagnostics::drop_from(SourceLoc from) {
+  const auto cut_short = [&](const Diagnostic& d) {
+    return d.loc.line > from.line || (d.loc.line == from.line && d.loc.column >= from.column);
+  };
+  errors_.erase(std::remove_if(errors_.begin(), errors_.end(), cut_short), errors_.end());
+}
+
 void Diagnostics::name_node(std::size_t from, const std::string& label) {
   // A node's children are read within it, and named first: what is left names it.
   for (std::size_t i = from; i < errors_.size(); ++i) {

@@ -72,6 +72,10 @@ class Diagnostics {
   /// would be reported after it is about what the stop cut short (a list shorter than
   /// written, a key never reached), so nothing more is kept.
   void stop() { stopped_ = true; }
+  /// Forgets the messages at or after `from`: what was read of a flow collection that a
+  /// syntax error left unclosed (`scale: [1.6` swallowing the next line into "1.6
+  /// material") is about the text the error cut short.
+  void drop_from(SourceLoc from);
 
   /// Fills in `label` where the messages added since index `from` name the node just
   /// read (Phrase::node_name).

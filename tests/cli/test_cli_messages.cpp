@@ -45,8 +45,23 @@ TEST_CASE("A syntax error is the only error: nothing about what it cut short", "
        "5:1: error: YAML syntax: while parsing a flow sequence: did not find expected ',' or ']'"},
       {"a string never closed", "camera: {}\nnodes: []\nlabels:\n  - text: \"a\n",
        "5:1: error: YAML syntax: while scanning a quoted scalar: found unexpected end of stream"},
+      // libyaml reads "1.6 material" into the list before it fails at the next line's
+      // colon: that value is the error's doing, not a scale to complain about.
+      {"a list never closed, the next line swallowed",
+       "camera: {}\nnodes:\n  - name: a\n    scale: [1.6\n    shape: box\n",
+       "5:10: error: YAML syntax: while parsing a flow sequence: did not find expected ',' or ']'"},
   };
   for (const Case& c : cases) check_stderr(c);
+}
+
+TEST_CASE("An error before an unclosed list is still reported with it", "[cli][errors]") {
+  check_stderr(
+      {"a misspelt key, then a list never closed",
+       "camera: {}\nnodes:\n  - {name: a, scal: 2}\n  - name: b\n    translate: [1, 2\n"
+       "    shape: box\n",
+       "3:15: error: unknown key \"scal\" in node \"a\" (did you mean \"scale\"?)\n"
+       "6:10: error: YAML syntax: while parsing a flow sequence: did not find expected ',' "
+       "or ']'"});
 }
 
 TEST_CASE("A key given but bad is one error, not also missing", "[cli][errors]") {
