@@ -1,7 +1,5 @@
 #include "app/explain_json.hpp"
 
-#include <vector>
-
 #include "app/json_text.hpp"
 #include "scene/label_text.hpp"
 #include "scene/node_report.hpp"

@@ -1,6 +1,5 @@
 #include "app/kept_scene.hpp"
 
-#include "app/moment.hpp"
 #include "scene/moment.hpp"
 
 namespace quatray {

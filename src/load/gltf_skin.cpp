@@ -3,7 +3,6 @@
 #include <tiny_gltf.h>
 
 #include <cmath>
-#include <cstdio>
 
 namespace quatray::gltf {
 

@@ -1,6 +1,5 @@
 #include "load/instances_csv.hpp"
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>

@@ -6,8 +6,6 @@
 #include <tiny_gltf.h>
 
 #include <cstdio>
-#include <filesystem>
-#include <functional>
 #include <unordered_map>
 #include <unordered_set>
 

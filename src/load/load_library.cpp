@@ -1,7 +1,6 @@
 // Reading the named libraries a scene draws on: materials and shape prototypes.
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 
 #include "load/gltf_document.hpp"
 #include "load/loader_context.hpp"

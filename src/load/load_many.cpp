@@ -1,6 +1,5 @@
 // Reading a node's "scatter" and "instances": many copies of its shape.
 #include <cstdio>
-#include <filesystem>
 
 #include "load/instances_csv.hpp"
 #include "load/loader_context.hpp"

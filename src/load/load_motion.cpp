@@ -1,5 +1,4 @@
 // Reading a node's "animate": spin, keys, interpolation and ease.
-#include <cmath>
 
 #include "load/loader_context.hpp"
 

@@ -1,5 +1,4 @@
 // Reading the node hierarchy (a node's "rotate" is read by load_rotation.cpp).
-#include <cmath>
 #include <unordered_map>
 
 #include "load/loader_context.hpp"

@@ -2,9 +2,7 @@
 // declared below it), then changed by --set NAME=VALUE.
 #include "load/load_params.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <unordered_map>
 
 #include "load/value_reader.hpp"

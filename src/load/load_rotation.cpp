@@ -1,7 +1,6 @@
 // Reading a rotation: the forms a "rotate" (a node's, a key's, a copy's) may take, one
 // mapping or a list composed in order, each form's numbers possibly expressions of t.
 #include <array>
-#include <cmath>
 
 #include "load/loader_context.hpp"
 

@@ -4,11 +4,7 @@
 #include "load/input_file.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <unordered_map>
 
 #include "load/gltf_document.hpp"
@@ -312,7 +308,6 @@ Scene fresh_scene(const std::string& path) {
 namespace {
 
 struct Access {
-  std::string scene_folder;
   ReadAccess read;    ///< where the scene may read files
   ReadAccess output;  ///< where its `output` may write: also the current folder
   WarningSink warn;
@@ -346,7 +341,7 @@ Scene load_scene_text(std::string text, const std::string& path, const LoadOptio
   const std::string folder = std::filesystem::path(path).parent_path().string();
   const std::string scene_folder = folder.empty() ? "." : folder;
   std::vector<std::string> allowed = allowed_folders(options.allowed_folders);
-  Access access{scene_folder, ReadAccess(scene_folder, allowed), {}, options.warn};
+  Access access{ReadAccess(scene_folder, allowed), {}, options.warn};
   allowed.push_back(".");
   access.output = ReadAccess(scene_folder, allowed);
 

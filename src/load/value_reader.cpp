@@ -125,7 +125,7 @@ std::optional<double> ValueReader::expression(const Phrase& what) {
       return std::nullopt;
     }
     capture_->animated.emplace_back(index, static_cast<int>(env_->kept->size()));
-    env_->kept->push_back({std::move(*program), e.value, capture_->name(index), e.loc, true});
+    env_->kept->push_back({std::move(*program), e.value, capture_->name(index), e.loc});
     return std::isfinite(value) ? value : 0.0;  // checked at each moment drawn
   }
   if (!std::isfinite(value)) {

@@ -52,7 +52,6 @@ class ValueReader {
   SourceLoc loc() { return events_.peek().loc; }
   bool at_mapping() { return peek().kind == YamlEventKind::MappingStart; }
   bool at_sequence() { return peek().kind == YamlEventKind::SequenceStart; }
-  bool at_scalar() { return peek().kind == YamlEventKind::Scalar; }
 
   void skip();
 

@@ -29,7 +29,6 @@ struct SceneExpression {
   std::string text;  ///< as written, with the leading '='
   std::string key;   ///< what it gives, e.g. nodes[0].translate[0]
   SourceLoc loc;
-  bool uses_time = false;  ///< uses t or frame
 };
 
 enum ExpressionSlot { kSlotTime = 0, kSlotFrame = 1, kSlotFps = 2, kFirstParamSlot = 3 };
