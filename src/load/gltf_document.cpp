@@ -216,6 +216,11 @@ void Document::fail(const std::string& what) const {
   throw GltfError(path_, what);
 }
 
+std::string Document::animation_name(std::size_t a) const {
+  const std::string& name = model_->animations[a].name;
+  return name.empty() ? "animations[" + std::to_string(a) + "]" : name;
+}
+
 std::vector<int> Document::root_nodes() const {
   const tinygltf::Model& m = *model_;
   if (!m.scenes.empty()) {

@@ -51,6 +51,9 @@ class Document {
 
   /// An error about this file: "FILE: error: WHAT".
   [[noreturn]] void fail(const std::string& what) const;
+  /// animations[a]'s name, or "animations[a]" when it has none: how messages and the
+  /// quick look name it.
+  std::string animation_name(std::size_t a) const;
 
   /// What an accessor is read for, which decides the integer component types it may
   /// hold besides floats: glTF 2.0 allows normalized (unsigned) bytes and shorts for

@@ -65,26 +65,18 @@ class Importer {
     bool found = only.empty();
     std::vector<std::string> names;
     for (std::size_t a = 0; a < m_.animations.size(); ++a) {
-      const std::string name = animation_name(a);
+      const std::string name = doc_.animation_name(a);
       names.push_back(name);
       if (!only.empty() && name != only) continue;
       found = true;
       for (std::size_t c = 0; c < m_.animations[a].channels.size(); ++c) add_channel(a, c);
     }
     if (found) return;
-    const std::string guess = closest_match(only, names);
     cx_.diag.error(only_loc, "no animation " + in_quotes(only) + " in " + doc_.path() +
-                                 (names.empty()   ? " (it has none)"
-                                  : guess.empty() ? ""
-                                                  : " (did you mean " + in_quotes(guess) + "?)"));
+                                 (names.empty() ? " (it has none)" : did_you_mean(only, names)));
   }
 
  private:
-  std::string animation_name(std::size_t a) const {
-    return m_.animations[a].name.empty() ? "animations[" + std::to_string(a) + "]"
-                                         : m_.animations[a].name;
-  }
-
   void add_node(int g, int parent, int depth) {
     const std::string where = "nodes[" + std::to_string(g) + "]";
     if (g < 0 || std::size_t(g) >= m_.nodes.size())

@@ -137,12 +137,6 @@ void check_antipodal_keys(Context& cx, const NodeMotion& motion,
 
 }  // namespace
 
-std::string cx_number(double value) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", value);
-  return buf;
-}
-
 std::optional<int> read_motion(Context& cx, const Phrase& where) {
   NodeMotion motion;
   std::vector<KeyPlace> rotation_keys;

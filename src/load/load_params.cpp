@@ -19,12 +19,6 @@ bool is_name(const std::string& s) {
   return true;
 }
 
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 /// A number, or a list of numbers; `vector` tells which was written.
 std::optional<std::vector<double>> read_param_value(ValueReader& in, const Phrase& what,
                                                     bool& vector) {
@@ -43,16 +37,16 @@ std::optional<std::vector<double>> read_param_value(ValueReader& in, const Phras
 }
 
 std::string range_text(const Param& p) {
-  if (p.min && p.max) return "from " + number_text(*p.min) + " to " + number_text(*p.max);
-  if (p.min) return "at least " + number_text(*p.min);
-  return "at most " + number_text(*p.max);
+  if (p.min && p.max) return "from " + cx_number(*p.min) + " to " + cx_number(*p.max);
+  if (p.min) return "at least " + cx_number(*p.min);
+  return "at most " + cx_number(*p.max);
 }
 
 /// Empty, or why `value` is outside the parameter's range.
 std::string range_problem(const Param& p, const std::vector<double>& value) {
   for (double v : value)
     if ((p.min && v < *p.min) || (p.max && v > *p.max))
-      return "must be " + range_text(p) + ", got " + number_text(v);
+      return "must be " + range_text(p) + ", got " + cx_number(v);
   return "";
 }
 
@@ -101,8 +95,8 @@ void read_param(ValueReader& in, std::vector<Param>& params, const std::string& 
     p.value = *v;
   }
   if (p.min && p.max && *p.min > *p.max)
-    in.diag().error(name_loc, "parameter " + in_quotes(name) + " has min " + number_text(*p.min) +
-                                  " above max " + number_text(*p.max));
+    in.diag().error(name_loc, "parameter " + in_quotes(name) + " has min " + cx_number(*p.min) +
+                                  " above max " + cx_number(*p.max));
   else if (const std::string problem = range_problem(p, p.value); !problem.empty())
     in.diag().error(value_loc, "parameter " + in_quotes(name) + " " + problem);
   if (!p.value.empty()) params.push_back(std::move(p));
@@ -210,11 +204,9 @@ void apply_sets(std::vector<Param>& params, const std::vector<std::string>& sets
       names.push_back(p.name);
       if (p.name == name) param = &p;
     }
-    if (!param) {
-      const std::string guess = closest_match(name, names);
+    if (!param)
       throw UsageError{option + ": the scene has no parameter " + in_quotes(name) +
-                       (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)")};
-    }
+                       did_you_mean(name, names)};
     bool vector = false;
     const auto value = parse_set_value(text, vector);
     if (!value)

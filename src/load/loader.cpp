@@ -115,10 +115,8 @@ class IndexByName {
 
 void report_unknown(Context& cx, const char* kind, const loading::NameRef& ref,
                     const std::vector<std::string>& names, const Node& node) {
-  const std::string guess = closest_match(ref.name, names);
   cx.diag.error(ref.loc, "unknown " + std::string(kind) + " " + in_quotes(ref.name) + " in node " +
-                             in_quotes(node.name) +
-                             (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
+                             in_quotes(node.name) + did_you_mean(ref.name, names));
 }
 
 void resolve_names(Context& cx) {
@@ -250,10 +248,8 @@ void resolve_skins(Context& cx, const std::unordered_map<std::string, int>& by_n
         skin.joints.push_back(found->second);
         continue;
       }
-      const std::string guess = closest_match(joint.name, names_of(cx.scene.nodes));
-      cx.diag.error(joint.loc,
-                    "unknown node " + in_quotes(joint.name) + " as a joint" + of +
-                        (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
+      cx.diag.error(joint.loc, "unknown node " + in_quotes(joint.name) + " as a joint" + of +
+                                   did_you_mean(joint.name, names_of(cx.scene.nodes)));
       ok = false;
     }
     if (!ok) continue;

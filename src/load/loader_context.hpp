@@ -95,8 +95,6 @@ std::optional<InstanceSet> read_instances(Context& cx, const Phrase& where);
 std::optional<std::string> readable_path(Context& cx, const std::string& written, SourceLoc loc,
                                          const std::string& kind, const Phrase& owner);
 
-/// A number as a message shows it (%g).
-std::string cx_number(double value);
 /// Expands a node's `import` (load_import.cpp): the glTF file's nodes, meshes and
 /// animations become the node's children, prototypes and motions.
 /// `skin_method` (linear or dual_quaternion) is how the file's skins deform.

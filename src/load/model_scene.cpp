@@ -119,12 +119,6 @@ Bounds animated_bounds(const gltf::Document& doc, const Scene& scene, double len
   return b;
 }
 
-/// animations[a]'s name as the importer knows it ("animations[a]" when it has none).
-std::string animation_name(const gltf::Document& doc, std::size_t a) {
-  const std::string& name = doc.model().animations[a].name;
-  return name.empty() ? "animations[" + std::to_string(a) + "]" : name;
-}
-
 /// The last key time of animations[a]: how long the quick look animates.
 double animation_length(const gltf::Document& doc, std::size_t a) {
   double end = 0;
@@ -171,7 +165,7 @@ namespace {
 int chosen_animation(const gltf::Document& doc, const std::string& wanted) {
   std::vector<std::string> names;
   for (std::size_t a = 0; a < doc.model().animations.size(); ++a) {
-    names.push_back(animation_name(doc, a));
+    names.push_back(doc.animation_name(a));
     if (names.back() == wanted) return int(a);
   }
   if (wanted.empty()) return names.empty() ? -1 : 0;
@@ -250,7 +244,7 @@ Scene model_scene(const std::string& path, const std::string& wanted, const Warn
   const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
   const gltf::Document doc(absolute);
   const int chosen = chosen_animation(doc, wanted);
-  const std::string animation = chosen >= 0 ? animation_name(doc, std::size_t(chosen)) : "";
+  const std::string animation = chosen >= 0 ? doc.animation_name(std::size_t(chosen)) : "";
   const double length = chosen >= 0 ? animation_length(doc, std::size_t(chosen)) : 0.0;
   Bounds b = rest_bounds(doc);
   if (b.empty()) b.add(Vec3(-1)), b.add(Vec3(1));

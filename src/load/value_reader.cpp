@@ -9,6 +9,12 @@
 
 namespace quatray {
 
+std::string cx_number(double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", value);
+  return buf;
+}
+
 void ValueReader::skip() {
   int depth = 0;
   do {
@@ -64,12 +70,6 @@ bool parse_double(const std::string& text, double& out) {
   return strtod_end == text.c_str() + text.size();
 }
 
-std::string cx_number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 bool is_expression(const YamlEvent& e) {
   return e.kind == YamlEventKind::Scalar && !e.value.empty() && e.value[0] == '=';
 }
@@ -91,9 +91,8 @@ std::string expression_problem(const expr::ExpressionError& error, const Express
     known = names.all();
     known.push_back("pi");
   }
-  const std::string guess = closest_match(error.unknown, known);
   if (message.rfind("unknown name ", 0) == 0) message = "unknown name " + in_quotes(error.unknown);
-  return message + (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)");
+  return message + did_you_mean(error.unknown, known);
 }
 
 }  // namespace
@@ -193,8 +192,8 @@ std::optional<double> ValueReader::whole_expression(const Phrase& what, double m
   const auto v = expression(what);
   if (!v) return std::nullopt;
   if (*v != std::floor(*v) || *v < min || *v > max) {
-    diag_.error(at, what + " must be " + range + ", got " + cx_number_text(*v) + " from " +
-                        in_quotes(text));
+    diag_.error(at,
+                what + " must be " + range + ", got " + cx_number(*v) + " from " + in_quotes(text));
     return std::nullopt;
   }
   return v;
@@ -327,9 +326,8 @@ std::optional<std::string> ValueReader::keyword(const Phrase& what,
     if (*s == w) return s;
   std::string list;
   for (const auto& w : words) list += (list.empty() ? "" : ", ") + w;
-  const std::string guess = closest_match(*s, words);
-  diag_.error(at, what + " must be one of " + list + ", got " + in_quotes(*s) +
-                      (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
+  diag_.error(
+      at, what + " must be one of " + list + ", got " + in_quotes(*s) + did_you_mean(*s, words));
   return std::nullopt;
 }
 
@@ -389,9 +387,7 @@ std::optional<YamlEvent> ValueReader::next_key(const Phrase& what, SeenKeys& see
 
 void ValueReader::unknown_key(const std::string& key, SourceLoc key_loc, const Phrase& where,
                               const std::vector<std::string>& known) {
-  const std::string guess = closest_match(key, known);
-  diag_.error(key_loc, "unknown key " + in_quotes(key) + " in " + where +
-                           (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
+  diag_.error(key_loc, "unknown key " + in_quotes(key) + " in " + where + did_you_mean(key, known));
   skip();
 }
 

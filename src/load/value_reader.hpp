@@ -138,6 +138,9 @@ class ValueReader {
   TimeCapture* capture_ = nullptr;
 };
 
+/// A number as a message shows it (%g).
+std::string cx_number(double value);
+
 /// Lets a value's numbers be expressions of t while it is read (see TimeCapture).
 class Capturing {
  public:

@@ -156,6 +156,11 @@ std::string closest_match(const std::string& word, const std::vector<std::string
   return best;
 }
 
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::string guess = closest_match(word, candidates);
+  return guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)";
+}
+
 // A quick look's positions are in the scene made around the model, not in a file of the
 // user's: its messages name the model alone.
 SceneError scene_error_at(const Scene& scene, SourceLoc loc, const std::string& message) {

@@ -116,6 +116,8 @@ SceneError scene_error_at(const Scene& scene, SourceLoc loc, const std::string& 
 /// The candidate closest to word by edit distance, or "" when none is close enough
 /// to be a likely typo.
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
+/// " (did you mean "guess"?)" with closest_match's guess, or "" when it has none.
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
 
 /// Quote a name for a message: "name".
 std::string in_quotes(const std::string& s);

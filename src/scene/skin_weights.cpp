@@ -28,7 +28,8 @@ double chain_parameter(const std::vector<Vec3>& origins, const Vec3& p) {
   return best_s;
 }
 
-ChainWeights chain_weights_at(const std::vector<Vec3>& origins, double blend, double s) {
+ChainWeights chain_weights(const std::vector<Vec3>& origins, double blend, const Vec3& p) {
+  const double s = chain_parameter(origins, p);
   ChainWeights w;
   const std::size_t n = origins.size();
   if (n < 2 || s < 0) return w;    // one joint, or before the first: joint 0
@@ -55,10 +56,6 @@ ChainWeights chain_weights_at(const std::vector<Vec3>& origins, double blend, do
     return w;
   }
   return w;
-}
-
-ChainWeights chain_weights(const std::vector<Vec3>& origins, double blend, const Vec3& p) {
-  return chain_weights_at(origins, blend, chain_parameter(origins, p));
 }
 
 }  // namespace quatray

@@ -30,14 +30,11 @@ struct ChainWeights {
 /// 0 for a chain of one joint.
 double chain_parameter(const std::vector<Vec3>& origins, const Vec3& p);
 
-/// The weights at arc-length parameter s: on bone k (s_k ≤ s ≤ s_{k+1}) joint k,
-/// before the first joint (s < 0) joint 0, past the last (s > s_{n−1}) joint n−1;
-/// within ± blend · L / 2 of an inner joint j (L the shorter of bones j−1 and j) the
+/// The weights of `p`, at its arc-length parameter s = chain_parameter(origins, p): on bone k (s_k
+/// ≤ s ≤ s_{k+1}) joint k, before the first joint (s < 0) joint 0, past the last (s > s_{n−1})
+/// joint n−1; within ± blend · L / 2 of an inner joint j (L the shorter of bones j−1 and j) the
 /// weight goes linearly from joint j−1 (1 at s_j − h) to joint j (1 at s_j + h).
 /// `origins` must have no two consecutive points equal.
-ChainWeights chain_weights_at(const std::vector<Vec3>& origins, double blend, double s);
-
-/// chain_weights_at(origins, blend, chain_parameter(origins, p)).
 ChainWeights chain_weights(const std::vector<Vec3>& origins, double blend, const Vec3& p);
 
 }  // namespace quatray
