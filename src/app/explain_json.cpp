@@ -33,10 +33,6 @@ std::string json_node(const NodeReport& r) {
          ", \"position\": " + json_list(r.position.x, r.position.y, r.position.z) + "}}";
 }
 
-}  // namespace
-
-namespace {
-
 /// The copy number in `name` if it is "NODE[k]" for scene node `node`, else max.
 std::size_t copy_named(const std::string& name, const std::string& node) {
   const std::size_t n = node.size();

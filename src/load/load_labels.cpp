@@ -19,15 +19,9 @@ std::optional<glm::dvec2> read_point(Context& cx, const std::string& what, const
   return glm::dvec2((*v)[0], (*v)[1]);
 }
 
-/// True: the text was given, even when bad (reported here: one error, not two).
-bool read_text(Context& cx, Label& label, const std::string& what) {
-  if (auto v = cx.in.string(what)) label.text = *v;
-  return true;
-}
-
 /// `text` as a map from language code to text; the language is chosen once the whole
-/// scene is read (its `output.lang` may come later). True: the text was given.
-bool read_translations(Context& cx, Label& label, const std::string& what) {
+/// scene is read (its `output.lang` may come later).
+void read_translations(Context& cx, Label& label, const std::string& what) {
   label.translations_loc = cx.in.loc();
   int entries = 0;
   cx.in.mapping(what, [&](const std::string& language, SourceLoc loc) {
@@ -40,7 +34,6 @@ bool read_translations(Context& cx, Label& label, const std::string& what) {
       label.translations.push_back({language, *v, text_loc});
   });
   if (entries == 0) cx.diag.error(label.translations_loc, what + " has no language in it");
-  return true;  // given, even when bad: one error, not two
 }
 
 void read_label(Context& cx, std::size_t index) {
@@ -55,8 +48,11 @@ void read_label(Context& cx, std::size_t index) {
     const std::string what = in_quotes(key) + " in " + where;
     if (key == "text") {
       label.text_loc = cx.in.loc();
-      has_text =
-          cx.in.at_mapping() ? read_translations(cx, label, what) : read_text(cx, label, what);
+      has_text = true;  // given, even when bad: one error, not two
+      if (cx.in.at_mapping())
+        read_translations(cx, label, what);
+      else if (auto v = cx.in.string(what))
+        label.text = *v;
     } else if (key == "at") {
       at_loc = loc, has_at = true;  // even when bad: one error, not two
       if (auto v = read_point(cx, what, where + ".at", label.at_expr)) label.at = *v;
@@ -107,10 +103,6 @@ void read_labels(Context& cx) {
   cx.scene.labels.clear();
   cx.in.sequence("labels", [&](std::size_t i) { read_label(cx, i); });
 }
-
-}  // namespace quatray::loading
-
-namespace quatray::loading {
 
 namespace {
 

@@ -37,17 +37,6 @@ std::optional<Spin> read_spin(Context& cx, const Phrase& where) {
   return Spin{unit_vector(*axis), radians_from_degrees(*speed)};
 }
 
-std::optional<Vec3> read_key_scale(Context& cx, const Phrase& what) {
-  std::optional<Vec3> scale;
-  if (cx.in.at_sequence())
-    scale = cx.in.vec3(what);
-  else if (auto s = cx.in.number(what))
-    scale = Vec3(*s);
-  // A key may be zero-size (growing from nothing): between such keys the node is not
-  // drawn where its scale is 0 (accel/instances.cpp).
-  return scale;
-}
-
 /// One key: its time and whichever channels it sets.
 void read_key(Context& cx, NodeMotion& motion, const Phrase& where,
               std::optional<double>& previous_time) {
@@ -66,7 +55,12 @@ void read_key(Context& cx, NodeMotion& motion, const Phrase& where,
     } else if (key == "translate") {
       translation = cx.in.vec3(what);
     } else if (key == "scale") {
-      scale = read_key_scale(cx, what);
+      // A key may be zero-size (growing from nothing): between such keys the node is not
+      // drawn where its scale is 0 (accel/instances.cpp).
+      if (cx.in.at_sequence())
+        scale = cx.in.vec3(what);
+      else if (auto s = cx.in.number(what))
+        scale = Vec3(*s);
     } else {
       cx.in.unknown_key(key, loc, where, {"time", "rotate", "translate", "scale"});
     }

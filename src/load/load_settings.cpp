@@ -83,9 +83,7 @@ void check_camera(Context& cx) {
     cx.diag.error(c.loc, "camera up must not be zero or parallel to the viewing direction");
   }
 }
-}  // namespace
 
-namespace {
 /// A vector whose components may be expressions of t; their expressions go to `e`.
 std::optional<Vec3> read_timed_vec3(Context& cx, const Phrase& what, const std::string& key,
                                     VectorExpressions& e) {

@@ -185,42 +185,6 @@ void check_tessellation_memory(Context& cx) {
         "the shapes the nodes use, the largest " + in_quotes(biggest->name) + "," + problem);
 }
 
-void resolve_skins(Context& cx, const std::unordered_map<std::string, int>& by_name);
-
-void resolve_anchors(Context& cx) {
-  std::unordered_map<std::string, int> by_name;
-  for (std::size_t i = 0; i < cx.scene.nodes.size(); ++i)
-    by_name.emplace(cx.scene.nodes[i].name, static_cast<int>(i));
-  Camera& camera = cx.scene.camera;
-  if (!camera.look_at_node_name.empty()) {
-    const auto found = by_name.find(camera.look_at_node_name);
-    if (found != by_name.end()) {
-      camera.look_at_node = found->second;
-    } else {
-      const std::string guess = closest_match(camera.look_at_node_name, names_of(cx.scene.nodes));
-      cx.diag.error(camera.look_at_loc,
-                    "unknown node " + in_quotes(camera.look_at_node_name) + " as " +
-                        in_quotes("look_at") + " of the camera" +
-                        (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
-    }
-  }
-  for (std::size_t i = 0; i < cx.scene.labels.size(); ++i) {
-    Label& label = cx.scene.labels[i];
-    if (label.anchor.empty()) continue;
-    const auto found = by_name.find(label.anchor);
-    if (found != by_name.end()) {
-      label.anchor_node = found->second;
-      continue;
-    }
-    const std::string guess = closest_match(label.anchor, names_of(cx.scene.nodes));
-    cx.diag.error(label.anchor_loc,
-                  "unknown node " + in_quotes(label.anchor) + " as " + in_quotes("anchor") +
-                      " of labels[" + std::to_string(i) + "]" +
-                      (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
-  }
-  resolve_skins(cx, by_name);
-}
-
 /// A skin's joints by name, and what it may deform: one node's shape.
 void resolve_skins(Context& cx, const std::unordered_map<std::string, int>& by_name) {
   for (std::size_t i = 0; i < cx.scene.nodes.size(); ++i) {
@@ -256,6 +220,37 @@ void resolve_skins(Context& cx, const std::unordered_map<std::string, int>& by_n
     cx.scene.skins.push_back(std::move(skin));
     node.skin = static_cast<int>(cx.scene.skins.size() - 1);
   }
+}
+
+void resolve_anchors(Context& cx) {
+  std::unordered_map<std::string, int> by_name;
+  for (std::size_t i = 0; i < cx.scene.nodes.size(); ++i)
+    by_name.emplace(cx.scene.nodes[i].name, static_cast<int>(i));
+  Camera& camera = cx.scene.camera;
+  if (!camera.look_at_node_name.empty()) {
+    const auto found = by_name.find(camera.look_at_node_name);
+    if (found != by_name.end()) {
+      camera.look_at_node = found->second;
+    } else {
+      cx.diag.error(camera.look_at_loc,
+                    "unknown node " + in_quotes(camera.look_at_node_name) + " as " +
+                        in_quotes("look_at") + " of the camera" +
+                        did_you_mean(camera.look_at_node_name, names_of(cx.scene.nodes)));
+    }
+  }
+  for (std::size_t i = 0; i < cx.scene.labels.size(); ++i) {
+    Label& label = cx.scene.labels[i];
+    if (label.anchor.empty()) continue;
+    const auto found = by_name.find(label.anchor);
+    if (found != by_name.end()) {
+      label.anchor_node = found->second;
+      continue;
+    }
+    cx.diag.error(label.anchor_loc, "unknown node " + in_quotes(label.anchor) + " as " +
+                                        in_quotes("anchor") + " of labels[" + std::to_string(i) +
+                                        "]" + did_you_mean(label.anchor, names_of(cx.scene.nodes)));
+  }
+  resolve_skins(cx, by_name);
 }
 
 }  // namespace
@@ -298,10 +293,6 @@ Scene fresh_scene(const std::string& path) {
   scene.lights.push_back(Light{});
   return scene;
 }
-
-}  // namespace
-
-namespace {
 
 struct Access {
   ReadAccess read;    ///< where the scene may read files

@@ -145,11 +145,8 @@ std::string vec(const Vec3& v) {
   return text;
 }
 
-}  // namespace
-
-namespace {
 Scene model_scene(const std::string& path, const std::string& animation, const WarningSink& warn);
-}
+}  // namespace
 
 Scene load_model_file(const std::string& path, const std::string& animation,
                       const WarningSink& warn) {

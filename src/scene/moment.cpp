@@ -15,6 +15,13 @@ std::string moment_text(double t) {
   return buf;
 }
 
+/// True when the camera moves with time (expressions of t, or a node it follows).
+bool camera_is_animated(const Scene& scene) {
+  const Camera& c = scene.camera;
+  return any_expression(c.position_expr) || any_expression(c.look_at_expr) ||
+         any_expression(c.up_expr) || c.fov_expr >= 0 || c.look_at_node >= 0;
+}
+
 }  // namespace
 
 Moment::Moment(const Scene& scene, double time)
@@ -133,12 +140,6 @@ Label label_at(const Scene& scene, const Label& label, double time) {
 
 double shutter_seconds(const Scene& scene, double fps) {
   return scene.camera.shutter > 0 ? scene.camera.shutter / fps : 0.0;
-}
-
-bool camera_is_animated(const Scene& scene) {
-  const Camera& c = scene.camera;
-  return any_expression(c.position_expr) || any_expression(c.look_at_expr) ||
-         any_expression(c.up_expr) || c.fov_expr >= 0 || c.look_at_node >= 0;
 }
 
 }  // namespace quatray

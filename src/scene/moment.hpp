@@ -42,7 +42,4 @@ std::vector<Light> lights_at(const Scene& scene, double time);
 /// A label's `at`, `offset` and `size` at `time` (its text is resolved elsewhere).
 Label label_at(const Scene& scene, const Label& label, double time);
 
-/// True when the camera moves with time (expressions of t, or a node it follows).
-bool camera_is_animated(const Scene& scene);
-
 }  // namespace quatray
