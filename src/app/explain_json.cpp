@@ -1,7 +1,5 @@
 #include "app/explain_json.hpp"
 
-#include <vector>
-
 #include "app/json_text.hpp"
 #include "scene/label_text.hpp"
 #include "scene/node_report.hpp"
@@ -34,10 +32,6 @@ std::string json_node(const NodeReport& r) {
          "}, \"world\": " + json_rotation(r.world) +
          ", \"position\": " + json_list(r.position.x, r.position.y, r.position.z) + "}}";
 }
-
-}  // namespace
-
-namespace {
 
 /// The copy number in `name` if it is "NODE[k]" for scene node `node`, else max.
 std::size_t copy_named(const std::string& name, const std::string& node) {

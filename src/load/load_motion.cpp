@@ -1,5 +1,4 @@
 // Reading a node's "animate": spin, keys, interpolation and ease.
-#include <cmath>
 
 #include "load/loader_context.hpp"
 
@@ -38,17 +37,6 @@ std::optional<Spin> read_spin(Context& cx, const Phrase& where) {
   return Spin{unit_vector(*axis), radians_from_degrees(*speed)};
 }
 
-std::optional<Vec3> read_key_scale(Context& cx, const Phrase& what) {
-  std::optional<Vec3> scale;
-  if (cx.in.at_sequence())
-    scale = cx.in.vec3(what);
-  else if (auto s = cx.in.number(what))
-    scale = Vec3(*s);
-  // A key may be zero-size (growing from nothing): between such keys the node is not
-  // drawn where its scale is 0 (accel/instances.cpp).
-  return scale;
-}
-
 /// One key: its time and whichever channels it sets.
 void read_key(Context& cx, NodeMotion& motion, const Phrase& where,
               std::optional<double>& previous_time) {
@@ -67,7 +55,12 @@ void read_key(Context& cx, NodeMotion& motion, const Phrase& where,
     } else if (key == "translate") {
       translation = cx.in.vec3(what);
     } else if (key == "scale") {
-      scale = read_key_scale(cx, what);
+      // A key may be zero-size (growing from nothing): between such keys the node is not
+      // drawn where its scale is 0 (accel/instances.cpp).
+      if (cx.in.at_sequence())
+        scale = cx.in.vec3(what);
+      else if (auto s = cx.in.number(what))
+        scale = Vec3(*s);
     } else {
       cx.in.unknown_key(key, loc, where, {"time", "rotate", "translate", "scale"});
     }
@@ -137,12 +130,6 @@ void check_antipodal_keys(Context& cx, const NodeMotion& motion,
 }
 
 }  // namespace
-
-std::string cx_number(double value) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", value);
-  return buf;
-}
 
 std::optional<int> read_motion(Context& cx, const Phrase& where) {
   NodeMotion motion;

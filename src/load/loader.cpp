@@ -4,11 +4,7 @@
 #include "load/input_file.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <unordered_map>
 
 #include "load/gltf_document.hpp"
@@ -119,10 +115,8 @@ class IndexByName {
 
 void report_unknown(Context& cx, const char* kind, const loading::NameRef& ref,
                     const std::vector<std::string>& names, const Node& node) {
-  const std::string guess = closest_match(ref.name, names);
   cx.diag.error(ref.loc, "unknown " + std::string(kind) + " " + in_quotes(ref.name) + " in node " +
-                             in_quotes(node.name) +
-                             (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
+                             in_quotes(node.name) + did_you_mean(ref.name, names));
 }
 
 void resolve_names(Context& cx) {
@@ -191,42 +185,6 @@ void check_tessellation_memory(Context& cx) {
         "the shapes the nodes use, the largest " + in_quotes(biggest->name) + "," + problem);
 }
 
-void resolve_skins(Context& cx, const std::unordered_map<std::string, int>& by_name);
-
-void resolve_anchors(Context& cx) {
-  std::unordered_map<std::string, int> by_name;
-  for (std::size_t i = 0; i < cx.scene.nodes.size(); ++i)
-    by_name.emplace(cx.scene.nodes[i].name, static_cast<int>(i));
-  Camera& camera = cx.scene.camera;
-  if (!camera.look_at_node_name.empty()) {
-    const auto found = by_name.find(camera.look_at_node_name);
-    if (found != by_name.end()) {
-      camera.look_at_node = found->second;
-    } else {
-      const std::string guess = closest_match(camera.look_at_node_name, names_of(cx.scene.nodes));
-      cx.diag.error(camera.look_at_loc,
-                    "unknown node " + in_quotes(camera.look_at_node_name) + " as " +
-                        in_quotes("look_at") + " of the camera" +
-                        (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
-    }
-  }
-  for (std::size_t i = 0; i < cx.scene.labels.size(); ++i) {
-    Label& label = cx.scene.labels[i];
-    if (label.anchor.empty()) continue;
-    const auto found = by_name.find(label.anchor);
-    if (found != by_name.end()) {
-      label.anchor_node = found->second;
-      continue;
-    }
-    const std::string guess = closest_match(label.anchor, names_of(cx.scene.nodes));
-    cx.diag.error(label.anchor_loc,
-                  "unknown node " + in_quotes(label.anchor) + " as " + in_quotes("anchor") +
-                      " of labels[" + std::to_string(i) + "]" +
-                      (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
-  }
-  resolve_skins(cx, by_name);
-}
-
 /// A skin's joints by name, and what it may deform: one node's shape.
 void resolve_skins(Context& cx, const std::unordered_map<std::string, int>& by_name) {
   for (std::size_t i = 0; i < cx.scene.nodes.size(); ++i) {
@@ -254,16 +212,45 @@ void resolve_skins(Context& cx, const std::unordered_map<std::string, int>& by_n
         skin.joints.push_back(found->second);
         continue;
       }
-      const std::string guess = closest_match(joint.name, names_of(cx.scene.nodes));
-      cx.diag.error(joint.loc,
-                    "unknown node " + in_quotes(joint.name) + " as a joint" + of +
-                        (guess.empty() ? "" : " (did you mean " + in_quotes(guess) + "?)"));
+      cx.diag.error(joint.loc, "unknown node " + in_quotes(joint.name) + " as a joint" + of +
+                                   did_you_mean(joint.name, names_of(cx.scene.nodes)));
       ok = false;
     }
     if (!ok) continue;
     cx.scene.skins.push_back(std::move(skin));
     node.skin = static_cast<int>(cx.scene.skins.size() - 1);
   }
+}
+
+void resolve_anchors(Context& cx) {
+  std::unordered_map<std::string, int> by_name;
+  for (std::size_t i = 0; i < cx.scene.nodes.size(); ++i)
+    by_name.emplace(cx.scene.nodes[i].name, static_cast<int>(i));
+  Camera& camera = cx.scene.camera;
+  if (!camera.look_at_node_name.empty()) {
+    const auto found = by_name.find(camera.look_at_node_name);
+    if (found != by_name.end()) {
+      camera.look_at_node = found->second;
+    } else {
+      cx.diag.error(camera.look_at_loc,
+                    "unknown node " + in_quotes(camera.look_at_node_name) + " as " +
+                        in_quotes("look_at") + " of the camera" +
+                        did_you_mean(camera.look_at_node_name, names_of(cx.scene.nodes)));
+    }
+  }
+  for (std::size_t i = 0; i < cx.scene.labels.size(); ++i) {
+    Label& label = cx.scene.labels[i];
+    if (label.anchor.empty()) continue;
+    const auto found = by_name.find(label.anchor);
+    if (found != by_name.end()) {
+      label.anchor_node = found->second;
+      continue;
+    }
+    cx.diag.error(label.anchor_loc, "unknown node " + in_quotes(label.anchor) + " as " +
+                                        in_quotes("anchor") + " of labels[" + std::to_string(i) +
+                                        "]" + did_you_mean(label.anchor, names_of(cx.scene.nodes)));
+  }
+  resolve_skins(cx, by_name);
 }
 
 }  // namespace
@@ -307,12 +294,7 @@ Scene fresh_scene(const std::string& path) {
   return scene;
 }
 
-}  // namespace
-
-namespace {
-
 struct Access {
-  std::string scene_folder;
   ReadAccess read;    ///< where the scene may read files
   ReadAccess output;  ///< where its `output` may write: also the current folder
   WarningSink warn;
@@ -346,7 +328,7 @@ Scene load_scene_text(std::string text, const std::string& path, const LoadOptio
   const std::string folder = std::filesystem::path(path).parent_path().string();
   const std::string scene_folder = folder.empty() ? "." : folder;
   std::vector<std::string> allowed = allowed_folders(options.allowed_folders);
-  Access access{scene_folder, ReadAccess(scene_folder, allowed), {}, options.warn};
+  Access access{ReadAccess(scene_folder, allowed), {}, options.warn};
   allowed.push_back(".");
   access.output = ReadAccess(scene_folder, allowed);
 

@@ -52,7 +52,6 @@ class ValueReader {
   SourceLoc loc() { return events_.peek().loc; }
   bool at_mapping() { return peek().kind == YamlEventKind::MappingStart; }
   bool at_sequence() { return peek().kind == YamlEventKind::SequenceStart; }
-  bool at_scalar() { return peek().kind == YamlEventKind::Scalar; }
 
   void skip();
 
@@ -138,6 +137,9 @@ class ValueReader {
   const ExpressionEnv* env_ = nullptr;
   TimeCapture* capture_ = nullptr;
 };
+
+/// A number as a message shows it (%g).
+std::string cx_number(double value);
 
 /// Lets a value's numbers be expressions of t while it is read (see TimeCapture).
 class Capturing {
