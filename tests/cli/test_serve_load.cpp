@@ -156,5 +156,7 @@ TEST_CASE("serve streams /explain.json: a scene of many copies is never whole in
   CHECK(served == test::quatray_cli("explain " + scene + " --time 0.5 --json", dir).out);
   INFO("peak KiB before " << before << ", after " << after);
   CHECK(before > 0);
+#ifndef __SANITIZE_ADDRESS__  // AddressSanitizer keeps freed memory in quarantine: no bound
   CHECK(after - before < 16 * 1024);
+#endif
 }
