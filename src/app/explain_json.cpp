@@ -33,18 +33,6 @@ std::string json_node(const NodeReport& r) {
          ", \"position\": " + json_list(r.position.x, r.position.y, r.position.z) + "}}";
 }
 
-/// The copy number in `name` if it is "NODE[k]" for scene node `node`, else max.
-std::size_t copy_named(const std::string& name, const std::string& node) {
-  const std::size_t n = node.size();
-  if (name.size() < n + 3 || name.compare(0, n, node) != 0 || name[n] != '[' || name.back() != ']')
-    return std::numeric_limits<std::size_t>::max();
-  const std::string digits = name.substr(n + 1, name.size() - n - 2);
-  if (digits.empty() || digits.size() > 18 ||
-      digits.find_first_not_of("0123456789") != std::string::npos)
-    return std::numeric_limits<std::size_t>::max();
-  return std::stoull(digits);
-}
-
 }  // namespace
 
 ExplainMoment explain_moment(const Scene& scene, double t, double fps) {
@@ -59,6 +47,7 @@ ExplainMoment explain_moment(const Scene& scene, double t, double fps) {
 void write_explain_json(const ExplainMoment& m, const CopiesListed* listed,
                         const std::function<void(const std::string&)>& out) {
   const Scene& scene = *m.scene;
+  const std::optional<CopyName> also_copy = listed ? parse_copy_name(listed->also) : std::nullopt;
   // One node a line: a scene of many copies prints as it goes, never whole in memory.
   out("{\"time\": " + json_number(m.t) + ", \"nodes\": [");
   bool first = true;
@@ -73,8 +62,9 @@ void write_explain_json(const ExplainMoment& m, const CopiesListed* listed,
     std::string text = json_node(node_report(scene, m.posed, node));
     if (listed && set >= 0) text.insert(text.size() - 1, ", \"copies\": " + std::to_string(copies));
     write(text);
-    const std::size_t also = listed ? copy_named(listed->also, scene.nodes[i].name)
-                                    : std::numeric_limits<std::size_t>::max();
+    const std::size_t also = also_copy && also_copy->node == scene.nodes[i].name
+                                 ? also_copy->copy
+                                 : std::numeric_limits<std::size_t>::max();
     for (std::size_t k = 0; k < copies; ++k)
       if (!listed || k < listed->first || k == also)
         write(json_node(copy_report(scene, m.posed, node, k, m.t)));

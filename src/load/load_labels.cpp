@@ -1,6 +1,7 @@
 // Reading `labels`: text drawn over the image. The markup and the font are checked
 // later, by the overlay stage that knows Pango; here only the keys and their types.
 #include "load/loader_context.hpp"
+#include "scene/node_report.hpp"
 
 #include <unordered_map>
 
@@ -117,17 +118,13 @@ class NodeNames {
 
   std::optional<NodeRef> operator()(const std::string& name) const {
     if (const auto found = index_.find(name); found != index_.end()) return NodeRef{found->second};
-    const std::size_t open = name.rfind('[');
-    if (open == std::string::npos || name.back() != ']' || open + 2 >= name.size()) return {};
-    const auto node = index_.find(name.substr(0, open));
+    const std::optional<CopyName> copy = parse_copy_name(name);
+    if (!copy) return {};
+    const auto node = index_.find(copy->node);
     if (node == index_.end() || scene_.nodes[node->second].instance_set < 0) return {};
-    long k = 0;
-    for (std::size_t i = open + 1; i + 1 < name.size(); ++i) {
-      if (name[i] < '0' || name[i] > '9' || k > 100000000) return {};
-      k = 10 * k + (name[i] - '0');
-    }
     const InstanceSet& set = scene_.instance_sets[scene_.nodes[node->second].instance_set];
-    if (static_cast<std::size_t>(k) >= set.size()) return {};
+    if (copy->copy >= set.size()) return {};
+    const long k = static_cast<long>(copy->copy);
     return NodeRef{node->second, k};
   }
 

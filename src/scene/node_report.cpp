@@ -30,6 +30,17 @@ NodeReport copy_report(const Scene& scene, const std::vector<PosedNode>& posed, 
           rotation_report(world, rotation_matrix(world)), Vec3(world_from_copy[3])};
 }
 
+std::optional<CopyName> parse_copy_name(const std::string& name) {
+  const std::size_t open = name.rfind('[');
+  if (open == std::string::npos || name.back() != ']' || open + 2 >= name.size()) return {};
+  std::size_t k = 0;
+  for (std::size_t i = open + 1; i + 1 < name.size(); ++i) {
+    if (name[i] < '0' || name[i] > '9' || k > 100000000) return {};
+    k = 10 * k + static_cast<std::size_t>(name[i] - '0');
+  }
+  return CopyName{name.substr(0, open), k};
+}
+
 void for_each_report(const Scene& scene, const std::vector<PosedNode>& posed, double time,
                      const std::function<void(const NodeReport&)>& report) {
   for (std::size_t i = 0; i < scene.nodes.size(); ++i) {

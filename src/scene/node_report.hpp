@@ -4,7 +4,9 @@
 // world position. Kept in one place so that a label's {q(arm)} and explain's "world q"
 // are the same numbers with the same sign. Depends on the posed scene only.
 
+#include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,14 @@ NodeReport node_report(const Scene& scene, const std::vector<PosedNode>& posed, 
 /// was posed at.
 NodeReport copy_report(const Scene& scene, const std::vector<PosedNode>& posed, int node,
                        std::size_t k, double time);
+
+/// A copy's name as reports write it, "NAME[k]", read back: NAME and k (at most 10^8);
+/// nullopt for any other text.
+struct CopyName {
+  std::string node;
+  std::size_t copy = 0;
+};
+std::optional<CopyName> parse_copy_name(const std::string& name);
 
 /// Calls `report` for every node in scene order and, after a node with copies, for each
 /// of its copies: the order explain prints them in.
