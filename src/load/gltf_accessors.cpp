@@ -69,6 +69,8 @@ int component_bytes(int component_type) {
 
 /// Where an accessor's elements are: checked against its buffer view and buffer.
 struct Span {
+  const tinygltf::Accessor& accessor;
+  std::string label;  ///< "accessors[i] (WHAT)", as messages name it
   const unsigned char* first;
   std::size_t stride;
   std::size_t count;
@@ -81,9 +83,10 @@ Span locate(const Document& doc, int index, const std::string& what) {
     doc.fail(what + " refers to " + name + ", but the file has " +
              std::to_string(m.accessors.size()) + " accessors");
   const tinygltf::Accessor& a = m.accessors[index];
-  if (a.sparse.isSparse) doc.fail(name + " (" + what + ") is sparse, which quatray does not read");
+  const std::string label = name + " (" + what + ")";
+  if (a.sparse.isSparse) doc.fail(label + " is sparse, which quatray does not read");
   if (a.bufferView < 0 || static_cast<std::size_t>(a.bufferView) >= m.bufferViews.size())
-    doc.fail(name + " (" + what + ") refers to bufferViews[" + std::to_string(a.bufferView) +
+    doc.fail(label + " refers to bufferViews[" + std::to_string(a.bufferView) +
              "], but the file has " + std::to_string(m.bufferViews.size()) + " buffer views");
   const tinygltf::BufferView& view = m.bufferViews[a.bufferView];
   const std::string view_name = "bufferViews[" + std::to_string(a.bufferView) + "]";
@@ -98,7 +101,7 @@ Span locate(const Document& doc, int index, const std::string& what) {
              " (truncated?)");
   const std::size_t element =
       std::size_t(component_bytes(a.componentType)) * std::size_t(components_of(a.type));
-  if (element == 0) doc.fail(name + " (" + what + ") has an unknown component type or type");
+  if (element == 0) doc.fail(label + " has an unknown component type or type");
   const std::size_t stride = view.byteStride ? view.byteStride : element;
   // In 64 bits a count of 2^62 wraps around: each step is checked.
   std::size_t needed = 0;
@@ -106,10 +109,10 @@ Span locate(const Document& doc, int index, const std::string& what) {
                                     __builtin_add_overflow(needed, element, &needed) ||
                                     __builtin_add_overflow(needed, a.byteOffset, &needed));
   if (huge || needed > view.byteLength)
-    doc.fail(name + " (" + what + ") has count " + std::to_string(a.count) + ", which needs " +
+    doc.fail(label + " has count " + std::to_string(a.count) + ", which needs " +
              (huge ? "more than 2^64" : std::to_string(needed)) + " bytes of " + view_name +
              ", which has " + std::to_string(view.byteLength));
-  return {data.data() + view.byteOffset + a.byteOffset, stride, a.count};
+  return {a, label, data.data() + view.byteOffset + a.byteOffset, stride, a.count};
 }
 
 bool readable_as(Document::Use use, int type, bool normalized, bool quantized) {
@@ -180,16 +183,15 @@ float component(const unsigned char* p, int type, bool normalized) {
 std::vector<float> Document::floats(int accessor, int components, const std::string& what,
                                     Use use) const {
   const Span span = locate(*this, accessor, what);
-  const tinygltf::Accessor& a = model_->accessors[accessor];
-  const std::string name = "accessors[" + std::to_string(accessor) + "]";
+  const tinygltf::Accessor& a = span.accessor;
   if (components_of(a.type) != components)
-    fail(name + " (" + what + ") must be of " + std::to_string(components) +
+    fail(span.label + " must be of " + std::to_string(components) +
          " components per element, but is " + type_name(a.type));
   const auto& used = model_->extensionsUsed;
   const bool quantized = std::find(used.begin(), used.end(), "KHR_mesh_quantization") != used.end();
   if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT &&
       !readable_as(use, a.componentType, a.normalized, quantized))
-    fail(name + " (" + what + ") must hold " + accepted(use) + ", got componentType " +
+    fail(span.label + " must hold " + accepted(use) + ", got componentType " +
          std::to_string(a.componentType) + (a.normalized ? " normalized" : ""));
   const std::size_t bytes = std::size_t(component_bytes(a.componentType));
   std::vector<float> out(span.count * std::size_t(components));
@@ -198,16 +200,15 @@ std::vector<float> Document::floats(int accessor, int components, const std::str
       out[i * components + k] =
           component(span.first + i * span.stride + k * bytes, a.componentType, a.normalized);
   for (float v : out)
-    if (!std::isfinite(v)) fail(name + " (" + what + ") holds a value that is not finite");
+    if (!std::isfinite(v)) fail(span.label + " holds a value that is not finite");
   return out;
 }
 
 std::vector<uint32_t> Document::indices(int accessor, const std::string& what) const {
   const Span span = locate(*this, accessor, what);
-  const tinygltf::Accessor& a = model_->accessors[accessor];
-  const std::string name = "accessors[" + std::to_string(accessor) + "]";
+  const tinygltf::Accessor& a = span.accessor;
   if (a.type != TINYGLTF_TYPE_SCALAR)
-    fail(name + " (" + what + ") must be SCALAR, but is " + type_name(a.type));
+    fail(span.label + " must be SCALAR, but is " + type_name(a.type));
   std::vector<uint32_t> out(span.count);
   for (std::size_t i = 0; i < span.count; ++i) {
     const unsigned char* p = span.first + i * span.stride;
@@ -225,7 +226,7 @@ std::vector<uint32_t> Document::indices(int accessor, const std::string& what) c
         std::memcpy(&out[i], p, 4);
         break;
       default:
-        fail(name + " (" + what + ") must hold unsigned integers, got componentType " +
+        fail(span.label + " must hold unsigned integers, got componentType " +
              std::to_string(a.componentType));
     }
   }
@@ -234,13 +235,11 @@ std::vector<uint32_t> Document::indices(int accessor, const std::string& what) c
 
 std::vector<uint16_t> Document::joint_indices(int accessor, const std::string& what) const {
   const Span span = locate(*this, accessor, what);
-  const tinygltf::Accessor& a = model_->accessors[accessor];
-  const std::string name = "accessors[" + std::to_string(accessor) + "]";
-  if (a.type != TINYGLTF_TYPE_VEC4)
-    fail(name + " (" + what + ") must be VEC4, but is " + type_name(a.type));
+  const tinygltf::Accessor& a = span.accessor;
+  if (a.type != TINYGLTF_TYPE_VEC4) fail(span.label + " must be VEC4, but is " + type_name(a.type));
   const bool bytes = a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
   if ((!bytes && a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) || a.normalized)
-    fail(name + " (" + what + ") must hold unsigned bytes or shorts (not normalized), got " +
+    fail(span.label + " must hold unsigned bytes or shorts (not normalized), got " +
          "componentType " + std::to_string(a.componentType) + (a.normalized ? " normalized" : ""));
   std::vector<uint16_t> out(span.count * 4);
   for (std::size_t i = 0; i < span.count; ++i)

@@ -13,8 +13,7 @@ namespace {
 std::optional<glm::dvec2> read_point(Context& cx, const std::string& what, const std::string& key,
                                      std::array<int, 2>& e) {
   TimeCapture times{key, true, 0, {}};
-  Capturing capturing(cx.in, times);
-  auto v = cx.in.numbers(what, 2);
+  auto v = cx.in.timed(&times, [&] { return cx.in.numbers(what, 2); });
   if (!v) return std::nullopt;
   e = {times.expression_at(0), times.expression_at(1)};
   return glm::dvec2((*v)[0], (*v)[1]);
@@ -61,11 +60,8 @@ void read_label(Context& cx, std::size_t index) {
       label.anchor_loc = cx.in.loc(), has_anchor = true;  // even when bad
       if (auto v = cx.in.string(what)) label.anchor = *v;
     } else if (key == "size") {
-      TimeCapture times{where + ".size", false, 0, {}};
-      Capturing capturing(cx.in, times);
       const SourceLoc at = cx.in.loc();
-      if (auto v = cx.in.number(what)) {
-        label.size_expr = times.expression_at(0);
+      if (auto v = read_timed_number(cx, what, where + ".size", label.size_expr)) {
         if (label.size_expr < 0 && !(*v > 0))
           cx.diag.error(at, what + " must be greater than 0, got " + cx_number(*v));
         else
@@ -79,10 +75,10 @@ void read_label(Context& cx, std::size_t index) {
     } else if (key == "offset") {
       if (auto v = read_point(cx, what, where + ".offset", label.offset_expr)) label.offset = *v;
     } else if (key == "align") {
-      if (auto v = cx.in.keyword(what, {"left", "center", "right"}))
-        label.align = *v == "left"     ? LabelAlign::Left
-                      : *v == "center" ? LabelAlign::Center
-                                       : LabelAlign::Right;
+      if (auto v = cx.in.choice<LabelAlign>(what, {{"left", LabelAlign::Left},
+                                                   {"center", LabelAlign::Center},
+                                                   {"right", LabelAlign::Right}}))
+        label.align = *v;
     } else {
       cx.in.unknown_key(key, loc, where, keys);
     }
@@ -128,22 +124,21 @@ class NodeNames {
     return NodeRef{node->second, k};
   }
 
-  /// What to say about a name that is no node: the closest node name, or how many
-  /// copies the node it names a copy of has.
+  /// What to say about a name that is no node, " (...)" or "": the closest node name, or
+  /// how many copies the node it names a copy of has.
   std::string hint(const std::string& name) const {
     const std::size_t open = name.rfind('[');
     const auto node = open == std::string::npos ? index_.end() : index_.find(name.substr(0, open));
     if (node != index_.end()) {
       const Node& n = scene_.nodes[node->second];
-      if (n.instance_set < 0) return in_quotes(n.name) + " has no copies";
+      if (n.instance_set < 0) return " (" + in_quotes(n.name) + " has no copies)";
       const std::size_t count = scene_.instance_sets[n.instance_set].size();
-      return in_quotes(n.name) + " has " + std::to_string(count) + " copies, " + n.name +
-             "[0] to " + n.name + "[" + std::to_string(count - 1) + "]";
+      return " (" + in_quotes(n.name) + " has " + std::to_string(count) + " copies, " + n.name +
+             "[0] to " + n.name + "[" + std::to_string(count - 1) + "])";
     }
     std::vector<std::string> all;
     for (const Node& n : scene_.nodes) all.push_back(n.name);
-    const std::string guess = closest_match(name, all);
-    return guess.empty() ? "" : "did you mean " + in_quotes(guess) + "?";
+    return did_you_mean(name, all);
   }
 
  private:
@@ -191,14 +186,13 @@ void finish_labels(Context& cx, const std::string& language) {
     try {
       label.text_template = parse_label_template(label.text, names, std::cref(nodes));
     } catch (const LabelTemplateError& e) {
-      std::string hint = e.hint;
+      std::string hint = e.hint.empty() ? "" : " (" + e.hint + ")";
       if (!e.unknown_node.empty()) hint = nodes.hint(e.unknown_node);
-      if (!e.unknown_name.empty()) {
-        const std::string guess = closest_match(e.unknown_name, names.all());
-        if (!guess.empty()) hint = "did you mean " + in_quotes(guess) + "?";
-      }
-      cx.diag.error(label.text_loc, e.what() + (" in " + in_quotes("text") + " of " + where) +
-                                        (hint.empty() ? "" : " (" + hint + ")"));
+      if (const std::string guess = did_you_mean(e.unknown_name, names.all());
+          !e.unknown_name.empty() && !guess.empty())
+        hint = guess;
+      cx.diag.error(label.text_loc,
+                    e.what() + (" in " + in_quotes("text") + " of " + where) + hint);
     }
   }
 }

@@ -12,8 +12,8 @@ namespace {
 
 void read_material(Context& cx, Material& m) {
   const std::string where = "material " + in_quotes(m.name);
-  const std::vector<std::string> keys = {"color",   "diffuse", "specular", "shininess",
-                                         "reflect", "pattern", "color2",   "scale"};
+  const std::vector<std::string> keys = {"color",   "emission", "diffuse", "specular", "shininess",
+                                         "reflect", "pattern",  "color2",  "scale"};
   cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
     const std::string what = in_quotes(key) + " in " + where;
     if (key == "color") {
@@ -37,10 +37,10 @@ void read_material(Context& cx, Material& m) {
           cx.diag.error(at, what + " must be between 0 and 1");
       }
     } else if (key == "pattern") {
-      if (auto v = cx.in.keyword(what, {"none", "checker", "stripes"}))
-        m.pattern = *v == "checker"   ? Pattern::Checker
-                    : *v == "stripes" ? Pattern::Stripes
-                                      : Pattern::None;
+      if (auto v = cx.in.choice<Pattern>(what, {{"none", Pattern::None},
+                                                {"checker", Pattern::Checker},
+                                                {"stripes", Pattern::Stripes}}))
+        m.pattern = *v;
     } else if (key == "scale") {
       if (auto v = cx.in.positive(what)) m.pattern_scale = *v;
     } else {
@@ -83,13 +83,9 @@ std::vector<std::string> size_keys(ShapeType type) {
 }
 
 std::optional<ShapeType> find_type(Context& cx, const std::string& what) {
-  std::vector<std::string> names;
-  for (const auto& t : kShapeTypes) names.push_back(t.name);
-  auto word = cx.in.keyword(what, names);
-  if (!word) return std::nullopt;
-  for (const auto& t : kShapeTypes)
-    if (*word == t.name) return t.type;
-  return std::nullopt;
+  std::vector<std::pair<std::string, ShapeType>> types;
+  for (const auto& t : kShapeTypes) types.emplace_back(t.name, t.type);
+  return cx.in.choice(what, types);
 }
 
 void read_segments(Context& cx, ShapeDesc& s, const std::string& what) {
@@ -267,43 +263,37 @@ void add_builtin_shapes(Scene& scene) {
   }
 }
 
-void read_materials(Context& cx) {
+namespace {
+/// A library (materials, shapes): each entry read into a fresh item by read_item, which
+/// then replaces the built-in of its name (a scene may redefine "default") or joins them.
+template <typename T, typename ReadItem>
+void read_library(Context& cx, const char* section, std::vector<T>& list, ReadItem read_item) {
   // The mapping refuses duplicate keys, so a name can only meet a built-in: searching
   // just those keeps a long mapping linear.
-  const std::size_t builtins = cx.scene.materials.size();
-  cx.in.mapping("materials", [&](const std::string& name, SourceLoc loc) {
-    auto& list = cx.scene.materials;
+  const std::size_t builtins = list.size();
+  cx.in.mapping(section, [&](const std::string& name, SourceLoc loc) {
     const auto end = list.begin() + static_cast<std::ptrdiff_t>(builtins);
-    auto found = std::find_if(list.begin(), end, [&](const Material& m) { return m.name == name; });
-    Material m;
-    m.name = name;
-    m.loc = loc;
-    read_material(cx, m);
+    auto found = std::find_if(list.begin(), end, [&](const T& item) { return item.name == name; });
+    T item;
+    item.name = name;
+    item.loc = loc;
+    read_item(item);
     if (found != end)
-      *found = m;  // a scene may redefine "default"
+      *found = std::move(item);
     else
-      list.push_back(m);
+      list.push_back(std::move(item));
   });
+}
+}  // namespace
+
+void read_materials(Context& cx) {
+  read_library(cx, "materials", cx.scene.materials, [&](Material& m) { read_material(cx, m); });
 }
 
 void read_shapes(Context& cx) {
-  // The mapping refuses duplicate keys, so a name can only meet a built-in: searching
-  // just those keeps a long mapping linear.
-  const std::size_t builtins = cx.scene.shapes.size();
-  cx.in.mapping("shapes", [&](const std::string& name, SourceLoc loc) {
-    auto& list = cx.scene.shapes;
-    const auto end = list.begin() + static_cast<std::ptrdiff_t>(builtins);
-    auto found =
-        std::find_if(list.begin(), end, [&](const ShapeDesc& s) { return s.name == name; });
-    ShapeDesc s;
-    s.name = name;
-    s.loc = loc;
+  read_library(cx, "shapes", cx.scene.shapes, [&](ShapeDesc& s) {
     if (cx.diag.file() != cx.scene.source_path) s.defined_in = cx.diag.file();
     read_shape(cx, s);
-    if (found != end)
-      *found = s;  // the scene's definition replaces the built-in of that name
-    else
-      list.push_back(s);
   });
 }
 

@@ -90,10 +90,10 @@ std::optional<InstanceSet> read_scatter(Context& cx, const Phrase& where) {
       if (auto box = read_box(cx, what))
         spec.low = box->first, spec.high = box->second, has_within = true;
     } else if (key == "orientation") {
-      if (auto v = cx.in.keyword(what, {"uniform", "fixed", "euler"}))
-        spec.orientation = *v == "uniform" ? ScatterSpec::Orientation::Uniform
-                           : *v == "fixed" ? ScatterSpec::Orientation::Fixed
-                                           : ScatterSpec::Orientation::Euler;
+      using O = ScatterSpec::Orientation;
+      if (auto v = cx.in.choice<O>(
+              what, {{"uniform", O::Uniform}, {"fixed", O::Fixed}, {"euler", O::Euler}}))
+        spec.orientation = *v;
     } else if (key == "euler_order") {
       if (auto v = cx.in.keyword(what, {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"}))
         spec.euler_order = *euler_order_from_name(*v);

@@ -102,15 +102,6 @@ void read_keys(Context& cx, NodeMotion& motion, const Phrase& where,
   if (ok && count == 0) cx.diag.error(at, "keys in " + where + " is empty (give at least one key)");
 }
 
-Interpolation interpolation_from(const std::string& word) {
-  if (word == "squad") return Interpolation::Squad;
-  if (word == "nlerp") return Interpolation::Nlerp;
-  if (word == "step") return Interpolation::Step;
-  if (word == "euler") return Interpolation::Euler;
-  if (word == "matrix") return Interpolation::Matrix;
-  return Interpolation::Slerp;
-}
-
 /// Without the shorter arc, a key whose rotation is the negation of the one before asks
 /// for a turn by 360° about no axis in particular: slerp divides by sin 180° (0) and
 /// nlerp passes through the zero quaternion. An error asking for a key between them.
@@ -142,11 +133,17 @@ std::optional<int> read_motion(Context& cx, const Phrase& where) {
     } else if (key == "keys") {
       read_keys(cx, motion, where, rotation_keys);
     } else if (key == "interpolation") {
-      if (auto w = cx.in.keyword(what, {"slerp", "squad", "nlerp", "step", "euler", "matrix"}))
-        motion.interpolation = interpolation_from(*w);
+      using I = Interpolation;
+      if (auto v = cx.in.choice<I>(what, {{"slerp", I::Slerp},
+                                          {"squad", I::Squad},
+                                          {"nlerp", I::Nlerp},
+                                          {"step", I::Step},
+                                          {"euler", I::Euler},
+                                          {"matrix", I::Matrix}}))
+        motion.interpolation = *v;
     } else if (key == "ease") {
-      if (auto w = cx.in.keyword(what, {"linear", "smooth"}))
-        motion.ease = *w == "smooth" ? Ease::Smooth : Ease::Linear;
+      if (auto v = cx.in.choice<Ease>(what, {{"linear", Ease::Linear}, {"smooth", Ease::Smooth}}))
+        motion.ease = *v;
     } else if (key == "shorter_arc") {
       if (auto v = cx.in.boolean(what)) motion.shorter_arc = *v;
     } else {

@@ -15,17 +15,13 @@ ExpressionChannels& channels_of(NodeDraft& draft) {
 void read_scale(Context& cx, Node& node, NodeDraft& draft, const std::string& path,
                 const Phrase& what) {
   const SourceLoc at = cx.in.loc();
-  std::optional<Vec3> scale;
   const bool uniform = !cx.in.at_sequence();
   TimeCapture times{path + ".scale", !uniform, 0, {}};
-  {
-    Capturing capturing(cx.in, times);
-    if (!uniform) {
-      scale = cx.in.vec3(what);
-    } else if (auto s = cx.in.number(what)) {
-      scale = Vec3(*s);
-    }
-  }
+  const auto scale = cx.in.timed(&times, [&]() -> std::optional<Vec3> {
+    if (!uniform) return cx.in.vec3(what);
+    if (auto s = cx.in.number(what)) return Vec3(*s);
+    return std::nullopt;
+  });
   if (!scale) return;
   if (!times.animated.empty()) {
     VectorExpressions& e = channels_of(draft).scale;
@@ -83,15 +79,11 @@ void read_node_key(Context& cx, int index, const std::string& path, const std::s
     const SourceLoc at = cx.in.loc();
     if (auto v = cx.in.string(what)) draft.material = {*v, at};
   } else if (key == "translate") {
-    TimeCapture times{path + ".translate", true, 0, {}};
-    std::optional<Vec3> v;
-    {
-      Capturing capturing(cx.in, times);
-      v = cx.in.vec3(what);
+    VectorExpressions e = kNoExpressions;
+    if (auto v = read_timed_vec3(cx, what, path + ".translate", e)) {
+      node.parent_from_local.translation = *v;
+      if (any_expression(e)) channels_of(draft).translate = e;
     }
-    if (v) node.parent_from_local.translation = *v;
-    if (v && !times.animated.empty())
-      for (int i = 0; i < 3; ++i) channels_of(draft).translate[i] = times.expression_at(i);
   } else if (key == "rotate") {
     static const Phrase rotate_where = "rotate of " + where;
     RotationSteps steps{path + ".rotate", {}, false};

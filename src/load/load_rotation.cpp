@@ -27,16 +27,6 @@ struct RotationForm {
   bool quaternion_as_keys = false;
 };
 
-/// Reads with `capture` set when `times` is (a node's own rotate), else with time
-/// not allowed.
-template <typename Read>
-auto timed(Context& cx, TimeCapture* capture, Read read) {
-  TimeCapture* before = cx.in.capture(capture);
-  auto value = read();
-  cx.in.capture(before);
-  return value;
-}
-
 std::optional<Quat> read_quaternion_value(Context& cx, const Phrase& what, RotationForm& f,
                                           bool times) {
   if (cx.in.at_mapping()) {
@@ -50,8 +40,9 @@ std::optional<Quat> read_quaternion_value(Context& cx, const Phrase& what, Rotat
       for (int i = 0; i < 4; ++i)
         if (key == names[i]) {
           given[i] = true;
-          return void(c[i] = timed(cx, times ? &f.wxyz_t[i] : nullptr,
-                                   [&] { return cx.in.number(in_quotes(key) + " in " + what); }));
+          return void(c[i] = cx.in.timed(times ? &f.wxyz_t[i] : nullptr, [&] {
+            return cx.in.number(in_quotes(key) + " in " + what);
+          }));
         }
       misspelt = true;
       cx.in.unknown_key(key, loc, what, {"w", "x", "y", "z"});
@@ -65,8 +56,8 @@ std::optional<Quat> read_quaternion_value(Context& cx, const Phrase& what, Rotat
       if (!c[i]) return std::nullopt;
     return quat_wxyz(*c[0], *c[1], *c[2], *c[3]);
   }
-  auto v = timed(cx, times ? &f.quaternion_t : nullptr,
-                 [&] { return cx.in.numbers(what, 4, "[w, x, y, z]"); });
+  auto v = cx.in.timed(times ? &f.quaternion_t : nullptr,
+                       [&] { return cx.in.numbers(what, 4, "[w, x, y, z]"); });
   if (!v) return std::nullopt;
   return quat_wxyz((*v)[0], (*v)[1], (*v)[2], (*v)[3]);
 }
@@ -115,11 +106,11 @@ RotationForm read_form_keys(Context& cx, const Phrase& where, const std::string&
     const Phrase what = in_quotes(key) + " in " + where;
     if (key == "axis") {
       f.axis_loc = cx.in.loc();
-      f.axis = read(timed(cx, part(f.axis_t, "axis", true), [&] { return cx.in.vec3(what); }));
+      f.axis = read(cx.in.timed(part(f.axis_t, "axis", true), [&] { return cx.in.vec3(what); }));
       f.forms.push_back("axis");
     } else if (key == "angle") {
       f.angle_degrees =
-          read(timed(cx, part(f.angle_t, "angle", false), [&] { return cx.in.number(what); }));
+          read(cx.in.timed(part(f.angle_t, "angle", false), [&] { return cx.in.number(what); }));
     } else if (key == "quaternion") {
       f.quaternion_loc = cx.in.loc();
       part(f.quaternion_t, "quaternion", true);
@@ -127,15 +118,15 @@ RotationForm read_form_keys(Context& cx, const Phrase& where, const std::string&
       f.forms.push_back("quaternion");
     } else if (key == "euler") {
       f.euler_degrees =
-          read(timed(cx, part(f.euler_t, "euler", true), [&] { return cx.in.vec3(what); }));
+          read(cx.in.timed(part(f.euler_t, "euler", true), [&] { return cx.in.vec3(what); }));
       f.forms.push_back("euler");
     } else if (key == "order") {
       if (auto name = read(cx.in.keyword(what, {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"})))
         f.order = euler_order_from_name(*name);
     } else if (key == "matrix") {
       f.matrix_loc = cx.in.loc();
-      f.matrix = read(
-          timed(cx, part(f.matrix_t, "matrix", true), [&] { return read_matrix_value(cx, what); }));
+      f.matrix = read(cx.in.timed(part(f.matrix_t, "matrix", true),
+                                  [&] { return read_matrix_value(cx, what); }));
       f.forms.push_back("matrix");
     } else {
       f.complete = false;

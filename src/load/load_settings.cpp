@@ -1,6 +1,5 @@
 // Reading the scene-wide settings: output, camera, background, ambient, lights, animation.
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "load/loader_context.hpp"
@@ -84,12 +83,15 @@ void check_camera(Context& cx) {
   }
 }
 
-/// A vector whose components may be expressions of t; their expressions go to `e`.
+bool is_node_name(const YamlEvent& e) {
+  return e.kind == YamlEventKind::Scalar && !e.value.empty() && e.value[0] != '=';
+}
+}  // namespace
+
 std::optional<Vec3> read_timed_vec3(Context& cx, const Phrase& what, const std::string& key,
                                     VectorExpressions& e) {
   TimeCapture times{key, true, 0, {}};
-  Capturing capturing(cx.in, times);
-  auto v = cx.in.vec3(what);
+  auto v = cx.in.timed(&times, [&] { return cx.in.vec3(what); });
   if (v)
     for (int i = 0; i < 3; ++i) e[i] = times.expression_at(i);
   return v;
@@ -98,16 +100,10 @@ std::optional<Vec3> read_timed_vec3(Context& cx, const Phrase& what, const std::
 std::optional<double> read_timed_number(Context& cx, const Phrase& what, const std::string& key,
                                         int& e) {
   TimeCapture times{key, false, 0, {}};
-  Capturing capturing(cx.in, times);
-  auto v = cx.in.number(what);
+  auto v = cx.in.timed(&times, [&] { return cx.in.number(what); });
   if (v) e = times.expression_at(0);
   return v;
 }
-
-bool is_node_name(const YamlEvent& e) {
-  return e.kind == YamlEventKind::Scalar && !e.value.empty() && e.value[0] != '=';
-}
-}  // namespace
 
 void read_camera(Context& cx) {
   Camera& c = cx.scene.camera;
@@ -134,8 +130,9 @@ void read_camera(Context& cx) {
           cx.diag.error(at, what + " must be between 0 and 180 degrees (exclusive)");
       }
     } else if (key == "projection") {
-      if (auto v = cx.in.keyword(what, {"perspective", "orthographic"}))
-        c.projection = *v == "perspective" ? Projection::Perspective : Projection::Orthographic;
+      if (auto v = cx.in.choice<Projection>(what, {{"perspective", Projection::Perspective},
+                                                   {"orthographic", Projection::Orthographic}}))
+        c.projection = *v;
     } else if (key == "height") {
       if (auto v = cx.in.positive(what)) c.height = *v;
     } else if (key == "shutter") {
@@ -188,10 +185,9 @@ void read_light(Context& cx, std::size_t index) {
   const bool ok = cx.in.mapping(where, [&](const std::string& key, SourceLoc loc) {
     const std::string what = in_quotes(key) + " in " + where;
     if (key == "type") {
-      if (auto v = cx.in.keyword(what, {"directional", "point"})) {
-        light.type = *v == "point" ? LightType::Point : LightType::Directional;
-        has_type = true;
-      }
+      if (auto v = cx.in.choice<LightType>(
+              what, {{"directional", LightType::Directional}, {"point", LightType::Point}}))
+        light.type = *v, has_type = true;
     } else if (key == "direction") {
       direction_loc = cx.in.loc();
       if (auto v = read_timed_vec3(cx, what, where + ".direction", light.direction_expr))
@@ -251,10 +247,9 @@ void read_animation(Context& cx) {
   });
   // Frames are counted in an int (frame numbers, patterns, GIFs).
   if (std::round(a.duration * a.fps) > std::numeric_limits<int>::max()) {
-    char text[128];
-    std::snprintf(text, sizeof text, " in animation at %g fps is more than %d frames", a.fps,
-                  std::numeric_limits<int>::max());
-    cx.diag.error(duration_loc, in_quotes("duration") + text);
+    cx.diag.error(duration_loc, in_quotes("duration") + " in animation at " + cx_number(a.fps) +
+                                    " fps is more than " +
+                                    std::to_string(std::numeric_limits<int>::max()) + " frames");
     a.duration = 0;
   }
 }

@@ -19,8 +19,10 @@ void read_skin(Context& cx, NodeDraft& draft, SourceLoc key_loc, const Phrase& w
         if (auto name = cx.in.string(what + " (a node name)")) skin.joints.push_back({*name, at});
       });
     } else if (key == "method") {
-      if (auto m = cx.in.keyword(what, {"linear", "dual_quaternion"}))
-        skin.skin.method = *m == "linear" ? SkinMethod::Linear : SkinMethod::DualQuaternion;
+      if (auto m = cx.in.choice<SkinMethod>(
+              what,
+              {{"linear", SkinMethod::Linear}, {"dual_quaternion", SkinMethod::DualQuaternion}}))
+        skin.skin.method = *m;
     } else if (key == "blend") {
       const SourceLoc at = cx.in.loc();
       if (auto b = cx.in.number(what)) {

@@ -19,13 +19,37 @@ namespace {
 
 using loading::Context;
 
-/// What an included file may hold.
-bool includable(const std::string& key) {
-  for (const char* k : {"format", "include", "params", "materials", "shapes", "lights", "output",
-                        "background", "ambient"})
-    if (key == k) return true;
-  return false;
+void read_format(Context& cx) {
+  const SourceLoc at = cx.in.loc();
+  if (auto v = cx.in.integer(in_quotes("format"), -1000000, 1000000)) {
+    cx.scene.format = *v;
+    if (*v != 1)
+      cx.diag.error(at, "unsupported " + in_quotes("format") + " " + std::to_string(*v) +
+                            " (this quatray reads format 1)");
+  }
 }
+
+/// The top level's keys (the candidates, in order, for an unknown key's suggestion),
+/// each with its reader and whether an included file may hold it. `params` and
+/// `include` (no candidate) are read first, by read_preamble.
+struct Section {
+  const char* key;
+  void (*read)(Context&);
+  bool includable;
+};
+constexpr Section kSections[] = {{"format", read_format, true},
+                                 {"output", loading::read_output, true},
+                                 {"background", loading::read_background, true},
+                                 {"ambient", loading::read_ambient, true},
+                                 {"camera", loading::read_camera, false},
+                                 {"lights", loading::read_lights, true},
+                                 {"materials", loading::read_materials, true},
+                                 {"shapes", loading::read_shapes, true},
+                                 {"nodes", loading::read_nodes, false},
+                                 {"animation", loading::read_animation, false},
+                                 {"labels", loading::read_labels, false},
+                                 {"check", loading::read_check, false},
+                                 {"params", [](Context& cx) { cx.in.skip(); }, true}};
 
 void read_top_level(Context& cx, bool included) {
   const SourceLoc top = cx.in.peek().kind == YamlEventKind::End ? SourceLoc{1, 1} : cx.in.loc();
@@ -34,51 +58,25 @@ void read_top_level(Context& cx, bool included) {
     return;
   }
   bool has_camera = false, has_nodes = false;
-  const std::vector<std::string> keys = {
-      "format", "output", "background", "ambient", "camera", "lights", "materials",
-      "shapes", "nodes",  "animation",  "labels",  "check",  "params"};
   const bool ok = cx.in.mapping("the scene", [&](const std::string& key, SourceLoc loc) {
-    if (included && !includable(key) && std::find(keys.begin(), keys.end(), key) != keys.end()) {
+    const Section* section = nullptr;
+    for (const Section& s : kSections)
+      if (key == s.key) section = &s;
+    if (key == "include") {
+      cx.in.skip();
+    } else if (!section) {
+      std::vector<std::string> keys;
+      for (const Section& s : kSections) keys.push_back(s.key);
+      cx.in.unknown_key(key, loc, "the scene", keys);
+    } else if (included && !section->includable) {
       cx.diag.error(loc, in_quotes(key) +
                              " may not be in an included file (it may hold format, include, "
                              "params, materials, shapes, lights, output, background, ambient)");
       cx.in.skip();
-    } else if (key == "format") {
-      const SourceLoc at = cx.in.loc();
-      if (auto v = cx.in.integer(in_quotes("format"), -1000000, 1000000)) {
-        cx.scene.format = *v;
-        if (*v != 1)
-          cx.diag.error(at, "unsupported " + in_quotes("format") + " " + std::to_string(*v) +
-                                " (this quatray reads format 1)");
-      }
-    } else if (key == "output") {
-      loading::read_output(cx);
-    } else if (key == "background") {
-      loading::read_background(cx);
-    } else if (key == "ambient") {
-      loading::read_ambient(cx);
-    } else if (key == "camera") {
-      has_camera = true;
-      loading::read_camera(cx);
-    } else if (key == "lights") {
-      loading::read_lights(cx);
-    } else if (key == "materials") {
-      loading::read_materials(cx);
-    } else if (key == "shapes") {
-      loading::read_shapes(cx);
-    } else if (key == "nodes") {
-      has_nodes = true;
-      loading::read_nodes(cx);
-    } else if (key == "animation") {
-      loading::read_animation(cx);
-    } else if (key == "check") {
-      loading::read_check(cx);
-    } else if (key == "labels") {
-      loading::read_labels(cx);
-    } else if (key == "params" || key == "include") {
-      cx.in.skip();  // read first, by read_preamble
     } else {
-      cx.in.unknown_key(key, loc, "the scene", keys);
+      has_camera = has_camera || key == "camera";
+      has_nodes = has_nodes || key == "nodes";
+      section->read(cx);
     }
   });
   if (cx.in.peek().kind != YamlEventKind::End) cx.in.skip();  // reports a second document
@@ -185,13 +183,31 @@ void check_tessellation_memory(Context& cx) {
         "the shapes the nodes use, the largest " + in_quotes(biggest->name) + "," + problem);
 }
 
+/// Finds a node by name (the first of that name) for what names one: a skin's joint, the
+/// camera's look_at, a label's anchor.
+class NodeFinder {
+ public:
+  explicit NodeFinder(Context& cx) : cx_(cx), index_(cx.scene.nodes) {}
+  /// The node's index, or -1 and the error "unknown node NAME as ROLE".
+  int operator()(const std::string& name, SourceLoc loc, const std::string& role) const {
+    const int found = index_(name);
+    if (found < 0)
+      cx_.diag.error(loc, "unknown node " + in_quotes(name) + " as " + role +
+                              did_you_mean(name, names_of(cx_.scene.nodes)));
+    return found;
+  }
+
+ private:
+  Context& cx_;
+  IndexByName index_;
+};
+
 /// A skin's joints by name, and what it may deform: one node's shape.
-void resolve_skins(Context& cx, const std::unordered_map<std::string, int>& by_name) {
+void resolve_skins(Context& cx, const NodeFinder& find_node) {
   for (std::size_t i = 0; i < cx.scene.nodes.size(); ++i) {
     const std::optional<loading::SkinDraft>& draft = cx.node_drafts[i].skin;
     if (!draft) continue;
     Node& node = cx.scene.nodes[i];
-    const std::string of = " in the skin of node " + in_quotes(node.name);
     bool ok = !draft->joints.empty();
     if (node.shape < 0) {
       if (cx.node_drafts[i].shape.name.empty())
@@ -207,14 +223,10 @@ void resolve_skins(Context& cx, const std::unordered_map<std::string, int>& by_n
     Skin skin = draft->skin;
     skin.loc = draft->loc;
     for (const loading::NameRef& joint : draft->joints) {
-      const auto found = by_name.find(joint.name);
-      if (found != by_name.end()) {
-        skin.joints.push_back(found->second);
-        continue;
-      }
-      cx.diag.error(joint.loc, "unknown node " + in_quotes(joint.name) + " as a joint" + of +
-                                   did_you_mean(joint.name, names_of(cx.scene.nodes)));
-      ok = false;
+      const int found =
+          find_node(joint.name, joint.loc, "a joint in the skin of node " + in_quotes(node.name));
+      if (found >= 0) skin.joints.push_back(found);
+      ok = ok && found >= 0;
     }
     if (!ok) continue;
     cx.scene.skins.push_back(std::move(skin));
@@ -223,34 +235,18 @@ void resolve_skins(Context& cx, const std::unordered_map<std::string, int>& by_n
 }
 
 void resolve_anchors(Context& cx) {
-  std::unordered_map<std::string, int> by_name;
-  for (std::size_t i = 0; i < cx.scene.nodes.size(); ++i)
-    by_name.emplace(cx.scene.nodes[i].name, static_cast<int>(i));
+  const NodeFinder find_node(cx);
   Camera& camera = cx.scene.camera;
-  if (!camera.look_at_node_name.empty()) {
-    const auto found = by_name.find(camera.look_at_node_name);
-    if (found != by_name.end()) {
-      camera.look_at_node = found->second;
-    } else {
-      cx.diag.error(camera.look_at_loc,
-                    "unknown node " + in_quotes(camera.look_at_node_name) + " as " +
-                        in_quotes("look_at") + " of the camera" +
-                        did_you_mean(camera.look_at_node_name, names_of(cx.scene.nodes)));
-    }
-  }
+  if (!camera.look_at_node_name.empty())
+    camera.look_at_node = find_node(camera.look_at_node_name, camera.look_at_loc,
+                                    in_quotes("look_at") + " of the camera");
   for (std::size_t i = 0; i < cx.scene.labels.size(); ++i) {
     Label& label = cx.scene.labels[i];
-    if (label.anchor.empty()) continue;
-    const auto found = by_name.find(label.anchor);
-    if (found != by_name.end()) {
-      label.anchor_node = found->second;
-      continue;
-    }
-    cx.diag.error(label.anchor_loc, "unknown node " + in_quotes(label.anchor) + " as " +
-                                        in_quotes("anchor") + " of labels[" + std::to_string(i) +
-                                        "]" + did_you_mean(label.anchor, names_of(cx.scene.nodes)));
+    if (!label.anchor.empty())
+      label.anchor_node = find_node(label.anchor, label.anchor_loc,
+                                    in_quotes("anchor") + " of labels[" + std::to_string(i) + "]");
   }
-  resolve_skins(cx, by_name);
+  resolve_skins(cx, find_node);
 }
 
 }  // namespace

@@ -49,6 +49,14 @@ struct Context {
   WarningSink warn;                    ///< LoadOptions::warn
 };
 
+/// A vector whose components may be expressions of t, named KEY[i] in messages about
+/// them; their indices in scene.expressions go to `e` (-1: none).
+std::optional<Vec3> read_timed_vec3(Context& cx, const Phrase& what, const std::string& key,
+                                    VectorExpressions& e);
+/// A number that may be an expression of t, named KEY; its index goes to `e`.
+std::optional<double> read_timed_number(Context& cx, const Phrase& what, const std::string& key,
+                                        int& e);
+
 void read_output(Context& cx);
 void read_camera(Context& cx);
 void read_background(Context& cx);

@@ -166,13 +166,13 @@ int chosen_animation(const gltf::Document& doc, const std::string& wanted) {
     if (names.back() == wanted) return int(a);
   }
   if (wanted.empty()) return names.empty() ? -1 : 0;
-  const std::string guess = closest_match(wanted, names);
+  const std::string guess = did_you_mean(wanted, names);
   std::string known;
   for (const std::string& n : names) known += (known.empty() ? "" : ", ") + in_quotes(n);
   doc.fail("no animation " + in_quotes(wanted) +
            (names.empty()   ? " (the file has none)"
             : guess.empty() ? " (it has " + known + ")"
-                            : " (did you mean " + in_quotes(guess) + "?)"));
+                            : guess));
 }
 
 /// Where the camera looks from and at, and where the floor lies, to frame `b`.

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "load/yaml_events.hpp"
@@ -56,11 +57,14 @@ class ValueReader {
   void skip();
 
   void set_expressions(const ExpressionEnv* env) { env_ = env; }
-  /// Starts capturing expressions of t into `capture` (nullptr: time not allowed);
-  /// returns the capture it replaces.
-  TimeCapture* capture(TimeCapture* capture) {
+  /// What read() returns, its numbers read with expressions of t captured into
+  /// `capture` (nullptr: time not allowed), e.g. timed(&c, [&] { return vec3(what); }).
+  template <typename Read>
+  auto timed(TimeCapture* capture, Read&& read) {
     std::swap(capture, capture_);
-    return capture;
+    auto value = read();
+    capture_ = capture;
+    return value;
   }
 
   std::optional<double> number(const Phrase& what);
@@ -80,6 +84,16 @@ class ValueReader {
   std::optional<Color> color(const Phrase& what);
   /// One of the given words.
   std::optional<std::string> keyword(const Phrase& what, const std::vector<std::string>& words);
+  /// One of the given words, as the value it stands for.
+  template <typename T>
+  std::optional<T> choice(const Phrase& what, const std::vector<std::pair<std::string, T>>& words) {
+    std::vector<std::string> names;
+    for (const auto& w : words) names.push_back(w.first);
+    const auto word = keyword(what, names);
+    for (const auto& [name, value] : words)
+      if (word && *word == name) return value;
+    return std::nullopt;
+  }
 
   /// Walks a mapping, calling on_key(key, key_loc) for each key; on_key must consume
   /// the value. Reports a non-mapping value and duplicate keys. Returns false if not a
@@ -140,18 +154,5 @@ class ValueReader {
 
 /// A number as a message shows it (%g).
 std::string cx_number(double value);
-
-/// Lets a value's numbers be expressions of t while it is read (see TimeCapture).
-class Capturing {
- public:
-  Capturing(ValueReader& in, TimeCapture& capture) : in_(in), before_(in.capture(&capture)) {}
-  ~Capturing() { in_.capture(before_); }
-  Capturing(const Capturing&) = delete;
-  Capturing& operator=(const Capturing&) = delete;
-
- private:
-  ValueReader& in_;
-  TimeCapture* before_;
-};
 
 }  // namespace quatray

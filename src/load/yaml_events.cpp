@@ -220,11 +220,10 @@ void YamlEvents::substitute(const std::string& reference, SourceLoc loc) {
   }
   std::vector<std::string> names;
   for (const Param& p : *params_) names.push_back("$" + p.name);
-  const std::string guess = closest_match(reference, names);
+  const std::string guess = did_you_mean(reference, names);
   error(loc,
         "unknown parameter " + in_quotes(reference) +
-            (guess.empty() ? " (the scene's params: declares no such name)"
-                           : " (did you mean " + in_quotes(guess) + "?)"),
+            (guess.empty() ? " (the scene's params: declares no such name)" : guess),
         false);
   produce({YamlEventKind::Scalar, reference, false, loc, /*reported=*/true});
 }

@@ -15,6 +15,10 @@ TEST_CASE("Unknown keys are errors with the closest known key suggested", "[erro
         "test.yaml:1:10: error: unknown key \"fvo\" in camera (did you mean \"fov\"?)");
   CHECK(first_error("camera: {}\nnodes: []\nlight: []\n") ==
         "test.yaml:3:1: error: unknown key \"light\" in the scene (did you mean \"lights\"?)");
+  // Every key a material takes is suggested, emission too.
+  CHECK(first_error("camera: {}\nnodes: []\nmaterials: {glow: {emision: [1, 1, 1]}}\n") ==
+        "test.yaml:3:20: error: unknown key \"emision\" in material \"glow\" (did you mean "
+        "\"emission\"?)");
 }
 
 TEST_CASE("Suggestions: another case, a few edits, or the word a key begins like", "[errors]") {
