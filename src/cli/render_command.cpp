@@ -1,7 +1,6 @@
 // quatray render: scene file → posed instances → Embree → pixels → image file.
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <optional>
 
 #include "accel/instances.hpp"
@@ -10,6 +9,7 @@
 #include "cli/progress.hpp"
 #include "cli/render_setup.hpp"
 #include "image/image_file.hpp"
+#include "image/output_file.hpp"
 #include "load/loader.hpp"
 #include "overlay/vector_page.hpp"
 #include "scene/diagnostics.hpp"
@@ -41,7 +41,7 @@ void print_summary(const std::string& path, const RenderSettings& s, const Rende
 }
 
 /// A slide's page (.pdf, .svg): the picture, if any, with the labels as vector text,
-/// written to a temporary name and renamed into place.
+/// written through OutputFile.
 /// `posed`: the scene posed at time_for(scene, o).
 void write_page(const Scene& scene, const Options& o, const RenderSettings& s,
                 const std::string& path, const std::vector<PosedNode>& posed, const Image* image) {
@@ -49,20 +49,12 @@ void write_page(const Scene& scene, const Options& o, const RenderSettings& s,
   const std::vector<std::string> texts = o.no_labels
                                              ? std::vector<std::string>(scene.labels.size())
                                              : label_texts(scene, posed, t, fps_for(scene, o));
-  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  if (!folder.empty()) std::filesystem::create_directories(folder);
-  const std::string temporary = temporary_path_for(path);
-  try {
-    if (o.no_labels)  // a scene without labels: the picture alone
-      write_vector_page(temporary, Scene{}, t, {}, {}, s.width, s.height, image);
-    else
-      write_vector_page(temporary, scene, t, posed, texts, s.width, s.height, image);
-    std::filesystem::rename(temporary, path);
-  } catch (...) {
-    std::error_code ec;
-    std::filesystem::remove(temporary, ec);
-    throw;
-  }
+  OutputFile file(path);
+  if (o.no_labels)  // a scene without labels: the picture alone
+    write_vector_page(file.temporary(), Scene{}, t, {}, {}, s.width, s.height, image);
+  else
+    write_vector_page(file.temporary(), scene, t, posed, texts, s.width, s.height, image);
+  file.commit();
 }
 
 int render_labels_only(const Options& o) {

@@ -1,6 +1,5 @@
 #include "image/gif_writer.hpp"
 
-#include <fcntl.h>
 #include <gif_lib.h>
 #include <unistd.h>
 
@@ -8,14 +7,11 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 
-#include "image/image_file.hpp"
+#include "image/image_types.hpp"
 #include "image/palette.hpp"
 
 namespace quatray {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -50,19 +46,13 @@ int delay_of(int k, double fps) {
 }  // namespace
 
 GifWriter::GifWriter(std::string path, int width, int height, double fps)
-    : path_(std::move(path)), width_(width), height_(height), fps_(fps) {
-  const fs::path target(path_);
-  std::error_code ec;
-  if (!target.parent_path().empty()) fs::create_directories(target.parent_path(), ec);
-  temporary_ = temporary_path_for(path_);
+    : path_(std::move(path)), file_(path_), width_(width), height_(height), fps_(fps) {
   begin();
 }
 
 GifWriter::~GifWriter() {
   int error = 0;
   if (gif_) EGifCloseFile(gif_, &error);
-  std::error_code ec;
-  if (!temporary_.empty()) fs::remove(temporary_, ec);
 }
 
 void GifWriter::fail(int giflib_error) {
@@ -72,9 +62,8 @@ void GifWriter::fail(int giflib_error) {
 
 void GifWriter::begin() {
   int error = 0;
-  // Opened here rather than by EGifOpenFileName, which makes files only their owner can
-  // read: a GIF is for sharing (a farm's users, a web server), like the frames.
-  const int fd = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  // giflib closes the descriptor it is given; OutputFile keeps its own for fsync.
+  const int fd = ::dup(file_.descriptor());
   if (fd < 0) throw ImageWriteError("cannot write " + path_ + ": " + std::strerror(errno));
   gif_ = EGifOpenFileHandle(fd, &error);
   if (!gif_) {
@@ -138,10 +127,7 @@ void GifWriter::close() {
   const bool ok = EGifCloseFile(gif_, &error) != GIF_ERROR;
   gif_ = nullptr;
   if (!ok) fail(error);
-  std::error_code ec;
-  fs::rename(temporary_, path_, ec);
-  if (ec) throw ImageWriteError("cannot write " + path_ + ": " + ec.message());
-  temporary_.clear();
+  file_.commit();
 }
 
 }  // namespace quatray

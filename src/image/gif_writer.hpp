@@ -5,10 +5,12 @@
 // Each frame gets its own palette (median cut); pixels that did not change since the
 // previous frame are left transparent, and only the box around the changed ones is
 // stored, which keeps animations of a moving part on a still background small.
-// Written under a temporary name and renamed when closed.
+// Written through OutputFile, renamed into place when closed.
 
 #include <string>
 #include <vector>
+
+#include "image/output_file.hpp"
 
 struct GifFileType;
 
@@ -31,7 +33,8 @@ class GifWriter {
   void begin();
   [[noreturn]] void fail(int giflib_error);
 
-  std::string path_, temporary_;
+  std::string path_;
+  OutputFile file_;
   int width_, height_;
   double fps_;
   int written_ = 0;

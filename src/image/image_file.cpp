@@ -1,22 +1,16 @@
 #include "image/image_file.hpp"
 
-#include <fcntl.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <unistd.h>
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
 #include <vector>
 
 #include "image/oiio_module.hpp"
+#include "image/output_file.hpp"
 #include "image/png_file.hpp"
 
 namespace quatray {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -57,35 +51,12 @@ std::vector<unsigned char> encode_srgb8(const Image& image, int channels, Encodi
 
 namespace {
 
-/// Writes bytes to `file` checking every step, fsync included: with delayed
-/// allocation a full disk may only show at fsync or close.
-void write_bytes(const std::string& file, const std::vector<unsigned char>& bytes) {
-  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw ImageWriteError(std::strerror(errno));
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int error = n < 0 ? errno : ENOSPC;
-      ::close(fd);
-      throw ImageWriteError(std::strerror(error));
-    }
-    done += std::size_t(n);
-  }
-  if (::fsync(fd) != 0 && errno != EINVAL) {  // EINVAL: a file system without fsync
-    const int error = errno;
-    ::close(fd);
-    throw ImageWriteError(std::strerror(error));
-  }
-  if (::close(fd) != 0) throw ImageWriteError(std::strerror(errno));
-}
-
-/// PNG in the program (encoded in memory, so a full disk shows as a failed write);
-/// any other format through the OpenImageIO module.
-void write_pixels(const Image& image, const std::string& path, const std::string& file, bool alpha,
-                  Encoding encoding) {
-  if (is_png_name(path)) return write_bytes(file, png_bytes(image, alpha, encoding));
+/// The file's bytes for PNG (encoded in the program) and the formats the OpenImageIO
+/// module encodes in memory, so that a full disk shows as a failed write; empty when
+/// the module has written `file` itself. Throws ImageWriteError saying why.
+std::vector<unsigned char> encode_file(const Image& image, const std::string& path,
+                                       const std::string& file, bool alpha, Encoding encoding) {
+  if (is_png_name(path)) return png_bytes(image, alpha, encoding);
   const oiio::Api& codecs = oiio::api();
   const oiio::WriteFormat format = codecs.write_format(path);
   if (!format.problem.empty()) throw ImageWriteError(format.problem);
@@ -102,7 +73,7 @@ void write_pixels(const Image& image, const std::string& path, const std::string
                            &encoded);
   }
   if (!problem.empty()) throw ImageWriteError(problem);
-  if (!encoded.empty()) write_bytes(file, encoded);
+  return encoded;
 }
 
 /// The whole file as 8-bit RGB: PNG through libpng, the rest (16-bit PNG included)
@@ -118,13 +89,6 @@ Rgb8Image decode_rgb8(const std::string& path) {
 }
 
 }  // namespace
-
-std::string temporary_path_for(const std::string& path) {
-  const fs::path target(path);
-  return (target.parent_path() / ("." + target.stem().string() + ".tmp-" +
-                                  std::to_string(::getpid()) + target.extension().string()))
-      .string();
-}
 
 std::optional<ImageSize> read_image_size(const std::string& path) {
   std::string problem;
@@ -160,27 +124,15 @@ std::vector<unsigned char> png_bytes(const Image& image, bool alpha, Encoding en
 }
 
 void write_image(const Image& image, const std::string& path, bool alpha, Encoding encoding) {
-  const fs::path target(path);
-  std::error_code ec;
-  if (!target.parent_path().empty()) {
-    fs::create_directories(target.parent_path(), ec);
-    if (ec)
-      throw ImageWriteError("cannot create folder " + target.parent_path().string() + ": " +
-                            ec.message());
-  }
-  const std::string tmp = temporary_path_for(path);
+  OutputFile file(path);
+  std::vector<unsigned char> bytes;
   try {
-    write_pixels(image, path, tmp, alpha, encoding);
+    bytes = encode_file(image, path, file.temporary(), alpha, encoding);
   } catch (const ImageWriteError& e) {
-    fs::remove(tmp, ec);
     throw ImageWriteError("cannot write " + path + ": " + e.what());
   }
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    const std::string reason = ec.message();
-    fs::remove(tmp, ec);
-    throw ImageWriteError("cannot write " + path + ": " + reason);
-  }
+  file.write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  file.commit();
 }
 
 }  // namespace quatray

@@ -2,8 +2,8 @@
 // The image output stage: rendered images to files, format by extension: PNG through
 // libpng (image/png_file), the rest through OpenImageIO (image/oiio_module, loaded on
 // demand). 8-bit formats get sRGB-encoded values; EXR keeps linear half floats.
-// A file is written under a temporary name beside the target and renamed, so a
-// failed or interrupted write never leaves a broken file at the target.
+// A file is written through OutputFile (image/output_file), so a failed or interrupted
+// write never leaves a broken file at the target.
 
 #include <optional>
 #include <string>
@@ -14,10 +14,6 @@
 #include "render/srgb.hpp"  // srgb_from_linear, which files encode with
 
 namespace quatray {
-
-/// The hidden temporary name beside `target` that a writer fills before renaming it into
-/// place: same folder (so the rename is atomic), the process id, the target's extension.
-std::string temporary_path_for(const std::string& target);
 
 /// Why no image file can be written under this name (its format), or empty.
 std::string image_format_problem(const std::string& path);

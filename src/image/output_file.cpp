@@ -9,12 +9,22 @@
 #include <cstring>
 #include <filesystem>
 
-#include "image/image_file.hpp"
 #include "image/image_types.hpp"
 
 namespace quatray {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+std::string temporary_path_for(const std::string& path) {
+  const fs::path target(path);
+  return (target.parent_path() / ("." + target.stem().string() + ".tmp-" +
+                                  std::to_string(::getpid()) + target.extension().string()))
+      .string();
+}
+
+}  // namespace
 
 OutputFile::OutputFile(std::string target)
     : target_(std::move(target)), temporary_(temporary_path_for(target_)) {
@@ -24,7 +34,9 @@ OutputFile::OutputFile(std::string target)
     fs::create_directories(folder, ec);
     if (ec) throw ImageWriteError("cannot create folder " + folder.string() + ": " + ec.message());
   }
-  fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // 0666 as fopen gives, the umask deciding: output is for sharing (a farm's users, a
+  // web server), where giflib's own opening, for one, makes files only their owner reads.
+  fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd_ < 0) throw ImageWriteError("cannot write " + target_ + ": " + std::strerror(errno));
 }
 

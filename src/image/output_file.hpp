@@ -1,8 +1,9 @@
 #pragma once
-// A file of any kind written the way images are (image_file.hpp): under a hidden
-// temporary name beside its target, then renamed into place, so a failed or
-// interrupted write never leaves a partial file at the target. For output streamed
-// in pieces (a mesh export can be gigabytes), where write_image takes it whole.
+// The one way quatray writes a file: under a hidden temporary name beside its target,
+// then renamed into place, so a failed or interrupted write never leaves a partial
+// file at the target. Bytes come through write() (an image encoded in memory, a mesh
+// export streamed in pieces: it can be gigabytes), or a library or program fills the
+// temporary file by its name (OpenImageIO, giflib, ffmpeg, Cairo).
 
 #include <cstdint>
 #include <string>
@@ -18,6 +19,12 @@ class OutputFile {
   ~OutputFile();
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
+
+  /// The temporary file, for a writer that opens it by name: same folder as the target
+  /// (so the rename is atomic), the process id, the target's extension.
+  const std::string& temporary() const { return temporary_; }
+  /// The open temporary file, for a writer that takes a descriptor.
+  int descriptor() const { return fd_; }
 
   /// Appends bytes; throws ImageWriteError (a full disk included).
   void write(const char* data, std::size_t size);

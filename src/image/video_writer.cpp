@@ -10,16 +10,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <sstream>
 
-#include "image/image_file.hpp"
+#include "image/image_types.hpp"
 
 extern char** environ;
 
 namespace quatray {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -53,11 +50,7 @@ bool VideoWriter::available() {
 }
 
 VideoWriter::VideoWriter(std::string path, int width, int height, double fps)
-    : path_(std::move(path)), width_(width), height_(height) {
-  const fs::path target(path_);
-  std::error_code ec;
-  if (!target.parent_path().empty()) fs::create_directories(target.parent_path(), ec);
-  temporary_ = temporary_path_for(path_);
+    : path_(std::move(path)), file_(path_), width_(width), height_(height) {
   // A broken pipe (ffmpeg gave up) must be an error we report, not a signal that ends us.
   std::signal(SIGPIPE, SIG_IGN);
   int ends[2];
@@ -66,7 +59,7 @@ VideoWriter::VideoWriter(std::string path, int width, int height, double fps)
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, ends[0], STDIN_FILENO);
-  std::vector<std::string> arguments = ffmpeg_arguments(width, height, fps, temporary_);
+  std::vector<std::string> arguments = ffmpeg_arguments(width, height, fps, file_.temporary());
   std::vector<char*> argv;
   for (std::string& a : arguments) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -86,18 +79,11 @@ VideoWriter::VideoWriter(std::string path, int width, int height, double fps)
 }
 
 VideoWriter::~VideoWriter() {
-  abandon();
-}
-
-void VideoWriter::abandon() {
   if (pipe_ >= 0) ::close(pipe_);
-  pipe_ = -1;
   if (pid_ > 0) {
     ::kill(pid_, SIGTERM);
     wait_for_ffmpeg();
   }
-  std::error_code ec;
-  fs::remove(temporary_, ec);
 }
 
 int VideoWriter::wait_for_ffmpeg() {
@@ -126,21 +112,13 @@ void VideoWriter::close() {
   ::close(pipe_);
   pipe_ = -1;
   const int status = wait_for_ffmpeg();
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    abandon();
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw ImageWriteError("cannot write " + path_ + ": ffmpeg failed (" +
                           (WIFEXITED(status)
                                ? "exit status " + std::to_string(WEXITSTATUS(status))
                                : "killed by signal " + std::to_string(WTERMSIG(status))) +
                           ")");
-  }
-  std::error_code ec;
-  fs::rename(temporary_, path_, ec);
-  if (ec) {
-    abandon();
-    throw ImageWriteError("cannot write " + path_ + ": " + ec.message());
-  }
-  temporary_.clear();
+  file_.commit();
 }
 
 }  // namespace quatray

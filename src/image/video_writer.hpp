@@ -3,11 +3,13 @@
 // down a pipe to ffmpeg's standard input, so no frame file format or file name
 // pattern has to be translated into ffmpeg's terms. We run the program rather than
 // link libavcodec: the command line is ffmpeg's stable interface, and a machine
-// without ffmpeg loses only the MP4. Written under a temporary name and renamed when
-// ffmpeg has finished the file successfully.
+// without ffmpeg loses only the MP4. ffmpeg fills an OutputFile's temporary file,
+// renamed into place when ffmpeg has finished it successfully.
 
 #include <string>
 #include <vector>
+
+#include "image/output_file.hpp"
 
 namespace quatray {
 
@@ -18,7 +20,7 @@ class VideoWriter {
 
   /// Starts ffmpeg; throws ImageWriteError when it cannot be started.
   VideoWriter(std::string path, int width, int height, double fps);
-  /// Without close(): stops ffmpeg and removes the temporary file.
+  /// Without close(): stops ffmpeg (and file_ removes the temporary file).
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
@@ -30,10 +32,10 @@ class VideoWriter {
   void close();
 
  private:
-  void abandon();
   int wait_for_ffmpeg();
 
-  std::string path_, temporary_;
+  std::string path_;
+  OutputFile file_;
   int width_, height_;
   int pipe_ = -1;  ///< ffmpeg's standard input
   int pid_ = -1;
