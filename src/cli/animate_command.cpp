@@ -75,7 +75,9 @@ void check_moments(const Scene& scene, const AnimationPlan& plan, bool labels) {
   }
 }
 
-int animate(const Options& o) {
+}  // namespace
+
+int run_animate(const Options& o) {
   const auto start = Clock::now();
   std::optional<StopAtOnce> preparing(std::in_place);  // until the first frame is written
   const Scene scene = load_scene_for_images(o.scene, o);
@@ -139,13 +141,6 @@ int animate(const Options& o) {
   progress.finish();
   print_summary(plan, t, writer.busy_seconds(), since(start));
   return kExitOk;
-}
-
-}  // namespace
-
-int run_animate(const Options& o) {
-  const auto limit = thread_limit(o);
-  return exit_status_of([&] { return animate(o); });
 }
 
 }  // namespace quatray

@@ -138,7 +138,9 @@ std::string size_of(const std::string& file) {
   return text;
 }
 
-int assemble(const Options& o) {
+}  // namespace
+
+int run_assemble(const Options& o) {
   const auto start = std::chrono::steady_clock::now();
   interrupt_flag();  // the handlers, before ffmpeg starts
   const Scene scene = load_scene_or_model(o.scene, o);
@@ -183,12 +185,6 @@ int assemble(const Options& o) {
     if (!file.empty()) std::fprintf(stderr, "; wrote %s (%s)", file.c_str(), size_of(file).c_str());
   std::fputc('\n', stderr);
   return kExitOk;
-}
-
-}  // namespace
-
-int run_assemble(const Options& o) {
-  return exit_status_of([&] { return assemble(o); });
 }
 
 }  // namespace quatray

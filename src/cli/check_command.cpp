@@ -233,12 +233,9 @@ class Checker {
 }  // namespace
 
 int run_check(const Options& o) {
-  const auto limit = thread_limit(o);
-  return exit_status_of([&] {
-    Checker checker(o);
-    for (const std::string& scene : scenes_to_check(o)) checker.check_scene(scene);
-    return checker.finish();
-  });
+  Checker checker(o);
+  for (const std::string& scene : scenes_to_check(o)) checker.check_scene(scene);
+  return checker.finish();
 }
 
 }  // namespace quatray

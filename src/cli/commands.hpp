@@ -1,5 +1,6 @@
 #pragma once
-// One function per subcommand; each returns the process exit status.
+// One function per subcommand; each returns the process exit status, and main
+// (cli/main.cpp) turns what it throws into messages (exit_status_of).
 
 #include <functional>
 #include <string>
@@ -21,8 +22,5 @@ int run_serve(const Options& options);
 
 /// Thresholds: the command line, then the scene's `check` block, then the defaults.
 CompareThresholds thresholds_for(const Options& options, const CheckSettings* scene);
-/// 0 same (or only warnings), 1 different, 2 unreadable.
-int exit_status_for(Verdict verdict);
-const char* verdict_word(Verdict verdict);
 
 }  // namespace quatray

@@ -23,33 +23,6 @@ CompareThresholds thresholds_for(const Options& o, const CheckSettings* scene) {
   return t;
 }
 
-int exit_status_for(Verdict v) {
-  switch (v) {
-    case Verdict::Same:
-    case Verdict::Warn:
-      return kExitOk;
-    case Verdict::Differ:
-      return kExitFailure;
-    case Verdict::Unreadable:
-      break;
-  }
-  return kExitUsage;
-}
-
-const char* verdict_word(Verdict v) {
-  switch (v) {
-    case Verdict::Same:
-      return "PASS";
-    case Verdict::Warn:
-      return "WARNING";
-    case Verdict::Differ:
-      return "FAILURE";
-    case Verdict::Unreadable:
-      break;
-  }
-  return "ERROR";
-}
-
 namespace {
 /// The difference image must not replace what is being compared (often a golden).
 void check_diff_not_an_input(const Options& o) {
@@ -65,23 +38,23 @@ void check_diff_not_an_input(const Options& o) {
 }  // namespace
 
 int run_compare(const Options& o) {
-  return exit_status_of([&] {
-    check_diff_not_an_input(o);
-    const CompareThresholds t = thresholds_for(o, nullptr);
-    const Comparison c = compare_image_files(o.inputs[0], o.inputs[1], t);
-    if (c.verdict == Verdict::Unreadable) throw UsageError{c.problem};
-    std::printf("%s: %s vs %s, %dx%d, %d channels\n%s\n", verdict_word(c.verdict),
-                o.inputs[0].c_str(), o.inputs[1].c_str(), c.width, c.height, c.channels,
-                describe(c, t).c_str());
-    if (c.verdict == Verdict::Warn)
-      std::fprintf(stderr, "quatray: warning: %lld pixels differ by more than %g, within --fail\n",
-                   c.warning_pixels, t.warn);
-    if (!o.diff.empty()) {
-      write_difference_image(o.inputs[0], o.inputs[1], o.diff);
-      std::printf("difference image: %s\n", o.diff.c_str());
-    }
-    return exit_status_for(c.verdict);
-  });
+  check_diff_not_an_input(o);
+  const CompareThresholds t = thresholds_for(o, nullptr);
+  const Comparison c = compare_image_files(o.inputs[0], o.inputs[1], t);
+  if (c.verdict == Verdict::Unreadable) throw UsageError{c.problem};  // exit status 2
+  const char* verdict_word = c.verdict == Verdict::Same   ? "PASS"
+                             : c.verdict == Verdict::Warn ? "WARNING"
+                                                          : "FAILURE";
+  std::printf("%s: %s vs %s, %dx%d, %d channels\n%s\n", verdict_word, o.inputs[0].c_str(),
+              o.inputs[1].c_str(), c.width, c.height, c.channels, describe(c, t).c_str());
+  if (c.verdict == Verdict::Warn)
+    std::fprintf(stderr, "quatray: warning: %lld pixels differ by more than %g, within --fail\n",
+                 c.warning_pixels, t.warn);
+  if (!o.diff.empty()) {
+    write_difference_image(o.inputs[0], o.inputs[1], o.diff);
+    std::printf("difference image: %s\n", o.diff.c_str());
+  }
+  return c.verdict == Verdict::Differ ? kExitFailure : kExitOk;  // a warning passes
 }
 
 }  // namespace quatray

@@ -56,7 +56,9 @@ void print_text(const NodeReport& r) {
   std::printf("  world position = %s\n", list(r.position.x, r.position.y, r.position.z).c_str());
 }
 
-int explain(const Options& o) {
+}  // namespace
+
+int run_explain(const Options& o) {
   const Scene scene = load_scene_or_model(o.scene, o);
   if (o.json) {
     write_explain_json(scene, time_for(scene, o), fps_for(scene, o),
@@ -71,12 +73,6 @@ int explain(const Options& o) {
   for (std::size_t k = 0; k < texts.size(); ++k)
     std::printf("labels[%zu] = %s\n", k, json_string(texts[k]).c_str());
   return kExitOk;
-}
-
-}  // namespace
-
-int run_explain(const Options& o) {
-  return exit_status_of([&] { return explain(o); });
 }
 
 }  // namespace quatray

@@ -21,7 +21,9 @@ std::string comment_for(const Scene& scene, double t) {
   return "quatray export of " + scene.source_path + at;
 }
 
-int export_mesh(const Options& o) {
+}  // namespace
+
+int run_export(const Options& o) {
   const auto start = std::chrono::steady_clock::now();
   // Before the scene is read: a wrong name is a slip of the user's, whatever the scene.
   const std::optional<MeshFormat> format = mesh_format_of(o.output);
@@ -51,12 +53,6 @@ int export_mesh(const Options& o) {
                static_cast<unsigned long long>(mesh.triangle_count()),
                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return kExitOk;
-}
-
-}  // namespace
-
-int run_export(const Options& o) {
-  return exit_status_of([&] { return export_mesh(o); });
 }
 
 }  // namespace quatray

@@ -253,14 +253,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
     app.exit(e);
     return kExitUsage;
   }
-  o.command = render->parsed()     ? Command::Render
-              : animate->parsed()  ? Command::Animate
-              : assemble->parsed() ? Command::Assemble
-              : compare->parsed()  ? Command::Compare
-              : check->parsed()    ? Command::Check
-              : export_->parsed()  ? Command::Export
-              : serve->parsed()    ? Command::Serve
-                                   : Command::Explain;
+  o.command = app.get_subcommands().front()->get_name();
   return std::nullopt;
 }
 

@@ -10,10 +10,8 @@ namespace quatray {
 
 enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitUsage = 2 };
 
-enum class Command { None, Render, Explain, Animate, Assemble, Compare, Check, Export, Serve };
-
 struct Options {
-  Command command = Command::None;
+  std::string command;  ///< the subcommand given: "render", "animate", ...
   std::string scene;
   std::string output;  ///< render: the image; animate: the frame pattern; export: the mesh
   std::optional<int> width, height, samples, max_depth, threads;

@@ -68,7 +68,9 @@ int render_labels_only(const Options& o) {
   return kExitOk;
 }
 
-int render_still(const Options& o) {
+}  // namespace
+
+int run_render(const Options& o) {
   if (!o.labels_only.empty() && o.output.empty()) return render_labels_only(o);
   if (!o.labels_only.empty()) render_labels_only(o);
   const auto start = std::chrono::steady_clock::now();
@@ -103,13 +105,6 @@ int render_still(const Options& o) {
   print_summary(path, settings, stats,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return kExitOk;
-}
-
-}  // namespace
-
-int run_render(const Options& o) {
-  const auto limit = thread_limit(o);
-  return exit_status_of([&] { return render_still(o); });
 }
 
 }  // namespace quatray

@@ -258,7 +258,9 @@ void on_disk_change(const Options& served, serve::Server& server, serve::FileWat
   }
 }
 
-int serve_scene(const Options& o) {
+}  // namespace
+
+int run_serve(const Options& o) {
   const std::atomic<bool>& interrupted = interrupt_flag();
   // A client that goes away mid-answer makes the next write fail (EPIPE), which the
   // server handles; the default action of SIGPIPE would end the process.
@@ -312,12 +314,6 @@ int serve_scene(const Options& o) {
   http.join();
   std::fprintf(stderr, "quatray: stopped serving\n");
   return kExitOk;
-}
-
-}  // namespace
-
-int run_serve(const Options& o) {
-  return exit_status_of([&] { return serve_scene(o); });
 }
 
 }  // namespace quatray
