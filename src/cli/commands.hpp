@@ -1,9 +1,6 @@
 #pragma once
 // One function per subcommand; each returns the process exit status, and main
-// (cli/main.cpp) turns what it throws into messages (exit_status_of).
-
-#include <functional>
-#include <string>
+// (cli/main.cpp) turns what it throws into messages.
 
 #include "cli/options.hpp"
 #include "image/compare.hpp"

@@ -14,7 +14,6 @@ namespace quatray {
 /// to its length) or printf-style %d / %0Nd ("%%" is a literal %).
 class FramePattern {
  public:
-  /// Nothing, and a message in *error, when the pattern has no placeholder or several.
   /// Nothing, and a message in *error, when the pattern has no placeholder or several,
   /// or one wider than kMaxWidth digits.
   static std::optional<FramePattern> parse(const std::string& pattern, std::string* error);

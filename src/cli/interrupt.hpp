@@ -14,13 +14,14 @@ const std::atomic<bool>& interrupt_flag();
 /// The signal that raised the flag (0: none).
 int interrupt_signal();
 
+/// What a stopped command prints (one line, with its newline).
+const char* stop_message();
+
 /// While one lives, nothing is being written, so a signal ends the process at once
 /// (with the clean stop's message and exit status) instead of waiting for the next
 /// poll of the flag: loading and building run code that cannot poll (tinyobjloader's
 /// parse, Embree creating a million instances, copies of large meshes), and a stop
 /// must answer within a second. Throws Interrupted if the flag is already raised.
-/// What a stopped command prints (one line, with its newline).
-const char* stop_message();
 
 class StopAtOnce {
  public:

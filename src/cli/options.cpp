@@ -243,15 +243,10 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   add_lang_option(*serve, o);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitUsage;
+    // Prints the help, the version or the usage error; only the last is a failure
+    // (exit 2, whatever CLI11's own code for it).
+    return app.exit(e) == 0 ? kExitOk : kExitUsage;
   }
   o.command = app.get_subcommands().front()->get_name();
   return std::nullopt;

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 
 #include "cli/interrupt.hpp"
 #include "image/image_file.hpp"
@@ -14,23 +13,14 @@
 
 namespace quatray {
 
-int exit_status_of(const std::function<int()>& command) {
-  try {
-    return command();
-  } catch (const Interrupted&) {  // a render between tiles, or a build
-    std::cerr << stop_message();
-    return 128 + (interrupt_signal() ? interrupt_signal() : 2);
-  } catch (const UsageError& e) {
-    std::cerr << "quatray: error: " << e.message << '\n';
-    return kExitUsage;
-  } catch (const SceneError& e) {
-    for (const auto& line : e.messages) std::cerr << line << '\n';
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "quatray: error: " << e.what() << '\n';
-    return kExitFailure;
-  }
+namespace {
+
+/// What the loader needs from the command line: the folders --allow-path names.
+LoadOptions load_options(const Options& o) {
+  return LoadOptions{o.allow_paths, o.sets, o.fps, o.lang, {}, {}};
 }
+
+}  // namespace
 
 RenderSettings settings_for(const Scene& scene, const Options& o) {
   RenderSettings s = render_settings(scene, {o.width, o.height, o.samples, o.max_depth, o.alpha});
@@ -43,12 +33,6 @@ std::string embree_config(const Options& o) {
   if (o.threads) config += "threads=" + std::to_string(*o.threads);
   if (!o.isa.empty()) config += std::string(config.empty() ? "" : ",") + "isa=" + o.isa;
   return config;
-}
-
-std::unique_ptr<tbb::global_control> thread_limit(const Options& o) {
-  if (!o.threads) return nullptr;
-  return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                               static_cast<std::size_t>(*o.threads));
 }
 
 void check_writable(const std::string& path) {
@@ -105,10 +89,6 @@ double time_for(const Scene& scene, const Options& o) {
   return time;
 }
 
-LoadOptions load_options(const Options& o) {
-  return LoadOptions{o.allow_paths, o.sets, o.fps, o.lang, {}, {}};
-}
-
 Scene load_scene_or_model(const std::string& path, const Options& o) {
   return load_scene_or_model(path, load_options(o), o.animation);
 }
@@ -118,8 +98,9 @@ Scene load_scene_for_images(const std::string& path, const Options& o) {
 }
 
 MomentOptions moment_options(const Options& o) {
+  // One write a line: serve renders on several threads at once.
   return MomentOptions{embree_config(o), !o.no_labels,
-                       [](const std::string& w) { std::cerr << w << '\n'; }};
+                       [](const std::string& w) { std::fprintf(stderr, "%s\n", w.c_str()); }};
 }
 
 std::string mega(double x) {

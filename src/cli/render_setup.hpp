@@ -1,12 +1,8 @@
 #pragma once
-// What the render and animate commands share: settings from scene and options,
-// the Embree device configuration, a thread limit, output checks and the summary.
+// What the commands share: the scene loaded and the settings worked out from scene and
+// options, the Embree device configuration, output checks and the summary.
 
-#include <functional>
-#include <memory>
 #include <string>
-
-#include <tbb/global_control.h>
 
 #include "app/moment.hpp"
 #include "cli/options.hpp"
@@ -16,26 +12,16 @@
 
 namespace quatray {
 
-/// A usage problem found after parsing (exit status 2).
-/// Runs a command, turning what it throws into stderr messages and an exit status:
-/// 2 for scene and usage errors, 1 for render and I/O failures.
-int exit_status_of(const std::function<int()>& command);
-
 /// The app layer's loading (app/moment.hpp) with the command line's --allow-path and --set.
 Scene load_scene_or_model(const std::string& path, const Options& o);
 /// The same, with its labels checked (for the commands that draw).
 Scene load_scene_for_images(const std::string& path, const Options& o);
-/// What the loader needs from the command line: the folders --allow-path names.
-LoadOptions load_options(const Options& o);
 
 /// Image settings: the command line over the scene's `output`.
 RenderSettings settings_for(const Scene& scene, const Options& options);
 
 /// Embree's device configuration for --threads and --isa.
 std::string embree_config(const Options& options);
-
-/// Limits TBB (and so Embree and the renderer) to --threads while it lives.
-std::unique_ptr<tbb::global_control> thread_limit(const Options& options);
 
 /// Throws ImageWriteError, before any rendering, for a path no image could be written to.
 void check_writable(const std::string& path);
