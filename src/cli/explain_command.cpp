@@ -12,7 +12,6 @@
 #include "cli/commands.hpp"
 #include "cli/render_setup.hpp"
 #include "scene/diagnostics.hpp"
-#include "scene/label_text.hpp"
 #include "scene/node_report.hpp"
 
 namespace quatray {
@@ -31,11 +30,7 @@ std::string number(double x) {
 template <typename... T>
 std::string list(T... values) {
   std::string out = "[";
-  bool first = true;
-  for (double v : {static_cast<double>(values)...}) {
-    out += (first ? "" : ", ") + number(v);
-    first = false;
-  }
+  for (double v : {static_cast<double>(values)...}) out += (out.size() > 1 ? ", " : "") + number(v);
   return out + "]";
 }
 
@@ -60,18 +55,16 @@ void print_text(const NodeReport& r) {
 
 int run_explain(const Options& o) {
   const Scene scene = load_scene_or_model(o.scene, o);
+  // Label values first: one that is not finite is an error before anything is printed.
+  const ExplainMoment m = explain_moment(scene, time_for(scene, o), fps_for(scene, o));
   if (o.json) {
-    write_explain_json(scene, time_for(scene, o), fps_for(scene, o),
+    write_explain_json(m, nullptr,
                        [](const std::string& piece) { std::fputs(piece.c_str(), stdout); });
     return kExitOk;
   }
-  const double t = time_for(scene, o);
-  const std::vector<PosedNode> posed = pose(scene, t);
-  // Label values first: one that is not finite is an error before anything is printed.
-  const std::vector<std::string> texts = label_texts(scene, posed, t, fps_for(scene, o));
-  for_each_report(scene, posed, t, print_text);
-  for (std::size_t k = 0; k < texts.size(); ++k)
-    std::printf("labels[%zu] = %s\n", k, json_string(texts[k]).c_str());
+  for_each_report(scene, m.posed, m.t, print_text);
+  for (std::size_t k = 0; k < m.texts.size(); ++k)
+    std::printf("labels[%zu] = %s\n", k, json_string(m.texts[k]).c_str());
   return kExitOk;
 }
 
