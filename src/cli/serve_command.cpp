@@ -88,9 +88,7 @@ Reply render_png(ServedScene& scenes, const Options& served, const MomentQuery& 
       settings.stop = &cancel;
       alpha = settings.alpha;
       RenderStats stats;
-      const MomentOptions moment{
-          "", !o.no_labels, [](const std::string& w) { std::fprintf(stderr, "%s\n", w.c_str()); }};
-      image = render_posed(scene, instances, settings, fps_for(scene, o), moment, stats);
+      image = render_posed(scene, instances, settings, fps_for(scene, o), moment_options(o), stats);
       rendered_at = Clock::now();
     });
     // Superseded while its labels were drawn: a newer request waits for this one to end.
@@ -231,18 +229,28 @@ bool is_loopback(const std::string& host) {
   return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
 }
 
-/// Reloads the scene after a change on disk and tells the page: `changed` always,
-/// then `error` with the messages when it no longer loads.
-void on_disk_change(const Options& served, serve::Server& server, serve::FileWatcher& watcher,
-                    ServedScene& scenes) {
-  scenes.forget();
+/// The files to watch: the scene file and, when it loads, every file it reads; the
+/// messages in `problem` when it does not.
+std::vector<std::string> files_read(const Options& served, std::string& problem) {
   std::vector<std::string> files{served.scene};
-  std::string problem;
   try {
     const Scene scene = load_scene_for_images(served.scene, served);
     files.insert(files.end(), scene.input_files.begin(), scene.input_files.end());
   } catch (const SceneError& e) {
     problem = lines_of(e.messages);
+  }
+  return files;
+}
+
+/// Reloads the scene after a change on disk and tells the page: `changed` always,
+/// then `error` with the messages when it no longer loads.
+void on_disk_change(const Options& served, serve::Server& server, serve::FileWatcher& watcher,
+                    ServedScene& scenes) {
+  scenes.forget();
+  std::vector<std::string> files;
+  std::string problem;
+  try {
+    files = files_read(served, problem);
   } catch (const UsageError& e) {
     problem = "quatray: error: " + e.message;
   }
@@ -266,15 +274,9 @@ int run_serve(const Options& o) {
   // server handles; the default action of SIGPIPE would end the process.
   std::signal(SIGPIPE, SIG_IGN);
   if (!std::filesystem::is_regular_file(o.scene)) throw UsageError{"no scene file " + o.scene};
-  std::vector<std::string> files{o.scene};
-  std::string problem;
-  try {
-    const Scene scene = load_scene_for_images(o.scene, o);
-    files.insert(files.end(), scene.input_files.begin(), scene.input_files.end());
-  } catch (const SceneError& e) {  // served anyway: the page shows the messages until fixed
-    problem = lines_of(e.messages);
-    std::fprintf(stderr, "%s\n", problem.c_str());
-  }
+  std::string problem;  // served anyway: the page shows the messages until fixed
+  const std::vector<std::string> files = files_read(o, problem);
+  if (!problem.empty()) std::fprintf(stderr, "%s\n", problem.c_str());
   ServedScene scenes(o);
   serve::Server server({[&](const MomentQuery& q, const std::atomic<bool>& cancel) {
                           return render_png(scenes, o, q, cancel);

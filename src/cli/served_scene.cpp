@@ -2,6 +2,8 @@
 
 #include <sys/stat.h>
 
+#include <utility>
+
 #include "app/kept_scene.hpp"
 #include "cli/render_setup.hpp"
 
@@ -42,14 +44,14 @@ std::string load_key(const Options& o) {
 
 struct ServedScene::Kept {
   std::string key;
-  std::vector<std::string> files;  ///< the scene file and every file it read
-  std::vector<FileStamp> stamps;   ///< parallel to files, taken before they were read
+  /// The scene file and every file it read, with their stamps.
+  std::vector<std::pair<std::string, FileStamp>> files;
   std::unique_ptr<KeptScene> scene;
 
   bool current(const std::string& wanted) const {
     if (key != wanted) return false;
-    for (std::size_t i = 0; i < files.size(); ++i)
-      if (!(stamp_of(files[i]) == stamps[i])) return false;
+    for (const auto& [file, stamp] : files)
+      if (!(stamp_of(file) == stamp)) return false;
     return true;
   }
 };
@@ -64,13 +66,9 @@ std::unique_ptr<ServedScene::Kept> ServedScene::load(const Options& o) {
   // Stamped before it is read: a save during the load makes the next request load again.
   const FileStamp scene_stamp = stamp_of(o.scene);
   auto scene = std::make_shared<const Scene>(load_scene_for_images(o.scene, o));
-  kept->files.push_back(o.scene);
-  kept->stamps.push_back(scene_stamp);
-  for (const std::string& file : scene->input_files) {
-    if (file == o.scene) continue;
-    kept->files.push_back(file);
-    kept->stamps.push_back(stamp_of(file));
-  }
+  kept->files.push_back({o.scene, scene_stamp});
+  for (const std::string& file : scene->input_files)
+    if (file != o.scene) kept->files.push_back({file, stamp_of(file)});
   kept->scene = std::make_unique<KeptScene>(device_, std::move(scene), &prototypes_);
   // Built now, not at the first use: a scene whose geometry cannot be built fails here.
   kept->scene->posed_at(time_for(kept->scene->scene(), o), fps_for(kept->scene->scene(), o));
@@ -80,10 +78,8 @@ std::unique_ptr<ServedScene::Kept> ServedScene::load(const Options& o) {
 void ServedScene::with_scene(const Options& o, const Use& use, bool wait) {
   std::unique_lock<std::mutex> lock(using_, std::defer_lock);
   if (!wait && !lock.try_lock()) {
-    const std::unique_ptr<Kept> own = load(o);
-    const Scene& scene = own->scene->scene();
-    own->scene->posed_at(time_for(scene, o), fps_for(scene, o));
-    use(scene, own->scene->instances());
+    const std::unique_ptr<Kept> own = load(o);  // posed at time_for(scene, o)
+    use(own->scene->scene(), own->scene->instances());
     return;
   }
   if (!lock.owns_lock()) lock.lock();
