@@ -113,23 +113,17 @@ int run_animate(const Options& o) {
       continue;
     }
     auto phase = Clock::now();
-    const std::vector<PosedNode>& posed =
-        instances.pose_at(f / plan.fps, shutter_seconds(scene, plan.fps));
+    instances.pose_at(f / plan.fps, shutter_seconds(scene, plan.fps));
     t.pose += since(phase);
-    const View view = view_at(scene, f / plan.fps, posed);
     RenderSettings s = base;
     s.frame = static_cast<uint32_t>(f);
-    s.camera = &view.camera;
-    s.lights = &view.lights;
+    const auto warn = [&](const std::string& w) {
+      if (warned.insert(w).second) progress.warn(w + " (from frame " + std::to_string(f) + ")");
+    };
     RenderStats stats;
-    Image image = render(scene, instances, s, stats, [&](int done, int tiles) {
-      progress.update(n * tiles + done, total * tiles);
-    });
-    if (!o.no_labels)
-      for (const std::string& w :
-           draw_labels(scene, f / plan.fps, posed,
-                       label_texts(scene, posed, f / plan.fps, plan.fps), image))
-        if (warned.insert(w).second) progress.warn(w + " (from frame " + std::to_string(f) + ")");
+    Image image = render_posed(
+        scene, instances, s, plan.fps, {"", !o.no_labels, warn}, stats,
+        [&](int done, int tiles) { progress.update(n * tiles + done, total * tiles); });
     t.trace += stats.seconds;
     t.rays += stats.rays;
     ++t.rendered;

@@ -46,14 +46,11 @@ void print_summary(const std::string& path, const RenderSettings& s, const Rende
 void write_page(const Scene& scene, const Options& o, const RenderSettings& s,
                 const std::string& path, const std::vector<PosedNode>& posed, const Image* image) {
   const double t = time_for(scene, o);
-  const std::vector<std::string> texts = o.no_labels
-                                             ? std::vector<std::string>(scene.labels.size())
-                                             : label_texts(scene, posed, t, fps_for(scene, o));
+  const Scene unlabelled;  // --no-labels: the picture alone
+  const Scene& labelled = o.no_labels ? unlabelled : scene;
+  const std::vector<std::string> texts = label_texts(labelled, posed, t, fps_for(scene, o));
   OutputFile file(path);
-  if (o.no_labels)  // a scene without labels: the picture alone
-    write_vector_page(file.temporary(), Scene{}, t, {}, {}, s.width, s.height, image);
-  else
-    write_vector_page(file.temporary(), scene, t, posed, texts, s.width, s.height, image);
+  write_vector_page(file.temporary(), labelled, t, posed, texts, s.width, s.height, image);
   file.commit();
 }
 
