@@ -50,36 +50,17 @@ std::string json_string(std::string_view text) {
       continue;
     }
     ++i;
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\b':
-        out += "\\b";
-        break;
-      case '\f':
-        out += "\\f";
-        break;
-      default:
-        if (c < 0x20) {
-          char escaped[8];
-          std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-          out += escaped;
-        } else {
-          out += static_cast<char>(c);
-        }
+    // JSON's named escapes, then \u00XX for the other control characters.
+    constexpr std::string_view kNamed = "\"\\\n\t\r\b\f", kLetters = "\"\\ntrbf";
+    if (const std::size_t k = kNamed.find(static_cast<char>(c)); k != std::string_view::npos) {
+      out += '\\';
+      out += kLetters[k];
+    } else if (c < 0x20) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
+      out += escaped;
+    } else {
+      out += static_cast<char>(c);
     }
   }
   return out + "\"";
