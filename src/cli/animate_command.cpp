@@ -75,7 +75,9 @@ void check_moments(const Scene& scene, const AnimationPlan& plan, bool labels) {
   }
 }
 
-int animate(const Options& o) {
+}  // namespace
+
+int run_animate(const Options& o) {
   const auto start = Clock::now();
   std::optional<StopAtOnce> preparing(std::in_place);  // until the first frame is written
   const Scene scene = load_scene_for_images(o.scene, o);
@@ -111,23 +113,17 @@ int animate(const Options& o) {
       continue;
     }
     auto phase = Clock::now();
-    const std::vector<PosedNode>& posed =
-        instances.pose_at(f / plan.fps, shutter_seconds(scene, plan.fps));
+    instances.pose_at(f / plan.fps, shutter_seconds(scene, plan.fps));
     t.pose += since(phase);
-    const View view = view_at(scene, f / plan.fps, posed);
     RenderSettings s = base;
     s.frame = static_cast<uint32_t>(f);
-    s.camera = &view.camera;
-    s.lights = &view.lights;
+    const auto warn = [&](const std::string& w) {
+      if (warned.insert(w).second) progress.warn(w + " (from frame " + std::to_string(f) + ")");
+    };
     RenderStats stats;
-    Image image = render(scene, instances, s, stats, [&](int done, int tiles) {
-      progress.update(n * tiles + done, total * tiles);
-    });
-    if (!o.no_labels)
-      for (const std::string& w :
-           draw_labels(scene, f / plan.fps, posed,
-                       label_texts(scene, posed, f / plan.fps, plan.fps), image))
-        if (warned.insert(w).second) progress.warn(w + " (from frame " + std::to_string(f) + ")");
+    Image image = render_posed(
+        scene, instances, s, plan.fps, {"", !o.no_labels, warn}, stats,
+        [&](int done, int tiles) { progress.update(n * tiles + done, total * tiles); });
     t.trace += stats.seconds;
     t.rays += stats.rays;
     ++t.rendered;
@@ -139,13 +135,6 @@ int animate(const Options& o) {
   progress.finish();
   print_summary(plan, t, writer.busy_seconds(), since(start));
   return kExitOk;
-}
-
-}  // namespace
-
-int run_animate(const Options& o) {
-  const auto limit = thread_limit(o);
-  return exit_status_of([&] { return animate(o); });
 }
 
 }  // namespace quatray

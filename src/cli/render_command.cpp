@@ -46,14 +46,11 @@ void print_summary(const std::string& path, const RenderSettings& s, const Rende
 void write_page(const Scene& scene, const Options& o, const RenderSettings& s,
                 const std::string& path, const std::vector<PosedNode>& posed, const Image* image) {
   const double t = time_for(scene, o);
-  const std::vector<std::string> texts = o.no_labels
-                                             ? std::vector<std::string>(scene.labels.size())
-                                             : label_texts(scene, posed, t, fps_for(scene, o));
+  const Scene unlabelled;  // --no-labels: the picture alone
+  const Scene& labelled = o.no_labels ? unlabelled : scene;
+  const std::vector<std::string> texts = label_texts(labelled, posed, t, fps_for(scene, o));
   OutputFile file(path);
-  if (o.no_labels)  // a scene without labels: the picture alone
-    write_vector_page(file.temporary(), Scene{}, t, {}, {}, s.width, s.height, image);
-  else
-    write_vector_page(file.temporary(), scene, t, posed, texts, s.width, s.height, image);
+  write_vector_page(file.temporary(), labelled, t, posed, texts, s.width, s.height, image);
   file.commit();
 }
 
@@ -68,7 +65,9 @@ int render_labels_only(const Options& o) {
   return kExitOk;
 }
 
-int render_still(const Options& o) {
+}  // namespace
+
+int run_render(const Options& o) {
   if (!o.labels_only.empty() && o.output.empty()) return render_labels_only(o);
   if (!o.labels_only.empty()) render_labels_only(o);
   const auto start = std::chrono::steady_clock::now();
@@ -103,13 +102,6 @@ int render_still(const Options& o) {
   print_summary(path, settings, stats,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return kExitOk;
-}
-
-}  // namespace
-
-int run_render(const Options& o) {
-  const auto limit = thread_limit(o);
-  return exit_status_of([&] { return render_still(o); });
 }
 
 }  // namespace quatray
