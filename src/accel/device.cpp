@@ -13,9 +13,7 @@ void report_error(void* /*user*/, RTCError code, const char* message) {
   std::cerr << "quatray: embree error " << static_cast<int>(code) << ": "
             << (message ? message : "(no message)") << '\n';
 }
-}  // namespace
 
-namespace {
 /// The configuration with QUATRAY_EMBREE_CONFIG appended, so tests (and users) can run
 /// everything through another of Embree's code paths, e.g. "isa=sse4.2".
 std::string with_environment(const std::string& config) {

@@ -38,7 +38,6 @@ class Prototype {
   /// Deformable prototypes: Embree time steps over a shutter, each with its own vertex
   /// buffers (1: none). Allocates only when the count changes.
   void set_time_steps(unsigned steps);
-  unsigned time_steps() const { return time_steps_; }
 
   /// Deformable prototypes: calls write(part, positions, normals) for each triangle part,
   /// positions pointing into Embree's vertex buffer of time step `step` and normals into

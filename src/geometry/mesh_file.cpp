@@ -1,4 +1,5 @@
-// Triangle meshes from files, through tinyobjloader (Debian's libtinyobjloader-dev).
+// Triangle meshes from OBJ files, through tinyobjloader (Debian's libtinyobjloader-dev),
+// and the reading and errors every mesh file format shares.
 #include <tiny_obj_loader.h>
 
 #include <cerrno>
@@ -43,28 +44,35 @@ void check_obj_numbers(const std::string& path, const std::string& text) {
           const long long value = std::strtoll(index.c_str(), &end, 10);
           if (!index.empty() && (end != index.c_str() + index.size() || errno == ERANGE ||
                                  value > INT32_MAX || value < -INT32_MAX))
-            throw GeometryError("cannot read mesh " + path + ": line " + std::to_string(number) +
-                                ": face index \"" + index.substr(0, 20) + "\" is out of range");
+            bad_mesh(path, "line " + std::to_string(number) + ": face index \"" +
+                               index.substr(0, 20) + "\" is out of range");
         }
         continue;
       }
       char* end = nullptr;
       const double value = std::strtod(word.c_str(), &end);
       if (end != word.c_str() + word.size() || !std::isfinite(value))
-        throw GeometryError("cannot read mesh " + path + ": line " + std::to_string(number) +
-                            ": \"" + word.substr(0, 20) + "\" is not a finite number");
+        bad_mesh(path, "line " + std::to_string(number) + ": \"" + word.substr(0, 20) +
+                           "\" is not a finite number");
     }
   }
 }
 }  // namespace
 
-TriangleMesh load_obj(const std::string& path) {
-  std::string text;
+std::string read_mesh_file(const std::string& path) {
   try {
-    text = read_input_file(path);
+    return read_input_file(path);
   } catch (const InputFileError& e) {
-    throw GeometryError("cannot read mesh " + path + ": " + e.what());
+    bad_mesh(path, e.what());
   }
+}
+
+void bad_mesh(const std::string& path, const std::string& why) {
+  throw GeometryError("cannot read mesh " + path + ": " + why);
+}
+
+TriangleMesh load_obj(const std::string& path) {
+  const std::string text = read_mesh_file(path);
   check_obj_numbers(path, text);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
@@ -72,8 +80,7 @@ TriangleMesh load_obj(const std::string& path) {
   tinyobj::ObjReader reader;
   // From memory, with no material text: quatray uses no OBJ material, so `mtllib` names
   // no file that is read (it could name any file, /dev/zero included).
-  if (!reader.ParseFromString(text, "", config))
-    throw GeometryError("cannot read mesh " + path + ": " + first_line(reader.Error()));
+  if (!reader.ParseFromString(text, "", config)) bad_mesh(path, first_line(reader.Error()));
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   const std::size_t vertex_count = attrib.vertices.size() / 3;
   const std::size_t normal_count = attrib.normals.size() / 3;
@@ -88,21 +95,19 @@ TriangleMesh load_obj(const std::string& path) {
   std::unordered_map<uint64_t, uint32_t> vertex_of;
   auto vertex = [&](const tinyobj::index_t& index) -> uint32_t {
     if (index.vertex_index < 0 || static_cast<std::size_t>(index.vertex_index) >= vertex_count)
-      throw GeometryError("cannot read mesh " + path + ": a face refers to vertex " +
-                          std::to_string(index.vertex_index + 1) + " of " +
-                          std::to_string(vertex_count));
+      bad_mesh(path, "a face refers to vertex " + std::to_string(index.vertex_index + 1) + " of " +
+                         std::to_string(vertex_count));
     const int n = all_have_normals ? index.normal_index : -1;
     if (n >= 0 && static_cast<std::size_t>(n) >= normal_count)
-      throw GeometryError("cannot read mesh " + path + ": a face refers to normal " +
-                          std::to_string(n + 1) + " of " + std::to_string(normal_count));
+      bad_mesh(path, "a face refers to normal " + std::to_string(n + 1) + " of " +
+                         std::to_string(normal_count));
     const uint64_t key =
         (static_cast<uint64_t>(index.vertex_index) << 32) | static_cast<uint32_t>(n + 1);
     auto [it, inserted] = vertex_of.emplace(key, static_cast<uint32_t>(mesh.positions.size()));
     if (inserted) {
       const float* p = &attrib.vertices[3 * index.vertex_index];
       if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-        throw GeometryError("cannot read mesh " + path + ": vertex " +
-                            std::to_string(index.vertex_index + 1) + " is not finite");
+        bad_mesh(path, "vertex " + std::to_string(index.vertex_index + 1) + " is not finite");
       mesh.positions.emplace_back(p[0], p[1], p[2]);
       if (n >= 0) {
         const float* q = &attrib.normals[3 * n];

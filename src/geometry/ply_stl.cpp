@@ -11,23 +11,10 @@
 #include <sstream>
 
 #include "geometry/shape_geometry.hpp"
-#include "load/input_file.hpp"
 
 namespace quatray {
 
 namespace {
-
-[[noreturn]] void fail(const std::string& path, const std::string& why) {
-  throw GeometryError("cannot read mesh " + path + ": " + why);
-}
-
-std::string read_file(const std::string& path) {
-  try {
-    return read_input_file(path);
-  } catch (const InputFileError& e) {
-    fail(path, e.what());
-  }
-}
 
 // ---- PLY -----------------------------------------------------------------------
 
@@ -75,14 +62,14 @@ Header read_header(const std::string& path, const std::string& data) {
   std::size_t at = 0;
   for (int line = 1;; ++line) {
     const std::size_t end = data.find('\n', at);
-    if (end == std::string::npos) fail(path, "the PLY header has no end_header");
+    if (end == std::string::npos) bad_mesh(path, "the PLY header has no end_header");
     std::string text = data.substr(at, end - at);
     at = end + 1;
     if (!text.empty() && text.back() == '\r') text.pop_back();
     std::istringstream in(text);
     std::vector<std::string> w{std::istream_iterator<std::string>(in), {}};
     const auto bad = [&](const std::string& why) {
-      fail(path, "line " + std::to_string(line) + " of the PLY header: " + why);
+      bad_mesh(path, "line " + std::to_string(line) + " of the PLY header: " + why);
     };
     if (line == 1) {
       if (text != "ply") bad("a PLY file starts with the line \"ply\"");
@@ -138,7 +125,7 @@ class PlyReader {
 
   double value(const Property& p, int bytes) {
     if (format_ == Format::Ascii) return word();
-    if (at_ + std::size_t(bytes) > data_.size()) fail(path_, "the PLY data ends early");
+    if (at_ + std::size_t(bytes) > data_.size()) bad_mesh(path_, "the PLY data ends early");
     unsigned char b[8];
     std::memcpy(b, data_.data() + at_, std::size_t(bytes));
     at_ += std::size_t(bytes);
@@ -165,12 +152,12 @@ class PlyReader {
     while (at_ < data_.size() && std::isspace(static_cast<unsigned char>(data_[at_]))) ++at_;
     const std::size_t start = at_;
     while (at_ < data_.size() && !std::isspace(static_cast<unsigned char>(data_[at_]))) ++at_;
-    if (start == at_) fail(path_, "the PLY data ends early");
+    if (start == at_) bad_mesh(path_, "the PLY data ends early");
     const std::string w = data_.substr(start, at_ - start);
     char* end = nullptr;
     const double v = std::strtod(w.c_str(), &end);
     if (end != w.c_str() + w.size())
-      fail(path_, "\"" + w.substr(0, 20) + "\" in the PLY data is not a number");
+      bad_mesh(path_, "\"" + w.substr(0, 20) + "\" in the PLY data is not a number");
     return v;
   }
 
@@ -183,7 +170,7 @@ class PlyReader {
 }  // namespace
 
 TriangleMesh load_ply(const std::string& path) {
-  const std::string data = read_file(path);
+  const std::string data = read_mesh_file(path);
   const Header h = read_header(path, data);
   PlyReader in(path, data, h);
   TriangleMesh mesh;
@@ -193,8 +180,8 @@ TriangleMesh load_ply(const std::string& path) {
     // A count no file of this size could hold is a corrupt header, not a reason to
     // reserve gigabytes (each element is at least one byte, or one ASCII character).
     if (e.count > data.size())
-      fail(path, "element " + e.name + " claims " + std::to_string(e.count) +
-                     " items, more than the file could hold");
+      bad_mesh(path, "element " + e.name + " claims " + std::to_string(e.count) +
+                         " items, more than the file could hold");
     const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
     int slot[6] = {-1, -1, -1, -1, -1, -1};  // x y z nx ny nz
     int indices = -1;
@@ -208,12 +195,12 @@ TriangleMesh load_ply(const std::string& path) {
     }
     if (is_vertex) {
       if (slot[0] < 0 || slot[1] < 0 || slot[2] < 0)
-        fail(path, "the vertex element has no x, y and z");
+        bad_mesh(path, "the vertex element has no x, y and z");
       normals = slot[3] >= 0 && slot[4] >= 0 && slot[5] >= 0;
       vertices = e.count;
       mesh.positions.reserve(e.count);
     }
-    if (is_face && indices < 0) fail(path, "the face element has no vertex_indices list");
+    if (is_face && indices < 0) bad_mesh(path, "the face element has no vertex_indices list");
     std::vector<double> row(e.properties.size());
     std::vector<uint32_t> polygon;
     for (std::size_t i = 0; i < e.count; ++i) {
@@ -227,14 +214,14 @@ TriangleMesh load_ply(const std::string& path) {
         count_type.is_signed = false;
         const double n = in.value(count_type, p.count_bytes);
         if (!(n >= 0) || n > 1e6)
-          fail(path, "a list of " + std::to_string(n) + " items in element " + e.name);
+          bad_mesh(path, "a list of " + std::to_string(n) + " items in element " + e.name);
         polygon.clear();
         for (std::size_t j = 0; j < std::size_t(n); ++j) {
           const double v = in.value(p, p.bytes);
           if (int(k) == indices) {
             if (!(v >= 0) || v >= double(vertices) || v != std::floor(v))
-              fail(path, "face " + std::to_string(i) + " refers to vertex " + std::to_string(v) +
-                             " of " + std::to_string(vertices));
+              bad_mesh(path, "face " + std::to_string(i) + " refers to vertex " +
+                                 std::to_string(v) + " of " + std::to_string(vertices));
             polygon.push_back(uint32_t(v));
           }
         }
@@ -245,7 +232,7 @@ TriangleMesh load_ply(const std::string& path) {
       if (is_vertex) {
         const glm::vec3 p(row[slot[0]], row[slot[1]], row[slot[2]]);
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-          fail(path, "vertex " + std::to_string(i) + " is not finite");
+          bad_mesh(path, "vertex " + std::to_string(i) + " is not finite");
         mesh.positions.push_back(p);
         if (normals) {
           const glm::vec3 n(row[slot[3]], row[slot[4]], row[slot[5]]);
@@ -259,19 +246,19 @@ TriangleMesh load_ply(const std::string& path) {
     }
   }
   if (!normals) mesh.normals.clear();
-  if (mesh.triangles.empty()) fail(path, "it has no triangles");
+  if (mesh.triangles.empty()) bad_mesh(path, "it has no triangles");
   return mesh;
 }
 
 // ---- STL -----------------------------------------------------------------------
 
 TriangleMesh load_stl(const std::string& path) {
-  const std::string data = read_file(path);
+  const std::string data = read_mesh_file(path);
   TriangleMesh mesh;
   const auto add = [&](const glm::vec3(&v)[3]) {
     for (const auto& p : v)
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        fail(path, "a vertex is not finite");
+        bad_mesh(path, "a vertex is not finite");
     const auto base = uint32_t(mesh.positions.size());
     mesh.positions.insert(mesh.positions.end(), std::begin(v), std::end(v));
     mesh.triangles.emplace_back(base, base + 1, base + 2);
@@ -288,11 +275,11 @@ TriangleMesh load_stl(const std::string& path) {
     std::istringstream in(data);
     std::string w;
     if (!(in >> w) || w != "solid")
-      fail(path, "neither binary STL (84 + 50 bytes a triangle) nor ASCII STL (\"solid\")");
+      bad_mesh(path, "neither binary STL (84 + 50 bytes a triangle) nor ASCII STL (\"solid\")");
     std::getline(in, w);  // the solid's name
     const auto expect = [&](const char* word) {
       if (!(in >> w) || w != word)
-        fail(path, std::string("expected \"") + word + "\" in ASCII STL");
+        bad_mesh(path, std::string("expected \"") + word + "\" in ASCII STL");
     };
     while (in >> w) {
       if (w == "endsolid") {
@@ -304,24 +291,24 @@ TriangleMesh load_stl(const std::string& path) {
         break;
       }
       if (w != "facet")
-        fail(path, "expected \"facet\" in ASCII STL, got \"" + w.substr(0, 20) + "\"");
+        bad_mesh(path, "expected \"facet\" in ASCII STL, got \"" + w.substr(0, 20) + "\"");
       expect("normal");
       float ignored;
       for (int i = 0; i < 3; ++i)
-        if (!(in >> ignored)) fail(path, "a facet normal needs three numbers");
+        if (!(in >> ignored)) bad_mesh(path, "a facet normal needs three numbers");
       expect("outer");
       expect("loop");
       glm::vec3 v[3];
       for (auto& p : v) {
         expect("vertex");
-        if (!(in >> p.x >> p.y >> p.z)) fail(path, "a vertex needs three numbers");
+        if (!(in >> p.x >> p.y >> p.z)) bad_mesh(path, "a vertex needs three numbers");
       }
       expect("endloop");
       expect("endfacet");
       add(v);
     }
   }
-  if (mesh.triangles.empty()) fail(path, "it has no triangles");
+  if (mesh.triangles.empty()) bad_mesh(path, "it has no triangles");
   return mesh;  // no normals: STL's per-face ones are the faces' own (and often zero)
 }
 

@@ -73,6 +73,12 @@ constexpr int kSphereMeshAcross = 32;
 /// ((across + 1) x (around + 1) vertices, 2 · around · (across − 1) triangles).
 TriangleMesh sphere_mesh(float radius, int around, int across);
 
+/// A mesh file's bytes, read with read_input_file's checks (load/input_file.hpp); throws
+/// as bad_mesh does.
+std::string read_mesh_file(const std::string& path);
+/// Throws GeometryError "cannot read mesh PATH: WHY".
+[[noreturn]] void bad_mesh(const std::string& path, const std::string& why);
+
 /// Reads a Wavefront OBJ file into one triangle mesh (polygons are triangulated).
 TriangleMesh load_obj(const std::string& path);
 /// Reads a PLY file (ASCII or binary): vertices x, y, z (and nx, ny, nz when every

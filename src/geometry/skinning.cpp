@@ -83,11 +83,6 @@ void skin_dual_quaternion(const SkinBinding& b, const SkinPose& pose, std::size_
         unit_or(pose.local_normals_from_world * rotated(blended.real, n), b.rest_normals[v]);
 }
 
-template <typename T>
-void fit(std::vector<T>& v, std::size_t n) {
-  if (v.size() != n) v.resize(n);
-}
-
 }  // namespace
 
 SkinBinding bind_to_chain(const TriangleMesh& mesh, const Mat4& world_from_mesh,
@@ -129,8 +124,8 @@ void set_skin_pose(SkinPose& pose, SkinMethod method, const std::vector<Mat4>& w
   const std::size_t n = world_from_bind.size();
   const Mat4 local_from_world = glm::inverse(world_from_local);
   if (method == SkinMethod::Linear) {
-    fit(pose.local_from_bind, n);
-    fit(pose.normal_from_bind, n);
+    pose.local_from_bind.resize(n);
+    pose.normal_from_bind.resize(n);
     for (std::size_t j = 0; j < n; ++j) {
       const Mat4 m = local_from_world * world_from_bind[j];
       pose.local_from_bind[j] = glm::mat4x3(glm::mat4(m));
@@ -138,9 +133,9 @@ void set_skin_pose(SkinPose& pose, SkinMethod method, const std::vector<Mat4>& w
     }
     return;
   }
-  fit(pose.rigid, n);
-  fit(pose.stretch, n);
-  fit(pose.stretch_normals, n);
+  pose.rigid.resize(n);
+  pose.stretch.resize(n);
+  pose.stretch_normals.resize(n);
   pose.stretched = false;
   for (std::size_t j = 0; j < n; ++j) {
     const Mat4& m = world_from_bind[j];

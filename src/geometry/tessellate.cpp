@@ -205,12 +205,9 @@ std::string lowercase_extension(const std::string& path) {
 ShapeGeometry mesh_from_file(const ShapeDesc& s) {
   const std::string ext = lowercase_extension(s.file);
   if (ext == ".gltf" || ext == ".glb") return load_gltf(s.file, s.gltf_mesh, s.gltf_skinned);
-  ShapeGeometry g;
-  g.parts.emplace_back();
-  g.parts.back().mesh = ext == ".ply"   ? load_ply(s.file)
-                        : ext == ".stl" ? load_stl(s.file)
-                                        : load_obj(s.file);
-  return g;
+  return single(ext == ".ply"   ? load_ply(s.file)
+                : ext == ".stl" ? load_stl(s.file)
+                                : load_obj(s.file));
 }
 }  // namespace
 

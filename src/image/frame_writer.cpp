@@ -26,19 +26,18 @@ FrameWriter::~FrameWriter() {
 }
 
 void FrameWriter::write(Image image, std::string path) {
-  std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [&] { return queue_.size() < kMaxQueued || error_; });
-  if (error_) std::rethrow_exception(error_);
-  queue_.push_back({std::move(image), std::move(path)});
-  changed_.notify_all();
+  enqueue({std::move(image), std::move(path)});
 }
 
 void FrameWriter::reuse(std::string path) {
-  if (!gif_) return;
+  if (gif_) enqueue({std::nullopt, std::move(path)});
+}
+
+void FrameWriter::enqueue(Job job) {
   std::unique_lock<std::mutex> lock(mutex_);
   changed_.wait(lock, [&] { return queue_.size() < kMaxQueued || error_; });
   if (error_) std::rethrow_exception(error_);
-  queue_.push_back({std::nullopt, std::move(path)});
+  queue_.push_back(std::move(job));
   changed_.notify_all();
 }
 

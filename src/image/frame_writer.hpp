@@ -47,6 +47,8 @@ class FrameWriter {
     std::optional<Image> image;  ///< nothing: read `path` back for the GIF
     std::string path;
   };
+  /// Blocks while two jobs wait; rethrows the writer's first error.
+  void enqueue(Job job);
   void run();
   void handle(Job& job);
 
