@@ -13,42 +13,29 @@ namespace quatray::gltf {
 
 namespace {
 
+/// glTF's accessor types with their components per element; the matrices quatray reads
+/// no accessor of are named as unknown.
+struct AccessorType {
+  int type;
+  const char* name;
+  int components;
+};
+constexpr AccessorType kAccessorTypes[] = {
+    {TINYGLTF_TYPE_SCALAR, "SCALAR", 1}, {TINYGLTF_TYPE_VEC2, "VEC2", 2},
+    {TINYGLTF_TYPE_VEC3, "VEC3", 3},     {TINYGLTF_TYPE_VEC4, "VEC4", 4},
+    {TINYGLTF_TYPE_MAT2, nullptr, 4},    {TINYGLTF_TYPE_MAT3, nullptr, 9},
+    {TINYGLTF_TYPE_MAT4, "MAT4", 16}};
+
 const char* type_name(int type) {
-  switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-      return "SCALAR";
-    case TINYGLTF_TYPE_VEC2:
-      return "VEC2";
-    case TINYGLTF_TYPE_VEC3:
-      return "VEC3";
-    case TINYGLTF_TYPE_VEC4:
-      return "VEC4";
-    case TINYGLTF_TYPE_MAT4:
-      return "MAT4";
-    default:
-      return "an unknown type";
-  }
+  for (const AccessorType& t : kAccessorTypes)
+    if (t.type == type && t.name) return t.name;
+  return "an unknown type";
 }
 
 int components_of(int type) {
-  switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-      return 1;
-    case TINYGLTF_TYPE_VEC2:
-      return 2;
-    case TINYGLTF_TYPE_VEC3:
-      return 3;
-    case TINYGLTF_TYPE_VEC4:
-      return 4;
-    case TINYGLTF_TYPE_MAT2:
-      return 4;
-    case TINYGLTF_TYPE_MAT3:
-      return 9;
-    case TINYGLTF_TYPE_MAT4:
-      return 16;
-    default:
-      return 0;
-  }
+  for (const AccessorType& t : kAccessorTypes)
+    if (t.type == type) return t.components;
+  return 0;
 }
 
 int component_bytes(int component_type) {

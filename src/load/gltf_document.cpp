@@ -46,38 +46,6 @@ std::string first_line(std::string text) {
   return cut ? text + "..." : text;
 }
 
-/// nlohmann::json, under tinygltf, recurses once per nesting level of arrays and objects,
-/// so a file nested 100 000 deep overflows the stack: the nesting is counted first. glTF
-/// itself needs a handful of levels; 256 leaves room for deep `extras`.
-constexpr int kMaxJsonDepth = 256;
-
-void check_json_depth(const Document& doc, const unsigned char* text, std::size_t size) {
-  int depth = 0, line = 1;
-  std::size_t line_start = 0;
-  bool in_string = false, escaped = false;
-  for (std::size_t i = 0; i < size; ++i) {
-    const unsigned char c = text[i];
-    if (c == '\n') ++line, line_start = i + 1;
-    if (in_string) {
-      if (escaped)
-        escaped = false;
-      else if (c == '\\')
-        escaped = true;
-      else if (c == '"')
-        in_string = false;
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxJsonDepth)
-        doc.fail("the JSON nests arrays and objects deeper than " + std::to_string(kMaxJsonDepth) +
-                 " levels (line " + std::to_string(line) + ", column " +
-                 std::to_string(i - line_start + 1) + ")");
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
-  }
-}
-
 /// The JSON of a .glb: its first chunk, when the header says there is one (else the
 /// parser reports the broken container).
 std::pair<const unsigned char*, std::size_t> glb_json(const std::vector<unsigned char>& bytes) {
@@ -179,9 +147,7 @@ Document::Document(std::string path, const ReadAccess& access)
   const bool binary = lowercase_extension(path_) == ".glb";
   const auto [json, json_size] =
       binary ? glb_json(bytes) : std::make_pair(bytes.data(), bytes.size());
-  check_json_depth(*this, json, json_size);
-  if (const std::string problem = oversized_integer(json, json_size); !problem.empty())
-    fail(problem);
+  if (const std::string problem = oversized_json(json, json_size); !problem.empty()) fail(problem);
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
@@ -240,21 +206,14 @@ std::vector<int> Document::root_nodes() const {
 
 void Document::for_each_node_at_rest(
     const std::function<void(int, const glm::dmat4&)>& visit) const {
-  std::vector<bool> on_path(model_->nodes.size(), false);
+  // check_trees made every index valid and the nodes trees: no node is its own ancestor.
   std::function<void(int, const Mat4&, int)> walk = [&](int n, const Mat4& parent, int depth) {
-    const std::string name = "nodes[" + std::to_string(n) + "]";
-    if (n < 0 || std::size_t(n) >= model_->nodes.size())
-      fail("a node refers to " + name + ", but the file has " +
-           std::to_string(model_->nodes.size()) + " nodes");
-    if (on_path[n]) fail(name + " is its own ancestor");
-    if (depth > 64) fail(name + " is nested deeper than 64 levels");
-    on_path[n] = true;
+    if (depth > 64) fail("nodes[" + std::to_string(n) + "] is nested deeper than 64 levels");
     Trs trs;
     node_trs(n, trs.translation, trs.rotation, trs.scale);
     const Mat4 world = parent * matrix_from_trs(trs);
     visit(n, world);
     for (int child : model_->nodes[n].children) walk(child, world, depth + 1);
-    on_path[n] = false;
   };
   for (int root : root_nodes()) walk(root, Mat4(1.0), 0);
 }

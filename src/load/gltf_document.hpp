@@ -78,7 +78,7 @@ class Document {
   /// matrix node is split into the three.
   void node_trs(int node, glm::dvec3& translation, glm::dquat& rotation, glm::dvec3& scale) const;
   /// Calls visit(node, world_from_node) for every node of root_nodes()' trees at rest,
-  /// parents first. A node index out of range, a cycle, or nesting past 64 levels fails.
+  /// parents first. Nesting past 64 levels fails.
   void for_each_node_at_rest(const std::function<void(int, const glm::dmat4&)>& visit) const;
 
  private:

@@ -8,23 +8,29 @@ namespace quatray::gltf {
 
 namespace {
 
+constexpr std::size_t kMaxJsonDepth = 256;
+
 bool is_64_bit_size(const std::string& key) {
   return key == "count" || key == "byteLength" || key == "byteOffset";
 }
 
-/// Reads the JSON tokens just far enough to know each number's key and the keys of
-/// the containers around it.
+/// Reads the JSON tokens just far enough to know how deep they nest, and each number's
+/// key and the keys of the containers around it.
 class Scanner {
  public:
   Scanner(const unsigned char* text, std::size_t size) : text_(text), size_(size) {}
 
   std::string first_problem() {
+    std::string integer_problem;  // reported when nothing nests too deep further on
     for (i_ = 0; i_ < size_; ++i_) {
       const unsigned char c = text_[i_];
       if (c == '\n') ++line_, line_start_ = i_ + 1;
       if (c == '"') {
         read_string();
       } else if (c == '{' || c == '[') {
+        if (containers_.size() >= kMaxJsonDepth)
+          return "the JSON nests arrays and objects deeper than " + std::to_string(kMaxJsonDepth) +
+                 " levels" + place(i_);
         containers_.push_back(value_key());
         if (containers_.back() == "extras") ++in_extras_;
         key_.clear();
@@ -36,11 +42,11 @@ class Scanner {
         key_.clear();
       } else if (c == ',') {
         key_.clear();
-      } else if (c == '-' || (c >= '0' && c <= '9')) {
-        if (std::string problem = read_number(); !problem.empty()) return problem;
+      } else if ((c == '-' || (c >= '0' && c <= '9')) && integer_problem.empty()) {
+        integer_problem = read_number();
       }
     }
-    return "";
+    return integer_problem;
   }
 
  private:
@@ -50,10 +56,17 @@ class Scanner {
     return containers_.back();
   }
 
+  /// " (line L, column C)" of the character at `at`.
+  std::string place(std::size_t at) const {
+    return " (line " + std::to_string(line_) + ", column " + std::to_string(at - line_start_ + 1) +
+           ")";
+  }
+
   void read_string() {
     std::string s;
     for (++i_; i_ < size_ && text_[i_] != '"'; ++i_) {
-      if (text_[i_] == '\\') ++i_;
+      if (text_[i_] == '\\' && ++i_ == size_) break;
+      if (text_[i_] == '\n') ++line_, line_start_ = i_ + 1;  // not JSON, but a line all the same
       if (s.size() < 64) s += static_cast<char>(text_[i_]);
     }
     std::size_t j = i_ + 1;
@@ -86,9 +99,8 @@ class Scanner {
     return "the integer " +
            std::string(reinterpret_cast<const char*>(text_) + start,
                        std::min<std::size_t>(i_ + 1 - start, 24)) +
-           (key.empty() ? "" : " of \"" + key + "\"") + " (line " + std::to_string(line_) +
-           ", column " + std::to_string(start - line_start_ + 1) +
-           ") is beyond the largest glTF index or size quatray reads (" + std::to_string(INT_MAX) +
+           (key.empty() ? "" : " of \"" + key + "\"") + place(start) +
+           " is beyond the largest glTF index or size quatray reads (" + std::to_string(INT_MAX) +
            ")";
   }
 
@@ -104,7 +116,7 @@ class Scanner {
 
 }  // namespace
 
-std::string oversized_integer(const unsigned char* text, std::size_t size) {
+std::string oversized_json(const unsigned char* text, std::size_t size) {
   return Scanner(text, size).first_problem();
 }
 

@@ -1,13 +1,11 @@
 #include "load/instances_csv.hpp"
 
-#include <charconv>
 #include <cmath>
-#include <cstdlib>
-#include <cstring>
 #include <sstream>
 #include <string_view>
 
 #include "load/input_file.hpp"
+#include "load/value_reader.hpp"
 
 namespace quatray {
 
@@ -20,17 +18,6 @@ std::string_view trimmed(std::string_view s) {
   const auto a = s.find_first_not_of(" \t\r");
   if (a == std::string_view::npos) return {};
   return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
-}
-
-/// A whole field as a number: std::from_chars first (fast), strtod for the rest.
-bool parse_number(std::string_view text, double& out) {
-  const char* end = text.data() + text.size();
-  const auto [stop, error] = std::from_chars(text.data(), end, out);
-  if (error == std::errc() && stop == end) return true;
-  const std::string terminated(text);  // strtod needs a terminated string
-  char* strtod_end = nullptr;
-  out = std::strtod(terminated.c_str(), &strtod_end);
-  return strtod_end == terminated.c_str() + terminated.size();
 }
 
 /// Splits at commas, keeping each field's 1-based column. Views into the line, into a
@@ -112,7 +99,7 @@ class CsvReader {
     }
     double v[8];
     for (int i = 0; i < columns_; ++i) {
-      if (fields[i].text.empty() || !parse_number(fields[i].text, v[i]) || !std::isfinite(v[i])) {
+      if (!parse_number(fields[i].text, v[i]) || !std::isfinite(v[i])) {
         error({number, fields[i].column}, std::string("\"") + kColumns[i] +
                                               "\" must be a finite number, got \"" +
                                               std::string(fields[i].text) + "\"");

@@ -78,11 +78,8 @@ class Importer {
 
  private:
   void add_node(int g, int parent, int depth) {
+    // The Document checked every index and that the nodes form trees (no cycles).
     const std::string where = "nodes[" + std::to_string(g) + "]";
-    if (g < 0 || std::size_t(g) >= m_.nodes.size())
-      doc_.fail("a node refers to " + where + ", but the file has " +
-                std::to_string(m_.nodes.size()) + " nodes");
-    if (!visiting_.insert(g).second) doc_.fail(where + " is its own ancestor");
     if (depth > kMaxDepth)
       doc_.fail(where + " is nested deeper than " + std::to_string(kMaxDepth) + " levels");
     const tinygltf::Node& source = m_.nodes[g];
@@ -98,7 +95,6 @@ class Importer {
     cx_.scene.nodes.push_back(node);
     cx_.node_drafts.emplace_back();
     for (int child : source.children) add_node(child, index, depth + 1);
-    visiting_.erase(g);
   }
 
   /// "<importing node>/<glTF name>", numbered when the file repeats a name.
@@ -281,7 +277,6 @@ class Importer {
   std::string prefix_;
   std::unordered_map<int, int> scene_node_of_;  ///< glTF node → scene node
   std::unordered_map<int, int> shape_of_mesh_;  ///< glTF mesh → prototype
-  std::unordered_set<int> visiting_;
   std::unordered_set<std::string> used_names_;
   std::unordered_set<int> warned_meshes_;
 };

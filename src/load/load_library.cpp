@@ -49,38 +49,25 @@ void read_material(Context& cx, Material& m) {
   });
 }
 
-struct ShapeTypeName {
+/// The built-in shape types, in ShapeType's order, each with the size keys it takes
+/// besides "type".
+struct ShapeTypeInfo {
   ShapeType type;
   const char* name;
+  std::vector<std::string> keys;
 };
-constexpr ShapeTypeName kShapeTypes[] = {
-    {ShapeType::Sphere, "sphere"}, {ShapeType::Box, "box"},     {ShapeType::Cylinder, "cylinder"},
-    {ShapeType::Cone, "cone"},     {ShapeType::Torus, "torus"}, {ShapeType::Plane, "plane"},
-    {ShapeType::Arrow, "arrow"},   {ShapeType::Axes, "axes"},   {ShapeType::Mesh, "mesh"},
+const ShapeTypeInfo kShapeTypes[] = {
+    // segments: for export, which writes spheres as meshes
+    {ShapeType::Sphere, "sphere", {"radius", "segments"}},
+    {ShapeType::Box, "box", {"size"}},
+    {ShapeType::Cylinder, "cylinder", {"radius", "height", "segments"}},
+    {ShapeType::Cone, "cone", {"radius", "height", "segments"}},
+    {ShapeType::Torus, "torus", {"major", "minor", "segments"}},
+    {ShapeType::Plane, "plane", {"size"}},
+    {ShapeType::Arrow, "arrow", {"length", "radius", "segments"}},
+    {ShapeType::Axes, "axes", {"length", "radius", "segments"}},
+    {ShapeType::Mesh, "mesh", {"file"}},
 };
-
-/// The size keys each type takes, besides "type".
-std::vector<std::string> size_keys(ShapeType type) {
-  switch (type) {
-    case ShapeType::Sphere:
-      return {"radius", "segments"};  // segments: for export, which writes spheres as meshes
-    case ShapeType::Box:
-      return {"size"};
-    case ShapeType::Cylinder:
-    case ShapeType::Cone:
-      return {"radius", "height", "segments"};
-    case ShapeType::Torus:
-      return {"major", "minor", "segments"};
-    case ShapeType::Plane:
-      return {"size"};
-    case ShapeType::Arrow:
-    case ShapeType::Axes:
-      return {"length", "radius", "segments"};
-    case ShapeType::Mesh:
-      return {"file"};
-  }
-  return {};
-}
 
 std::optional<ShapeType> find_type(Context& cx, const std::string& what) {
   std::vector<std::pair<std::string, ShapeType>> types;
@@ -193,14 +180,13 @@ void read_shape(Context& cx, ShapeDesc& s) {
     if (!type_given) cx.diag.error(s.loc, where + " needs a " + in_quotes("type"));
     return;
   }
-  const auto allowed = size_keys(s.type);
+  const ShapeTypeInfo& type = kShapeTypes[static_cast<int>(s.type)];
   for (const auto& k : seen) {
-    if (std::find(allowed.begin(), allowed.end(), k.key) == allowed.end()) {
+    if (std::find(type.keys.begin(), type.keys.end(), k.key) == type.keys.end()) {
       std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      for (const auto& a : type.keys) list += (list.empty() ? "" : ", ") + a;
       cx.diag.error(k.loc, "key " + in_quotes(k.key) + " does not apply to " + where + " (a " +
-                               std::string(kShapeTypes[static_cast<int>(s.type)].name) + " takes " +
-                               list + ")");
+                               type.name + " takes " + list + ")");
     }
   }
   if (s.type == ShapeType::Mesh) check_mesh_file(cx, s, where);

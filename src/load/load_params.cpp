@@ -11,14 +11,6 @@ namespace quatray::loading {
 
 namespace {
 
-bool is_name(const std::string& s) {
-  auto letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
-  if (s.empty() || !letter(s[0])) return false;
-  for (char c : s)
-    if (!letter(c) && !std::isdigit(static_cast<unsigned char>(c))) return false;
-  return true;
-}
-
 /// A number, or a list of numbers; `vector` tells which was written.
 std::optional<std::vector<double>> read_param_value(ValueReader& in, const Phrase& what,
                                                     bool& vector) {
@@ -79,7 +71,7 @@ void read_param(ValueReader& in, std::vector<Param>& params, const std::string& 
   Param p;
   p.name = name;
   p.loc = name_loc;
-  if (!is_name(name)) {
+  if (!is_parameter_name(name)) {
     in.diag().error(name_loc, "parameter name " + in_quotes(name) +
                                   " must be a letter or _ followed by letters, digits or _");
   } else if (name == "t" || name == "frame" || name == "fps" || name == "pi" ||

@@ -145,19 +145,6 @@ std::string vec(const Vec3& v) {
   return text;
 }
 
-Scene model_scene(const std::string& path, const std::string& animation, const WarningSink& warn);
-}  // namespace
-
-Scene load_model_file(const std::string& path, const std::string& animation,
-                      const WarningSink& warn) {
-  try {
-    return model_scene(path, animation, warn);
-  } catch (const gltf::GltfError& e) {
-    throw SceneError{{e.what()}};
-  }
-}
-
-namespace {
 /// The index of the animation the quick look plays: `wanted`, else the first; -1 for none.
 int chosen_animation(const gltf::Document& doc, const std::string& wanted) {
   std::vector<std::string> names;
@@ -256,5 +243,14 @@ Scene model_scene(const std::string& path, const std::string& wanted, const Warn
   return scene;
 }
 }  // namespace
+
+Scene load_model_file(const std::string& path, const std::string& animation,
+                      const WarningSink& warn) {
+  try {
+    return model_scene(path, animation, warn);
+  } catch (const gltf::GltfError& e) {
+    throw SceneError{{e.what()}};
+  }
+}
 
 }  // namespace quatray

@@ -56,19 +56,20 @@ void ValueReader::wrong_type(const Phrase& what, const std::string& expected) {
   skip();
 }
 
-namespace {
-bool parse_double(const std::string& text, double& out) {
+bool parse_number(std::string_view text, double& out) {
   if (text.empty()) return false;
   // std::from_chars is several times faster than strtod (a scene is mostly numbers);
   // strtod stays for what it does not take (a leading '+', hex, out-of-range values).
   const char* end = text.data() + text.size();
   const auto [stop, error] = std::from_chars(text.data(), end, out);
   if (error == std::errc() && stop == end) return true;
-  errno = 0;
+  const std::string terminated(text);  // strtod needs a terminated string
   char* strtod_end = nullptr;
-  out = std::strtod(text.c_str(), &strtod_end);
-  return strtod_end == text.c_str() + text.size();
+  out = std::strtod(terminated.c_str(), &strtod_end);
+  return strtod_end == terminated.c_str() + terminated.size();
 }
+
+namespace {
 
 bool is_expression(const YamlEvent& e) {
   return e.kind == YamlEventKind::Scalar && !e.value.empty() && e.value[0] == '=';
@@ -150,7 +151,7 @@ std::optional<double> ValueReader::number(const Phrase& what) {
   }
   const bool special = e.value == ".inf" || e.value == "-.inf" || e.value == ".nan" ||
                        e.value == ".Inf" || e.value == "-.Inf" || e.value == ".NaN";
-  if (!special && !parse_double(e.value, value)) {
+  if (!special && !parse_number(e.value, value)) {
     wrong_type(what, "a number");
     return std::nullopt;
   }
@@ -209,7 +210,7 @@ std::optional<int> ValueReader::integer(const Phrase& what, int min, int max) {
     return static_cast<int>(*v);
   }
   double value = 0;
-  if (e.kind != YamlEventKind::Scalar || e.quoted || !parse_double(e.value, value) ||
+  if (e.kind != YamlEventKind::Scalar || e.quoted || !parse_number(e.value, value) ||
       !std::isfinite(value) || value != std::floor(value) || value < min || value > max) {
     wrong_type(what, range);
     return std::nullopt;
@@ -281,7 +282,7 @@ std::optional<std::vector<double>> ValueReader::numbers(const Phrase& what, std:
     // The common case without building a message: a plain, finite number.
     const YamlEvent& e = peek();
     double value = 0;
-    if (e.kind == YamlEventKind::Scalar && !e.quoted && parse_double(e.value, value) &&
+    if (e.kind == YamlEventKind::Scalar && !e.quoted && parse_number(e.value, value) &&
         std::isfinite(value)) {
       events_.next();
       count_number();

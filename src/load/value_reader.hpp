@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -154,5 +155,8 @@ class ValueReader {
 
 /// A number as a message shows it (%g).
 std::string cx_number(double value);
+/// A whole text as a number (a YAML scalar, a CSV field); false when empty or when
+/// anything follows the number.
+bool parse_number(std::string_view text, double& out);
 
 }  // namespace quatray

@@ -94,33 +94,32 @@ void YamlEvents::parse_one() {
       finished_ = true;
       break;
     case YAML_MAPPING_START_EVENT:
-      open_.push_back(raw.data.mapping_start.style == YAML_FLOW_MAPPING_STYLE
-                          ? std::optional<SourceLoc>(loc)
-                          : std::nullopt);
-      container_start(YamlEventKind::MappingStart, text_of(raw.data.mapping_start.anchor), loc);
+    case YAML_SEQUENCE_START_EVENT: {
+      const bool mapping = raw.type == YAML_MAPPING_START_EVENT;
+      const bool flow = mapping ? raw.data.mapping_start.style == YAML_FLOW_MAPPING_STYLE
+                                : raw.data.sequence_start.style == YAML_FLOW_SEQUENCE_STYLE;
+      open_.push_back(flow ? std::optional<SourceLoc>(loc) : std::nullopt);
+      container_start(
+          mapping ? YamlEventKind::MappingStart : YamlEventKind::SequenceStart,
+          text_of(mapping ? raw.data.mapping_start.anchor : raw.data.sequence_start.anchor), loc);
       break;
-    case YAML_SEQUENCE_START_EVENT:
-      open_.push_back(raw.data.sequence_start.style == YAML_FLOW_SEQUENCE_STYLE
-                          ? std::optional<SourceLoc>(loc)
-                          : std::nullopt);
-      container_start(YamlEventKind::SequenceStart, text_of(raw.data.sequence_start.anchor), loc);
-      break;
+    }
     case YAML_MAPPING_END_EVENT:
-      --depth_;
-      if (!open_.empty()) open_.pop_back();
-      produce({YamlEventKind::MappingEnd, {}, false, loc});
-      break;
     case YAML_SEQUENCE_END_EVENT:
       --depth_;
       if (!open_.empty()) open_.pop_back();
-      produce({YamlEventKind::SequenceEnd, {}, false, loc});
+      produce({raw.type == YAML_MAPPING_END_EVENT ? YamlEventKind::MappingEnd
+                                                  : YamlEventKind::SequenceEnd,
+               {},
+               false,
+               loc});
       break;
     case YAML_SCALAR_EVENT: {
       const std::string anchor = text_of(raw.data.scalar.anchor);
       if (!anchor.empty()) recordings_.push_back({anchor, {}, 0});
       std::string value(reinterpret_cast<const char*>(raw.data.scalar.value),
                         raw.data.scalar.length);
-      if (params_ && is_parameter_reference(value))
+      if (params_ && value[0] == '$' && is_parameter_name(value.substr(1)))
         substitute(value, loc);
       else
         produce({YamlEventKind::Scalar, std::move(value),
@@ -190,12 +189,11 @@ void YamlEvents::produce(YamlEvent event) {
   ready_.push_back(std::move(event));
 }
 
-bool is_parameter_reference(const std::string& value) {
-  if (value.size() < 2 || value[0] != '$') return false;
+bool is_parameter_name(const std::string& s) {
   auto letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
-  if (!letter(value[1])) return false;
-  for (std::size_t i = 2; i < value.size(); ++i)
-    if (!letter(value[i]) && !std::isdigit(static_cast<unsigned char>(value[i]))) return false;
+  if (s.empty() || !letter(s[0])) return false;
+  for (char c : s)
+    if (!letter(c) && !std::isdigit(static_cast<unsigned char>(c))) return false;
   return true;
 }
 

@@ -88,7 +88,8 @@ class YamlEvents {
   std::unordered_map<std::string, std::size_t> param_index_;  ///< of *params_, by name
 };
 
-/// True for "$NAME" with NAME a possible parameter name.
-bool is_parameter_reference(const std::string& value);
+/// True for a possible parameter name: a letter or _, then letters, digits or _ (a
+/// scalar "$NAME" stands for its value).
+bool is_parameter_name(const std::string& s);
 
 }  // namespace quatray
