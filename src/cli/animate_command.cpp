@@ -23,19 +23,6 @@ namespace quatray {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
-/// A GIF needs every frame in order, which one shard of a farm does not have.
-void check_gif_and_shard(const AnimationPlan& plan) {
-  if (!plan.gif.empty() && plan.shard.count > 1)
-    throw UsageError{
-        "a GIF needs every frame, so it cannot come from one shard: render the shards, "
-        "then run `quatray assemble` (or animate --skip-existing --gif FILE)"};
-}
-
 struct Timings {
   double pose = 0, trace = 0;
   RayCounts rays;
@@ -50,11 +37,6 @@ void print_summary(const AnimationPlan& plan, const Timings& t, double writing, 
                plan.frames.size(), t.rendered, t.skipped, total, t.rendered / std::max(total, 1e-9),
                mega(rate).c_str(), 100 * t.pose / std::max(total, 1e-9),
                100 * t.trace / std::max(total, 1e-9), 100 * writing / std::max(total, 1e-9));
-}
-
-std::optional<GifSettings> gif_settings(const AnimationPlan& plan) {
-  if (plan.gif.empty()) return std::nullopt;
-  return GifSettings{plan.gif, plan.fps};
 }
 
 /// Expressions are evaluated at every frame first, so that a value that is not finite at
@@ -78,11 +60,14 @@ void check_moments(const Scene& scene, const AnimationPlan& plan, bool labels) {
 }  // namespace
 
 int run_animate(const Options& o) {
-  const auto start = Clock::now();
+  const auto start = std::chrono::steady_clock::now();
   std::optional<StopAtOnce> preparing(std::in_place);  // until the first frame is written
   const Scene scene = load_scene_for_images(o.scene, o);
   const AnimationPlan plan = plan_animation(scene, o);
-  check_gif_and_shard(plan);
+  if (!plan.gif.empty() && plan.shard.count > 1)  // a GIF needs every frame, in order
+    throw UsageError{
+        "a GIF needs every frame, so it cannot come from one shard: render the shards, "
+        "then run `quatray assemble` (or animate --skip-existing --gif FILE)"};
   const RenderSettings base = settings_for(scene, o);
   if (plan.pattern)  // per input file, not per frame: a run may have a billion frames
     for (const std::string& input : scene.input_files)
@@ -97,7 +82,9 @@ int run_animate(const Options& o) {
   const double first_time = plan.frames.empty() ? 0 : plan.frames.front() / plan.fps;
   InstancedScene instances(device, scene, first_time, /*sequence=*/true);
   preparing.reset();
-  FrameWriter writer(base.width, base.height, base.alpha, gif_settings(plan));
+  std::optional<GifSettings> gif;
+  if (!plan.gif.empty()) gif = GifSettings{plan.gif, plan.fps};
+  FrameWriter writer(base.width, base.height, base.alpha, gif);
   Progress progress("animate", /*quiet_lines=*/true);
   Timings t;
   std::set<std::string> warned;  // each label warning once, not once a frame
@@ -112,9 +99,9 @@ int run_animate(const Options& o) {
       ++t.skipped;
       continue;
     }
-    auto phase = Clock::now();
+    const auto phase = std::chrono::steady_clock::now();
     instances.pose_at(f / plan.fps, shutter_seconds(scene, plan.fps));
-    t.pose += since(phase);
+    t.pose += seconds_since(phase);
     RenderSettings s = base;
     s.frame = static_cast<uint32_t>(f);
     const auto warn = [&](const std::string& w) {
@@ -133,7 +120,7 @@ int run_animate(const Options& o) {
   }
   writer.finish();
   progress.finish();
-  print_summary(plan, t, writer.busy_seconds(), since(start));
+  print_summary(plan, t, writer.busy_seconds(), seconds_since(start));
   return kExitOk;
 }
 

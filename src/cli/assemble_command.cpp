@@ -177,10 +177,8 @@ int run_assemble(const Options& o) {
   }
   if (gif) gif->close();
   if (mp4) mp4->close();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "quatray: %d frames (%s) checked in %.2f s", count,
-               plan.pattern_text.c_str(), seconds);
+               plan.pattern_text.c_str(), seconds_since(start));
   for (const std::string& file : {products.gif, products.mp4})
     if (!file.empty()) std::fprintf(stderr, "; wrote %s (%s)", file.c_str(), size_of(file).c_str());
   std::fputc('\n', stderr);

@@ -50,8 +50,7 @@ int run_export(const Options& o) {
   std::fprintf(stderr, "quatray: wrote %s: %llu instances, %llu vertices, %llu triangles, %.2f s\n",
                o.output.c_str(), static_cast<unsigned long long>(mesh.instance_count()),
                static_cast<unsigned long long>(mesh.vertex_count()),
-               static_cast<unsigned long long>(mesh.triangle_count()),
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+               static_cast<unsigned long long>(mesh.triangle_count()), seconds_since(start));
   return kExitOk;
 }
 

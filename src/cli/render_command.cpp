@@ -99,8 +99,7 @@ int run_render(const Options& o) {
     write_page(scene, o, settings, path, instances.posed(), &image);
   else
     write_image(image, path, settings.alpha);
-  print_summary(path, settings, stats,
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  print_summary(path, settings, stats, seconds_since(start));
   return kExitOk;
 }
 

@@ -103,6 +103,10 @@ MomentOptions moment_options(const Options& o) {
                        [](const std::string& w) { std::fprintf(stderr, "%s\n", w.c_str()); }};
 }
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 std::string mega(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f M", x / 1e6);

@@ -2,6 +2,7 @@
 // What the commands share: the scene loaded and the settings worked out from scene and
 // options, the Embree device configuration, output checks and the summary.
 
+#include <chrono>
 #include <string>
 
 #include "app/moment.hpp"
@@ -41,6 +42,9 @@ double time_for(const Scene& scene, const Options& options);
 /// How --threads, --isa and --no-labels ask render_moment to work; label warnings go to
 /// stderr.
 MomentOptions moment_options(const Options& options);
+
+/// Seconds from `start` until now, for the summaries.
+double seconds_since(std::chrono::steady_clock::time_point start);
 
 /// "12.34 M" for a count.
 std::string mega(double count);
