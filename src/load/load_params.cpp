@@ -49,8 +49,8 @@ void read_param_details(ValueReader& in, Param& p, SourceLoc& value_loc) {
     const Phrase what = in_quotes(key) + " of " + where;
     if (key == "value") {
       value_loc = in.loc();
-      if (auto v = read_param_value(in, what, p.vector)) p.value = *v, has_value = true;
-      has_value = true;
+      if (auto v = read_param_value(in, what, p.vector)) p.value = *v;
+      has_value = true;  // even when bad: one error, not two
     } else if (key == "min") {
       p.min = in.number(what);
     } else if (key == "max") {

@@ -94,9 +94,7 @@ RotationForm read_form_keys(Context& cx, const Phrase& where, const std::string&
     c.indexed = indexed;
     return &c;
   };
-  f.wxyz_t[0].key = key_path + ".quaternion.w", f.wxyz_t[1].key = key_path + ".quaternion.x";
-  f.wxyz_t[2].key = key_path + ".quaternion.y", f.wxyz_t[3].key = key_path + ".quaternion.z";
-  for (TimeCapture& c : f.wxyz_t) c.indexed = false;
+  for (int i = 0; i < 4; ++i) f.wxyz_t[i] = {key_path + ".quaternion." + "wxyz"[i], false, 0, {}};
   const std::vector<std::string> keys = {"axis", "angle", "quaternion", "euler", "order", "matrix"};
   auto read = [&](auto value) {
     if (!value) f.complete = false;

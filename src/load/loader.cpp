@@ -52,11 +52,11 @@ constexpr Section kSections[] = {{"format", read_format, true},
                                  {"params", [](Context& cx) { cx.in.skip(); }, true}};
 
 void read_top_level(Context& cx, bool included) {
-  const SourceLoc top = cx.in.peek().kind == YamlEventKind::End ? SourceLoc{1, 1} : cx.in.loc();
   if (cx.in.peek().kind == YamlEventKind::End) {
-    if (cx.diag.empty()) cx.diag.error(top, "the scene file is empty");
+    if (cx.diag.empty()) cx.diag.error({1, 1}, "the scene file is empty");
     return;
   }
+  const SourceLoc top = cx.in.loc();
   bool has_camera = false, has_nodes = false;
   const bool ok = cx.in.mapping("the scene", [&](const std::string& key, SourceLoc loc) {
     const Section* section = nullptr;
@@ -111,16 +111,15 @@ class IndexByName {
   std::unordered_map<std::string, int> first_;
 };
 
+template <typename T>
 void report_unknown(Context& cx, const char* kind, const loading::NameRef& ref,
-                    const std::vector<std::string>& names, const Node& node) {
+                    const std::vector<T>& known, const Node& node) {
   cx.diag.error(ref.loc, "unknown " + std::string(kind) + " " + in_quotes(ref.name) + " in node " +
-                             in_quotes(node.name) + did_you_mean(ref.name, names));
+                             in_quotes(node.name) + did_you_mean(ref.name, names_of(known)));
 }
 
 void resolve_names(Context& cx) {
   Scene& scene = cx.scene;
-  const auto shape_names = names_of(scene.shapes);
-  const auto material_names = names_of(scene.materials);
   const IndexByName shape_index(scene.shapes), material_index(scene.materials);
   std::unordered_map<std::string, int> first_with_name;
   for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
@@ -128,13 +127,13 @@ void resolve_names(Context& cx) {
     const loading::NodeDraft& draft = cx.node_drafts[i];
     if (!draft.shape.name.empty()) {
       node.shape = shape_index(draft.shape.name);
-      if (node.shape < 0) report_unknown(cx, "shape", draft.shape, shape_names, node);
+      if (node.shape < 0) report_unknown(cx, "shape", draft.shape, scene.shapes, node);
     }
     node.material = node.parent >= 0 ? scene.nodes[node.parent].material : 0;
     if (!draft.material.name.empty()) {
       const int m = material_index(draft.material.name);
       if (m < 0)
-        report_unknown(cx, "material", draft.material, material_names, node);
+        report_unknown(cx, "material", draft.material, scene.materials, node);
       else
         node.material = m;
     }

@@ -224,30 +224,26 @@ Scene loaded(const std::string& text, const std::string& path, const WarningSink
   }
 }
 
-Scene model_scene(const std::string& path, const std::string& wanted, const WarningSink& warn) {
-  const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
-  const gltf::Document doc(absolute);
-  const int chosen = chosen_animation(doc, wanted);
-  const std::string animation = chosen >= 0 ? doc.animation_name(std::size_t(chosen)) : "";
-  const double length = chosen >= 0 ? animation_length(doc, std::size_t(chosen)) : 0.0;
-  Bounds b = rest_bounds(doc);
-  if (b.empty()) b.add(Vec3(-1)), b.add(Vec3(1));
-  Scene scene = loaded(scene_text(path, absolute, b, length, animation), path, warn);
-  if (length <= 0 && scene.skins.empty()) return scene;
-  // Framed on the whole animation (skins posed, not only their nodes' rest places):
-  // the camera and the floor move to where the model goes (the floor is nodes[0]).
-  const Framing f = framing(animated_bounds(doc, scene, length, b));
-  scene.camera.position = f.eye, scene.camera.look_at = f.centre;
-  scene.nodes[0].parent_from_local.translation = f.floor;
-  scene.nodes[0].parent_from_local.scale = Vec3(f.radius);
-  return scene;
-}
 }  // namespace
 
-Scene load_model_file(const std::string& path, const std::string& animation,
-                      const WarningSink& warn) {
+Scene load_model_file(const std::string& path, const std::string& wanted, const WarningSink& warn) {
   try {
-    return model_scene(path, animation, warn);
+    const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
+    const gltf::Document doc(absolute);
+    const int chosen = chosen_animation(doc, wanted);
+    const std::string animation = chosen >= 0 ? doc.animation_name(std::size_t(chosen)) : "";
+    const double length = chosen >= 0 ? animation_length(doc, std::size_t(chosen)) : 0.0;
+    Bounds b = rest_bounds(doc);
+    if (b.empty()) b.add(Vec3(-1)), b.add(Vec3(1));
+    Scene scene = loaded(scene_text(path, absolute, b, length, animation), path, warn);
+    if (length <= 0 && scene.skins.empty()) return scene;
+    // Framed on the whole animation (skins posed, not only their nodes' rest places):
+    // the camera and the floor move to where the model goes (the floor is nodes[0]).
+    const Framing f = framing(animated_bounds(doc, scene, length, b));
+    scene.camera.position = f.eye, scene.camera.look_at = f.centre;
+    scene.nodes[0].parent_from_local.translation = f.floor;
+    scene.nodes[0].parent_from_local.scale = Vec3(f.radius);
+    return scene;
   } catch (const gltf::GltfError& e) {
     throw SceneError{{e.what()}};
   }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <ostream>
 
 #include "scene/located.hpp"
 
@@ -94,10 +93,6 @@ std::vector<std::string> Diagnostics::formatted() const {
     if (!d->note.empty()) lines.push_back(located(file_, d->note_loc, "note", d->note));
   }
   return lines;
-}
-
-void Diagnostics::print(std::ostream& out) const {
-  for (const auto& line : formatted()) out << line << '\n';
 }
 
 namespace {

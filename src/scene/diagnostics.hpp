@@ -2,7 +2,6 @@
 // Scene errors in compiler style, FILE:LINE:COL: error: message, collected so that a
 // user sees every problem at once, and printed in file order.
 
-#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -90,7 +89,6 @@ class Diagnostics {
 
   /// Errors sorted by position (stable), each as "FILE:LINE:COL: error: ..." plus notes.
   std::vector<std::string> formatted() const;
-  void print(std::ostream& out) const;
 
  private:
   std::string file_;
