@@ -65,6 +65,18 @@ void send(httplib::Response& res, const Reply& reply) {
   if (!reply.timing.empty()) res.set_header("Server-Timing", reply.timing);
 }
 
+/// A route answered by one handler of the moment its query names; a bad query is a 400.
+std::function<void(const httplib::Request&, httplib::Response&)> moment_route(
+    QueryFor kind, std::function<Reply(const MomentQuery&)> handler) {
+  return [kind, handler = std::move(handler)](const httplib::Request& req, httplib::Response& res) {
+    try {
+      send(res, handler(parse_moment_query(req.params, kind)));
+    } catch (const BadQuery& e) {
+      send(res, text_reply(400, e.message));
+    }
+  };
+}
+
 double milliseconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();
@@ -187,27 +199,9 @@ void Server::add_routes() {
       send(res, text_reply(400, e.message));
     }
   });
-  http.Get("/explain.json", [this](const httplib::Request& req, httplib::Response& res) {
-    try {
-      send(res, handlers_.explain_json(parse_moment_query(req.params, QueryFor::Explain)));
-    } catch (const BadQuery& e) {
-      send(res, text_reply(400, e.message));
-    }
-  });
-  http.Get("/api/nodes", [this](const httplib::Request& req, httplib::Response& res) {
-    try {
-      send(res, handlers_.nodes_json(parse_moment_query(req.params, QueryFor::Nodes)));
-    } catch (const BadQuery& e) {
-      send(res, text_reply(400, e.message));
-    }
-  });
-  http.Get("/api/pick", [this](const httplib::Request& req, httplib::Response& res) {
-    try {
-      send(res, handlers_.pick_json(parse_moment_query(req.params, QueryFor::Pick)));
-    } catch (const BadQuery& e) {
-      send(res, text_reply(400, e.message));
-    }
-  });
+  http.Get("/explain.json", moment_route(QueryFor::Explain, handlers_.explain_json));
+  http.Get("/api/nodes", moment_route(QueryFor::Nodes, handlers_.nodes_json));
+  http.Get("/api/pick", moment_route(QueryFor::Pick, handlers_.pick_json));
   http.Get("/api/params", [this](const httplib::Request&, httplib::Response& res) {
     send(res, handlers_.params_json());
   });
