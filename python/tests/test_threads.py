@@ -80,7 +80,9 @@ def test_memory_flat_over_200_renders():
     first = scene.render(time=0.0, **size)
     # Allocators and caches (fonts, the labels' texts at these moments, malloc's arenas
     # for the threads each call and TBB use) settle first: measured, by up to 1.5 MB over
-    # the first 200 renders and 0.1 to 0.6 MB over the next.
+    # the first 200 renders and 0.1 to 0.6 MB over the next on a quiet machine, 2.2 MB
+    # once while other builds kept both cores busy (the threads then touch more arenas).
+    # The bound, 5 MB, stays under half the smallest leak it is for.
     renders()
     before = resident_bytes()
     image = renders()
@@ -88,7 +90,7 @@ def test_memory_flat_over_200_renders():
     assert np.array_equal(scene.render(time=0.0, **size), first)
     assert not np.array_equal(image, first)
     assert scene._handle.builds == 1
-    assert grown < 2 * 1024 * 1024, f"grew by {grown / 1e6:.1f} MB over 200 renders"
+    assert grown < 5 * 1024 * 1024, f"grew by {grown / 1e6:.1f} MB over 200 renders"
 
 
 def test_two_threads_render_at_once():
