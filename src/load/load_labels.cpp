@@ -191,6 +191,10 @@ void finish_labels(Context& cx, const std::string& language) {
       if (const std::string guess = did_you_mean(e.unknown_name, names.all());
           !e.unknown_name.empty() && !guess.empty())
         hint = guess;
+      for (const Param& p : scene.params)
+        if (p.vector && p.name == e.unknown_name)
+          hint =
+              " (parameter " + in_quotes(p.name) + " is a vector, and an expression takes numbers)";
       cx.diag.error(label.text_loc,
                     e.what() + (" in " + in_quotes("text") + " of " + where) + hint);
     }

@@ -2,6 +2,7 @@
 // declared below it), then changed by --set NAME=VALUE.
 #include "load/load_params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -98,10 +99,11 @@ void read_fps(ValueReader& in, Preamble& preamble) {
   if (!in.at_mapping()) return in.skip();  // reported by the main pass
   in.mapping("animation", [&](const std::string& key, SourceLoc) {
     const YamlEvent& e = in.peek();
-    double v = 0;
-    if (key == "fps" && e.kind == YamlEventKind::Scalar && !e.quoted &&
-        std::sscanf(e.value.c_str(), "%lf", &v) == 1 && v > 0 && std::isfinite(v))
-      preamble.fps = v;
+    if (key == "fps" && e.kind == YamlEventKind::Scalar && !e.value.empty() &&
+        (!e.quoted || e.value[0] == '=' || e.value[0] == '$')) {
+      preamble.fps_text = e.value;
+      preamble.fps_loc = e.loc;
+    }
     in.skip();
   });
 }
@@ -133,6 +135,37 @@ void merge_params(std::vector<Param>& params, const std::vector<Param>& later) {
     else
       params[at->second] = p;
   }
+}
+
+std::optional<double> written_fps(const Preamble& preamble, const std::vector<Param>& params,
+                                  Diagnostics& diag) {
+  if (!preamble.fps_text) return std::nullopt;
+  const std::string& text = *preamble.fps_text;
+  double fps = 0;
+  if (text[0] == '$') {
+    const auto p = std::find_if(params.begin(), params.end(),
+                                [&](const Param& p) { return "$" + p.name == text; });
+    if (p == params.end() || p->vector) return std::nullopt;
+    fps = p->value[0];
+  } else if (text[0] == '=') {
+    try {
+      const auto program =
+          expr::Expression::compile(std::string_view(text).substr(1), expression_names(params));
+      if (program.uses(kSlotFps)) {
+        diag.error(preamble.fps_loc, "the expression " + in_quotes(text) + " of " +
+                                         in_quotes("fps") +
+                                         " in animation uses fps, which it sets");
+        return std::nullopt;
+      }
+      fps = program.evaluate(expression_slots(params, 0, 0).data());
+    } catch (const expr::ExpressionError&) {
+      return std::nullopt;  // the main pass reports it
+    }
+  } else if (!parse_number(text, fps)) {
+    return std::nullopt;
+  }
+  if (!(fps > 0 && std::isfinite(fps))) return std::nullopt;
+  return fps;
 }
 
 Preamble read_preamble(const std::string& text, Diagnostics& diag) {

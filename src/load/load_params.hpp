@@ -20,7 +20,10 @@ struct IncludeRef {
 
 struct Preamble {
   std::vector<Param> params;
-  std::optional<double> fps;  ///< animation.fps, when written
+  /// animation.fps as written (a number, $NAME or "=EXPR"), and where: worked out by
+  /// written_fps once the parameters are known.
+  std::optional<std::string> fps_text;
+  SourceLoc fps_loc;
   std::vector<IncludeRef> includes;
 };
 
@@ -28,6 +31,13 @@ struct Preamble {
 /// the rest;
 /// problems with params go to diag (a syntax error is left to the main pass).
 Preamble read_preamble(const std::string& text, Diagnostics& diag);
+
+/// The fps that expressions read while the file loads (`fps` in them): animation.fps as
+/// written, with `params` (those of --set applied); nothing when it is not written or not
+/// a positive number (the main pass reports that). An expression of it may not use fps
+/// itself: an error in `diag`.
+std::optional<double> written_fps(const Preamble& preamble, const std::vector<Param>& params,
+                                  Diagnostics& diag);
 
 /// Applies --set NAME=VALUE options in order. Throws UsageError naming the option for an
 /// unknown name (suggesting the closest), a value of another kind, or one out of range.

@@ -31,7 +31,7 @@ void read_format(Context& cx) {
 
 /// The top level's keys (the candidates, in order, for an unknown key's suggestion),
 /// each with its reader and whether an included file may hold it. `params` and
-/// `include` (no candidate) are read first, by read_preamble.
+/// `include` are read first, by read_preamble: here they are skipped.
 struct Section {
   const char* key;
   void (*read)(Context&);
@@ -49,7 +49,8 @@ constexpr Section kSections[] = {{"format", read_format, true},
                                  {"animation", loading::read_animation, false},
                                  {"labels", loading::read_labels, false},
                                  {"check", loading::read_check, false},
-                                 {"params", [](Context& cx) { cx.in.skip(); }, true}};
+                                 {"params", [](Context& cx) { cx.in.skip(); }, true},
+                                 {"include", [](Context& cx) { cx.in.skip(); }, true}};
 
 void read_top_level(Context& cx, bool included) {
   if (cx.in.peek().kind == YamlEventKind::End) {
@@ -62,9 +63,7 @@ void read_top_level(Context& cx, bool included) {
     const Section* section = nullptr;
     for (const Section& s : kSections)
       if (key == s.key) section = &s;
-    if (key == "include") {
-      cx.in.skip();
-    } else if (!section) {
+    if (!section) {
       std::vector<std::string> keys;
       for (const Section& s : kSections) keys.push_back(s.key);
       cx.in.unknown_key(key, loc, "the scene", keys);
@@ -341,7 +340,8 @@ Scene load_scene_text(std::string text, const std::string& path, const LoadOptio
 
   Scene scene = fresh_scene(path);
   scene.params = std::move(params);
-  const double fps = options.fps.value_or(preamble.fps.value_or(scene.animation.fps));
+  const double fps = options.fps.value_or(
+      loading::written_fps(preamble, scene.params, diag).value_or(scene.animation.fps));
   ExpressionEnv expressions{expression_names(scene.params),
                             expression_slots(scene.params, fps, 0.0),
                             &scene.expressions,

@@ -127,6 +127,11 @@ TEST_CASE("Template errors are scene errors at the label's text", "[labels][erro
         at + "unclosed { in \"{t:.2f\" in \"text\" of labels[0] (write {{ for a literal brace)");
   CHECK(first("  - {text: \"{frme}\", at: [0, 0]}\n") ==
         at + "unknown name frme in {frme} in \"text\" of labels[0] (did you mean \"frame\"?)");
+  // A vector parameter is declared, but is no number: said so, rather than "unknown".
+  CHECK(test::first_error("params: {ax: [1, 2, 3]}\ncamera: {}\nnodes: []\nlabels:\n"
+                          "  - {text: \"{ax}\", at: [0, 0]}\n") ==
+        "test.yaml:5:12: error: unknown name ax in {ax} in \"text\" of labels[0] (parameter "
+        "\"ax\" is a vector, and an expression takes numbers)");
   CHECK(first("  - {text: \"{t:3}\", at: [0, 0]}\n") ==
         at + "bad format \"3\" in {t:3} in \"text\" of labels[0] (write .Nf for N decimals, N "
              "from 0 to 17)");

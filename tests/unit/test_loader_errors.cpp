@@ -19,6 +19,9 @@ TEST_CASE("Unknown keys are errors with the closest known key suggested", "[erro
   CHECK(first_error("camera: {}\nnodes: []\nmaterials: {glow: {emision: [1, 1, 1]}}\n") ==
         "test.yaml:3:20: error: unknown key \"emision\" in material \"glow\" (did you mean "
         "\"emission\"?)");
+  // include too, which is read before the rest, and in an included file as in the scene.
+  CHECK(first_error("camera: {}\nnodes: []\ninclde: [a.yaml]\n") ==
+        "test.yaml:3:1: error: unknown key \"inclde\" in the scene (did you mean \"include\"?)");
 }
 
 TEST_CASE("Suggestions: another case, a few edits, or the word a key begins like", "[errors]") {

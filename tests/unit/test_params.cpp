@@ -156,6 +156,38 @@ TEST_CASE("t is allowed only where the format lets time drive a value", "[params
   CHECK(errors_of("params: {n: 3}\noutput: {samples: \"=2*n\"}\ncamera: {}\nnodes: []\n").empty());
 }
 
+TEST_CASE("fps in expressions is animation.fps also when that is a parameter or an expression",
+          "[params]") {
+  // Expressions without t are worked out as the file is read: they must see the scene's
+  // fps, not the default 24, whatever form animation.fps is written in.
+  const std::string rest =
+      "camera: {}\nnodes:\n"
+      "  - {name: a, translate: [\"=fps\", \"=fps + 0*t\", 0]}\n"
+      "  - {name: b, rotate: {axis: [0, 0, 1], angle: \"=fps\"}}\n";
+  for (const char* fps : {"10", "$f", "\"=2*k\""}) {
+    INFO(fps);
+    const Scene s =
+        test::load("params: {k: 5, f: 10}\nanimation: {fps: " + std::string(fps) + "}\n" + rest);
+    CHECK(s.animation.fps == 10.0);
+    const std::vector<PosedNode> posed = pose(s, 0.5);
+    CHECK(posed[0].world_from_local[3].x == Approx(10.0));
+    CHECK(posed[0].world_from_local[3].y == Approx(10.0));
+    CHECK(posed[1].world_from_local[0].y == Approx(std::sin(glm::radians(10.0))));
+  }
+  // A --set reaches it too, and --fps wins over all.
+  CHECK(load_with("params: {k: 5}\nanimation: {fps: \"=2*k\"}\n" + rest, {"k=6"}).animation.fps ==
+        12.0);
+  LoadOptions options;
+  options.fps = 30;
+  const Scene forced =
+      load_scene_text("params: {k: 5}\nanimation: {fps: $k}\n" + rest, "test.yaml", options);
+  CHECK(pose(forced, 0)[0].world_from_local[3].x == Approx(30.0));
+  // An fps defined by itself has no value.
+  CHECK(first_error("animation: {fps: \"=2*fps\"}\n" + rest) ==
+        "test.yaml:1:18: error: the expression \"=2*fps\" of \"fps\" in animation uses fps, "
+        "which it sets");
+}
+
 TEST_CASE("Expressions of t animate a node's rotate, translate and scale", "[params][pose]") {
   const Scene s = test::load(
       "animation: {fps: 10}\ncamera: {}\nnodes:\n"
