@@ -3,8 +3,6 @@
 #include "load/loader_context.hpp"
 #include "scene/node_report.hpp"
 
-#include <unordered_map>
-
 namespace quatray::loading {
 
 namespace {
@@ -103,49 +101,6 @@ void read_labels(Context& cx) {
 
 namespace {
 
-/// Finds the nodes label values name: a node by its name, or copy k of a node with
-/// copies as "<name>[k]".
-class NodeNames {
- public:
-  explicit NodeNames(const Scene& scene) : scene_(scene) {
-    for (std::size_t i = 0; i < scene.nodes.size(); ++i)
-      index_.emplace(scene.nodes[i].name, static_cast<int>(i));
-  }
-
-  std::optional<NodeRef> operator()(const std::string& name) const {
-    if (const auto found = index_.find(name); found != index_.end()) return NodeRef{found->second};
-    const std::optional<CopyName> copy = parse_copy_name(name);
-    if (!copy) return {};
-    const auto node = index_.find(copy->node);
-    if (node == index_.end() || scene_.nodes[node->second].instance_set < 0) return {};
-    const InstanceSet& set = scene_.instance_sets[scene_.nodes[node->second].instance_set];
-    if (copy->copy >= set.size()) return {};
-    const long k = static_cast<long>(copy->copy);
-    return NodeRef{node->second, k};
-  }
-
-  /// What to say about a name that is no node, " (...)" or "": the closest node name, or
-  /// how many copies the node it names a copy of has.
-  std::string hint(const std::string& name) const {
-    const std::size_t open = name.rfind('[');
-    const auto node = open == std::string::npos ? index_.end() : index_.find(name.substr(0, open));
-    if (node != index_.end()) {
-      const Node& n = scene_.nodes[node->second];
-      if (n.instance_set < 0) return " (" + in_quotes(n.name) + " has no copies)";
-      const std::size_t count = scene_.instance_sets[n.instance_set].size();
-      return " (" + in_quotes(n.name) + " has " + std::to_string(count) + " copies, " + n.name +
-             "[0] to " + n.name + "[" + std::to_string(count - 1) + "])";
-    }
-    std::vector<std::string> all;
-    for (const Node& n : scene_.nodes) all.push_back(n.name);
-    return did_you_mean(name, all);
-  }
-
- private:
-  const Scene& scene_;
-  std::unordered_map<std::string, int> index_;
-};
-
 std::string language_list(const Label& label) {
   std::string list;
   for (const LabelTranslation& t : label.translations)
@@ -172,6 +127,38 @@ bool choose_language(Context& cx, Label& label, const std::string& language,
 }
 
 }  // namespace
+
+NodeNames::NodeNames(const Scene& scene) : scene_(scene) {
+  for (std::size_t i = 0; i < scene.nodes.size(); ++i)
+    index_.emplace(scene.nodes[i].name, static_cast<int>(i));
+}
+
+std::optional<NodeRef> NodeNames::operator()(const std::string& name) const {
+  if (const auto found = index_.find(name); found != index_.end()) return NodeRef{found->second};
+  const std::optional<CopyName> copy = parse_copy_name(name);
+  if (!copy) return {};
+  const auto node = index_.find(copy->node);
+  if (node == index_.end() || scene_.nodes[node->second].instance_set < 0) return {};
+  const InstanceSet& set = scene_.instance_sets[scene_.nodes[node->second].instance_set];
+  if (copy->copy >= set.size()) return {};
+  const long k = static_cast<long>(copy->copy);
+  return NodeRef{node->second, k};
+}
+
+std::string NodeNames::hint(const std::string& name) const {
+  const std::size_t open = name.rfind('[');
+  const auto node = open == std::string::npos ? index_.end() : index_.find(name.substr(0, open));
+  if (node != index_.end()) {
+    const Node& n = scene_.nodes[node->second];
+    if (n.instance_set < 0) return " (" + in_quotes(n.name) + " has no copies)";
+    const std::size_t count = scene_.instance_sets[n.instance_set].size();
+    return " (" + in_quotes(n.name) + " has " + std::to_string(count) + " copies, " + n.name +
+           "[0] to " + n.name + "[" + std::to_string(count - 1) + "])";
+  }
+  std::vector<std::string> all;
+  for (const Node& n : scene_.nodes) all.push_back(n.name);
+  return did_you_mean(name, all);
+}
 
 void finish_labels(Context& cx, const std::string& language) {
   Scene& scene = cx.scene;

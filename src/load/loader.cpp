@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <tuple>
 #include <unordered_map>
 
 #include "load/gltf_document.hpp"
@@ -181,23 +182,26 @@ void check_tessellation_memory(Context& cx) {
         "the shapes the nodes use, the largest " + in_quotes(biggest->name) + "," + problem);
 }
 
-/// Finds a node by name (the first of that name) for what names one: a skin's joint, the
-/// camera's look_at, a label's anchor.
+/// Finds a node by name for what names one: a skin's joint, the camera's look_at, a
+/// label's anchor. A joint is a node; the others may also name a copy.
 class NodeFinder {
  public:
-  explicit NodeFinder(Context& cx) : cx_(cx), index_(cx.scene.nodes) {}
-  /// The node's index, or -1 and the error "unknown node NAME as ROLE".
-  int operator()(const std::string& name, SourceLoc loc, const std::string& role) const {
-    const int found = index_(name);
-    if (found < 0)
-      cx_.diag.error(loc, "unknown node " + in_quotes(name) + " as " + role +
-                              did_you_mean(name, names_of(cx_.scene.nodes)));
+  explicit NodeFinder(Context& cx) : cx_(cx), names_(cx.scene) {}
+  /// The node, or nothing and the error "unknown node NAME as ROLE".
+  std::optional<NodeRef> operator()(const std::string& name, SourceLoc loc, const std::string& role,
+                                    bool copies) const {
+    std::optional<NodeRef> found = names_(name);
+    if (found && found->copy >= 0 && !copies) found.reset();
+    if (!found)
+      cx_.diag.error(
+          loc, "unknown node " + in_quotes(name) + " as " + role +
+                   (copies ? names_.hint(name) : did_you_mean(name, names_of(cx_.scene.nodes))));
     return found;
   }
 
  private:
   Context& cx_;
-  IndexByName index_;
+  loading::NodeNames names_;
 };
 
 /// A skin's joints by name, and what it may deform: one node's shape.
@@ -221,10 +225,10 @@ void resolve_skins(Context& cx, const NodeFinder& find_node) {
     Skin skin = draft->skin;
     skin.loc = draft->loc;
     for (const loading::NameRef& joint : draft->joints) {
-      const int found =
-          find_node(joint.name, joint.loc, "a joint in the skin of node " + in_quotes(node.name));
-      if (found >= 0) skin.joints.push_back(found);
-      ok = ok && found >= 0;
+      const std::optional<NodeRef> found = find_node(
+          joint.name, joint.loc, "a joint in the skin of node " + in_quotes(node.name), false);
+      if (found) skin.joints.push_back(found->node);
+      ok = ok && found;
     }
     if (!ok) continue;
     cx.scene.skins.push_back(std::move(skin));
@@ -236,13 +240,16 @@ void resolve_anchors(Context& cx) {
   const NodeFinder find_node(cx);
   Camera& camera = cx.scene.camera;
   if (!camera.look_at_node_name.empty())
-    camera.look_at_node = find_node(camera.look_at_node_name, camera.look_at_loc,
-                                    in_quotes("look_at") + " of the camera");
+    if (const auto found = find_node(camera.look_at_node_name, camera.look_at_loc,
+                                     in_quotes("look_at") + " of the camera", true))
+      std::tie(camera.look_at_node, camera.look_at_copy) = std::tie(found->node, found->copy);
   for (std::size_t i = 0; i < cx.scene.labels.size(); ++i) {
     Label& label = cx.scene.labels[i];
-    if (!label.anchor.empty())
-      label.anchor_node = find_node(label.anchor, label.anchor_loc,
-                                    in_quotes("anchor") + " of labels[" + std::to_string(i) + "]");
+    if (label.anchor.empty()) continue;
+    if (const auto found =
+            find_node(label.anchor, label.anchor_loc,
+                      in_quotes("anchor") + " of labels[" + std::to_string(i) + "]", true))
+      std::tie(label.anchor_node, label.anchor_copy) = std::tie(found->node, found->copy);
   }
   resolve_skins(cx, find_node);
 }

@@ -1,7 +1,9 @@
 #pragma once
 // Internal to the scene loader: state shared by the parts that read each section.
 
+#include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "load/input_file.hpp"
@@ -69,6 +71,22 @@ void read_labels(Context& cx);
 /// scene's output.lang, else each label's first), parsed for its values.
 void finish_labels(Context& cx, const std::string& language);
 void read_materials(Context& cx);
+
+/// Finds the nodes that label values, the camera's look_at and labels' anchors name: a
+/// node by its name (the first of that name), or copy k of a node with copies as
+/// "<name>[k]" (spec: Many instances).
+class NodeNames {
+ public:
+  explicit NodeNames(const Scene& scene);
+  std::optional<NodeRef> operator()(const std::string& name) const;
+  /// What to say about a name that is no node, " (...)" or "": the closest node name, or
+  /// how many copies the node it names a copy of has.
+  std::string hint(const std::string& name) const;
+
+ private:
+  const Scene& scene_;
+  std::unordered_map<std::string, int> index_;
+};
 void read_shapes(Context& cx);
 void add_builtin_shapes(Scene& scene);
 /// About how many bytes a built-in shape's tessellation takes, with Embree's BVH. A

@@ -15,6 +15,7 @@
 #include "scene/diagnostics.hpp"
 #include "scene/located.hpp"
 #include "scene/moment.hpp"
+#include "scene/node_report.hpp"
 
 namespace quatray {
 
@@ -159,7 +160,7 @@ std::vector<LabelBox> place_labels(const Scene& scene, double time,
     box.visible = true;
     if (label.anchor_node >= 0) {
       const auto projected =
-          camera.project(glm::dvec3(posed[label.anchor_node].world_from_local[3]));
+          camera.project(world_origin(scene, posed, label.anchor_node, label.anchor_copy, time));
       box.visible = projected.has_value();
       if (projected) point = *projected;
     }

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "scene/diagnostics.hpp"
+#include "scene/node_report.hpp"
 
 namespace quatray {
 
@@ -89,7 +90,7 @@ Camera camera_at(const Scene& scene, double time, const std::vector<PosedNode>& 
   c.up = now.vector(c.up, c.up_expr);
   c.fov_degrees = now.value(c.fov_expr, c.fov_degrees);
   if (c.look_at_node >= 0 && c.look_at_node < static_cast<int>(posed.size()))
-    c.look_at = Vec3(posed[c.look_at_node].world_from_local[3]);
+    c.look_at = world_origin(scene, posed, c.look_at_node, c.look_at_copy, time);
   if (c.fov_expr >= 0 && !(c.fov_degrees > 0 && c.fov_degrees < 180))
     throw scene_error_at(scene, scene.expressions[c.fov_expr].loc,
                          "camera.fov must be between 0 and 180 degrees (exclusive), got " +

@@ -42,6 +42,11 @@ NodeReport node_report(const Scene& scene, const std::vector<PosedNode>& posed, 
 NodeReport copy_report(const Scene& scene, const std::vector<PosedNode>& posed, int node,
                        std::size_t k, double time);
 
+/// The world origin of scene.nodes[node], or of its copy `copy` (-1: the node itself),
+/// at `time`, the moment `posed` was posed at: the point `look_at` and `anchor` follow.
+Vec3 world_origin(const Scene& scene, const std::vector<PosedNode>& posed, int node, long copy,
+                  double time);
+
 /// A copy's name as reports write it, "NAME[k]", read back: NAME and k (at most 10^8);
 /// nullopt for any other text.
 struct CopyName {

@@ -10,6 +10,8 @@
 #include "overlay/labels.hpp"
 #include "render/camera.hpp"
 #include "render/renderer.hpp"
+#include "scene/moment.hpp"
+#include "scene/node_report.hpp"
 
 using namespace quatray;
 using test::errors_of;
@@ -155,6 +157,47 @@ TEST_CASE("Anchored labels sit at their node's projected origin", "[labels]") {
     CHECK(twice[3].height == Approx(2 * boxes[3].height).epsilon(0.02));
     CHECK(twice[0].x == Approx(320));
   }
+}
+
+TEST_CASE("A copy is a node name too: look_at and anchor follow copy k", "[labels][camera]") {
+  // Copies are named NODE[k] (spec: Many instances); under a turned and moved parent, and
+  // spinning, so that the copy's own world origin is the only right answer.
+  const std::string nodes =
+      "nodes:\n"
+      "  - name: group\n"
+      "    translate: [1, 0, 0]\n"
+      "    rotate: {axis: [0, 0, 1], angle: 30}\n"
+      "    children:\n"
+      "      - {name: st, shape: sphere, scale: 0.3, scatter: {count: 3, seed: 1, within: "
+      "[[-3, -2, -3], [3, 2, 3]], spin: 45}}\n";
+  const Scene s = test::load("camera: {position: [0, 0, 10], look_at: \"st[1]\"}\n" + nodes +
+                             "labels: [{text: x, anchor: \"st[2]\"}]\n");
+  const int st = test::index_named(s, "st");
+  CHECK(s.camera.look_at_node == st);
+  CHECK(s.camera.look_at_copy == 1);
+  CHECK(s.labels[0].anchor_copy == 2);
+  const double t = 0.5;
+  const std::vector<PosedNode> posed = pose(s, t);
+  const Camera camera = camera_at(s, t, posed);
+  CHECK(camera.look_at == copy_report(s, posed, st, 1, t).position);
+  const auto point =
+      CameraModel(camera, 320, 180).project(copy_report(s, posed, st, 2, t).position);
+  REQUIRE(point);
+  const auto boxes = test::place_labels(s, t, 320, 180);
+  CHECK(boxes[0].x == Approx(point->x));
+  CHECK(boxes[0].y == Approx(point->y));
+  // Past the last copy, or a copy of a node without copies: unknown, as any other name.
+  CHECK(test::first_error("camera: {look_at: \"st[3]\"}\n" + nodes) ==
+        "test.yaml:1:19: error: unknown node \"st[3]\" as \"look_at\" of the camera (\"st\" has "
+        "3 copies, st[0] to st[2])");
+  CHECK(test::first_error("camera: {}\n" + nodes + "labels: [{text: x, anchor: \"group[0]\"}]\n")
+            .find("unknown node \"group[0]\" as \"anchor\" of labels[0] (\"group\" has no "
+                  "copies)") != std::string::npos);
+  // A skin's joints are nodes: a copy is none.
+  CHECK(test::first_error("camera: {}\n" + nodes +
+                          "  - {name: b, shape: box, skin: {joints: [group, \"st[1]\"]}}\n")
+            .find("unknown node \"st[1]\" as a joint in the skin of node \"b\"") !=
+        std::string::npos);
 }
 
 TEST_CASE("label_units in output is read, and checked", "[labels][errors]") {
