@@ -180,8 +180,7 @@ void finish_labels(Context& cx, const std::string& language) {
         hint = guess;
       for (const Param& p : scene.params)
         if (p.vector && p.name == e.unknown_name)
-          hint =
-              " (parameter " + in_quotes(p.name) + " is a vector, and an expression takes numbers)";
+          hint = " (" + vector_parameter_problem(p.name) + ")";
       cx.diag.error(label.text_loc,
                     e.what() + (" in " + in_quotes("text") + " of " + where) + hint);
     }

@@ -2,7 +2,6 @@
 // declared below it), then changed by --set NAME=VALUE.
 #include "load/load_params.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -142,19 +141,16 @@ std::optional<double> written_fps(const Preamble& preamble, const std::vector<Pa
   if (!preamble.fps_text) return std::nullopt;
   const std::string& text = *preamble.fps_text;
   double fps = 0;
-  if (text[0] == '$') {
-    const auto p = std::find_if(params.begin(), params.end(),
-                                [&](const Param& p) { return "$" + p.name == text; });
-    if (p == params.end() || p->vector) return std::nullopt;
-    fps = p->value[0];
-  } else if (text[0] == '=') {
+  if (text[0] == '=' || text[0] == '$') {
+    // $NAME is a number parameter's value, which is also what the expression NAME gives.
     try {
       const auto program =
           expr::Expression::compile(std::string_view(text).substr(1), expression_names(params));
       if (program.uses(kSlotFps)) {
-        diag.error(preamble.fps_loc, "the expression " + in_quotes(text) + " of " +
-                                         in_quotes("fps") +
-                                         " in animation uses fps, which it sets");
+        if (text[0] == '=')
+          diag.error(preamble.fps_loc, "the expression " + in_quotes(text) + " of " +
+                                           in_quotes("fps") +
+                                           " in animation uses fps, which it sets");
         return std::nullopt;
       }
       fps = program.evaluate(expression_slots(params, 0, 0).data());

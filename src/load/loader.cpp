@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <tuple>
 #include <unordered_map>
 
 #include "load/gltf_document.hpp"
@@ -242,14 +241,14 @@ void resolve_anchors(Context& cx) {
   if (!camera.look_at_node_name.empty())
     if (const auto found = find_node(camera.look_at_node_name, camera.look_at_loc,
                                      in_quotes("look_at") + " of the camera", true))
-      std::tie(camera.look_at_node, camera.look_at_copy) = std::tie(found->node, found->copy);
+      camera.look_at_node = *found;
   for (std::size_t i = 0; i < cx.scene.labels.size(); ++i) {
     Label& label = cx.scene.labels[i];
     if (label.anchor.empty()) continue;
     if (const auto found =
             find_node(label.anchor, label.anchor_loc,
                       in_quotes("anchor") + " of labels[" + std::to_string(i) + "]", true))
-      std::tie(label.anchor_node, label.anchor_copy) = std::tie(found->node, found->copy);
+      label.anchor_node = *found;
   }
   resolve_skins(cx, find_node);
 }

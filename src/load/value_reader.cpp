@@ -69,6 +69,10 @@ bool parse_number(std::string_view text, double& out) {
   return strtod_end == terminated.c_str() + terminated.size();
 }
 
+std::string vector_parameter_problem(const std::string& name) {
+  return "parameter " + in_quotes(name) + " is a vector, and an expression takes numbers";
+}
+
 namespace {
 
 bool is_expression(const YamlEvent& e) {
@@ -81,9 +85,7 @@ std::string expression_problem(const expr::ExpressionError& error, const Express
   if (error.unknown.empty()) return message;
   for (const std::string& v : env.vector_params)
     if (v == error.unknown && message.rfind("unknown name ", 0) == 0)
-      return "parameter " + in_quotes(v) +
-             " is a vector, and an expression takes numbers (write $" + v +
-             " where a whole vector goes)";
+      return vector_parameter_problem(v) + " (write $" + v + " where a whole vector goes)";
   // A call suggests a function, a bare name a parameter (or t, frame, fps, pi).
   std::vector<std::string> known;
   if (message.rfind("unknown function ", 0) == 0) {

@@ -153,6 +153,9 @@ class ValueReader {
   TimeCapture* capture_ = nullptr;
 };
 
+/// What a message says of a vector parameter named where an expression takes a number.
+std::string vector_parameter_problem(const std::string& name);
+
 /// A number as a message shows it (%g).
 std::string cx_number(double value);
 /// A whole text as a number (a YAML scalar, a CSV field); false when empty or when

@@ -158,9 +158,8 @@ std::vector<LabelBox> place_labels(const Scene& scene, double time,
     LabelBox box;
     glm::dvec2 point = label.at * scale;
     box.visible = true;
-    if (label.anchor_node >= 0) {
-      const auto projected =
-          camera.project(world_origin(scene, posed, label.anchor_node, label.anchor_copy, time));
+    if (label.anchor_node.node >= 0) {
+      const auto projected = camera.project(world_origin(scene, posed, label.anchor_node, time));
       box.visible = projected.has_value();
       if (projected) point = *projected;
     }

@@ -20,7 +20,7 @@ std::string moment_text(double t) {
 bool camera_is_animated(const Scene& scene) {
   const Camera& c = scene.camera;
   return any_expression(c.position_expr) || any_expression(c.look_at_expr) ||
-         any_expression(c.up_expr) || c.fov_expr >= 0 || c.look_at_node >= 0;
+         any_expression(c.up_expr) || c.fov_expr >= 0 || c.look_at_node.node >= 0;
 }
 
 }  // namespace
@@ -89,8 +89,8 @@ Camera camera_at(const Scene& scene, double time, const std::vector<PosedNode>& 
   c.look_at = now.vector(c.look_at, c.look_at_expr);
   c.up = now.vector(c.up, c.up_expr);
   c.fov_degrees = now.value(c.fov_expr, c.fov_degrees);
-  if (c.look_at_node >= 0 && c.look_at_node < static_cast<int>(posed.size()))
-    c.look_at = world_origin(scene, posed, c.look_at_node, c.look_at_copy, time);
+  if (c.look_at_node.node >= 0 && c.look_at_node.node < static_cast<int>(posed.size()))
+    c.look_at = world_origin(scene, posed, c.look_at_node, time);
   if (c.fov_expr >= 0 && !(c.fov_degrees > 0 && c.fov_degrees < 180))
     throw scene_error_at(scene, scene.expressions[c.fov_expr].loc,
                          "camera.fov must be between 0 and 180 degrees (exclusive), got " +

@@ -30,10 +30,10 @@ NodeReport copy_report(const Scene& scene, const std::vector<PosedNode>& posed, 
           rotation_report(world, rotation_matrix(world)), Vec3(world_from_copy[3])};
 }
 
-Vec3 world_origin(const Scene& scene, const std::vector<PosedNode>& posed, int node, long copy,
+Vec3 world_origin(const Scene& scene, const std::vector<PosedNode>& posed, NodeRef ref,
                   double time) {
-  if (copy < 0) return Vec3(posed[node].world_from_local[3]);
-  return copy_report(scene, posed, node, static_cast<std::size_t>(copy), time).position;
+  if (ref.copy < 0) return Vec3(posed[ref.node].world_from_local[3]);
+  return copy_report(scene, posed, ref.node, static_cast<std::size_t>(ref.copy), time).position;
 }
 
 std::optional<CopyName> parse_copy_name(const std::string& name) {

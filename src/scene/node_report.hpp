@@ -42,9 +42,9 @@ NodeReport node_report(const Scene& scene, const std::vector<PosedNode>& posed, 
 NodeReport copy_report(const Scene& scene, const std::vector<PosedNode>& posed, int node,
                        std::size_t k, double time);
 
-/// The world origin of scene.nodes[node], or of its copy `copy` (-1: the node itself),
-/// at `time`, the moment `posed` was posed at: the point `look_at` and `anchor` follow.
-Vec3 world_origin(const Scene& scene, const std::vector<PosedNode>& posed, int node, long copy,
+/// The world origin of a node or of one of its copies at `time`, the moment `posed` was
+/// posed at: the point `look_at` and `anchor` follow.
+Vec3 world_origin(const Scene& scene, const std::vector<PosedNode>& posed, NodeRef ref,
                   double time);
 
 /// A copy's name as reports write it, "NAME[k]", read back: NAME and k (at most 10^8);

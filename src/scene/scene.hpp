@@ -73,8 +73,7 @@ struct Camera {
                     up_expr = kNoExpressions;
   int fov_expr = -1;
   std::string look_at_node_name;  ///< `look_at: NODE` (or NODE[k], a copy)
-  int look_at_node = -1;          ///< resolved; its world origin at the moment drawn
-  long look_at_copy = -1;         ///< copy k of that node, or -1 for the node itself
+  NodeRef look_at_node;  ///< resolved (node -1: none); its world origin at the moment drawn
   SourceLoc loc, look_at_loc;
 };
 
@@ -269,10 +268,9 @@ struct LabelTranslation {
 /// Text drawn over the image (spec: Labels). `text` is Pango markup.
 struct Label {
   std::string text;
-  glm::dvec2 at{0.0};  ///< pixels from the image's top-left (when not anchored)
-  std::string anchor;  ///< a node name (or NODE[k], a copy): the text sits at its projected origin
-  int anchor_node = -1;    ///< resolved `anchor`
-  long anchor_copy = -1;   ///< copy k of that node, or -1 for the node itself
+  glm::dvec2 at{0.0};   ///< pixels from the image's top-left (when not anchored)
+  std::string anchor;   ///< a node name (or NODE[k], a copy): the text sits at its projected origin
+  NodeRef anchor_node;  ///< resolved `anchor` (node -1: none)
   glm::dvec2 offset{0.0};  ///< extension: pixels added to the anchor or `at` point
   double size = 24.0;      ///< em size in pixels
   Color color{1.0};

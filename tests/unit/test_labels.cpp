@@ -60,8 +60,9 @@ TEST_CASE("Label keys are read as the spec writes them", "[labels]") {
   CHECK(s.labels[0].at == glm::dvec2(12, 34.5));
   CHECK(s.labels[0].size == 30);
   CHECK(s.labels[0].color == Color(1, 0, 0));
-  CHECK(s.labels[0].anchor_node == -1);
-  CHECK(s.labels[1].anchor_node == test::index_named(s, "right"));
+  CHECK(s.labels[0].anchor_node.node == -1);
+  CHECK(s.labels[1].anchor_node.node == test::index_named(s, "right"));
+  CHECK(s.labels[1].anchor_node.copy == -1);
   CHECK(s.labels[1].offset == glm::dvec2(0, -20));
   CHECK(s.labels[1].align == LabelAlign::Center);
   CHECK(s.labels[1].font == "DejaVu Serif");
@@ -173,9 +174,10 @@ TEST_CASE("A copy is a node name too: look_at and anchor follow copy k", "[label
   const Scene s = test::load("camera: {position: [0, 0, 10], look_at: \"st[1]\"}\n" + nodes +
                              "labels: [{text: x, anchor: \"st[2]\"}]\n");
   const int st = test::index_named(s, "st");
-  CHECK(s.camera.look_at_node == st);
-  CHECK(s.camera.look_at_copy == 1);
-  CHECK(s.labels[0].anchor_copy == 2);
+  CHECK(s.camera.look_at_node.node == st);
+  CHECK(s.camera.look_at_node.copy == 1);
+  CHECK(s.labels[0].anchor_node.node == st);
+  CHECK(s.labels[0].anchor_node.copy == 2);
   const double t = 0.5;
   const std::vector<PosedNode> posed = pose(s, t);
   const Camera camera = camera_at(s, t, posed);

@@ -292,7 +292,7 @@ TEST_CASE("The camera follows a node and moves by expressions; lights too", "[pa
       "\"=30+10*t\"}\n"
       "lights: [{direction: [\"=-1-t\", -1, 0], intensity: \"=0.5*t\"}]\n"
       "nodes:\n  - {name: target, translate: [\"=t\", 1, 0]}\n");
-  CHECK(s.camera.look_at_node == 0);
+  CHECK(s.camera.look_at_node.node == 0);
   const Camera c = camera_at(s, 1.0, pose(s, 1.0));
   CHECK(c.position.x == Approx(0.0).margin(1e-12));
   CHECK(c.position.z == Approx(6.0));
